@@ -1,0 +1,66 @@
+cmake_minimum_required(VERSION 3.16)
+# C as well as C++: VTK's own config may look for MPI::MPI_C.
+project(TableShade VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TABLESHADE_BUILD_VTK "Build the VTK module and the command-line renderer" ON)
+option(TABLESHADE_BUILD_PLUGIN "Build the ParaView plugin (needs ParaView)" ON)
+option(TABLESHADE_BUILD_TESTING "Build the tests" ON)
+option(TABLESHADE_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" OFF)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(glm REQUIRED)
+
+add_subdirectory(src/core)
+
+# One VTK for everything: ParaView's bundled VTK when the plugin is wanted and ParaView is
+# there, otherwise any VTK >= 9.1 (VTK_DIR picks which).
+set(TABLESHADE_HAVE_PARAVIEW OFF)
+if(TABLESHADE_BUILD_VTK)
+  if(TABLESHADE_BUILD_PLUGIN)
+    find_package(ParaView 5.11 QUIET)
+    if(ParaView_FOUND)
+      set(TABLESHADE_HAVE_PARAVIEW ON)
+    else()
+      message(STATUS "TableShade: ParaView not found, the plugin is skipped "
+                     "(set ParaView_DIR, or TABLESHADE_BUILD_PLUGIN=OFF to silence this)")
+    endif()
+  endif()
+  if(NOT TABLESHADE_HAVE_PARAVIEW)
+    find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore IOImage)
+  endif()
+  message(STATUS "TableShade: VTK ${VTK_VERSION} from ${VTK_DIR}")
+  add_subdirectory(src/cli)
+endif()
+
+if(TABLESHADE_BUILD_TESTING)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(TABLESHADE_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+# The CMake package: find_package(TableShade) gives TableShade::Core (and, once built,
+# TableShade::Rendering).
+install(EXPORT TableShadeTargets
+  NAMESPACE TableShade::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/TableShade)
+configure_package_config_file(cmake/TableShadeConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/TableShadeConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/TableShade)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/TableShadeConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES
+  ${CMAKE_CURRENT_BINARY_DIR}/TableShadeConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/TableShadeConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/TableShade)

@@ -1,0 +1,34 @@
+# TableShade::Core: the VTK-free part (table, frame buffer, kernel).
+add_library(TableShadeCore
+  FrameBuffer.cxx
+  ReferenceShading.cxx
+  ShadingKernel.cxx
+  SpecularTable.cxx
+  SyntheticScene.cxx
+  TaskRunner.cxx)
+add_library(TableShade::Core ALIAS TableShadeCore)
+set_target_properties(TableShadeCore PROPERTIES
+  EXPORT_NAME Core
+  OUTPUT_NAME tableshade-core
+  POSITION_INDEPENDENT_CODE ON)
+target_include_directories(TableShadeCore PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/tableshade>)
+find_package(Threads REQUIRED)
+target_link_libraries(TableShadeCore PUBLIC glm::glm Threads::Threads)
+target_compile_options(TableShadeCore PRIVATE
+  $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
+
+install(TARGETS TableShadeCore EXPORT TableShadeTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(FILES
+  FrameBuffer.h
+  Light.h
+  ReferenceShading.h
+  ShadingKernel.h
+  ShadingSettings.h
+  SpecularTable.h
+  SyntheticScene.h
+  TaskRunner.h
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tableshade)

@@ -1,0 +1,159 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ReferenceShading.h"
+
+#include <glm/geometric.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/matrix.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace tableshade
+{
+namespace
+{
+constexpr double DiscontinuityMargin = 1.0e-5;
+
+double Clamp01(double x)
+{
+  return std::isnan(x) ? 0.0 : std::clamp(x, 0.0, 1.0);
+}
+
+bool Usable(const glm::dvec3& v)
+{
+  const double length = glm::length(v);
+  return std::isfinite(length) && length > 0.0;
+}
+
+// s^n with the table's defined results at the edges.
+double PowerOf(double s, double n)
+{
+  n = std::isnan(n) ? 0.0 : std::clamp(n, 0.0, 128.0);
+  if (!(s >= 0.0))
+  {
+    return 0.0;
+  }
+  return std::pow(std::min(s, 1.0), n);
+}
+} // namespace
+
+ReferencePixel ReferenceShade(const FrameBuffer& frame, const std::vector<Light>& lights,
+  const ShadingSettings& settings, const ViewProjection& view, int x, int y)
+{
+  const std::size_t i =
+    static_cast<std::size_t>(y) * static_cast<std::size_t>(frame.Width()) + static_cast<std::size_t>(x);
+  const auto at = [&](Plane plane) { return static_cast<double>(frame.Data(plane)[i]); };
+  const glm::dvec3 ambient(at(Plane::AmbientR), at(Plane::AmbientG), at(Plane::AmbientB));
+  const glm::dvec3 normal(at(Plane::NormalX), at(Plane::NormalY), at(Plane::NormalZ));
+  const glm::dvec3 diffuseColor(at(Plane::DiffuseR), at(Plane::DiffuseG), at(Plane::DiffuseB));
+  const glm::dvec3 specularColor(at(Plane::SpecularR), at(Plane::SpecularG), at(Plane::SpecularB));
+  const double depth = at(Plane::Depth);
+
+  ReferencePixel result;
+  result.color = glm::dvec3(Clamp01(ambient.x), Clamp01(ambient.y), Clamp01(ambient.z));
+  if (!(depth >= 0.0 && depth < 1.0) || !Usable(normal))
+  {
+    return result;
+  }
+  const SpecularRow row = frame.SpecularRows()[i];
+  const bool hasSpecular = row < frame.Table().RowCount();
+  const double exponent = hasSpecular ? frame.Table().RowExponent(row) : 0.0;
+
+  const glm::dmat4 inverse = glm::inverse(glm::dmat4(view.projection));
+  const glm::dvec4 ndc(2.0 * (x + 0.5) / frame.Width() - 1.0, 2.0 * (y + 0.5) / frame.Height() - 1.0,
+    2.0 * depth - 1.0, 1.0);
+  const glm::dvec4 homogeneous = inverse * ndc;
+  const glm::dvec3 position = glm::dvec3(homogeneous) / homogeneous.w;
+  glm::dvec3 toViewer(0.0, 0.0, 1.0);
+  if (settings.localViewer && !view.parallel && Usable(position))
+  {
+    toViewer = -position / glm::length(position);
+  }
+
+  glm::dvec3 sum = ambient;
+  for (const Light& light : lights)
+  {
+    const glm::dvec3 color = glm::max(glm::dvec3(light.color), glm::dvec3(0.0));
+    glm::dvec3 toLight;
+    double attenuation = 1.0;
+    double spotFactor = 1.0;
+    if (light.positional)
+    {
+      const glm::dvec3 offset = glm::dvec3(light.position) - position;
+      const double distance = glm::length(offset);
+      if (!(distance > 0.0))
+      {
+        continue;
+      }
+      toLight = offset / distance;
+      const glm::dvec3 a(light.attenuation);
+      const double denominator = a.x + a.y * distance + a.z * distance * distance;
+      if (!(denominator > 0.0))
+      {
+        continue;
+      }
+      attenuation = std::min(1.0 / denominator, 1.0e6);
+      if (light.coneAngle < 90.0f)
+      {
+        const glm::dvec3 axis(light.direction);
+        if (!Usable(axis))
+        {
+          continue;
+        }
+        const double coneDot = -glm::dot(toLight, axis / glm::length(axis));
+        const double coneCosine = std::cos(std::max(0.0, double(light.coneAngle)) * M_PI / 180.0);
+        result.nearDiscontinuity =
+          result.nearDiscontinuity || std::abs(coneDot - coneCosine) < DiscontinuityMargin;
+        if (coneDot < coneCosine)
+        {
+          continue;
+        }
+        spotFactor = PowerOf(coneDot, light.spotExponent);
+      }
+    }
+    else
+    {
+      if (!Usable(glm::dvec3(light.direction)))
+      {
+        continue;
+      }
+      toLight = glm::normalize(glm::dvec3(light.direction));
+    }
+    // Element 6: d = (N.L) / (|N| |L|).
+    const double d = glm::dot(normal, toLight) / (glm::length(normal) * glm::length(toLight));
+    result.nearDiscontinuity = result.nearDiscontinuity || std::abs(d) < DiscontinuityMargin;
+    if (!(d > 0.0) || !(attenuation * spotFactor > 0.0))
+    {
+      continue;
+    }
+    double s = 0.0;
+    if (settings.model == SpecularModel::Halfway)
+    {
+      // Element 5: s = (N.H) / (|N| |H|).
+      const glm::dvec3 halfway = toLight + toViewer;
+      const double length = glm::length(halfway);
+      s = length > 0.0 ? glm::dot(normal, halfway) / (glm::length(normal) * length) : 0.0;
+    }
+    else
+    {
+      const glm::dvec3 unitNormal = glm::normalize(normal);
+      const glm::dvec3 reflected = 2.0 * glm::dot(unitNormal, toLight) * unitNormal - toLight;
+      s = glm::dot(reflected, toViewer);
+    }
+    const double power = hasSpecular ? PowerOf(s, exponent) : 0.0;
+    const glm::dvec3 unspotted = attenuation * color * (d * diffuseColor + power * specularColor);
+    sum += spotFactor * unspotted;
+    if (hasSpecular)
+    {
+      result.specularWeight += spotFactor * attenuation * color * specularColor;
+    }
+    if (light.positional && light.coneAngle < 90.0f)
+    {
+      result.spotWeight += unspotted;
+    }
+  }
+  result.color = glm::dvec3(Clamp01(sum.x), Clamp01(sum.y), Clamp01(sum.z));
+  return result;
+}
+
+} // namespace tableshade

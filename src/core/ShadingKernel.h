@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#ifndef TABLESHADE_SHADING_KERNEL_H
+#define TABLESHADE_SHADING_KERNEL_H
+
+#include "FrameBuffer.h"
+#include "Light.h"
+#include "ShadingSettings.h"
+#include "TaskRunner.h"
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include <cstddef>
+#include <vector>
+
+namespace tableshade
+{
+
+/**
+ * Elements 5 to 7 of the method: for every covered pixel of a FrameBuffer and every light, the
+ * diffuse term d = (N.L) / (|N| |L|) times the diffuse colour and the table-driven specular term
+ * (s^n from the SpecularTable) times the specular colour, summed onto the ambient image:
+ *
+ *   out = clamp(ambient + sum over lights of att * color * (d * Cd + s^n * Cs), 0, 1)
+ *
+ * Back-facing to a light (N.L <= 0) contributes nothing, specular included. Positional lights
+ * use VTK's attenuation 1 / (a0 + a1 d + a2 d^2) (non-positive denominators switch the light
+ * off, the factor is capped at AttenuationLimit) and its spot cone, whose falloff coneDot^e is a
+ * table look-up too. Whatever the inputs, the output is finite and in [0, 1]: a zero-length or
+ * non-finite normal shades as ambient only.
+ *
+ * Prepare() once per frame (it resolves table rows, which may build one when a new exponent
+ * appears), then Shade() or ShadeRows(), which only read the kernel and may run concurrently.
+ */
+class ShadingKernel
+{
+public:
+  static constexpr float AttenuationLimit = 1.0e6f;
+  /// Rows per task in Shade().
+  static constexpr int RowsPerTask = 16;
+
+  void Prepare(FrameBuffer& frame, const Light* lights, std::size_t lightCount,
+    const ShadingSettings& settings, const ViewProjection& view);
+  void Prepare(FrameBuffer& frame, const std::vector<Light>& lights,
+    const ShadingSettings& settings, const ViewProjection& view)
+  {
+    this->Prepare(frame, lights.data(), lights.size(), settings, view);
+  }
+
+  /// Shades rows [rowBegin, rowEnd) of the frame's output planes.
+  void ShadeRows(FrameBuffer& frame, int rowBegin, int rowEnd) const;
+  /// Shades the whole frame, RowsPerTask rows per task.
+  void Shade(FrameBuffer& frame, TaskRunner& runner) const;
+
+  /// Lights that survived preparation (switched-off and degenerate lights are dropped).
+  std::size_t ActiveLightCount() const { return this->Lights_.size(); }
+
+private:
+  struct PreparedLight
+  {
+    glm::vec3 color;
+    glm::vec3 toLight;  // directional: unit vector towards the light
+    glm::vec3 position; // positional
+    glm::vec3 spotAxis; // positional spot: unit axis, from the light outwards
+    glm::vec3 attenuation;
+    float coneCosine;
+    SpecularRow spotRow;
+    bool positional;
+    bool spot;
+  };
+
+  void ShadeRow(FrameBuffer& frame, int row) const;
+
+  std::vector<PreparedLight> Lights_;
+  ShadingSettings Settings_;
+  glm::mat4 InverseProjection_{ 1.0f };
+  bool NeedPosition_ = false;
+  bool PerPixelViewer_ = false;
+};
+
+} // namespace tableshade
+
+#endif

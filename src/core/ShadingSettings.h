@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#ifndef TABLESHADE_SHADING_SETTINGS_H
+#define TABLESHADE_SHADING_SETTINGS_H
+
+#include <glm/mat4x4.hpp>
+
+namespace tableshade
+{
+
+/// How s is formed for the specular look-up.
+enum class SpecularModel
+{
+  /// The patent's: s = (N.H) / (|N| |H|), H the halfway vector between L and V.
+  Halfway,
+  /// VTK 9's for light kits: s = R.V, R the reflection of -L about N.
+  Reflection
+};
+
+/// The shading choices that are not part of the scene.
+struct ShadingSettings
+{
+  SpecularModel model = SpecularModel::Halfway;
+  /// Local viewer: V points from each surface point to the eye. Infinite viewer: V is the view
+  /// direction for every pixel (OpenGL's default, VTK's headlight path). A parallel projection
+  /// has its eye at infinity, so it always uses the view direction.
+  bool localViewer = true;
+};
+
+/// What the kernel needs of the camera to rebuild view-space positions from depth.
+struct ViewProjection
+{
+  /// View to clip coordinates (VTK: the camera's projection transform, VC -> DC).
+  glm::mat4 projection{ 1.0f };
+  bool parallel = false;
+};
+
+} // namespace tableshade
+
+#endif

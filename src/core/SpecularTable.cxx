@@ -1,0 +1,151 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "SpecularTable.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace tableshade
+{
+namespace
+{
+constexpr float LargestBelowOne = 0x1.fffffep-1f;
+constexpr float SubnormalLift = 0x1p64f;
+// Octave field of s * 2^64 for s in [0.5, 1): exponent 63 + bias 127.
+constexpr int TopOctave = 190;
+
+int RoundUpToPowerOfTwo(int value)
+{
+  int power = 1;
+  while (power < value)
+  {
+    power *= 2;
+  }
+  return power;
+}
+
+int Log2(int powerOfTwo)
+{
+  int log = 0;
+  while ((1 << log) < powerOfTwo)
+  {
+    ++log;
+  }
+  return log;
+}
+} // namespace
+
+SpecularTable::SpecularTable(int resolution)
+{
+  resolution = std::clamp(resolution, MinimumResolution, MaximumResolution);
+  this->Resolution_ = RoundUpToPowerOfTwo(resolution);
+  this->MantissaShift_ = 23 - Log2(this->Resolution_);
+}
+
+std::size_t SpecularTable::BytesPerRow() const
+{
+  return sizeof(float) * (static_cast<std::size_t>(this->Resolution_) + 1 + OctaveCount);
+}
+
+float SpecularTable::CanonicalExponent(float n)
+{
+  if (!(n > 0.0f)) // also NaN
+  {
+    return 0.0f;
+  }
+  return n < MaximumExponent ? n : MaximumExponent;
+}
+
+SpecularRow SpecularTable::FindRow(float n, bool& found) const
+{
+  const float canonical = CanonicalExponent(n);
+  const auto it = std::find(this->Exponents_.begin(), this->Exponents_.end(), canonical);
+  found = it != this->Exponents_.end();
+  return found ? static_cast<SpecularRow>(it - this->Exponents_.begin()) : SpecularRow{ 0 };
+}
+
+SpecularRow SpecularTable::RowFor(float n)
+{
+  bool found = false;
+  const SpecularRow existing = this->FindRow(n, found);
+  if (found)
+  {
+    return existing;
+  }
+  const float canonical = CanonicalExponent(n);
+  const std::size_t row = this->Exponents_.size();
+  const std::size_t mantissaLength = static_cast<std::size_t>(this->Resolution_) + 1;
+  this->Exponents_.push_back(canonical);
+  this->Mantissas_.resize((row + 1) * mantissaLength);
+  this->Octaves_.resize((row + 1) * OctaveCount);
+  this->BuildRow(canonical, this->Mantissas_.data() + row * mantissaLength,
+    this->Octaves_.data() + row * OctaveCount);
+  return static_cast<SpecularRow>(row);
+}
+
+void SpecularTable::Clear()
+{
+  this->Exponents_.clear();
+  this->Mantissas_.clear();
+  this->Octaves_.clear();
+}
+
+void SpecularTable::BuildRow(float n, float* mantissa, float* octave) const
+{
+  const double exponent = n;
+  for (int i = 0; i <= this->Resolution_; ++i)
+  {
+    const double halfX = 0.5 * (1.0 + static_cast<double>(i) / this->Resolution_);
+    mantissa[i] = static_cast<float>(std::pow(halfX, exponent));
+  }
+  // Field 0 is s == 0 exactly (every subnormal was lifted to a normal float).
+  octave[0] = n == 0.0f ? 1.0f : 0.0f;
+  for (int e = 1; e < OctaveCount; ++e)
+  {
+    octave[e] = static_cast<float>(std::exp2(static_cast<double>(e - TopOctave) * exponent));
+  }
+}
+
+const float* SpecularTable::Mantissa(SpecularRow row) const
+{
+  return this->Mantissas_.data() + row * (static_cast<std::size_t>(this->Resolution_) + 1);
+}
+
+const float* SpecularTable::Octave(SpecularRow row) const
+{
+  return this->Octaves_.data() + row * static_cast<std::size_t>(OctaveCount);
+}
+
+float SpecularTable::Lookup(float s, SpecularRow row) const
+{
+  if (!(s >= 0.0f))
+  {
+    return 0.0f;
+  }
+  if (s >= 1.0f)
+  {
+    return 1.0f;
+  }
+  const float lifted = std::min(s, LargestBelowOne) * SubnormalLift;
+  std::uint32_t bits = 0;
+  std::memcpy(&bits, &lifted, sizeof bits);
+  const std::uint32_t octave = bits >> 23;
+  const std::uint32_t fraction = bits & 0x7FFFFFu;
+  const std::uint32_t index = fraction >> this->MantissaShift_;
+  const std::uint32_t remainderMask = (1u << this->MantissaShift_) - 1u;
+  const float weight =
+    static_cast<float>(fraction & remainderMask) * (1.0f / static_cast<float>(remainderMask + 1u));
+  const float* mantissa = this->Mantissa(row);
+  const float value = mantissa[index] + weight * (mantissa[index + 1] - mantissa[index]);
+  return value * this->Octave(row)[octave];
+}
+
+double SpecularTable::ErrorBound() const
+{
+  const double n = MaximumExponent;
+  const double r = this->Resolution_;
+  // Interpolation bound at the steepest exponent plus float rounding of the stored values.
+  return n * (n - 1.0) / (32.0 * r * r) + 0x1p-22;
+}
+
+} // namespace tableshade

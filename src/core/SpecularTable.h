@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#ifndef TABLESHADE_SPECULAR_TABLE_H
+#define TABLESHADE_SPECULAR_TABLE_H
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace tableshade
+{
+
+/// Identifies one row (one exponent n) of a SpecularTable.
+using SpecularRow = std::uint16_t;
+
+/**
+ * The table of s^n of US 5,659,671: values looked up with both the normalised dot product s and
+ * the exponent n, never computed with pow() at shading time.
+ *
+ * One row per distinct exponent n (any real n in VTK's SpecularPower range [0, 128]); rows are
+ * built on first request and kept, so materials sharing a power share a row.
+ *
+ * Layout of a row. s in (0, 1) is split exactly, from its float bits, into an octave e and a
+ * mantissa x in [1, 2): s = (x / 2) * 2^-k. Then s^n = (x / 2)^n * 2^(-k n). A row stores both
+ * factors: `Mantissa()` holds (x / 2)^n at Resolution() + 1 uniformly spaced x (interpolated
+ * linearly), `Octave()` holds 2^(-k n) for every octave a float in [0, 1] can have, subnormals
+ * included (s is scaled by 2^64 before splitting, which makes every subnormal a normal float).
+ * This keeps the relative spacing of samples constant, which is what both ends of VTK's range
+ * need: n = 128 is steep near s = 1, n = 0.5 is steep near s = 0, and a uniform grid in s would
+ * need about 16k samples per row to bound the error of both.
+ *
+ * Error bound. Linear interpolation of (x/2)^n over the top octave, s in [0.5, 1), with
+ * spacing ds = 1 / (2 R) gives |table(s, n) - s^n| <= n (n - 1) / (32 R^2) for n >= 2; lower
+ * octaves are scaled by 2^(-k n) and err less; for n < 2 the bound is smaller still. With the
+ * default R = 1024 that is 4.9e-4 = 0.124/255 at n = 128, within the required 0.5/255 for every
+ * R >= 512 (tests/SpecularTableTest.cxx checks it densely over s and n).
+ *
+ * Cost of a row: (R + 1 + OctaveCount) floats = 4 * (R + 192) bytes; 4864 bytes for R = 1024.
+ *
+ * Defined results: s < 0 and NaN give 0; s > 1 gives 1 (s is clamped to 1); n = 0 gives 1 for
+ * every s >= 0 (0^0 = 1, as in the limit); n outside [0, 128] is clamped, NaN n is taken as 0.
+ */
+class SpecularTable
+{
+public:
+  static constexpr float MaximumExponent = 128.0f;
+  static constexpr int DefaultResolution = 1024;
+  static constexpr int MinimumResolution = 16;
+  static constexpr int MaximumResolution = 65536;
+  /// Octaves of s * 2^64 for s in [0, 1): float exponent fields 0 .. 190.
+  static constexpr int OctaveCount = 191;
+
+  /// `resolution` (intervals of the mantissa factor) is clamped to
+  /// [MinimumResolution, MaximumResolution] and rounded up to a power of two.
+  explicit SpecularTable(int resolution = DefaultResolution);
+
+  int Resolution() const { return this->Resolution_; }
+  std::size_t RowCount() const { return this->Exponents_.size(); }
+  std::size_t BytesPerRow() const;
+
+  /// The exponent n as the table stores it: clamped to [0, 128], NaN taken as 0.
+  static float CanonicalExponent(float n);
+
+  /// The row of exponent n, built if it does not exist yet. Rows are never removed, so a
+  /// returned row stays valid for the lifetime of the table (or until Clear()).
+  SpecularRow RowFor(float n);
+  /// The row of exponent n if it exists; `found` says whether it did.
+  SpecularRow FindRow(float n, bool& found) const;
+  float RowExponent(SpecularRow row) const { return this->Exponents_[row]; }
+
+  /// Forgets every row (e.g. when the resolution changes).
+  void Clear();
+
+  /// s^n looked up in `row`, with the defined results above.
+  float Lookup(float s, SpecularRow row) const;
+
+  // Raw rows, for vectorised look-ups.
+  const float* Mantissa(SpecularRow row) const;
+  const float* Octave(SpecularRow row) const;
+
+  /// The worst bound of |table(s, n) - s^n| this resolution guarantees for n in [0, 128].
+  double ErrorBound() const;
+
+private:
+  void BuildRow(float n, float* mantissa, float* octave) const;
+
+  int Resolution_;
+  int MantissaShift_; // 23 - log2(Resolution_)
+  std::vector<float> Exponents_;
+  std::vector<float> Mantissas_; // RowCount() x (Resolution_ + 1)
+  std::vector<float> Octaves_;   // RowCount() x OctaveCount
+};
+
+} // namespace tableshade
+
+#endif

@@ -1,0 +1,120 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "RandomFrame.h"
+#include "ReferenceShading.h"
+#include "ShadingKernel.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace
+{
+using namespace tableshade;
+
+// Float arithmetic against double: a stated allowance per unit of light reaching the pixel.
+constexpr double FloatAllowance = 2.0e-4;
+
+struct Comparison
+{
+  double worst = 0.0;        // largest |kernel - reference| seen
+  double worstExcess = 0.0;  // largest amount by which a pixel passed its tolerance
+  long compared = 0;
+  long skipped = 0;
+};
+
+void Compare(FrameBuffer& frame, const test::RandomFrame& scene, Comparison& result)
+{
+  ShadingKernel kernel;
+  kernel.Prepare(frame, scene.lights, scene.settings, scene.view);
+  kernel.ShadeRows(frame, 0, frame.Height());
+  const double tableError = frame.Table().ErrorBound();
+  const Plane outputs[3] = { Plane::OutputR, Plane::OutputG, Plane::OutputB };
+  for (int y = 0; y < frame.Height(); ++y)
+  {
+    for (int x = 0; x < frame.Width(); ++x)
+    {
+      const ReferencePixel reference =
+        ReferenceShade(frame, scene.lights, scene.settings, scene.view, x, y);
+      if (reference.nearDiscontinuity)
+      {
+        ++result.skipped;
+        continue;
+      }
+      ++result.compared;
+      const std::size_t i = static_cast<std::size_t>(y) * frame.Width() + x;
+      for (int c = 0; c < 3; ++c)
+      {
+        const double got = frame.Data(outputs[c])[i];
+        const double difference = std::abs(got - reference.color[c]);
+        const double weight = reference.specularWeight[c] + reference.spotWeight[c];
+        const double tolerance = tableError * weight + FloatAllowance * (1.0 + weight);
+        result.worst = std::max(result.worst, difference);
+        result.worstExcess = std::max(result.worstExcess, difference - tolerance);
+        ASSERT_LE(difference, tolerance) << "pixel " << x << "," << y << " channel " << c;
+      }
+    }
+  }
+}
+
+TEST(ShadingKernel, MatchesDoublePrecisionReferenceOnRandomScenes)
+{
+  std::mt19937 random(20261213);
+  Comparison result;
+  for (int scene = 0; scene < 60; ++scene)
+  {
+    FrameBuffer frame;
+    frame.Resize(40, 30);
+    const test::RandomFrame randomScene = test::MakeRandomFrame(frame, random, 8);
+    Compare(frame, randomScene, result);
+    if (HasFatalFailure())
+    {
+      return;
+    }
+  }
+  std::printf("kernel vs reference: %ld channels-pixels compared, %ld near a discontinuity "
+              "skipped, worst difference %.3g (%.3f/255)\n",
+    result.compared, result.skipped, result.worst, result.worst * 255.0);
+  EXPECT_GT(result.compared, 50000);
+  EXPECT_LT(result.skipped, result.compared / 100);
+}
+
+TEST(ShadingKernel, ThreadedShadingEqualsSerialBitForBit)
+{
+  std::mt19937 random(7);
+  FrameBuffer serial;
+  serial.Resize(97, 83);
+  const test::RandomFrame scene = test::MakeRandomFrame(serial, random, 8);
+  FrameBuffer threaded = serial;
+  ShadingKernel kernel;
+  kernel.Prepare(serial, scene.lights, scene.settings, scene.view);
+  SerialRunner one;
+  kernel.Shade(serial, one);
+  ThreadPool pool(4);
+  kernel.Prepare(threaded, scene.lights, scene.settings, scene.view);
+  kernel.Shade(threaded, pool);
+  for (Plane plane : { Plane::OutputR, Plane::OutputG, Plane::OutputB })
+  {
+    EXPECT_TRUE(std::equal(serial.Data(plane), serial.Data(plane) + serial.PixelCount(),
+      threaded.Data(plane)));
+  }
+}
+
+TEST(ShadingKernel, PreparingAgainBuildsNoRow)
+{
+  std::mt19937 random(3);
+  FrameBuffer frame;
+  frame.Resize(16, 16);
+  const test::RandomFrame scene = test::MakeRandomFrame(frame, random, 8);
+  ShadingKernel kernel;
+  kernel.Prepare(frame, scene.lights, scene.settings, scene.view);
+  const std::size_t rows = frame.Table().RowCount();
+  for (int i = 0; i < 5; ++i)
+  {
+    kernel.Prepare(frame, scene.lights, scene.settings, scene.view);
+  }
+  EXPECT_EQ(frame.Table().RowCount(), rows);
+}
+
+} // namespace

@@ -1,0 +1,149 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "SpecularTable.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <vector>
+
+namespace
+{
+using tableshade::SpecularTable;
+
+constexpr double Required = 0.5 / 255.0;
+
+// Dense set of s: a uniform grid, a geometric sweep down to the smallest subnormal and the
+// floats just below 1, where high exponents are steepest.
+std::vector<float> DenseS()
+{
+  std::vector<float> s;
+  const int uniform = 1 << 17;
+  for (int i = 0; i <= uniform; ++i)
+  {
+    s.push_back(static_cast<float>(i) / uniform);
+  }
+  for (double v = 1.0; v > 1e-45; v *= 0.93)
+  {
+    s.push_back(static_cast<float>(v));
+  }
+  s.push_back(std::numeric_limits<float>::denorm_min());
+  float below = 1.0f;
+  for (int i = 0; i < 4096; ++i)
+  {
+    below = std::nextafter(below, 0.0f);
+    s.push_back(below);
+  }
+  return s;
+}
+
+double WorstError(SpecularTable& table, float n, const std::vector<float>& samples)
+{
+  const auto row = table.RowFor(n);
+  double worst = 0.0;
+  for (float s : samples)
+  {
+    const double exact = std::pow(static_cast<double>(s), static_cast<double>(n));
+    worst = std::max(worst, std::abs(static_cast<double>(table.Lookup(s, row)) - exact));
+  }
+  return worst;
+}
+
+TEST(SpecularTable, ErrorWithinHalfAnEightBitStepForEveryExponent)
+{
+  SpecularTable table;
+  const std::vector<float> samples = DenseS();
+  std::vector<float> exponents = { 0.001f, 0.01f, 0.1f, 0.5f, 1.0f, 1.5f, 2.0f, 7.3f, 40.0f,
+    64.0f, 100.0f, 127.9f, 128.0f };
+  for (float n = 0.0f; n <= 128.0f; n += 0.25f)
+  {
+    exponents.push_back(n);
+  }
+  double worstOverall = 0.0;
+  for (float n : exponents)
+  {
+    const double worst = WorstError(table, n, samples);
+    worstOverall = std::max(worstOverall, worst);
+    EXPECT_LE(worst, Required) << "n = " << n;
+    EXPECT_LE(worst, table.ErrorBound()) << "n = " << n;
+  }
+  for (float n : { 1.0f, 40.0f, 128.0f })
+  {
+    const double worst = WorstError(table, n, samples);
+    std::printf("resolution %d: worst |table - s^n| at n = %g: %.4f/255 (%.3g)\n",
+      table.Resolution(), n, worst * 255.0, worst);
+  }
+  std::printf("resolution %d: worst over all n: %.4f/255, bound %.4f/255, %zu bytes per row\n",
+    table.Resolution(), worstOverall * 255.0, table.ErrorBound() * 255.0, table.BytesPerRow());
+}
+
+TEST(SpecularTable, StatedBoundHoldsAtEveryResolution)
+{
+  const std::vector<float> samples = DenseS();
+  for (int resolution : { 16, 64, 256, 512, 2048 })
+  {
+    SpecularTable table(resolution);
+    for (float n : { 0.5f, 3.0f, 40.0f, 128.0f })
+    {
+      EXPECT_LE(WorstError(table, n, samples), table.ErrorBound())
+        << "resolution " << resolution << ", n = " << n;
+    }
+  }
+  EXPECT_LE(SpecularTable(512).ErrorBound(), Required);
+  EXPECT_GT(SpecularTable(256).ErrorBound(), Required);
+}
+
+TEST(SpecularTable, DefinedResultsAtTheEdges)
+{
+  SpecularTable table;
+  const auto row40 = table.RowFor(40.0f);
+  const auto row0 = table.RowFor(0.0f);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  EXPECT_EQ(table.Lookup(-0.5f, row40), 0.0f);
+  EXPECT_EQ(table.Lookup(-inf, row40), 0.0f);
+  EXPECT_EQ(table.Lookup(nan, row40), 0.0f);
+  EXPECT_EQ(table.Lookup(nan, row0), 0.0f);
+  EXPECT_EQ(table.Lookup(-0.5f, row0), 0.0f);
+  EXPECT_EQ(table.Lookup(1.5f, row40), 1.0f);
+  EXPECT_EQ(table.Lookup(inf, row40), 1.0f);
+  EXPECT_EQ(table.Lookup(1.0f, row40), 1.0f);
+  EXPECT_EQ(table.Lookup(0.0f, row40), 0.0f);
+  for (float s : { 0.0f, 1e-40f, 1e-20f, 0.3f, 0.999f, 1.0f })
+  {
+    EXPECT_EQ(table.Lookup(s, row0), 1.0f) << s;
+  }
+}
+
+TEST(SpecularTable, RowsAreSharedAndExponentsCanonical)
+{
+  SpecularTable table;
+  const auto a = table.RowFor(40.0f);
+  const auto b = table.RowFor(7.3f);
+  EXPECT_NE(a, b);
+  EXPECT_EQ(table.RowFor(40.0f), a);
+  EXPECT_EQ(table.RowCount(), 2u);
+  // Out-of-range exponents are clamped the way vtkProperty clamps SpecularPower.
+  EXPECT_EQ(table.RowFor(500.0f), table.RowFor(128.0f));
+  EXPECT_EQ(table.RowFor(-3.0f), table.RowFor(0.0f));
+  EXPECT_EQ(table.RowFor(std::numeric_limits<float>::quiet_NaN()), table.RowFor(0.0f));
+  EXPECT_EQ(table.RowCount(), 4u);
+  bool found = false;
+  table.FindRow(64.0f, found);
+  EXPECT_FALSE(found);
+  EXPECT_EQ(table.FindRow(7.3f, found), b);
+  EXPECT_TRUE(found);
+}
+
+TEST(SpecularTable, ResolutionIsClampedToPowersOfTwo)
+{
+  EXPECT_EQ(SpecularTable().Resolution(), 1024);
+  EXPECT_EQ(SpecularTable(1000).Resolution(), 1024);
+  EXPECT_EQ(SpecularTable(1).Resolution(), SpecularTable::MinimumResolution);
+  EXPECT_EQ(SpecularTable(-5).Resolution(), SpecularTable::MinimumResolution);
+  EXPECT_EQ(SpecularTable(1 << 30).Resolution(), SpecularTable::MaximumResolution);
+  EXPECT_EQ(SpecularTable().BytesPerRow(), 4u * (1024 + 1 + 191));
+}
+
+} // namespace
