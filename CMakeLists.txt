@@ -9,12 +9,15 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+option(BUILD_SHARED_LIBS "Build shared libraries (a ParaView plugin needs them)" ON)
 option(TABLESHADE_BUILD_VTK "Build the VTK module and the command-line renderer" ON)
 option(TABLESHADE_BUILD_PLUGIN "Build the ParaView plugin (needs ParaView)" ON)
 option(TABLESHADE_BUILD_TESTING "Build the tests" ON)
 option(TABLESHADE_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" OFF)
 
 include(GNUInstallDirs)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
 include(CMakePackageConfigHelpers)
 
 find_package(glm REQUIRED)
@@ -35,9 +38,12 @@ if(TABLESHADE_BUILD_VTK)
     endif()
   endif()
   if(NOT TABLESHADE_HAVE_PARAVIEW)
-    find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore IOImage)
+    find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonMath
+      FiltersCore FiltersGeometry FiltersSources IOGeometry IOImage IOLegacy IOPLY IOXML
+      RenderingCore RenderingOpenGL2 RenderingLOD InteractionStyle glew)
   endif()
   message(STATUS "TableShade: VTK ${VTK_VERSION} from ${VTK_DIR}")
+  add_subdirectory(src/vtk)
   add_subdirectory(src/cli)
 endif()
 

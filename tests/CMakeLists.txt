@@ -26,3 +26,11 @@ if(TARGET tableshade)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/CliCheck.cmake)
   set_tests_properties(cli_default_scene PROPERTIES LABELS "cli")
 endif()
+
+if(TARGET TableShadeRendering)
+  add_executable(tableshade_pass_tests PassGBufferTest.cxx)
+  target_link_libraries(tableshade_pass_tests PRIVATE TableShade::Rendering VTK::FiltersSources
+    VTK::RenderingOpenGL2 GTest::gtest_main)
+  vtk_module_autoinit(TARGETS tableshade_pass_tests MODULES VTK::RenderingOpenGL2)
+  gtest_discover_tests(tableshade_pass_tests PROPERTIES LABELS "pass" DISCOVERY_TIMEOUT 60)
+endif()

@@ -59,7 +59,8 @@ struct OnePixel
     ShadingKernel kernel;
     kernel.Prepare(this->frame, this->lights, this->settings, this->view);
     kernel.ShadeRows(this->frame, 0, 1);
-    return { this->frame.Data(Plane::OutputR)[0], this->frame.Data(Plane::OutputG)[0],
+    return { this->frame.Data(Plane::OutputR)[0],
+      this->frame.Data(Plane::OutputG)[0],
       this->frame.Data(Plane::OutputB)[0] };
   }
 };
@@ -84,8 +85,11 @@ TEST(KernelEdgeCases, HeadOnHeadlightGivesAmbientPlusDiffusePlusFullSpecular)
 
 TEST(KernelEdgeCases, ZeroLengthAndNonFiniteNormalsShadeAsAmbient)
 {
-  for (const glm::vec3 n : { glm::vec3(0.0f), glm::vec3(NaN, 0.0f, 1.0f), glm::vec3(Inf, 0.0f, 0.0f),
-         glm::vec3(1e-30f, 0.0f, 0.0f), glm::vec3(3e38f, 3e38f, 3e38f) })
+  for (const glm::vec3 n : { glm::vec3(0.0f),
+         glm::vec3(NaN, 0.0f, 1.0f),
+         glm::vec3(Inf, 0.0f, 0.0f),
+         glm::vec3(1e-30f, 0.0f, 0.0f),
+         glm::vec3(3e38f, 3e38f, 3e38f) })
   {
     OnePixel p;
     p.SetNormal(n.x, n.y, n.z);

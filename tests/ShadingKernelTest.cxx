@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include "ShadingKernel.h"
 #include "RandomFrame.h"
 #include "ReferenceShading.h"
-#include "ShadingKernel.h"
 
 #include <gtest/gtest.h>
 
@@ -18,8 +18,8 @@ constexpr double FloatAllowance = 2.0e-4;
 
 struct Comparison
 {
-  double worst = 0.0;        // largest |kernel - reference| seen
-  double worstExcess = 0.0;  // largest amount by which a pixel passed its tolerance
+  double worst = 0.0;       // largest |kernel - reference| seen
+  double worstExcess = 0.0; // largest amount by which a pixel passed its tolerance
   long compared = 0;
   long skipped = 0;
 };
@@ -75,7 +75,10 @@ TEST(ShadingKernel, MatchesDoublePrecisionReferenceOnRandomScenes)
   }
   std::printf("kernel vs reference: %ld channels-pixels compared, %ld near a discontinuity "
               "skipped, worst difference %.3g (%.3f/255)\n",
-    result.compared, result.skipped, result.worst, result.worst * 255.0);
+    result.compared,
+    result.skipped,
+    result.worst,
+    result.worst * 255.0);
   EXPECT_GT(result.compared, 50000);
   EXPECT_LT(result.skipped, result.compared / 100);
 }
@@ -96,8 +99,8 @@ TEST(ShadingKernel, ThreadedShadingEqualsSerialBitForBit)
   kernel.Shade(threaded, pool);
   for (Plane plane : { Plane::OutputR, Plane::OutputG, Plane::OutputB })
   {
-    EXPECT_TRUE(std::equal(serial.Data(plane), serial.Data(plane) + serial.PixelCount(),
-      threaded.Data(plane)));
+    EXPECT_TRUE(std::equal(
+      serial.Data(plane), serial.Data(plane) + serial.PixelCount(), threaded.Data(plane)));
   }
 }
 

@@ -54,8 +54,9 @@ TEST(SpecularTable, ErrorWithinHalfAnEightBitStepForEveryExponent)
 {
   SpecularTable table;
   const std::vector<float> samples = DenseS();
-  std::vector<float> exponents = { 0.001f, 0.01f, 0.1f, 0.5f, 1.0f, 1.5f, 2.0f, 7.3f, 40.0f,
-    64.0f, 100.0f, 127.9f, 128.0f };
+  std::vector<float> exponents = {
+    0.001f, 0.01f, 0.1f, 0.5f, 1.0f, 1.5f, 2.0f, 7.3f, 40.0f, 64.0f, 100.0f, 127.9f, 128.0f
+  };
   for (float n = 0.0f; n <= 128.0f; n += 0.25f)
   {
     exponents.push_back(n);
@@ -72,10 +73,16 @@ TEST(SpecularTable, ErrorWithinHalfAnEightBitStepForEveryExponent)
   {
     const double worst = WorstError(table, n, samples);
     std::printf("resolution %d: worst |table - s^n| at n = %g: %.4f/255 (%.3g)\n",
-      table.Resolution(), n, worst * 255.0, worst);
+      table.Resolution(),
+      n,
+      worst * 255.0,
+      worst);
   }
   std::printf("resolution %d: worst over all n: %.4f/255, bound %.4f/255, %zu bytes per row\n",
-    table.Resolution(), worstOverall * 255.0, table.ErrorBound() * 255.0, table.BytesPerRow());
+    table.Resolution(),
+    worstOverall * 255.0,
+    table.ErrorBound() * 255.0,
+    table.BytesPerRow());
 }
 
 TEST(SpecularTable, StatedBoundHoldsAtEveryResolution)

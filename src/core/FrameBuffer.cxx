@@ -63,8 +63,15 @@ void FrameBuffer::ClearInputs(float backgroundR, float backgroundG, float backgr
   fill(Plane::AmbientG, backgroundG);
   fill(Plane::AmbientB, backgroundB);
   fill(Plane::Depth, 1.0f);
-  for (Plane plane : { Plane::NormalX, Plane::NormalY, Plane::NormalZ, Plane::DiffuseR,
-         Plane::DiffuseG, Plane::DiffuseB, Plane::SpecularR, Plane::SpecularG, Plane::SpecularB })
+  for (Plane plane : { Plane::NormalX,
+         Plane::NormalY,
+         Plane::NormalZ,
+         Plane::DiffuseR,
+         Plane::DiffuseG,
+         Plane::DiffuseB,
+         Plane::SpecularR,
+         Plane::SpecularG,
+         Plane::SpecularB })
   {
     fill(plane, 0.0f);
   }

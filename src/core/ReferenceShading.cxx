@@ -37,11 +37,15 @@ double PowerOf(double s, double n)
 }
 } // namespace
 
-ReferencePixel ReferenceShade(const FrameBuffer& frame, const std::vector<Light>& lights,
-  const ShadingSettings& settings, const ViewProjection& view, int x, int y)
+ReferencePixel ReferenceShade(const FrameBuffer& frame,
+  const std::vector<Light>& lights,
+  const ShadingSettings& settings,
+  const ViewProjection& view,
+  int x,
+  int y)
 {
-  const std::size_t i =
-    static_cast<std::size_t>(y) * static_cast<std::size_t>(frame.Width()) + static_cast<std::size_t>(x);
+  const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(frame.Width()) +
+                        static_cast<std::size_t>(x);
   const auto at = [&](Plane plane) { return static_cast<double>(frame.Data(plane)[i]); };
   const glm::dvec3 ambient(at(Plane::AmbientR), at(Plane::AmbientG), at(Plane::AmbientB));
   const glm::dvec3 normal(at(Plane::NormalX), at(Plane::NormalY), at(Plane::NormalZ));
@@ -60,8 +64,10 @@ ReferencePixel ReferenceShade(const FrameBuffer& frame, const std::vector<Light>
   const double exponent = hasSpecular ? frame.Table().RowExponent(row) : 0.0;
 
   const glm::dmat4 inverse = glm::inverse(glm::dmat4(view.projection));
-  const glm::dvec4 ndc(2.0 * (x + 0.5) / frame.Width() - 1.0, 2.0 * (y + 0.5) / frame.Height() - 1.0,
-    2.0 * depth - 1.0, 1.0);
+  const glm::dvec4 ndc(2.0 * (x + 0.5) / frame.Width() - 1.0,
+    2.0 * (y + 0.5) / frame.Height() - 1.0,
+    2.0 * depth - 1.0,
+    1.0);
   const glm::dvec4 homogeneous = inverse * ndc;
   const glm::dvec3 position = glm::dvec3(homogeneous) / homogeneous.w;
   glm::dvec3 toViewer(0.0, 0.0, 1.0);

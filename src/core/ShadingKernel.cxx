@@ -48,8 +48,11 @@ struct ShadeTask
 };
 } // namespace
 
-void ShadingKernel::Prepare(FrameBuffer& frame, const Light* lights, std::size_t lightCount,
-  const ShadingSettings& settings, const ViewProjection& view)
+void ShadingKernel::Prepare(FrameBuffer& frame,
+  const Light* lights,
+  std::size_t lightCount,
+  const ShadingSettings& settings,
+  const ViewProjection& view)
 {
   this->Settings_ = settings;
   this->Lights_.clear();
@@ -59,7 +62,8 @@ void ShadingKernel::Prepare(FrameBuffer& frame, const Light* lights, std::size_t
   {
     const Light& light = lights[i];
     PreparedLight prepared{};
-    prepared.color = IsFinite(light.color) ? glm::max(light.color, glm::vec3(0.0f)) : glm::vec3(0.0f);
+    prepared.color =
+      IsFinite(light.color) ? glm::max(light.color, glm::vec3(0.0f)) : glm::vec3(0.0f);
     prepared.positional = light.positional;
     if (prepared.color == glm::vec3(0.0f))
     {
@@ -132,16 +136,21 @@ void ShadingKernel::ShadeRow(FrameBuffer& frame, int row) const
   const int height = frame.Height();
   const std::size_t first = static_cast<std::size_t>(row) * static_cast<std::size_t>(width);
   const float* ambient[3] = { frame.Data(Plane::AmbientR) + first,
-    frame.Data(Plane::AmbientG) + first, frame.Data(Plane::AmbientB) + first };
+    frame.Data(Plane::AmbientG) + first,
+    frame.Data(Plane::AmbientB) + first };
   const float* depth = frame.Data(Plane::Depth) + first;
   const float* normal[3] = { frame.Data(Plane::NormalX) + first,
-    frame.Data(Plane::NormalY) + first, frame.Data(Plane::NormalZ) + first };
+    frame.Data(Plane::NormalY) + first,
+    frame.Data(Plane::NormalZ) + first };
   const float* diffuse[3] = { frame.Data(Plane::DiffuseR) + first,
-    frame.Data(Plane::DiffuseG) + first, frame.Data(Plane::DiffuseB) + first };
+    frame.Data(Plane::DiffuseG) + first,
+    frame.Data(Plane::DiffuseB) + first };
   const float* specular[3] = { frame.Data(Plane::SpecularR) + first,
-    frame.Data(Plane::SpecularG) + first, frame.Data(Plane::SpecularB) + first };
+    frame.Data(Plane::SpecularG) + first,
+    frame.Data(Plane::SpecularB) + first };
   const SpecularRow* rows = frame.SpecularRows() + first;
-  float* out[3] = { frame.Data(Plane::OutputR) + first, frame.Data(Plane::OutputG) + first,
+  float* out[3] = { frame.Data(Plane::OutputR) + first,
+    frame.Data(Plane::OutputG) + first,
     frame.Data(Plane::OutputB) + first };
   const SpecularTable& table = frame.Table();
   const std::size_t rowCount = table.RowCount();
@@ -168,7 +177,8 @@ void ShadingKernel::ShadeRow(FrameBuffer& frame, int row) const
     if (this->NeedPosition_)
     {
       const float ndcX = 2.0f * (static_cast<float>(x) + 0.5f) / static_cast<float>(width) - 1.0f;
-      const glm::vec4 clip = this->InverseProjection_ * glm::vec4(ndcX, ndcY, 2.0f * z - 1.0f, 1.0f);
+      const glm::vec4 clip =
+        this->InverseProjection_ * glm::vec4(ndcX, ndcY, 2.0f * z - 1.0f, 1.0f);
       position = clip.w != 0.0f ? glm::vec3(clip) / clip.w : glm::vec3(0.0f);
     }
     const glm::vec3 toViewer =
@@ -188,14 +198,13 @@ void ShadingKernel::ShadeRow(FrameBuffer& frame, int row) const
         const float distance = glm::length(offset);
         toLight = NormalizedOr(offset, glm::vec3(0.0f));
         const float denominator = light.attenuation.x + distance * light.attenuation.y +
-          distance * distance * light.attenuation.z;
+                                  distance * distance * light.attenuation.z;
         attenuation = denominator > 0.0f ? std::min(1.0f / denominator, AttenuationLimit) : 0.0f;
         if (light.spot)
         {
           const float coneDot = -glm::dot(toLight, light.spotAxis);
-          attenuation = coneDot >= light.coneCosine
-            ? attenuation * table.Lookup(coneDot, light.spotRow)
-            : 0.0f;
+          attenuation =
+            coneDot >= light.coneCosine ? attenuation * table.Lookup(coneDot, light.spotRow) : 0.0f;
         }
       }
       const float cosine = glm::dot(unitNormal, toLight);
@@ -214,8 +223,8 @@ void ShadingKernel::ShadeRow(FrameBuffer& frame, int row) const
         const glm::vec3 halfway = toLight + toViewer;
         const float halfwayLengthSquared = glm::dot(halfway, halfway);
         s = halfwayLengthSquared > 0.0f
-          ? glm::dot(unitNormal, halfway) / std::sqrt(halfwayLengthSquared)
-          : 0.0f;
+              ? glm::dot(unitNormal, halfway) / std::sqrt(halfwayLengthSquared)
+              : 0.0f;
       }
       else
       {
@@ -226,7 +235,8 @@ void ShadingKernel::ShadeRow(FrameBuffer& frame, int row) const
     }
     for (int c = 0; c < 3; ++c)
     {
-      out[c][x] = Saturate(base[c] + diffuse[c][x] * diffuseSum[c] + specular[c][x] * specularSum[c]);
+      out[c][x] =
+        Saturate(base[c] + diffuse[c][x] * diffuseSum[c] + specular[c][x] * specularSum[c]);
     }
   }
 }

@@ -39,10 +39,15 @@ public:
   /// Rows per task in Shade().
   static constexpr int RowsPerTask = 16;
 
-  void Prepare(FrameBuffer& frame, const Light* lights, std::size_t lightCount,
-    const ShadingSettings& settings, const ViewProjection& view);
-  void Prepare(FrameBuffer& frame, const std::vector<Light>& lights,
-    const ShadingSettings& settings, const ViewProjection& view)
+  void Prepare(FrameBuffer& frame,
+    const Light* lights,
+    std::size_t lightCount,
+    const ShadingSettings& settings,
+    const ViewProjection& view);
+  void Prepare(FrameBuffer& frame,
+    const std::vector<Light>& lights,
+    const ShadingSettings& settings,
+    const ViewProjection& view)
   {
     this->Prepare(frame, lights.data(), lights.size(), settings, view);
   }

@@ -78,7 +78,8 @@ SpecularRow SpecularTable::RowFor(float n)
   this->Exponents_.push_back(canonical);
   this->Mantissas_.resize((row + 1) * mantissaLength);
   this->Octaves_.resize((row + 1) * OctaveCount);
-  this->BuildRow(canonical, this->Mantissas_.data() + row * mantissaLength,
+  this->BuildRow(canonical,
+    this->Mantissas_.data() + row * mantissaLength,
     this->Octaves_.data() + row * OctaveCount);
   return static_cast<SpecularRow>(row);
 }

@@ -1,0 +1,181 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ImageDiff.h"
+
+#include "Arguments.h"
+
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPNGReader.h>
+#include <vtkSmartPointer.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <sys/stat.h>
+
+namespace tableshade::cli
+{
+namespace
+{
+vtkSmartPointer<vtkImageData> ReadPng(const std::string& path)
+{
+  struct stat info
+  {
+  };
+  if (stat(path.c_str(), &info) != 0 || S_ISDIR(info.st_mode))
+  {
+    throw UsageError("cannot read '" + path + "': no such file");
+  }
+  vtkNew<vtkPNGReader> reader;
+  if (!reader->CanReadFile(path.c_str()))
+  {
+    throw UsageError("cannot read '" + path + "': not a PNG file");
+  }
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkImageData* image = reader->GetOutput();
+  if (image == nullptr || image->GetNumberOfPoints() == 0 ||
+      image->GetScalarType() != VTK_UNSIGNED_CHAR || image->GetNumberOfScalarComponents() < 3)
+  {
+    throw UsageError("cannot read '" + path + "': expected an 8-bit RGB or RGBA PNG");
+  }
+  return image;
+}
+} // namespace
+
+ImageDifference DiffImages(const std::string& a,
+  const std::string& b,
+  const std::array<int, 3>* background)
+{
+  vtkSmartPointer<vtkImageData> first = ReadPng(a);
+  vtkSmartPointer<vtkImageData> second = ReadPng(b);
+  int da[3];
+  int db[3];
+  first->GetDimensions(da);
+  second->GetDimensions(db);
+  if (da[0] != db[0] || da[1] != db[1])
+  {
+    throw UsageError("images differ in size: " + std::to_string(da[0]) + "x" +
+                     std::to_string(da[1]) + " and " + std::to_string(db[0]) + "x" +
+                     std::to_string(db[1]));
+  }
+  const int ca = first->GetNumberOfScalarComponents();
+  const int cb = second->GetNumberOfScalarComponents();
+  const auto* pa = static_cast<const unsigned char*>(first->GetScalarPointer());
+  const auto* pb = static_cast<const unsigned char*>(second->GetScalarPointer());
+  ImageDifference result;
+  long within = 0;
+  double squared = 0.0;
+  const long pixels = static_cast<long>(da[0]) * da[1];
+  for (long i = 0; i < pixels; ++i)
+  {
+    const unsigned char* x = pa + i * ca;
+    const unsigned char* y = pb + i * cb;
+    if (background != nullptr)
+    {
+      bool bothBackground = true;
+      for (int c = 0; c < 3; ++c)
+      {
+        bothBackground = bothBackground && x[c] == (*background)[c] && y[c] == (*background)[c];
+      }
+      if (bothBackground)
+      {
+        continue;
+      }
+    }
+    int worst = 0;
+    for (int c = 0; c < 3; ++c)
+    {
+      const int d = std::abs(static_cast<int>(x[c]) - static_cast<int>(y[c]));
+      worst = d > worst ? d : worst;
+      squared += static_cast<double>(d) * d;
+    }
+    result.maxDifference = worst > result.maxDifference ? worst : result.maxDifference;
+    within += worst <= 1 ? 1 : 0;
+    ++result.comparedPixels;
+  }
+  if (result.comparedPixels > 0)
+  {
+    result.shareWithin1 =
+      100.0 * static_cast<double>(within) / static_cast<double>(result.comparedPixels);
+    const double mse = squared / (3.0 * static_cast<double>(result.comparedPixels));
+    result.psnr =
+      mse > 0.0 ? 10.0 * std::log10(255.0 * 255.0 / mse) : std::numeric_limits<double>::infinity();
+  }
+  else
+  {
+    result.psnr = std::numeric_limits<double>::infinity();
+  }
+  return result;
+}
+
+int RunDiff(int argc, char** argv, int first)
+{
+  std::string images[2];
+  int count = 0;
+  int maxAllowed = -1;
+  double minWithin = -1.0;
+  bool hasBackground = false;
+  std::array<int, 3> background{};
+  ArgumentCursor cursor(argc, argv, first);
+  while (!cursor.Done())
+  {
+    const std::string argument = cursor.Next();
+    if (argument == "--max")
+    {
+      maxAllowed = ParseInteger(argument, cursor.Value(argument), 0, 255);
+    }
+    else if (argument == "--within1")
+    {
+      minWithin = ParseNumber(argument, cursor.Value(argument), 0.0, 100.0);
+    }
+    else if (argument == "--background")
+    {
+      const auto rgb = ParseTriple(argument, cursor.Value(argument), 0.0, 1.0);
+      for (int c = 0; c < 3; ++c)
+      {
+        background[c] = static_cast<int>(std::lround(rgb[c] * 255.0));
+      }
+      hasBackground = true;
+    }
+    else if (!argument.empty() && argument[0] == '-')
+    {
+      throw UsageError("unknown option '" + argument + "' (see tableshade --help)");
+    }
+    else if (count < 2)
+    {
+      images[count++] = argument;
+    }
+    else
+    {
+      throw UsageError("diff takes two images");
+    }
+  }
+  if (count != 2)
+  {
+    throw UsageError("diff takes two images: tableshade diff A.png B.png");
+  }
+  const ImageDifference d = DiffImages(images[0], images[1], hasBackground ? &background : nullptr);
+  std::printf("max difference %d/255, %.3f%% of %ld pixels within 1/255, PSNR %.2f dB\n",
+    d.maxDifference,
+    d.shareWithin1,
+    d.comparedPixels,
+    d.psnr);
+  bool failed = false;
+  if (maxAllowed >= 0 && d.maxDifference > maxAllowed)
+  {
+    std::fprintf(
+      stderr, "tableshade: max difference %d/255 exceeds --max %d\n", d.maxDifference, maxAllowed);
+    failed = true;
+  }
+  if (minWithin >= 0.0 && d.shareWithin1 < minWithin)
+  {
+    std::fprintf(
+      stderr, "tableshade: %.3f%% within 1/255 is below --within1 %g\n", d.shareWithin1, minWithin);
+    failed = true;
+  }
+  return failed ? 1 : 0;
+}
+
+} // namespace tableshade::cli

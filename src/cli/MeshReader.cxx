@@ -1,0 +1,191 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "MeshReader.h"
+
+#include "Arguments.h"
+
+#include <vtkAlgorithm.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkDataSet.h>
+#include <vtkDataSetSurfaceFilter.h>
+#include <vtkExecutive.h>
+#include <vtkGenericDataObjectReader.h>
+#include <vtkNew.h>
+#include <vtkOBJReader.h>
+#include <vtkPLYReader.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataNormals.h>
+#include <vtkSTLReader.h>
+#include <vtkXMLGenericDataObjectReader.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <algorithm>
+#include <cctype>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace tableshade::cli
+{
+namespace
+{
+// Collects the first error message VTK reports, instead of printing it.
+struct ErrorCatcher
+{
+  std::string message;
+  vtkNew<vtkCallbackCommand> command;
+
+  ErrorCatcher()
+  {
+    this->command->SetClientData(this);
+    this->command->SetCallback(
+      [](vtkObject*, unsigned long, void* clientData, void* callData)
+      {
+        auto* self = static_cast<ErrorCatcher*>(clientData);
+        if (self->message.empty() && callData != nullptr)
+        {
+          std::string text = static_cast<const char*>(callData);
+          text.erase(std::remove(text.begin(), text.end(), '\n'), text.end());
+          self->message = text;
+        }
+      });
+  }
+  void Watch(vtkAlgorithm* algorithm)
+  {
+    algorithm->AddObserver(vtkCommand::ErrorEvent, this->command);
+    algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, this->command);
+  }
+};
+
+std::string Extension(const std::string& path)
+{
+  const std::size_t dot = path.find_last_of('.');
+  const std::size_t slash = path.find_last_of('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+  {
+    return "";
+  }
+  std::string extension = path.substr(dot);
+  std::transform(extension.begin(),
+    extension.end(),
+    extension.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension;
+}
+
+vtkSmartPointer<vtkAlgorithm> ReaderFor(const std::string& path, const std::string& extension)
+{
+  if (extension == ".vtp")
+  {
+    auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    reader->SetFileName(path.c_str());
+    return reader;
+  }
+  if (extension == ".vtu" || extension == ".vti" || extension == ".vts" || extension == ".vtr")
+  {
+    auto reader = vtkSmartPointer<vtkXMLGenericDataObjectReader>::New();
+    reader->SetFileName(path.c_str());
+    return reader;
+  }
+  if (extension == ".vtk")
+  {
+    auto reader = vtkSmartPointer<vtkGenericDataObjectReader>::New();
+    reader->SetFileName(path.c_str());
+    return reader;
+  }
+  if (extension == ".ply")
+  {
+    auto reader = vtkSmartPointer<vtkPLYReader>::New();
+    reader->SetFileName(path.c_str());
+    return reader;
+  }
+  if (extension == ".stl")
+  {
+    auto reader = vtkSmartPointer<vtkSTLReader>::New();
+    reader->SetFileName(path.c_str());
+    return reader;
+  }
+  if (extension == ".obj")
+  {
+    auto reader = vtkSmartPointer<vtkOBJReader>::New();
+    reader->SetFileName(path.c_str());
+    return reader;
+  }
+  return nullptr;
+}
+
+void CheckFile(const std::string& path)
+{
+  struct stat info
+  {
+  };
+  if (stat(path.c_str(), &info) != 0)
+  {
+    throw UsageError("cannot read '" + path + "': no such file");
+  }
+  if (S_ISDIR(info.st_mode))
+  {
+    throw UsageError("cannot read '" + path + "': it is a directory");
+  }
+  if (access(path.c_str(), R_OK) != 0)
+  {
+    throw UsageError("cannot read '" + path + "': permission denied");
+  }
+  if (info.st_size == 0)
+  {
+    throw UsageError("cannot read '" + path + "': the file is empty");
+  }
+}
+} // namespace
+
+vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
+{
+  CheckFile(path);
+  const std::string extension = Extension(path);
+  vtkSmartPointer<vtkAlgorithm> reader = ReaderFor(path, extension);
+  if (!reader)
+  {
+    throw UsageError("cannot read '" + path + "': unknown extension '" + extension +
+                     "' (expected .vtp .vtk .ply .stl .obj .vtu .vti .vts .vtr)");
+  }
+  ErrorCatcher errors;
+  errors.Watch(reader);
+  reader->Update();
+  if (!errors.message.empty())
+  {
+    throw UsageError("cannot read '" + path + "': " + errors.message);
+  }
+  vtkDataObject* output = reader->GetOutputDataObject(0);
+  vtkSmartPointer<vtkPolyData> mesh = vtkPolyData::SafeDownCast(output);
+  if (!mesh)
+  {
+    vtkDataSet* dataset = vtkDataSet::SafeDownCast(output);
+    if (dataset == nullptr)
+    {
+      throw UsageError("cannot read '" + path + "': it holds no dataset");
+    }
+    vtkNew<vtkDataSetSurfaceFilter> surface;
+    surface->SetInputData(dataset);
+    surface->Update();
+    mesh = surface->GetOutput();
+  }
+  if (mesh->GetNumberOfCells() == 0 || mesh->GetNumberOfPoints() == 0)
+  {
+    throw UsageError("cannot read '" + path + "': it holds no cells (empty or corrupt)");
+  }
+  const bool surfaceCells = mesh->GetNumberOfPolys() + mesh->GetNumberOfStrips() > 0;
+  if (surfaceCells && mesh->GetPointData()->GetNormals() == nullptr)
+  {
+    vtkNew<vtkPolyDataNormals> normals;
+    normals->SetInputData(mesh);
+    normals->ComputePointNormalsOn();
+    normals->ComputeCellNormalsOff();
+    normals->SplittingOff();
+    normals->ConsistencyOn();
+    normals->Update();
+    mesh = normals->GetOutput();
+  }
+  return mesh;
+}
+
+} // namespace tableshade::cli

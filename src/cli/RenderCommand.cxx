@@ -1,0 +1,468 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "RenderCommand.h"
+
+#include "Arguments.h"
+#include "MeshReader.h"
+
+#include "vtkTableShadingPass.h"
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkElevationFilter.h>
+#include <vtkLight.h>
+#include <vtkLightKit.h>
+#include <vtkNew.h>
+#include <vtkPNGWriter.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkSphereSource.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <unistd.h>
+#include <vector>
+
+namespace tableshade::cli
+{
+namespace
+{
+double Median(std::vector<double> values)
+{
+  if (values.empty())
+  {
+    return 0.0;
+  }
+  std::sort(values.begin(), values.end());
+  const std::size_t middle = values.size() / 2;
+  return values.size() % 2 == 1 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
+}
+
+void AddLights(vtkRenderer* renderer, const std::string& kind)
+{
+  renderer->AutomaticLightCreationOff();
+  if (kind == "headlight")
+  {
+    vtkNew<vtkLight> light;
+    light->SetLightTypeToHeadlight();
+    renderer->AddLight(light);
+  }
+  else if (kind == "kit")
+  {
+    vtkNew<vtkLightKit> kit;
+    kit->AddLightsToRenderer(renderer);
+  }
+  else if (kind == "spot")
+  {
+    // A positional spot light above and beside the camera, aimed at the focal point.
+    vtkNew<vtkLight> spot;
+    spot->SetLightTypeToCameraLight();
+    spot->SetPositional(true);
+    spot->SetPosition(0.3, 0.4, 1.0);
+    spot->SetFocalPoint(0.0, 0.0, 0.0);
+    spot->SetConeAngle(25.0);
+    spot->SetExponent(2.0);
+    spot->SetAttenuationValues(1.0, 0.0, 0.0);
+    renderer->AddLight(spot);
+    vtkNew<vtkLight> fill;
+    fill->SetLightTypeToHeadlight();
+    fill->SetIntensity(0.3);
+    renderer->AddLight(fill);
+  }
+  else
+  {
+    // N camera lights on a 30-degree cone around the view direction, sharing unit intensity.
+    const int count = std::stoi(kind);
+    const double pi = 3.14159265358979323846;
+    for (int i = 0; i < count; ++i)
+    {
+      const double around = 2.0 * pi * i / count;
+      const double tilt = count == 1 ? 0.0 : pi / 6.0;
+      vtkNew<vtkLight> light;
+      light->SetLightTypeToCameraLight();
+      light->SetPosition(
+        std::sin(tilt) * std::cos(around), std::sin(tilt) * std::sin(around), std::cos(tilt));
+      light->SetFocalPoint(0.0, 0.0, 0.0);
+      light->SetIntensity(1.0 / count);
+      light->SetColor(1.0, 1.0 - 0.3 * (i % 2), 1.0 - 0.3 * ((i + 1) % 2));
+      renderer->AddLight(light);
+    }
+  }
+}
+
+vtkSmartPointer<vtkActor> MakeActor(vtkPolyData* mesh, const RenderOptions& options)
+{
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(mesh);
+  if (!options.scalars.empty())
+  {
+    if (mesh->GetPointData()->GetArray(options.scalars.c_str()) == nullptr)
+    {
+      throw UsageError("no point array '" + options.scalars + "' in '" + options.mesh + "'");
+    }
+    mapper->ScalarVisibilityOn();
+    mapper->SetScalarModeToUsePointFieldData();
+    mapper->SelectColorArray(options.scalars.c_str());
+    double range[2] = { options.range[0], options.range[1] };
+    if (!options.hasRange)
+    {
+      mesh->GetPointData()->GetArray(options.scalars.c_str())->GetRange(range, 0);
+    }
+    mapper->SetScalarRange(range);
+  }
+  else
+  {
+    mapper->ScalarVisibilityOff();
+  }
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  vtkProperty* property = actor->GetProperty();
+  property->SetColor(options.color[0], options.color[1], options.color[2]);
+  property->SetAmbient(options.ambient);
+  property->SetDiffuse(options.diffuse);
+  property->SetSpecular(options.specular);
+  property->SetSpecularPower(options.specularPower);
+  return actor;
+}
+
+// A sphere beside or in front of the mesh, for multi-actor and translucency scenes.
+vtkSmartPointer<vtkActor> MakeSphere(const double bounds[6], bool inFront, double opacity)
+{
+  const double size =
+    std::max({ bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4] });
+  const double center[3] = {
+    0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5])
+  };
+  vtkNew<vtkSphereSource> source;
+  source->SetThetaResolution(64);
+  source->SetPhiResolution(32);
+  source->SetRadius(0.3 * size);
+  if (inFront)
+  {
+    source->SetCenter(center[0], center[1], bounds[5] + 0.35 * size);
+  }
+  else
+  {
+    source->SetCenter(bounds[1] + 0.35 * size, center[1], center[2]);
+  }
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(source->GetOutputPort());
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  vtkProperty* property = actor->GetProperty();
+  property->SetColor(inFront ? 0.6 : 0.25, inFront ? 0.8 : 0.45, 0.95);
+  property->SetAmbient(0.15);
+  property->SetDiffuse(0.7);
+  property->SetSpecular(0.8);
+  property->SetSpecularPower(inFront ? 60.0 : 96.0);
+  property->SetOpacity(inFront ? opacity : 1.0);
+  return actor;
+}
+
+void WriteWindow(vtkRenderWindow* window, const std::string& path)
+{
+  {
+    std::ofstream probe(path, std::ios::binary | std::ios::app);
+    if (!probe)
+    {
+      throw UsageError("cannot write '" + path + "'");
+    }
+  }
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->ReadFrontBufferOff();
+  grab->SetInputBufferTypeToRGB();
+  grab->Update();
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName(path.c_str());
+  writer->SetInputConnection(grab->GetOutputPort());
+  writer->Write();
+  if (writer->GetErrorCode() != 0)
+  {
+    std::remove(path.c_str());
+    throw UsageError("cannot write '" + path + "'");
+  }
+}
+
+std::string AbsolutePath(const std::string& path)
+{
+  if (!path.empty() && path[0] == '/')
+  {
+    return path;
+  }
+  std::vector<char> buffer(4096);
+  if (getcwd(buffer.data(), buffer.size()) == nullptr)
+  {
+    return path;
+  }
+  return std::string(buffer.data()) + "/" + path;
+}
+} // namespace
+
+void PrintRenderUsage()
+{
+  std::printf(
+    "usage: tableshade render MESH [-o OUT.png] [options]\n"
+    "\n"
+    "MESH: .vtp .vtk .ply .stl .obj (or .vtu .vti .vts .vtr, whose surface is taken). A mesh\n"
+    "without point normals gets them from vtkPolyDataNormals (point normals, splitting off,\n"
+    "consistent polygon ordering).\n"
+    "\n"
+    "  -o PATH                  output PNG (default tableshade.png)\n"
+    "  --size WxH               window size (default 960x540)\n"
+    "  --azimuth DEG            camera azimuth after resetting the camera (default 0)\n"
+    "  --elevation DEG          camera elevation after resetting the camera (default 0)\n"
+    "  --zoom F                 camera zoom after resetting the camera (default 1)\n"
+    "  --parallel               parallel projection\n"
+    "  --color R,G,B            surface colour, 0..1 (default 0.85,0.78,0.62)\n"
+    "  --ambient A --diffuse D --specular S   coefficients, 0..1 (0.1, 0.8, 0.5)\n"
+    "  --specular-power N       0..128 (default 30)\n"
+    "  --background R,G,B       0..1 (default 0.1,0.12,0.18)\n"
+    "  --lights L               headlight (default), kit (vtkLightKit), spot (a positional\n"
+    "                           spot light and a dim headlight), or N camera lights 1..64\n"
+    "  --scalars ARRAY          colour by a point array; --range LO,HI (default: its range)\n"
+    "  --elevation-scalars      add an 'Elevation' point array (vtkElevationFilter, along y)\n"
+    "  --extra-sphere           a second actor, a sphere beside the mesh\n"
+    "  --glass OPACITY          a translucent sphere in front of the mesh (0 < OPACITY < 1)\n"
+    "  --model halfway|reflection   specular vector (default halfway, the patent's)\n"
+    "  --viewer local|infinite  vector to the viewer (default local)\n"
+    "  --table-resolution R     intervals per table row, 16..65536 (default 1024)\n"
+    "  --native                 VTK's own shading instead of the pass\n"
+    "  --frames N               render N frames and print median times (default 1)\n");
+}
+
+RenderOptions ParseRenderOptions(int argc, char** argv, int first)
+{
+  RenderOptions options;
+  ArgumentCursor cursor(argc, argv, first);
+  while (!cursor.Done())
+  {
+    const std::string argument = cursor.Next();
+    if (argument == "-o" || argument == "--output")
+    {
+      options.output = cursor.Value(argument);
+    }
+    else if (argument == "--size")
+    {
+      const auto size = ParseSize(argument, cursor.Value(argument));
+      options.width = size[0];
+      options.height = size[1];
+    }
+    else if (argument == "--azimuth")
+    {
+      options.azimuth = ParseNumber(argument, cursor.Value(argument), -360.0, 360.0);
+    }
+    else if (argument == "--elevation")
+    {
+      options.elevation = ParseNumber(argument, cursor.Value(argument), -89.0, 89.0);
+    }
+    else if (argument == "--zoom")
+    {
+      options.zoom = ParseNumber(argument, cursor.Value(argument), 0.01, 100.0);
+    }
+    else if (argument == "--parallel")
+    {
+      options.parallel = true;
+    }
+    else if (argument == "--color")
+    {
+      options.color = ParseTriple(argument, cursor.Value(argument), 0.0, 1.0);
+    }
+    else if (argument == "--background")
+    {
+      options.background = ParseTriple(argument, cursor.Value(argument), 0.0, 1.0);
+    }
+    else if (argument == "--ambient")
+    {
+      options.ambient = ParseNumber(argument, cursor.Value(argument), 0.0, 1.0);
+    }
+    else if (argument == "--diffuse")
+    {
+      options.diffuse = ParseNumber(argument, cursor.Value(argument), 0.0, 1.0);
+    }
+    else if (argument == "--specular")
+    {
+      options.specular = ParseNumber(argument, cursor.Value(argument), 0.0, 1.0);
+    }
+    else if (argument == "--specular-power")
+    {
+      options.specularPower = ParseNumber(argument, cursor.Value(argument), 0.0, 128.0);
+    }
+    else if (argument == "--lights")
+    {
+      options.lights = cursor.Value(argument);
+      if (options.lights != "headlight" && options.lights != "kit" && options.lights != "spot")
+      {
+        options.lights = std::to_string(ParseInteger(argument, options.lights, 1, 64));
+      }
+    }
+    else if (argument == "--scalars")
+    {
+      options.scalars = cursor.Value(argument);
+    }
+    else if (argument == "--range")
+    {
+      options.range = ParsePair(argument, cursor.Value(argument));
+      options.hasRange = true;
+    }
+    else if (argument == "--elevation-scalars")
+    {
+      options.addElevation = true;
+    }
+    else if (argument == "--extra-sphere")
+    {
+      options.extraSphere = true;
+    }
+    else if (argument == "--glass")
+    {
+      options.glassOpacity = ParseNumber(argument, cursor.Value(argument), 0.01, 0.99);
+    }
+    else if (argument == "--model")
+    {
+      options.model = cursor.Value(argument);
+      if (options.model != "halfway" && options.model != "reflection")
+      {
+        throw UsageError("bad --model '" + options.model + "': expected halfway or reflection");
+      }
+    }
+    else if (argument == "--viewer")
+    {
+      options.viewer = cursor.Value(argument);
+      if (options.viewer != "local" && options.viewer != "infinite")
+      {
+        throw UsageError("bad --viewer '" + options.viewer + "': expected local or infinite");
+      }
+    }
+    else if (argument == "--table-resolution")
+    {
+      options.tableResolution = ParseInteger(argument, cursor.Value(argument), 16, 65536);
+    }
+    else if (argument == "--native")
+    {
+      options.native = true;
+    }
+    else if (argument == "--frames")
+    {
+      options.frames = ParseInteger(argument, cursor.Value(argument), 1, 100000);
+    }
+    else if (!argument.empty() && argument[0] == '-')
+    {
+      throw UsageError("unknown option '" + argument + "' (see tableshade render --help)");
+    }
+    else if (options.mesh.empty())
+    {
+      options.mesh = argument;
+    }
+    else
+    {
+      throw UsageError("unexpected argument '" + argument + "': one mesh only");
+    }
+  }
+  if (options.mesh.empty())
+  {
+    throw UsageError("render needs a mesh file (see tableshade render --help)");
+  }
+  return options;
+}
+
+int RunRender(const RenderOptions& options)
+{
+  vtkSmartPointer<vtkPolyData> mesh = ReadMesh(options.mesh);
+  if (options.addElevation)
+  {
+    double bounds[6];
+    mesh->GetBounds(bounds);
+    vtkNew<vtkElevationFilter> elevation;
+    elevation->SetInputData(mesh);
+    elevation->SetLowPoint(0.0, bounds[2], 0.0);
+    elevation->SetHighPoint(0.0, bounds[3], 0.0);
+    elevation->Update();
+    mesh = vtkPolyData::SafeDownCast(elevation->GetOutput());
+  }
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(options.background[0], options.background[1], options.background[2]);
+  renderer->AddActor(MakeActor(mesh, options));
+  double bounds[6];
+  mesh->GetBounds(bounds);
+  if (options.extraSphere)
+  {
+    renderer->AddActor(MakeSphere(bounds, false, 1.0));
+  }
+  if (options.glassOpacity > 0.0)
+  {
+    renderer->AddActor(MakeSphere(bounds, true, options.glassOpacity));
+  }
+  AddLights(renderer, options.lights);
+
+  vtkNew<vtkTableShadingPass> pass;
+  pass->SetSpecularModel(
+    options.model == "reflection" ? vtkTableShadingPass::REFLECTION : vtkTableShadingPass::HALFWAY);
+  pass->SetLocalViewer(options.viewer == "local");
+  pass->SetTableResolution(options.tableResolution);
+  if (!options.native)
+  {
+    renderer->SetPass(pass);
+  }
+
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(options.width, options.height);
+  window->AddRenderer(renderer);
+
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetParallelProjection(options.parallel);
+  renderer->ResetCamera();
+  camera->Azimuth(options.azimuth);
+  camera->Elevation(options.elevation);
+  camera->OrthogonalizeViewUp();
+  camera->Zoom(options.zoom);
+  renderer->ResetCameraClippingRange();
+
+  std::vector<double> frameTimes;
+  std::vector<double> stages[4];
+  for (int frame = 0; frame < options.frames; ++frame)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    window->Render();
+    window->WaitForCompletion();
+    frameTimes.push_back(
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    stages[0].push_back(pass->GetLastGBufferTime());
+    stages[1].push_back(pass->GetLastReadBackTime());
+    stages[2].push_back(pass->GetLastShadeTime());
+    stages[3].push_back(pass->GetLastCompositeTime());
+  }
+  WriteWindow(window, options.output);
+  if (options.frames > 1)
+  {
+    std::fprintf(stderr,
+      "%s %dx%d, %d frames: median frame %.2f ms",
+      options.native ? "native" : "pass",
+      options.width,
+      options.height,
+      options.frames,
+      Median(frameTimes));
+    if (!options.native)
+    {
+      std::fprintf(stderr,
+        " (G-buffer %.2f, read-back %.2f, shade %.2f, composite %.2f)",
+        Median(stages[0]),
+        Median(stages[1]),
+        Median(stages[2]),
+        Median(stages[3]));
+    }
+    std::fprintf(stderr, "\n");
+  }
+  std::printf("%s\n", AbsolutePath(options.output).c_str());
+  return 0;
+}
+
+} // namespace tableshade::cli

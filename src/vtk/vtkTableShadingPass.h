@@ -1,0 +1,171 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkTableShadingPass
+ * @brief   Shades opaque geometry the way US patent 5,659,671 does: ambient on the GPU, diffuse
+ *          and table-driven specular on the CPU.
+ *
+ * The opaque geometry is drawn once into an offscreen framebuffer with several render targets:
+ * the ambient colour only (the "initially rendered surfaces"), the per-fragment view-space
+ * normal (normalised and flipped for back faces, as VTK does), the diffuse colour (scalar
+ * colours, lookup tables and per-actor colours included), the specular colour and power, and
+ * depth. That G-buffer is read back into a CPU tableshade::FrameBuffer, where every light of
+ * the renderer adds its diffuse term and its specular term s^n, looked up in a
+ * tableshade::SpecularTable indexed by s and n. The result is composited back into the render
+ * window, colour and depth, so that what VTK draws afterwards is depth-tested against it.
+ *
+ * Usage in a VTK application:
+ * @code
+ * vtkNew<vtkTableShadingPass> pass;
+ * renderer->SetPass(pass);
+ * @endcode
+ * With no delegate the pass runs VTK's standard steps itself (camera, lights, opaque,
+ * translucent, volumes, overlays), table-shading only the opaque step: translucent geometry,
+ * volumes and 2D overlays are drawn by VTK afterwards, over the composited image. With a
+ * delegate (as vtkImageProcessingPass hosts, e.g. ParaView's image-processing slot), everything
+ * the delegate draws is captured and table-shaded.
+ *
+ * While a vtkHardwareSelector renders, the pass steps aside and VTK draws as usual, so picking
+ * keeps working.
+ *
+ * @sa vtkSSAOPass vtkRenderStepsPass
+ */
+#ifndef vtkTableShadingPass_h
+#define vtkTableShadingPass_h
+
+#include "vtkImageProcessingPass.h"
+#include "vtkTableShadeRenderingModule.h" // for export macro
+
+#include <memory> // for std::unique_ptr
+
+class vtkCameraPass;
+class vtkLightsPass;
+class vtkOpenGLFramebufferObject;
+class vtkOpenGLQuadHelper;
+class vtkOpenGLRenderWindow;
+class vtkOverlayPass;
+class vtkRenderPassCollection;
+class vtkSequencePass;
+class vtkTextureObject;
+class vtkTranslucentPass;
+class vtkVolumetricPass;
+namespace tableshade
+{
+class FrameBuffer;
+}
+
+class VTKTABLESHADERENDERING_EXPORT vtkTableShadingPass : public vtkImageProcessingPass
+{
+public:
+  static vtkTableShadingPass* New();
+  vtkTypeMacro(vtkTableShadingPass, vtkImageProcessingPass);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum SpecularModels
+  {
+    /// The patent's halfway vector between the light and the viewer (default).
+    HALFWAY = 0,
+    /// The reflection vector, as VTK 9 shades light kits; still through the table.
+    REFLECTION = 1
+  };
+
+  ///@{
+  /**
+   * How the specular look-up's s is formed. Default HALFWAY.
+   */
+  vtkSetClampMacro(SpecularModel, int, HALFWAY, REFLECTION);
+  vtkGetMacro(SpecularModel, int);
+  void SetSpecularModelToHalfway() { this->SetSpecularModel(HALFWAY); }
+  void SetSpecularModelToReflection() { this->SetSpecularModel(REFLECTION); }
+  ///@}
+
+  ///@{
+  /**
+   * Local viewer (default on): the vector to the viewer goes from each surface point to the
+   * eye, as VTK's light-kit shading does. Off: the view direction everywhere, as VTK's
+   * headlight-only shading and OpenGL's default. Parallel projections always use the view
+   * direction.
+   */
+  vtkSetMacro(LocalViewer, bool);
+  vtkGetMacro(LocalViewer, bool);
+  vtkBooleanMacro(LocalViewer, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Intervals per table row (rounded up to a power of two, clamped to [16, 65536]; default
+   * 1024). The table's error is at most 128 * 127 / (32 R^2): 0.12/255 at the default, and
+   * within 0.5/255 from 512 up.
+   */
+  vtkSetClampMacro(TableResolution, int, 16, 65536);
+  vtkGetMacro(TableResolution, int);
+  ///@}
+
+  ///@{
+  /**
+   * Milliseconds the last frame spent in each stage: drawing the G-buffer, reading it back,
+   * shading on the CPU, and compositing into the window. -1 before the first frame.
+   */
+  double GetLastGBufferTime() const { return this->StageTimes[0]; }
+  double GetLastReadBackTime() const { return this->StageTimes[1]; }
+  double GetLastShadeTime() const { return this->StageTimes[2]; }
+  double GetLastCompositeTime() const { return this->StageTimes[3]; }
+  ///@}
+
+  /**
+   * Number of pixels the last frame table-shaded (covered by opaque geometry).
+   */
+  vtkGetMacro(LastCoveredPixels, vtkIdType);
+
+  void Render(const vtkRenderState* s) override;
+  void ReleaseGraphicsResources(vtkWindow* w) override;
+
+  ///@{
+  /**
+   * Shader hooks through which the mappers write the G-buffer.
+   */
+  bool PreReplaceShaderValues(std::string& vertexShader,
+    std::string& geometryShader,
+    std::string& fragmentShader,
+    vtkAbstractMapper* mapper,
+    vtkProp* prop) override;
+  bool PostReplaceShaderValues(std::string& vertexShader,
+    std::string& geometryShader,
+    std::string& fragmentShader,
+    vtkAbstractMapper* mapper,
+    vtkProp* prop) override;
+  bool SetShaderParameters(vtkShaderProgram* program,
+    vtkAbstractMapper* mapper,
+    vtkProp* prop,
+    vtkOpenGLVertexArrayObject* VAO = nullptr) override;
+  ///@}
+
+  /**
+   * Draws, reads back, shades and composites the opaque geometry of `s` (what the internal
+   * opaque step calls); `geometry` draws it.
+   */
+  void RenderTableShaded(const vtkRenderState* s, vtkRenderPass* geometry);
+
+  /**
+   * The CPU frame buffer of the last frame (inputs as read back, and the shaded output).
+   */
+  const tableshade::FrameBuffer& GetFrameBuffer() const;
+
+protected:
+  vtkTableShadingPass();
+  ~vtkTableShadingPass() override;
+
+  int SpecularModel = HALFWAY;
+  bool LocalViewer = true;
+  int TableResolution = 1024;
+  double StageTimes[4] = { -1.0, -1.0, -1.0, -1.0 };
+  vtkIdType LastCoveredPixels = 0;
+
+private:
+  vtkTableShadingPass(const vtkTableShadingPass&) = delete;
+  void operator=(const vtkTableShadingPass&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Impl;
+};
+
+#endif

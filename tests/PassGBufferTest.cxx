@@ -1,0 +1,202 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The pass in a real (offscreen, Xvfb) render window: what the G-buffer captures, and the
+// shaded output against the core's double-precision reference on that same G-buffer.
+#include "ReferenceShading.h"
+#include "vtkTableShadingPass.h"
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkLight.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNew.h>
+#include <vtkOpenGLCamera.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkSphereSource.h>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+namespace
+{
+using tableshade::Plane;
+
+struct SphereScene
+{
+  vtkNew<vtkSphereSource> source;
+  vtkNew<vtkPolyDataMapper> mapper;
+  vtkNew<vtkActor> actor;
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkTableShadingPass> pass;
+  vtkNew<vtkRenderWindow> window;
+
+  explicit SphereScene(int size = 96)
+  {
+    this->source->SetThetaResolution(48);
+    this->source->SetPhiResolution(24);
+    this->mapper->SetInputConnection(this->source->GetOutputPort());
+    this->actor->SetMapper(this->mapper);
+    vtkProperty* property = this->actor->GetProperty();
+    property->SetColor(0.2, 0.5, 0.9);
+    property->SetAmbient(0.2);
+    property->SetDiffuse(0.7);
+    property->SetSpecular(0.4);
+    property->SetSpecularPower(30.0);
+    this->renderer->AddActor(this->actor);
+    this->renderer->SetPass(this->pass);
+    this->window->SetOffScreenRendering(1);
+    this->window->SetMultiSamples(0);
+    this->window->SetSize(size, size);
+    this->window->AddRenderer(this->renderer);
+    this->renderer->ResetCamera();
+  }
+};
+
+TEST(PassGBuffer, CapturesAmbientNormalsMaterialAndDepth)
+{
+  SphereScene scene;
+  scene.window->Render();
+  const tableshade::FrameBuffer& frame = scene.pass->GetFrameBuffer();
+  ASSERT_EQ(frame.Width(), 96);
+  ASSERT_EQ(frame.Height(), 96);
+  long covered = 0;
+  for (std::size_t i = 0; i < frame.PixelCount(); ++i)
+  {
+    if (!(frame.Data(Plane::Depth)[i] < 1.0f))
+    {
+      continue;
+    }
+    ++covered;
+    const glm::vec3 n(
+      frame.Data(Plane::NormalX)[i], frame.Data(Plane::NormalY)[i], frame.Data(Plane::NormalZ)[i]);
+    ASSERT_NEAR(glm::length(n), 1.0f, 1e-3f) << "pixel " << i;
+    ASSERT_GT(n.z, -1e-3f) << "pixel " << i << ": normals face the viewer";
+    ASSERT_NEAR(frame.Data(Plane::AmbientR)[i], 0.2f * 0.2f, 1e-6f);
+    ASSERT_NEAR(frame.Data(Plane::AmbientB)[i], 0.2f * 0.9f, 1e-6f);
+    ASSERT_NEAR(frame.Data(Plane::DiffuseG)[i], 0.7f * 0.5f, 1e-6f);
+    // vtkProperty::SetColor sets the specular colour too.
+    ASSERT_NEAR(frame.Data(Plane::SpecularR)[i], 0.4f * 0.2f, 1e-6f);
+    ASSERT_EQ(frame.Table().RowExponent(frame.SpecularRows()[i]), 30.0f);
+  }
+  EXPECT_EQ(covered, scene.pass->GetLastCoveredPixels());
+  EXPECT_GT(covered, 96 * 96 / 5);
+  // The centre pixel faces the camera.
+  const std::size_t centre = 48 * 96 + 48;
+  EXPECT_GT(frame.Data(Plane::NormalZ)[centre], 0.99f);
+}
+
+TEST(PassGBuffer, MatchesTheReferenceOnTheCapturedGBuffer)
+{
+  SphereScene scene(128);
+  // Halfway model, several lights of every kind.
+  scene.renderer->AutomaticLightCreationOff();
+  vtkNew<vtkLight> key;
+  key->SetLightTypeToCameraLight();
+  key->SetPosition(0.5, 0.6, 1.0);
+  key->SetFocalPoint(0.0, 0.0, 0.0);
+  key->SetColor(1.0, 0.9, 0.8);
+  vtkNew<vtkLight> headlight;
+  headlight->SetLightTypeToHeadlight();
+  headlight->SetIntensity(0.4);
+  vtkNew<vtkLight> spot;
+  spot->SetLightTypeToSceneLight();
+  spot->SetPositional(true);
+  spot->SetPosition(-1.0, 1.5, 3.0);
+  spot->SetFocalPoint(0.0, 0.0, 0.0);
+  spot->SetConeAngle(20.0);
+  spot->SetExponent(3.0);
+  spot->SetAttenuationValues(1.0, 0.1, 0.0);
+  scene.renderer->AddLight(key);
+  scene.renderer->AddLight(headlight);
+  scene.renderer->AddLight(spot);
+  scene.window->Render();
+
+  // The same lights and camera, as the reference wants them.
+  std::vector<tableshade::Light> lights;
+  vtkCamera* camera = scene.renderer->GetActiveCamera();
+  vtkMatrix4x4* view = camera->GetModelViewTransformMatrix();
+  for (vtkLight* light : { key.Get(), headlight.Get(), spot.Get() })
+  {
+    double p[4] = { 0, 0, 0, 1 };
+    double f[4] = { 0, 0, 0, 1 };
+    light->GetTransformedPosition(p);
+    light->GetTransformedFocalPoint(f);
+    double pv[4];
+    double fv[4];
+    view->MultiplyPoint(p, pv);
+    view->MultiplyPoint(f, fv);
+    tableshade::Light l;
+    const double* c = light->GetDiffuseColor();
+    l.color = glm::vec3(c[0], c[1], c[2]) * static_cast<float>(light->GetIntensity());
+    const glm::vec3 travel(fv[0] - pv[0], fv[1] - pv[1], fv[2] - pv[2]);
+    l.positional = light->GetPositional() != 0;
+    l.position = { pv[0], pv[1], pv[2] };
+    l.direction = l.positional ? travel : -travel;
+    const double* a = light->GetAttenuationValues();
+    l.attenuation = { a[0], a[1], a[2] };
+    l.coneAngle = static_cast<float>(light->GetConeAngle());
+    l.spotExponent = static_cast<float>(light->GetExponent());
+    lights.push_back(l);
+  }
+  vtkMatrix4x4* wcvc = nullptr;
+  vtkMatrix3x3* normals = nullptr;
+  vtkMatrix4x4* vcdc = nullptr;
+  vtkMatrix4x4* wcdc = nullptr;
+  vtkOpenGLCamera::SafeDownCast(camera)->GetKeyMatrices(scene.renderer, wcvc, normals, vcdc, wcdc);
+  tableshade::ViewProjection projection;
+  for (int column = 0; column < 4; ++column)
+  {
+    for (int row = 0; row < 4; ++row)
+    {
+      projection.projection[column][row] = static_cast<float>(vcdc->GetElement(column, row));
+    }
+  }
+  tableshade::ShadingSettings settings;
+  settings.model = tableshade::SpecularModel::Halfway;
+  settings.localViewer = true;
+
+  const tableshade::FrameBuffer& frame = scene.pass->GetFrameBuffer();
+  const double tableError = frame.Table().ErrorBound();
+  double worst = 0.0;
+  long compared = 0;
+  for (int y = 0; y < frame.Height(); ++y)
+  {
+    for (int x = 0; x < frame.Width(); ++x)
+    {
+      const std::size_t i = static_cast<std::size_t>(y) * frame.Width() + x;
+      if (!(frame.Data(Plane::Depth)[i] < 1.0f))
+      {
+        continue;
+      }
+      const tableshade::ReferencePixel reference =
+        tableshade::ReferenceShade(frame, lights, settings, projection, x, y);
+      if (reference.nearDiscontinuity)
+      {
+        continue;
+      }
+      ++compared;
+      const float got[3] = {
+        frame.Data(Plane::OutputR)[i], frame.Data(Plane::OutputG)[i], frame.Data(Plane::OutputB)[i]
+      };
+      for (int c = 0; c < 3; ++c)
+      {
+        const double weight = reference.specularWeight[c] + reference.spotWeight[c];
+        const double tolerance = tableError * weight + 2.0e-4 * (1.0 + weight);
+        const double difference = std::abs(got[c] - reference.color[c]);
+        worst = std::max(worst, difference);
+        ASSERT_LE(difference, tolerance) << "pixel " << x << "," << y << " channel " << c;
+      }
+    }
+  }
+  std::printf("pass output vs reference on the captured G-buffer: %ld pixels, worst %.3f/255\n",
+    compared,
+    worst * 255.0);
+  EXPECT_GT(compared, 128 * 128 / 5);
+}
+
+} // namespace
