@@ -23,14 +23,53 @@ if(TARGET tableshade)
   add_test(NAME cli_default_scene
     COMMAND ${CMAKE_COMMAND} -DTABLESHADE=$<TARGET_FILE:tableshade>
       -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli-check
+      -DMESH=${PROJECT_SOURCE_DIR}/data/bunny.ply
       -P ${CMAKE_CURRENT_SOURCE_DIR}/CliCheck.cmake)
   set_tests_properties(cli_default_scene PROPERTIES LABELS "cli")
 endif()
 
 if(TARGET TableShadeRendering)
-  add_executable(tableshade_pass_tests PassGBufferTest.cxx)
+  add_executable(tableshade_pass_tests PassBehaviourTest.cxx PassGBufferTest.cxx)
   target_link_libraries(tableshade_pass_tests PRIVATE TableShade::Rendering VTK::FiltersSources
     VTK::RenderingOpenGL2 GTest::gtest_main)
   vtk_module_autoinit(TARGETS tableshade_pass_tests MODULES VTK::RenderingOpenGL2)
   gtest_discover_tests(tableshade_pass_tests PROPERTIES LABELS "pass" DISCOVERY_TIMEOUT 60)
+endif()
+
+# Regression images: tableshade_image_test(NAME ARGS args... [NATIVE]) renders data/bunny.ply
+# with the pass at 480x270 and compares with data/baselines/NAME.png, and with NATIVE also
+# with VTK's own rendering of the same scene.
+function(tableshade_image_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 image "NATIVE" "" "ARGS")
+  string(REPLACE ";" "|" scene "${PROJECT_SOURCE_DIR}/data/bunny.ply;--size;480x270;${image_ARGS}")
+  add_test(NAME image_${name}
+    COMMAND ${CMAKE_COMMAND} -DTABLESHADE=$<TARGET_FILE:tableshade> -DNAME=${name}
+      "-DSCENE_ARGS=${scene}" -DNATIVE=${image_NATIVE}
+      -DBASELINE=${PROJECT_SOURCE_DIR}/data/baselines/${name}.png
+      -DBACKGROUND=0.1,0.12,0.18
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/images
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/ImageCheck.cmake)
+  set_tests_properties(image_${name} PROPERTIES LABELS "image")
+endfunction()
+
+if(TARGET tableshade)
+  # Headlight only: VTK's headlight path is the halfway model with an infinite viewer.
+  tableshade_image_test(headlight NATIVE ARGS --lights headlight --viewer infinite
+    --azimuth 20 --elevation 10)
+  tableshade_image_test(headlight_parallel NATIVE ARGS --lights headlight --viewer infinite
+    --parallel --azimuth -30)
+  # Several lights: VTK's light-kit path is the reflection model with a local viewer.
+  tableshade_image_test(kit_two_actors NATIVE ARGS --lights kit --model reflection
+    --extra-sphere --azimuth 20 --elevation 10)
+  tableshade_image_test(eight_lights NATIVE ARGS --lights 8 --model reflection
+    --specular-power 80 --specular 0.8)
+  tableshade_image_test(scalars NATIVE ARGS --lights kit --model reflection
+    --elevation-scalars --scalars Elevation --azimuth 40)
+  tableshade_image_test(positional_spot NATIVE ARGS --lights spot --model reflection
+    --extra-sphere)
+  tableshade_image_test(translucent_over_opaque NATIVE ARGS --lights headlight
+    --viewer infinite --glass 0.4)
+  # The patent's own model with several lights: no VTK counterpart, baseline only (the pass's
+  # agreement with the double-precision reference is PassGBuffer.MatchesTheReference...).
+  tableshade_image_test(halfway_kit ARGS --lights kit --model halfway --extra-sphere)
 endif()

@@ -1,5 +1,5 @@
-# The command line: no arguments writes the default PNG and prints its path; bad flags fail
-# with a one-line error and leave no file behind.
+# The command line: no arguments renders the default scene and prints the PNG's path; bad
+# flags and files fail with a one-line error, a non-zero exit and no file left behind.
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 execute_process(COMMAND "${TABLESHADE}" WORKING_DIRECTORY "${WORK_DIR}"
@@ -7,15 +7,49 @@ execute_process(COMMAND "${TABLESHADE}" WORKING_DIRECTORY "${WORK_DIR}"
 if(result OR NOT EXISTS "${printed}" OR NOT printed STREQUAL "${WORK_DIR}/tableshade-default.png")
   message(FATAL_ERROR "default run: exit ${result}, printed '${printed}'")
 endif()
-foreach(bad "--size;0x10" "--size;banana" "--threads;-1" "--bogus" "-o")
-  execute_process(COMMAND "${TABLESHADE}" ${bad} -o "${WORK_DIR}/bad.png"
-    RESULT_VARIABLE result ERROR_VARIABLE error)
-  if(NOT result OR EXISTS "${WORK_DIR}/bad.png" OR NOT error MATCHES "^tableshade: ")
-    message(FATAL_ERROR "'${bad}' should fail cleanly: exit ${result}, '${error}'")
+file(WRITE "${WORK_DIR}/empty.ply" "")
+file(WRITE "${WORK_DIR}/garbage.stl" "solid nothing\nfacet normal x y z\n")
+file(WRITE "${WORK_DIR}/mesh.xyz" "1 2 3\n")
+set(cases
+  "render;${MESH};--size;0x10"
+  "render;${MESH};--size;banana"
+  "render;${MESH};--specular-power;200"
+  "render;${MESH};--color;1,2"
+  "render;${MESH};--lights;0"
+  "render;${MESH};--model;phong"
+  "render;${MESH};--bogus"
+  "render;${MESH};-o"
+  "render"
+  "render;${WORK_DIR}/missing.ply"
+  "render;${WORK_DIR}"
+  "render;${WORK_DIR}/empty.ply"
+  "render;${WORK_DIR}/garbage.stl"
+  "render;${WORK_DIR}/mesh.xyz"
+  "frobnicate")
+foreach(case IN LISTS cases)
+  string(REPLACE "|" ";" arguments "${case}")
+  execute_process(COMMAND "${TABLESHADE}" ${arguments} -o "${WORK_DIR}/bad.png"
+    RESULT_VARIABLE result ERROR_VARIABLE error OUTPUT_QUIET)
+  string(STRIP "${error}" error)
+  if(NOT result OR EXISTS "${WORK_DIR}/bad.png" OR NOT error MATCHES "^tableshade: [^\n]*$")
+    message(FATAL_ERROR "'${case}' should fail with one line: exit ${result}, '${error}'")
   endif()
 endforeach()
-execute_process(COMMAND "${TABLESHADE}" -o "${WORK_DIR}/no/such/dir/x.png"
+execute_process(COMMAND "${TABLESHADE}" render "${MESH}" -o "${WORK_DIR}/no/such/dir/x.png"
   RESULT_VARIABLE result ERROR_VARIABLE error)
 if(NOT result OR NOT error MATCHES "cannot write")
   message(FATAL_ERROR "unwritable output should fail: exit ${result}, '${error}'")
+endif()
+# diff: identical images pass, different ones fail the limits with exit 1.
+get_filename_component(data "${MESH}" DIRECTORY)
+set(baselines "${data}/baselines")
+execute_process(COMMAND "${TABLESHADE}" diff "${baselines}/headlight.png" "${baselines}/headlight.png"
+  --max 0 --within1 100 RESULT_VARIABLE result OUTPUT_VARIABLE printed)
+if(result OR NOT printed MATCHES "max difference 0/255, 100.000%")
+  message(FATAL_ERROR "diff of an image with itself: exit ${result}, '${printed}'")
+endif()
+execute_process(COMMAND "${TABLESHADE}" diff "${baselines}/headlight.png" "${baselines}/eight_lights.png"
+  --max 2 --within1 99.5 RESULT_VARIABLE result OUTPUT_QUIET ERROR_QUIET)
+if(NOT result EQUAL 1)
+  message(FATAL_ERROR "diff of two different scenes should exit 1, got ${result}")
 endif()

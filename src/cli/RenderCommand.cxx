@@ -65,9 +65,9 @@ void AddLights(vtkRenderer* renderer, const std::string& kind)
     vtkNew<vtkLight> spot;
     spot->SetLightTypeToCameraLight();
     spot->SetPositional(true);
-    spot->SetPosition(0.3, 0.4, 1.0);
+    spot->SetPosition(0.15, 0.2, 1.0);
     spot->SetFocalPoint(0.0, 0.0, 0.0);
-    spot->SetConeAngle(25.0);
+    spot->SetConeAngle(6.0);
     spot->SetExponent(2.0);
     spot->SetAttenuationValues(1.0, 0.0, 0.0);
     renderer->AddLight(spot);

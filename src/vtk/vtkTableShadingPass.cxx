@@ -6,6 +6,7 @@
 
 #include "vtkCamera.h"
 #include "vtkCameraPass.h"
+#include "vtkDualDepthPeelingPass.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkLightsPass.h"
@@ -22,6 +23,7 @@
 #include "vtkOpenGLRenderer.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
+#include "vtkOrderIndependentTranslucentPass.h"
 #include "vtkOverlayPass.h"
 #include "vtkRenderPassCollection.h"
 #include "vtkRenderState.h"
@@ -140,6 +142,48 @@ protected:
 };
 vtkStandardNewMacro(vtkTableShadingOpaqueStep);
 
+// The translucent step, chosen as vtkOpenGLRenderer chooses its own: dual depth peeling when
+// the renderer asks for depth peeling, order-independent transparency otherwise.
+class vtkTableShadingTranslucentStep : public vtkRenderPass
+{
+public:
+  static vtkTableShadingTranslucentStep* New();
+  vtkTypeMacro(vtkTableShadingTranslucentStep, vtkRenderPass);
+
+  vtkNew<vtkTranslucentPass> Geometry;
+  vtkNew<vtkOrderIndependentTranslucentPass> OrderIndependent;
+  vtkNew<vtkDualDepthPeelingPass> DepthPeeling;
+
+  void Render(const vtkRenderState* s) override
+  {
+    vtkRenderer* renderer = s->GetRenderer();
+    vtkRenderPass* chosen = this->OrderIndependent;
+    if (renderer->GetUseDepthPeeling())
+    {
+      this->DepthPeeling->SetMaximumNumberOfPeels(renderer->GetMaximumNumberOfPeels());
+      this->DepthPeeling->SetOcclusionRatio(renderer->GetOcclusionRatio());
+      chosen = this->DepthPeeling;
+    }
+    chosen->Render(s);
+    this->NumberOfRenderedProps = chosen->GetNumberOfRenderedProps();
+  }
+  void ReleaseGraphicsResources(vtkWindow* w) override
+  {
+    this->OrderIndependent->ReleaseGraphicsResources(w);
+    this->DepthPeeling->ReleaseGraphicsResources(w);
+    this->Geometry->ReleaseGraphicsResources(w);
+  }
+
+protected:
+  vtkTableShadingTranslucentStep()
+  {
+    this->OrderIndependent->SetTranslucentPass(this->Geometry);
+    this->DepthPeeling->SetTranslucentPass(this->Geometry);
+  }
+  ~vtkTableShadingTranslucentStep() override = default;
+};
+vtkStandardNewMacro(vtkTableShadingTranslucentStep);
+
 struct vtkTableShadingPass::Internals
 {
   tableshade::FrameBuffer Frame;
@@ -166,7 +210,7 @@ struct vtkTableShadingPass::Internals
   {
     vtkNew<vtkRenderPassCollection> passes;
     vtkNew<vtkLightsPass> lights;
-    vtkNew<vtkTranslucentPass> translucent;
+    vtkNew<vtkTableShadingTranslucentStep> translucent;
     vtkNew<vtkVolumetricPass> volumes;
     vtkNew<vtkOverlayPass> overlays;
     passes->AddItem(lights);
@@ -314,15 +358,22 @@ void vtkTableShadingPass::Render(const vtkRenderState* s)
 {
   vtkOpenGLClearErrorMacro();
   this->NumberOfRenderedProps = 0;
+  vtkRenderer* renderer = s->GetRenderer();
+  if (renderer->GetSelector() != nullptr)
+  {
+    // A hardware selector numbers the props itself; only the renderer's own geometry update
+    // does that, so the pass steps aside and renders as a renderer without a pass would.
+    this->UpdateCamera(renderer);
+    this->UpdateLightGeometry(renderer);
+    this->UpdateLights(renderer);
+    this->UpdateGeometry(renderer);
+    this->NumberOfRenderedProps = renderer->GetNumberOfPropsRendered();
+    return;
+  }
   if (this->DelegatePass == nullptr)
   {
     this->Impl->Camera->Render(s);
     this->NumberOfRenderedProps = this->Impl->Camera->GetNumberOfRenderedProps();
-  }
-  else if (s->GetRenderer()->GetSelector() != nullptr)
-  {
-    this->DelegatePass->Render(s);
-    this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
   }
   else
   {
@@ -370,15 +421,24 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
     this->Impl->GBuffer->Bind();
     this->Impl->GBuffer->ActivateDrawBuffers(TargetCount);
     this->Impl->GBuffer->StartNonOrtho(width, height);
+    // The window's viewport and scissor are in window coordinates; the G-buffer holds this
+    // renderer's viewport alone.
+    state->vtkglViewport(0, 0, width, height);
+    state->vtkglScissor(0, 0, width, height);
     state->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
     state->vtkglClearDepth(1.0);
     state->vtkglDepthMask(GL_TRUE);
     state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     state->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    this->PreRender(s);
-    geometry->Render(s);
+    // A state naming the G-buffer, so that a delegate's camera pass draws into its origin.
+    vtkRenderState gbufferState(renderer);
+    gbufferState.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
+    gbufferState.SetRequiredKeys(s->GetRequiredKeys());
+    gbufferState.SetFrameBuffer(this->Impl->GBuffer);
+    this->PreRender(&gbufferState);
+    geometry->Render(&gbufferState);
     this->NumberOfRenderedProps += geometry->GetNumberOfRenderedProps();
-    this->PostRender(s);
+    this->PostRender(&gbufferState);
     glFinish();
     const Clock::time_point drawn = Clock::now();
 
@@ -421,7 +481,11 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
   // 4. Composite colour and depth into the window.
   {
     vtkOpenGLState::ScopedglViewport savedViewport(state);
+    vtkOpenGLState::ScopedglScissor savedScissor(state);
+    vtkOpenGLState::ScopedglEnableDisable savedScissorTest(state, GL_SCISSOR_TEST);
     state->vtkglViewport(x, y, width, height);
+    state->vtkglScissor(x, y, width, height);
+    state->vtkglEnable(GL_SCISSOR_TEST);
     this->Impl->CompositeInto(window, ownSteps);
   }
   const Clock::time_point composited = Clock::now();
@@ -458,6 +522,9 @@ void vtkTableShadingPass::Internals::ReadTargets(vtkTableShadingPass* pass)
   spread(Plane::NormalX);
   read(DiffuseTarget);
   spread(Plane::DiffuseR);
+  glReadPixels(
+    0, 0, this->Width, this->Height, GL_DEPTH_COMPONENT, GL_FLOAT, this->Frame.Data(Plane::Depth));
+  const float* depth = this->Frame.Data(Plane::Depth);
   read(SpecularTarget);
   spread(Plane::SpecularR);
   // Specular power to table row; neighbouring pixels nearly always share a material.
@@ -465,8 +532,14 @@ void vtkTableShadingPass::Internals::ReadTargets(vtkTableShadingPass* pass)
   tableshade::SpecularRow* rows = this->Frame.SpecularRows();
   float lastPower = -1.0f;
   tableshade::SpecularRow lastRow = 0;
+  vtkIdType covered = 0;
   for (std::size_t i = 0; i < pixels; ++i)
   {
+    if (!(depth[i] < 1.0f))
+    {
+      continue; // background: no material, and no row for it
+    }
+    ++covered;
     const float power = values[4 * i + 3];
     if (power != lastPower)
     {
@@ -474,14 +547,6 @@ void vtkTableShadingPass::Internals::ReadTargets(vtkTableShadingPass* pass)
       lastRow = table.RowFor(power);
     }
     rows[i] = lastRow;
-  }
-  glReadPixels(
-    0, 0, this->Width, this->Height, GL_DEPTH_COMPONENT, GL_FLOAT, this->Frame.Data(Plane::Depth));
-  vtkIdType covered = 0;
-  const float* depth = this->Frame.Data(Plane::Depth);
-  for (std::size_t i = 0; i < pixels; ++i)
-  {
-    covered += depth[i] < 1.0f ? 1 : 0;
   }
   pass->LastCoveredPixels = covered;
 }

@@ -1,0 +1,297 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The pass inside real render windows: agreement with VTK's own shading after resizes, with
+// several viewports and layers, in delegate mode; picking; steady-state allocation.
+#include "FrameBuffer.h"
+#include "vtkTableShadingPass.h"
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkHardwareSelector.h>
+#include <vtkImageData.h>
+#include <vtkInformation.h>
+#include <vtkLight.h>
+#include <vtkNew.h>
+#include <vtkPNGWriter.h>
+#include <vtkPointData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkPropPicker.h>
+#include <vtkProperty.h>
+#include <vtkRenderStepsPass.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkSelection.h>
+#include <vtkSelectionNode.h>
+#include <vtkSmartPointer.h>
+#include <vtkSphereSource.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+namespace
+{
+std::vector<unsigned char> Grab(vtkRenderWindow* window)
+{
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->ReadFrontBufferOff();
+  grab->SetInputBufferTypeToRGB();
+  grab->ShouldRerenderOff();
+  grab->Update();
+  vtkUnsignedCharArray* pixels =
+    vtkUnsignedCharArray::SafeDownCast(grab->GetOutput()->GetPointData()->GetScalars());
+  return std::vector<unsigned char>(
+    pixels->GetPointer(0), pixels->GetPointer(0) + pixels->GetNumberOfValues());
+}
+
+struct Agreement
+{
+  int maxDifference = 0;
+  double shareWithin1 = 100.0;
+  long covered = 0;
+};
+
+// SPEC's measure over the pixels that differ from the background in either image.
+Agreement Compare(const std::vector<unsigned char>& a,
+  const std::vector<unsigned char>& b,
+  const unsigned char background[3])
+{
+  Agreement result;
+  long within = 0;
+  for (std::size_t i = 0; i + 2 < a.size(); i += 3)
+  {
+    bool backgroundInBoth = true;
+    int worst = 0;
+    for (int c = 0; c < 3; ++c)
+    {
+      backgroundInBoth = backgroundInBoth && a[i + c] == background[c] && b[i + c] == background[c];
+      worst = std::max(worst, std::abs(a[i + c] - b[i + c]));
+    }
+    if (backgroundInBoth)
+    {
+      continue;
+    }
+    ++result.covered;
+    within += worst <= 1 ? 1 : 0;
+    result.maxDifference = std::max(result.maxDifference, worst);
+  }
+  result.shareWithin1 = result.covered > 0 ? 100.0 * within / result.covered : 100.0;
+  return result;
+}
+
+vtkSmartPointer<vtkActor> MakeSphereActor(double x, double r, double g, double b, double power)
+{
+  vtkNew<vtkSphereSource> source;
+  source->SetCenter(x, 0.0, 0.0);
+  source->SetThetaResolution(40);
+  source->SetPhiResolution(20);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(source->GetOutputPort());
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(r, g, b);
+  actor->GetProperty()->SetSpecular(0.6);
+  actor->GetProperty()->SetSpecularPower(power);
+  return actor;
+}
+
+// A renderer with two spheres and a headlight, shaded in the model VTK's headlight path uses.
+struct Scene
+{
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkTableShadingPass> pass;
+  vtkSmartPointer<vtkActor> left = MakeSphereActor(-0.6, 0.9, 0.4, 0.3, 20.0);
+  vtkSmartPointer<vtkActor> right = MakeSphereActor(0.6, 0.3, 0.6, 0.9, 90.0);
+  static constexpr unsigned char Background[3] = { 26, 51, 77 };
+
+  Scene()
+  {
+    this->renderer->AddActor(this->left);
+    this->renderer->AddActor(this->right);
+    this->renderer->SetBackground(26 / 255.0, 51 / 255.0, 77 / 255.0);
+    this->pass->SetLocalViewer(false);
+    this->pass->SetSpecularModelToHalfway();
+    this->renderer->SetPass(this->pass);
+  }
+};
+
+struct Window
+{
+  vtkNew<vtkRenderWindow> window;
+  explicit Window(int width, int height)
+  {
+    this->window->SetOffScreenRendering(1);
+    this->window->SetMultiSamples(0);
+    this->window->SetSize(width, height);
+  }
+};
+
+// With TABLESHADE_TEST_IMAGES set, the images compared are written there for a look.
+void Keep(vtkRenderWindow* window, const std::string& name)
+{
+  const char* directory = std::getenv("TABLESHADE_TEST_IMAGES");
+  if (directory == nullptr)
+  {
+    return;
+  }
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->ReadFrontBufferOff();
+  grab->ShouldRerenderOff();
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputConnection(grab->GetOutputPort());
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  writer->SetFileName((std::string(directory) + "/" + test + "-" + name + ".png").c_str());
+  writer->Write();
+}
+
+// Renders with the passes set, then without, and compares.
+Agreement AgainstNative(vtkRenderWindow* window, const std::vector<Scene*>& scenes)
+{
+  window->Render();
+  const std::vector<unsigned char> shaded = Grab(window);
+  Keep(window, "pass");
+  for (Scene* scene : scenes)
+  {
+    scene->renderer->SetPass(nullptr);
+  }
+  window->Render();
+  const std::vector<unsigned char> native = Grab(window);
+  Keep(window, "native");
+  for (Scene* scene : scenes)
+  {
+    scene->renderer->SetPass(scene->pass);
+  }
+  return Compare(shaded, native, Scene::Background);
+}
+
+void ExpectWithinSpec(const Agreement& agreement)
+{
+  EXPECT_GT(agreement.covered, 100);
+  EXPECT_LE(agreement.maxDifference, 2);
+  EXPECT_GE(agreement.shareWithin1, 99.5);
+}
+
+TEST(PassBehaviour, AgreesWithNativeShadingAfterResizes)
+{
+  Scene scene;
+  Window w(160, 100);
+  w.window->AddRenderer(scene.renderer);
+  scene.renderer->ResetCamera();
+  ExpectWithinSpec(AgainstNative(w.window, { &scene }));
+  w.window->SetSize(211, 137);
+  ExpectWithinSpec(AgainstNative(w.window, { &scene }));
+  EXPECT_EQ(scene.pass->GetFrameBuffer().Width(), 211);
+  EXPECT_EQ(scene.pass->GetFrameBuffer().Height(), 137);
+}
+
+TEST(PassBehaviour, SteadyStateFramesAllocateNothingAndBuildNoRow)
+{
+  Scene scene;
+  Window w(120, 90);
+  w.window->AddRenderer(scene.renderer);
+  scene.renderer->ResetCamera();
+  w.window->Render();
+  const auto allocations = scene.pass->GetFrameBuffer().AllocationCount();
+  const auto rows = scene.pass->GetFrameBuffer().Table().RowCount();
+  EXPECT_EQ(rows, 2u); // two materials, two exponents
+  for (int frame = 0; frame < 5; ++frame)
+  {
+    w.window->Render();
+  }
+  EXPECT_EQ(scene.pass->GetFrameBuffer().AllocationCount(), allocations);
+  EXPECT_EQ(scene.pass->GetFrameBuffer().Table().RowCount(), rows);
+  w.window->SetSize(100, 80);
+  w.window->Render();
+  w.window->Render();
+  EXPECT_EQ(scene.pass->GetFrameBuffer().AllocationCount(), allocations + 1);
+}
+
+TEST(PassBehaviour, SeveralViewportsInOneWindow)
+{
+  Scene a;
+  Scene b;
+  a.renderer->SetViewport(0.0, 0.0, 0.5, 1.0);
+  b.renderer->SetViewport(0.5, 0.0, 1.0, 1.0);
+  b.pass->SetLocalViewer(false);
+  Window w(240, 100);
+  w.window->AddRenderer(a.renderer);
+  w.window->AddRenderer(b.renderer);
+  a.renderer->ResetCamera();
+  b.renderer->ResetCamera();
+  b.renderer->GetActiveCamera()->Azimuth(60.0);
+  ExpectWithinSpec(AgainstNative(w.window, { &a, &b }));
+}
+
+TEST(PassBehaviour, LayeredRenderersKeepTheLayerBelow)
+{
+  Scene below;
+  Scene above;
+  above.renderer->SetLayer(1);
+  above.renderer->RemoveActor(above.left);
+  above.renderer->SetBackground(0, 0, 0);
+  Window w(160, 100);
+  w.window->SetNumberOfLayers(2);
+  w.window->AddRenderer(below.renderer);
+  w.window->AddRenderer(above.renderer);
+  below.renderer->ResetCamera();
+  above.renderer->ResetCamera();
+  above.renderer->GetActiveCamera()->Zoom(0.5);
+  ExpectWithinSpec(AgainstNative(w.window, { &below, &above }));
+}
+
+TEST(PassBehaviour, DelegateModeShadesWhatTheDelegateDraws)
+{
+  Scene scene;
+  vtkNew<vtkRenderStepsPass> steps;
+  scene.pass->SetDelegatePass(steps);
+  Window w(160, 100);
+  w.window->AddRenderer(scene.renderer);
+  scene.renderer->ResetCamera();
+  ExpectWithinSpec(AgainstNative(w.window, { &scene }));
+}
+
+TEST(PassBehaviour, PickingStillWorks)
+{
+  Scene scene;
+  Window w(160, 100);
+  w.window->AddRenderer(scene.renderer);
+  scene.renderer->ResetCamera();
+  w.window->Render();
+  int* size = w.window->GetSize();
+  // The right sphere sits right of the centre, the left one left of it.
+  vtkNew<vtkPropPicker> picker;
+  ASSERT_TRUE(picker->Pick(size[0] * 0.75, size[1] * 0.5, 0.0, scene.renderer));
+  EXPECT_EQ(picker->GetActor(), scene.right.Get());
+  ASSERT_TRUE(picker->Pick(size[0] * 0.25, size[1] * 0.5, 0.0, scene.renderer));
+  EXPECT_EQ(picker->GetActor(), scene.left.Get());
+
+  vtkNew<vtkHardwareSelector> selector;
+  selector->SetRenderer(scene.renderer);
+  selector->SetArea(size[0] / 2 + 10, 0, size[0] - 1, size[1] - 1);
+  selector->SetFieldAssociation(vtkDataObject::FIELD_ASSOCIATION_CELLS);
+  vtkSmartPointer<vtkSelection> selection;
+  selection.TakeReference(selector->Select());
+  ASSERT_EQ(selection->GetNumberOfNodes(), 1u);
+  EXPECT_EQ(selection->GetNode(0)->GetProperties()->Get(vtkSelectionNode::PROP()),
+    static_cast<vtkObjectBase*>(scene.right.Get()));
+  // And the pass shades again afterwards.
+  ExpectWithinSpec(AgainstNative(w.window, { &scene }));
+}
+
+TEST(PassBehaviour, RendersAgainAfterReleasingGraphicsResources)
+{
+  Scene scene;
+  Window w(120, 90);
+  w.window->AddRenderer(scene.renderer);
+  scene.renderer->ResetCamera();
+  w.window->Render();
+  scene.pass->ReleaseGraphicsResources(w.window);
+  ExpectWithinSpec(AgainstNative(w.window, { &scene }));
+}
+
+} // namespace
