@@ -189,6 +189,16 @@ TEST(PassBehaviour, AgreesWithNativeShadingAfterResizes)
   EXPECT_EQ(scene.pass->GetFrameBuffer().Height(), 137);
 }
 
+TEST(PassBehaviour, AgreesWithNativeShadingOnScreen)
+{
+  Scene scene;
+  Window w(160, 100);
+  w.window->SetOffScreenRendering(0);
+  w.window->AddRenderer(scene.renderer);
+  scene.renderer->ResetCamera();
+  ExpectWithinSpec(AgainstNative(w.window, { &scene }));
+}
+
 TEST(PassBehaviour, SteadyStateFramesAllocateNothingAndBuildNoRow)
 {
   Scene scene;
