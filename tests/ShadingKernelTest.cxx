@@ -121,3 +121,61 @@ TEST(ShadingKernel, PreparingAgainBuildsNoRow)
 }
 
 } // namespace
+
+namespace
+{
+using namespace tableshade;
+
+TEST(ShadingKernel, RowByRowEqualsWholeFrameBitForBit)
+{
+  // Odd sizes: vectors wrap over row ends, and spans end mid-vector.
+  for (const int width : { 1, 3, 17, 61 })
+  {
+    std::mt19937 random(width);
+    FrameBuffer whole;
+    whole.Resize(width, 13);
+    const test::RandomFrame scene = test::MakeRandomFrame(whole, random, 4);
+    FrameBuffer byRow = whole;
+    ShadingKernel kernel;
+    kernel.Prepare(whole, scene.lights, scene.settings, scene.view);
+    kernel.ShadeRows(whole, 0, whole.Height());
+    kernel.Prepare(byRow, scene.lights, scene.settings, scene.view);
+    for (int row = 0; row < byRow.Height(); ++row)
+    {
+      kernel.ShadeRows(byRow, row, row + 1);
+    }
+    for (Plane plane : { Plane::OutputR, Plane::OutputG, Plane::OutputB })
+    {
+      EXPECT_TRUE(
+        std::equal(whole.Data(plane), whole.Data(plane) + whole.PixelCount(), byRow.Data(plane)))
+        << "width " << width;
+    }
+  }
+}
+
+TEST(ShadingKernel, PowBasedSourcesAgreeWithTheTableWithinItsBound)
+{
+  std::mt19937 random(11);
+  FrameBuffer frame;
+  frame.Resize(64, 48);
+  const test::RandomFrame scene = test::MakeRandomFrame(frame, random, 1);
+  ShadingKernel kernel;
+  kernel.Prepare(frame, scene.lights, scene.settings, scene.view);
+  kernel.ShadeRows(frame, 0, frame.Height());
+  const std::vector<float> table(
+    frame.Data(Plane::OutputR), frame.Data(Plane::OutputR) + frame.PixelCount());
+  for (auto source :
+    { ShadingKernel::PowerSource::StdPow, ShadingKernel::PowerSource::VectorExpLog })
+  {
+    kernel.ShadeRows(frame, 0, frame.Height(), source);
+    double worst = 0.0;
+    for (std::size_t i = 0; i < frame.PixelCount(); ++i)
+    {
+      worst =
+        std::max(worst, static_cast<double>(std::abs(frame.Data(Plane::OutputR)[i] - table[i])));
+    }
+    // One light of colour at most 1.5 and specular colours at most 0.8.
+    EXPECT_LE(worst, 1.5 * 0.8 * frame.Table().ErrorBound() + 1e-5);
+  }
+}
+} // namespace

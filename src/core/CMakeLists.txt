@@ -2,6 +2,7 @@
 add_library(TableShadeCore
   FrameBuffer.cxx
   ReferenceShading.cxx
+  ShadeSpan.cxx
   ShadingKernel.cxx
   SpecularTable.cxx
   SyntheticScene.cxx
@@ -15,7 +16,8 @@ target_include_directories(TableShadeCore PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/tableshade>)
 find_package(Threads REQUIRED)
-target_link_libraries(TableShadeCore PUBLIC glm::glm Threads::Threads)
+find_package(hwy REQUIRED)
+target_link_libraries(TableShadeCore PUBLIC glm::glm Threads::Threads PRIVATE hwy::hwy)
 target_compile_options(TableShadeCore PRIVATE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
 
@@ -28,6 +30,7 @@ install(FILES
   ReferenceShading.h
   ShadingKernel.h
   ShadingSettings.h
+  SpanInputs.h
   SpecularTable.h
   SyntheticScene.h
   TaskRunner.h

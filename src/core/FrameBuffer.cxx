@@ -31,7 +31,8 @@ void FrameBuffer::Resize(int width, int height)
   this->PlaneStride_ = (pixels + PlaneAlignment - 1) / PlaneAlignment * PlaneAlignment;
   // Assigning fresh vectors (rather than resize) returns memory when shrinking.
   this->Planes_ = std::vector<float>(this->PlaneStride_ * static_cast<std::size_t>(Plane::Count));
-  this->Rows_ = std::vector<SpecularRow>(pixels);
+  // Padded like the planes: vector loads of the last pixels stay inside the allocation.
+  this->Rows_ = std::vector<SpecularRow>(this->PlaneStride_);
   ++this->AllocationCount_;
 }
 

@@ -2,7 +2,7 @@
 #include "ShadingKernel.h"
 
 #include <glm/geometric.hpp>
-#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/matrix.hpp>
 #include <glm/trigonometric.hpp>
 
 #include <algorithm>
@@ -12,40 +12,49 @@ namespace tableshade
 {
 namespace
 {
-// x if it is positive, else 0; NaN gives 0.
-inline float Positive(float x)
-{
-  return x > 0.0f ? x : 0.0f;
-}
-
-// x clamped to [0, 1]; NaN gives 0.
-inline float Saturate(float x)
-{
-  return x > 0.0f ? (x < 1.0f ? x : 1.0f) : 0.0f;
-}
-
-inline bool IsFinite(const glm::vec3& v)
+bool IsFinite(const glm::vec3& v)
 {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
-// v / |v|, or `fallback` when v has no usable direction.
-inline glm::vec3 NormalizedOr(const glm::vec3& v, const glm::vec3& fallback)
+// v / |v|, or zero when v has no usable direction.
+glm::vec3 NormalizedOrZero(const glm::vec3& v)
 {
   const float lengthSquared = glm::dot(v, v);
   if (!(lengthSquared > 0.0f) || !std::isfinite(lengthSquared))
   {
-    return fallback;
+    return glm::vec3(0.0f);
   }
   return v / std::sqrt(lengthSquared);
+}
+
+void Copy(const glm::vec3& from, float to[3])
+{
+  to[0] = from.x;
+  to[1] = from.y;
+  to[2] = from.z;
 }
 
 struct ShadeTask
 {
   const ShadingKernel* kernel;
   FrameBuffer* frame;
-  int height;
+  ShadingKernel::PowerSource power;
 };
+
+detail::PowerSource ToDetail(ShadingKernel::PowerSource power)
+{
+  switch (power)
+  {
+    case ShadingKernel::PowerSource::StdPow:
+      return detail::PowerSource::StdPow;
+    case ShadingKernel::PowerSource::VectorExpLog:
+      return detail::PowerSource::VectorExpLog;
+    case ShadingKernel::PowerSource::Table:
+      break;
+  }
+  return detail::PowerSource::Table;
+}
 } // namespace
 
 void ShadingKernel::Prepare(FrameBuffer& frame,
@@ -61,43 +70,46 @@ void ShadingKernel::Prepare(FrameBuffer& frame,
   for (std::size_t i = 0; i < lightCount; ++i)
   {
     const Light& light = lights[i];
-    PreparedLight prepared{};
-    prepared.color =
+    detail::PreparedLight prepared{};
+    const glm::vec3 color =
       IsFinite(light.color) ? glm::max(light.color, glm::vec3(0.0f)) : glm::vec3(0.0f);
-    prepared.positional = light.positional;
-    if (prepared.color == glm::vec3(0.0f))
+    if (color == glm::vec3(0.0f))
     {
       continue;
     }
+    Copy(color, prepared.color);
+    prepared.positional = light.positional;
     if (light.positional)
     {
       if (!IsFinite(light.position) || !IsFinite(light.attenuation))
       {
         continue;
       }
-      prepared.position = light.position;
-      prepared.attenuation = light.attenuation;
+      Copy(light.position, prepared.position);
+      Copy(light.attenuation, prepared.attenuation);
       // VTK's convention: a cone of 90 degrees or more is no spot at all.
       prepared.spot = light.coneAngle < 90.0f;
       if (prepared.spot)
       {
-        prepared.spotAxis = NormalizedOr(light.direction, glm::vec3(0.0f));
-        prepared.coneCosine = std::cos(glm::radians(std::max(light.coneAngle, 0.0f)));
-        prepared.spotRow = table.RowFor(light.spotExponent);
-        if (prepared.spotAxis == glm::vec3(0.0f))
+        const glm::vec3 axis = NormalizedOrZero(light.direction);
+        if (axis == glm::vec3(0.0f))
         {
           continue;
         }
+        Copy(axis, prepared.spotAxis);
+        prepared.coneCosine = std::cos(glm::radians(std::max(light.coneAngle, 0.0f)));
+        prepared.spotRow = table.RowFor(light.spotExponent);
       }
       this->NeedPosition_ = true;
     }
     else
     {
-      prepared.toLight = NormalizedOr(light.direction, glm::vec3(0.0f));
-      if (prepared.toLight == glm::vec3(0.0f))
+      const glm::vec3 toLight = NormalizedOrZero(light.direction);
+      if (toLight == glm::vec3(0.0f))
       {
         continue;
       }
+      Copy(toLight, prepared.toLight);
     }
     this->Lights_.push_back(prepared);
   }
@@ -106,139 +118,68 @@ void ShadingKernel::Prepare(FrameBuffer& frame,
   this->InverseProjection_ = glm::inverse(view.projection);
 }
 
-void ShadingKernel::ShadeRows(FrameBuffer& frame, int rowBegin, int rowEnd) const
+void ShadingKernel::ShadeRows(FrameBuffer& frame, int rowBegin, int rowEnd, PowerSource power) const
 {
   rowBegin = std::max(rowBegin, 0);
   rowEnd = std::min(rowEnd, frame.Height());
-  for (int row = rowBegin; row < rowEnd; ++row)
+  if (rowBegin >= rowEnd || frame.Width() == 0)
   {
-    this->ShadeRow(frame, row);
+    return;
   }
+  const SpecularTable& table = frame.Table();
+  detail::SpanInputs in{};
+  for (int c = 0; c < 3; ++c)
+  {
+    in.ambient[c] = frame.Data(static_cast<Plane>(static_cast<int>(Plane::AmbientR) + c));
+    in.normal[c] = frame.Data(static_cast<Plane>(static_cast<int>(Plane::NormalX) + c));
+    in.diffuse[c] = frame.Data(static_cast<Plane>(static_cast<int>(Plane::DiffuseR) + c));
+    in.specular[c] = frame.Data(static_cast<Plane>(static_cast<int>(Plane::SpecularR) + c));
+    in.out[c] = frame.Data(static_cast<Plane>(static_cast<int>(Plane::OutputR) + c));
+  }
+  in.depth = frame.Data(Plane::Depth);
+  in.rows = frame.SpecularRows();
+  in.width = frame.Width();
+  in.height = frame.Height();
+  in.rowCount = static_cast<std::uint32_t>(table.RowCount());
+  if (in.rowCount > 0)
+  {
+    in.mantissa = table.Mantissa(0);
+    in.octave = table.Octave(0);
+    in.exponents = table.Exponents();
+  }
+  in.mantissaLength = static_cast<std::uint32_t>(table.Resolution()) + 1u;
+  in.mantissaShift = table.MantissaShift();
+  in.lights = this->Lights_.data();
+  in.lightCount = static_cast<int>(this->Lights_.size());
+  in.needPosition = this->NeedPosition_;
+  in.perPixelViewer = this->PerPixelViewer_;
+  in.model = this->Settings_.model;
+  for (int column = 0; column < 4; ++column)
+  {
+    for (int row = 0; row < 4; ++row)
+    {
+      in.inverseProjection[4 * column + row] = this->InverseProjection_[column][row];
+    }
+  }
+  const std::size_t width = static_cast<std::size_t>(frame.Width());
+  detail::ShadeSpan(in,
+    static_cast<std::size_t>(rowBegin) * width,
+    static_cast<std::size_t>(rowEnd) * width,
+    ToDetail(power));
 }
 
-void ShadingKernel::Shade(FrameBuffer& frame, TaskRunner& runner) const
+void ShadingKernel::Shade(FrameBuffer& frame, TaskRunner& runner, PowerSource power) const
 {
-  ShadeTask task{ this, &frame, frame.Height() };
+  ShadeTask task{ this, &frame, power };
   const int taskCount = (frame.Height() + RowsPerTask - 1) / RowsPerTask;
   runner.Run(
     taskCount,
     [](void* context, int index)
     {
       const auto* t = static_cast<const ShadeTask*>(context);
-      t->kernel->ShadeRows(*t->frame, index * RowsPerTask, (index + 1) * RowsPerTask);
+      t->kernel->ShadeRows(*t->frame, index * RowsPerTask, (index + 1) * RowsPerTask, t->power);
     },
     &task);
-}
-
-void ShadingKernel::ShadeRow(FrameBuffer& frame, int row) const
-{
-  const int width = frame.Width();
-  const int height = frame.Height();
-  const std::size_t first = static_cast<std::size_t>(row) * static_cast<std::size_t>(width);
-  const float* ambient[3] = { frame.Data(Plane::AmbientR) + first,
-    frame.Data(Plane::AmbientG) + first,
-    frame.Data(Plane::AmbientB) + first };
-  const float* depth = frame.Data(Plane::Depth) + first;
-  const float* normal[3] = { frame.Data(Plane::NormalX) + first,
-    frame.Data(Plane::NormalY) + first,
-    frame.Data(Plane::NormalZ) + first };
-  const float* diffuse[3] = { frame.Data(Plane::DiffuseR) + first,
-    frame.Data(Plane::DiffuseG) + first,
-    frame.Data(Plane::DiffuseB) + first };
-  const float* specular[3] = { frame.Data(Plane::SpecularR) + first,
-    frame.Data(Plane::SpecularG) + first,
-    frame.Data(Plane::SpecularB) + first };
-  const SpecularRow* rows = frame.SpecularRows() + first;
-  float* out[3] = { frame.Data(Plane::OutputR) + first,
-    frame.Data(Plane::OutputG) + first,
-    frame.Data(Plane::OutputB) + first };
-  const SpecularTable& table = frame.Table();
-  const std::size_t rowCount = table.RowCount();
-  const glm::vec3 viewDirection(0.0f, 0.0f, 1.0f);
-  const float ndcY = 2.0f * (static_cast<float>(row) + 0.5f) / static_cast<float>(height) - 1.0f;
-
-  for (int x = 0; x < width; ++x)
-  {
-    const glm::vec3 base(ambient[0][x], ambient[1][x], ambient[2][x]);
-    const float z = depth[x];
-    const glm::vec3 n(normal[0][x], normal[1][x], normal[2][x]);
-    const float normalLengthSquared = glm::dot(n, n);
-    const bool covered = z < 1.0f && z >= 0.0f;
-    if (!covered || !(normalLengthSquared > 0.0f) || !std::isfinite(normalLengthSquared))
-    {
-      out[0][x] = Saturate(base.x);
-      out[1][x] = Saturate(base.y);
-      out[2][x] = Saturate(base.z);
-      continue;
-    }
-    const glm::vec3 unitNormal = n / std::sqrt(normalLengthSquared);
-
-    glm::vec3 position(0.0f);
-    if (this->NeedPosition_)
-    {
-      const float ndcX = 2.0f * (static_cast<float>(x) + 0.5f) / static_cast<float>(width) - 1.0f;
-      const glm::vec4 clip =
-        this->InverseProjection_ * glm::vec4(ndcX, ndcY, 2.0f * z - 1.0f, 1.0f);
-      position = clip.w != 0.0f ? glm::vec3(clip) / clip.w : glm::vec3(0.0f);
-    }
-    const glm::vec3 toViewer =
-      this->PerPixelViewer_ ? NormalizedOr(-position, viewDirection) : viewDirection;
-    const SpecularRow specularRow = rows[x];
-    const bool hasSpecular = specularRow < rowCount;
-
-    glm::vec3 diffuseSum(0.0f);
-    glm::vec3 specularSum(0.0f);
-    for (const PreparedLight& light : this->Lights_)
-    {
-      glm::vec3 toLight = light.toLight;
-      float attenuation = 1.0f;
-      if (light.positional)
-      {
-        const glm::vec3 offset = light.position - position;
-        const float distance = glm::length(offset);
-        toLight = NormalizedOr(offset, glm::vec3(0.0f));
-        const float denominator = light.attenuation.x + distance * light.attenuation.y +
-                                  distance * distance * light.attenuation.z;
-        attenuation = denominator > 0.0f ? std::min(1.0f / denominator, AttenuationLimit) : 0.0f;
-        if (light.spot)
-        {
-          const float coneDot = -glm::dot(toLight, light.spotAxis);
-          attenuation =
-            coneDot >= light.coneCosine ? attenuation * table.Lookup(coneDot, light.spotRow) : 0.0f;
-        }
-      }
-      const float cosine = glm::dot(unitNormal, toLight);
-      if (!(cosine > 0.0f) || !(attenuation > 0.0f))
-      {
-        continue;
-      }
-      diffuseSum += (attenuation * cosine) * light.color;
-      if (!hasSpecular)
-      {
-        continue;
-      }
-      float s = 0.0f;
-      if (this->Settings_.model == SpecularModel::Halfway)
-      {
-        const glm::vec3 halfway = toLight + toViewer;
-        const float halfwayLengthSquared = glm::dot(halfway, halfway);
-        s = halfwayLengthSquared > 0.0f
-              ? glm::dot(unitNormal, halfway) / std::sqrt(halfwayLengthSquared)
-              : 0.0f;
-      }
-      else
-      {
-        const glm::vec3 reflected = 2.0f * cosine * unitNormal - toLight;
-        s = glm::dot(reflected, toViewer);
-      }
-      specularSum += (attenuation * table.Lookup(s, specularRow)) * light.color;
-    }
-    for (int c = 0; c < 3; ++c)
-    {
-      out[c][x] =
-        Saturate(base[c] + diffuse[c][x] * diffuseSum[c] + specular[c][x] * specularSum[c]);
-    }
-  }
 }
 
 } // namespace tableshade

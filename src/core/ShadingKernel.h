@@ -5,10 +5,10 @@
 #include "FrameBuffer.h"
 #include "Light.h"
 #include "ShadingSettings.h"
+#include "SpanInputs.h"
 #include "TaskRunner.h"
 
 #include <glm/mat4x4.hpp>
-#include <glm/vec3.hpp>
 
 #include <cstddef>
 #include <vector>
@@ -39,6 +39,15 @@ public:
   /// Rows per task in Shade().
   static constexpr int RowsPerTask = 16;
 
+  /// Where s^n comes from. Only Table is the method; the pow-based sources run the very same
+  /// vectorised kernel and exist so that benchmarks can measure the table against them.
+  enum class PowerSource
+  {
+    Table,
+    StdPow,
+    VectorExpLog
+  };
+
   void Prepare(FrameBuffer& frame,
     const Light* lights,
     std::size_t lightCount,
@@ -53,30 +62,18 @@ public:
   }
 
   /// Shades rows [rowBegin, rowEnd) of the frame's output planes.
-  void ShadeRows(FrameBuffer& frame, int rowBegin, int rowEnd) const;
+  void ShadeRows(FrameBuffer& frame,
+    int rowBegin,
+    int rowEnd,
+    PowerSource power = PowerSource::Table) const;
   /// Shades the whole frame, RowsPerTask rows per task.
-  void Shade(FrameBuffer& frame, TaskRunner& runner) const;
+  void Shade(FrameBuffer& frame, TaskRunner& runner, PowerSource power = PowerSource::Table) const;
 
   /// Lights that survived preparation (switched-off and degenerate lights are dropped).
   std::size_t ActiveLightCount() const { return this->Lights_.size(); }
 
 private:
-  struct PreparedLight
-  {
-    glm::vec3 color;
-    glm::vec3 toLight;  // directional: unit vector towards the light
-    glm::vec3 position; // positional
-    glm::vec3 spotAxis; // positional spot: unit axis, from the light outwards
-    glm::vec3 attenuation;
-    float coneCosine;
-    SpecularRow spotRow;
-    bool positional;
-    bool spot;
-  };
-
-  void ShadeRow(FrameBuffer& frame, int row) const;
-
-  std::vector<PreparedLight> Lights_;
+  std::vector<detail::PreparedLight> Lights_;
   ShadingSettings Settings_;
   glm::mat4 InverseProjection_{ 1.0f };
   bool NeedPosition_ = false;

@@ -73,9 +73,13 @@ public:
   /// s^n looked up in `row`, with the defined results above.
   float Lookup(float s, SpecularRow row) const;
 
-  // Raw rows, for vectorised look-ups.
+  // Raw rows, for vectorised look-ups; rows are contiguous, so row r's samples start at
+  // Mantissa(0) + r * (Resolution() + 1) and Octave(0) + r * OctaveCount.
   const float* Mantissa(SpecularRow row) const;
   const float* Octave(SpecularRow row) const;
+  const float* Exponents() const { return this->Exponents_.data(); }
+  /// Right shift that turns a float's 23 fraction bits into a mantissa sample index.
+  int MantissaShift() const { return this->MantissaShift_; }
 
   /// The worst bound of |table(s, n) - s^n| this resolution guarantees for n in [0, 128].
   double ErrorBound() const;
