@@ -13,7 +13,7 @@ option(BUILD_SHARED_LIBS "Build shared libraries (a ParaView plugin needs them)"
 option(TABLESHADE_BUILD_VTK "Build the VTK module and the command-line renderer" ON)
 option(TABLESHADE_BUILD_PLUGIN "Build the ParaView plugin (needs ParaView)" ON)
 option(TABLESHADE_BUILD_TESTING "Build the tests" ON)
-option(TABLESHADE_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" OFF)
+option(TABLESHADE_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
 
 include(GNUInstallDirs)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

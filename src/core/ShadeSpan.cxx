@@ -67,12 +67,21 @@ HWY_INLINE VF Saturate(DF d, VF x)
   return hn::IfThenElseZero(hn::Gt(x, hn::Zero(d)), hn::Min(x, hn::Set(d, 1.0f)));
 }
 
+// 1 / sqrt(x) to about 1e-7: the approximate instruction and one Newton step, cheaper than a
+// square root and a division. Callers mask x <= 0 and non-finite x.
+HWY_INLINE VF ReciprocalSqrt(DF d, VF x)
+{
+  const VF y = hn::ApproximateReciprocalSqrt(x);
+  const VF halfXYY = hn::Mul(hn::Mul(hn::Set(d, 0.5f), x), hn::Mul(y, y));
+  return hn::Mul(y, hn::Sub(hn::Set(d, 1.5f), halfXYY));
+}
+
 // v / |v| where |v| is positive and finite, else `fallback`.
 HWY_INLINE Vec3 NormalizedOr(DF d, const Vec3& v, const Vec3& fallback)
 {
   const VF lengthSquared = Dot(v, v);
   const MF usable = hn::And(hn::Gt(lengthSquared, hn::Zero(d)), IsFiniteLane(d, lengthSquared));
-  const VF inverse = hn::Div(hn::Set(d, 1.0f), hn::Sqrt(lengthSquared));
+  const VF inverse = ReciprocalSqrt(d, hn::IfThenElse(usable, lengthSquared, hn::Set(d, 1.0f)));
   return { hn::IfThenElse(usable, hn::Mul(v.x, inverse), fallback.x),
     hn::IfThenElse(usable, hn::Mul(v.y, inverse), fallback.y),
     hn::IfThenElse(usable, hn::Mul(v.z, inverse), fallback.z) };
@@ -106,15 +115,54 @@ struct TablePower
     const VF weight =
       hn::Mul(hn::ConvertTo(d, hn::BitCast(di, hn::And(fraction, hn::Set(du, remainderMask)))),
         hn::Set(d, 1.0f / static_cast<float>(remainderMask + 1u)));
+#if HWY_TARGET == HWY_SCALAR
     const VI first =
       hn::Add(hn::Mul(row, hn::Set(di, static_cast<std::int32_t>(this->in.mantissaLength))),
         hn::BitCast(di, index));
     const VF low = hn::GatherIndex(d, this->in.mantissa, first);
     const VF high = hn::GatherIndex(d, this->in.mantissa, hn::Add(first, hn::Set(di, 1)));
-    const VI octaveIndex =
-      hn::Add(hn::Mul(row, hn::Set(di, SpecularTable::OctaveCount)), hn::BitCast(di, octave));
-    const VF factor = hn::GatherIndex(d, this->in.octave, octaveIndex);
+#else
+    // Both ends of the interval in one 64-bit element: half as many gathered elements.
+    const hn::Half<DI> dh;
+    const hn::RepartitionToWide<DI> dw;
+    const hn::Rebind<std::uint64_t, decltype(dw)> du64;
+    const VI pair =
+      hn::Add(hn::Mul(row, hn::Set(di, static_cast<std::int32_t>(this->in.mantissaLength - 1))),
+        hn::BitCast(di, index));
+    const auto* pairs = reinterpret_cast<const std::uint64_t*>(this->in.mantissaPairs);
+    const VF lower =
+      hn::BitCast(d, hn::GatherIndex(du64, pairs, hn::PromoteTo(dw, hn::LowerHalf(dh, pair))));
+    const VF upper =
+      hn::BitCast(d, hn::GatherIndex(du64, pairs, hn::PromoteTo(dw, hn::UpperHalf(dh, pair))));
+    const VF low = hn::ConcatEven(d, upper, lower);
+    const VF high = hn::ConcatOdd(d, upper, lower);
+#endif
+    const VF factor = this->OctaveFactor(d, s, row, hn::BitCast(di, octave));
     return WithEdges(d, s, hn::Mul(hn::MulAdd(weight, hn::Sub(high, low), low), factor));
+  }
+
+  // The octave factor. Within one material (one row) and the top Lanes() octaves, which is
+  // nearly every vector, it comes from a register permute instead of a gather.
+  HWY_INLINE VF OctaveFactor(DF d, VF s, VI row, VI octave) const
+  {
+    const DI di;
+    constexpr int Top = SpecularTable::OctaveCount - 1;
+    const int lanes = static_cast<int>(hn::Lanes(d));
+    // Lanes with s < 0 or NaN are discarded by WithEdges: any octave will do for them.
+    const VI wanted =
+      hn::IfThenElse(hn::RebindMask(di, hn::Ge(s, hn::Zero(d))), octave, hn::Set(di, Top));
+    const std::int32_t firstRow = hn::GetLane(row);
+    if (lanes > 1 && hn::AllTrue(di, hn::Eq(row, hn::Set(di, firstRow))) &&
+        hn::AllTrue(di, hn::Gt(wanted, hn::Set(di, Top - lanes))))
+    {
+      const float* top = this->in.octave +
+                         static_cast<std::size_t>(firstRow) * SpecularTable::OctaveCount +
+                         (Top - lanes + 1);
+      return hn::TableLookupLanes(
+        hn::LoadU(d, top), hn::IndicesFromVec(d, hn::Sub(wanted, hn::Set(di, Top - lanes + 1))));
+    }
+    const VI index = hn::Add(hn::Mul(row, hn::Set(di, SpecularTable::OctaveCount)), wanted);
+    return hn::GatherIndex(d, this->in.octave, index);
   }
 };
 
@@ -187,8 +235,25 @@ void ShadeSpanWith(const SpanInputs& in, std::size_t begin, std::size_t end, con
     const VF normalLengthSquared = Dot(normal, normal);
     const MF shaded = hn::And(hn::And(hn::Lt(depth, one), hn::Ge(depth, zero)),
       hn::And(hn::Gt(normalLengthSquared, zero), IsFiniteLane(d, normalLengthSquared)));
-    const VF inverseLength =
-      hn::IfThenElseZero(shaded, hn::Div(one, hn::Sqrt(normalLengthSquared)));
+    if (hn::AllFalse(d, shaded))
+    {
+      // Background or unusable normals only: the ambient image as it is.
+      for (int c = 0; c < 3; ++c)
+      {
+        const VF result = Saturate(d, ambient[c]);
+        if (count == lanes)
+        {
+          hn::StoreU(result, d, in.out[c] + i);
+        }
+        else
+        {
+          hn::BlendedStore(result, hn::FirstN(d, count), d, in.out[c] + i);
+        }
+      }
+      continue;
+    }
+    const VF inverseLength = hn::IfThenElseZero(
+      shaded, ReciprocalSqrt(d, hn::IfThenElse(shaded, normalLengthSquared, one)));
     const Vec3 unit = Scale(normal, inverseLength);
 
     Vec3 position{ zero, zero, zero };
@@ -260,6 +325,10 @@ void ShadeSpanWith(const SpanInputs& in, std::size_t begin, std::size_t end, con
       }
       const VF cosine = Dot(unit, toLight);
       const MF lit = hn::And(hn::Gt(cosine, zero), hn::Gt(attenuation, zero));
+      if (hn::AllFalse(d, lit))
+      {
+        continue;
+      }
       const VF diffuseWeight = hn::IfThenElseZero(lit, hn::Mul(attenuation, cosine));
       diffuseSum.x = hn::MulAdd(diffuseWeight, hn::Set(d, light.color[0]), diffuseSum.x);
       diffuseSum.y = hn::MulAdd(diffuseWeight, hn::Set(d, light.color[1]), diffuseSum.y);
@@ -277,7 +346,8 @@ void ShadeSpanWith(const SpanInputs& in, std::size_t begin, std::size_t end, con
         const VF halfwayLengthSquared = Dot(halfway, halfway);
         const MF usable = hn::Gt(halfwayLengthSquared, zero);
         s = hn::IfThenElseZero(usable,
-          hn::Div(Dot(unit, halfway), hn::Sqrt(hn::IfThenElse(usable, halfwayLengthSquared, one))));
+          hn::Mul(Dot(unit, halfway),
+            ReciprocalSqrt(d, hn::IfThenElse(usable, halfwayLengthSquared, one))));
       }
       else
       {

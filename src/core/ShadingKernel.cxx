@@ -144,6 +144,7 @@ void ShadingKernel::ShadeRows(FrameBuffer& frame, int rowBegin, int rowEnd, Powe
   if (in.rowCount > 0)
   {
     in.mantissa = table.Mantissa(0);
+    in.mantissaPairs = table.MantissaPairs(0);
     in.octave = table.Octave(0);
     in.exponents = table.Exponents();
   }

@@ -47,6 +47,7 @@ struct SpanInputs
   int height;
   // The table: every row's mantissa samples and octave factors, contiguous.
   const float* mantissa;
+  const float* mantissaPairs;
   const float* octave;
   const float* exponents;
   std::uint32_t mantissaLength;

@@ -44,7 +44,7 @@ SpecularTable::SpecularTable(int resolution)
 
 std::size_t SpecularTable::BytesPerRow() const
 {
-  return sizeof(float) * (static_cast<std::size_t>(this->Resolution_) + 1 + OctaveCount);
+  return sizeof(float) * (3 * static_cast<std::size_t>(this->Resolution_) + 1 + OctaveCount);
 }
 
 float SpecularTable::CanonicalExponent(float n)
@@ -78,9 +78,18 @@ SpecularRow SpecularTable::RowFor(float n)
   this->Exponents_.push_back(canonical);
   this->Mantissas_.resize((row + 1) * mantissaLength);
   this->Octaves_.resize((row + 1) * OctaveCount);
+  const float* mantissa = this->Mantissas_.data() + row * mantissaLength;
   this->BuildRow(canonical,
     this->Mantissas_.data() + row * mantissaLength,
     this->Octaves_.data() + row * OctaveCount);
+  const std::size_t intervals = static_cast<std::size_t>(this->Resolution_);
+  this->Pairs_.resize((row + 1) * 2 * intervals);
+  float* pairs = this->Pairs_.data() + row * 2 * intervals;
+  for (std::size_t i = 0; i < intervals; ++i)
+  {
+    pairs[2 * i] = mantissa[i];
+    pairs[2 * i + 1] = mantissa[i + 1];
+  }
   return static_cast<SpecularRow>(row);
 }
 
@@ -89,6 +98,7 @@ void SpecularTable::Clear()
   this->Exponents_.clear();
   this->Mantissas_.clear();
   this->Octaves_.clear();
+  this->Pairs_.clear();
 }
 
 void SpecularTable::BuildRow(float n, float* mantissa, float* octave) const
@@ -110,6 +120,11 @@ void SpecularTable::BuildRow(float n, float* mantissa, float* octave) const
 const float* SpecularTable::Mantissa(SpecularRow row) const
 {
   return this->Mantissas_.data() + row * (static_cast<std::size_t>(this->Resolution_) + 1);
+}
+
+const float* SpecularTable::MantissaPairs(SpecularRow row) const
+{
+  return this->Pairs_.data() + row * 2 * static_cast<std::size_t>(this->Resolution_);
 }
 
 const float* SpecularTable::Octave(SpecularRow row) const

@@ -34,7 +34,9 @@ using SpecularRow = std::uint16_t;
  * default R = 1024 that is 4.9e-4 = 0.124/255 at n = 128, within the required 0.5/255 for every
  * R >= 512 (tests/SpecularTableTest.cxx checks it densely over s and n).
  *
- * Cost of a row: (R + 1 + OctaveCount) floats = 4 * (R + 192) bytes; 4864 bytes for R = 1024.
+ * Cost of a row: (3 R + 1 + OctaveCount) floats = 4 * (3 R + 192) bytes (the samples, the
+ * same samples as interpolation pairs for vector look-ups, the octave factors); 13056 bytes for
+ * R = 1024.
  *
  * Defined results: s < 0 and NaN give 0; s > 1 gives 1 (s is clamped to 1); n = 0 gives 1 for
  * every s >= 0 (0^0 = 1, as in the limit); n outside [0, 128] is clamped, NaN n is taken as 0.
@@ -77,6 +79,10 @@ public:
   // Mantissa(0) + r * (Resolution() + 1) and Octave(0) + r * OctaveCount.
   const float* Mantissa(SpecularRow row) const;
   const float* Octave(SpecularRow row) const;
+  /// Row r's samples as adjacent pairs (sample i, sample i + 1), i < Resolution(), starting
+  /// at MantissaPairs(0) + 2 * r * Resolution(): one 64-bit load fetches both ends of an
+  /// interpolation interval, which halves a vector look-up's gathered elements.
+  const float* MantissaPairs(SpecularRow row) const;
   const float* Exponents() const { return this->Exponents_.data(); }
   /// Right shift that turns a float's 23 fraction bits into a mantissa sample index.
   int MantissaShift() const { return this->MantissaShift_; }
@@ -92,6 +98,7 @@ private:
   std::vector<float> Exponents_;
   std::vector<float> Mantissas_; // RowCount() x (Resolution_ + 1)
   std::vector<float> Octaves_;   // RowCount() x OctaveCount
+  std::vector<float> Pairs_;     // RowCount() x Resolution_ x 2
 };
 
 } // namespace tableshade

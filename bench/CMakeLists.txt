@@ -1,0 +1,3 @@
+find_package(benchmark REQUIRED)
+add_executable(tableshade_kernel_benchmark KernelBenchmark.cxx)
+target_link_libraries(tableshade_kernel_benchmark PRIVATE TableShade::Core benchmark::benchmark)

@@ -1,0 +1,208 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The shading kernel at 1920x1080: the table against pow-based s^n inside the same vectorised
+// kernel, on one thread and on all, with 1, 4 and 8 lights; and the table's resolution.
+#include "ShadingKernel.h"
+#include "SyntheticScene.h"
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <thread>
+
+namespace
+{
+using tableshade::FrameBuffer;
+using tableshade::Light;
+using tableshade::Plane;
+using tableshade::ShadingKernel;
+using Source = ShadingKernel::PowerSource;
+
+// The sphere scene's lights, completed with directional lights to `count`.
+std::vector<Light> LightsFor(const tableshade::SyntheticScene& scene, int count)
+{
+  std::vector<Light> lights(scene.lights.begin(), scene.lights.begin() + std::min<int>(count, 3));
+  for (int i = static_cast<int>(lights.size()); i < count; ++i)
+  {
+    Light light;
+    const float angle = 0.7f * static_cast<float>(i);
+    light.direction = { std::cos(angle), std::sin(angle), 1.2f };
+    light.color = glm::vec3(0.8f / static_cast<float>(count));
+    lights.push_back(light);
+  }
+  return lights;
+}
+
+struct Frame
+{
+  FrameBuffer buffer;
+  tableshade::SyntheticScene scene;
+  double covered = 0.0;
+
+  Frame(int width, int height, int tableResolution)
+    : buffer(tableResolution)
+  {
+    this->buffer.Resize(width, height);
+    this->scene = tableshade::MakeSphereScene(this->buffer);
+    const float* depth = this->buffer.Data(Plane::Depth);
+    this->covered = static_cast<double>(std::count_if(
+                      depth, depth + this->buffer.PixelCount(), [](float z) { return z < 1.0f; })) /
+                    static_cast<double>(this->buffer.PixelCount());
+  }
+};
+
+// Largest per-channel difference between the outputs of two sources, in 1/255.
+double MaxDifference(Frame& frame, ShadingKernel& kernel, Source a, Source b)
+{
+  tableshade::SerialRunner serial;
+  kernel.Shade(frame.buffer, serial, a);
+  std::vector<float> first;
+  for (Plane p : { Plane::OutputR, Plane::OutputG, Plane::OutputB })
+  {
+    first.insert(
+      first.end(), frame.buffer.Data(p), frame.buffer.Data(p) + frame.buffer.PixelCount());
+  }
+  kernel.Shade(frame.buffer, serial, b);
+  double worst = 0.0;
+  std::size_t k = 0;
+  for (Plane p : { Plane::OutputR, Plane::OutputG, Plane::OutputB })
+  {
+    for (std::size_t i = 0; i < frame.buffer.PixelCount(); ++i, ++k)
+    {
+      worst = std::max(worst, static_cast<double>(std::abs(frame.buffer.Data(p)[i] - first[k])));
+    }
+  }
+  return worst * 255.0;
+}
+
+void ShadeFrame(benchmark::State& state, Source source)
+{
+  const int lights = static_cast<int>(state.range(0));
+  const int threads = static_cast<int>(state.range(1));
+  static Frame frame(1920, 1080, tableshade::SpecularTable::DefaultResolution);
+  ShadingKernel kernel;
+  kernel.Prepare(
+    frame.buffer, LightsFor(frame.scene, lights), tableshade::ShadingSettings{}, frame.scene.view);
+  std::unique_ptr<tableshade::TaskRunner> runner;
+  if (threads == 1)
+  {
+    runner = std::make_unique<tableshade::SerialRunner>();
+  }
+  else
+  {
+    runner = std::make_unique<tableshade::ThreadPool>(threads);
+  }
+  for (auto _ : state)
+  {
+    kernel.Shade(frame.buffer, *runner, source);
+    benchmark::DoNotOptimize(frame.buffer.Data(Plane::OutputR)[0]);
+  }
+  const double pixels = static_cast<double>(frame.buffer.PixelCount());
+  state.counters["Mpixel/s"] =
+    benchmark::Counter(pixels * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["covered%"] = 100.0 * frame.covered;
+  state.counters["threads"] = threads;
+  if (source != Source::Table)
+  {
+    state.counters["maxdiff/255"] = MaxDifference(frame, kernel, Source::Table, source);
+  }
+}
+
+void BM_Table(benchmark::State& state)
+{
+  ShadeFrame(state, Source::Table);
+}
+void BM_StdPow(benchmark::State& state)
+{
+  ShadeFrame(state, Source::StdPow);
+}
+void BM_VectorExpLog(benchmark::State& state)
+{
+  ShadeFrame(state, Source::VectorExpLog);
+}
+
+void LightsAndThreads(benchmark::internal::Benchmark* b)
+{
+  const int all = static_cast<int>(std::max(2u, std::thread::hardware_concurrency()));
+  for (int lights : { 1, 4, 8 })
+  {
+    for (int threads : { 1, 2, all })
+    {
+      if (threads == all && all == 2)
+      {
+        continue;
+      }
+      b->Args({ lights, threads });
+    }
+  }
+  b->ArgNames({ "lights", "threads" })->Unit(benchmark::kMillisecond)->UseRealTime();
+}
+BENCHMARK(BM_Table)->Apply(LightsAndThreads);
+BENCHMARK(BM_StdPow)->Apply(LightsAndThreads);
+BENCHMARK(BM_VectorExpLog)->Apply(LightsAndThreads);
+
+// Scaling: 720p, 1080p, 4K, four lights, one thread.
+void BM_Resolution(benchmark::State& state)
+{
+  Frame frame(static_cast<int>(state.range(0)),
+    static_cast<int>(state.range(1)),
+    tableshade::SpecularTable::DefaultResolution);
+  ShadingKernel kernel;
+  kernel.Prepare(
+    frame.buffer, LightsFor(frame.scene, 4), tableshade::ShadingSettings{}, frame.scene.view);
+  tableshade::SerialRunner serial;
+  for (auto _ : state)
+  {
+    kernel.Shade(frame.buffer, serial);
+  }
+  state.counters["Mpixel/s"] =
+    benchmark::Counter(static_cast<double>(frame.buffer.PixelCount()) * 1e-6,
+      benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_Resolution)
+  ->Args({ 1280, 720 })
+  ->Args({ 1920, 1080 })
+  ->Args({ 3840, 2160 })
+  ->ArgNames({ "width", "height" })
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime();
+
+// Table resolution against speed and the table's error (bound and measured at n = 128).
+void BM_TableResolution(benchmark::State& state)
+{
+  const int resolution = static_cast<int>(state.range(0));
+  Frame frame(1920, 1080, resolution);
+  ShadingKernel kernel;
+  kernel.Prepare(
+    frame.buffer, LightsFor(frame.scene, 4), tableshade::ShadingSettings{}, frame.scene.view);
+  tableshade::SerialRunner serial;
+  for (auto _ : state)
+  {
+    kernel.Shade(frame.buffer, serial);
+  }
+  tableshade::SpecularTable& table = frame.buffer.Table();
+  const auto row = table.RowFor(128.0f);
+  double worst = 0.0;
+  for (int i = 0; i <= 1 << 20; ++i)
+  {
+    const float s = static_cast<float>(i) / static_cast<float>(1 << 20);
+    worst = std::max(
+      worst, std::abs(static_cast<double>(table.Lookup(s, row)) - std::pow(double(s), 128.0)));
+  }
+  state.counters["bound/255"] = table.ErrorBound() * 255.0;
+  state.counters["error128/255"] = worst * 255.0;
+  state.counters["bytes/row"] = static_cast<double>(table.BytesPerRow());
+}
+BENCHMARK(BM_TableResolution)
+  ->Arg(256)
+  ->Arg(512)
+  ->Arg(1024)
+  ->Arg(4096)
+  ->Arg(16384)
+  ->ArgName("resolution")
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime();
+} // namespace
+
+BENCHMARK_MAIN();
