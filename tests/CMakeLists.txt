@@ -3,6 +3,7 @@ include(GoogleTest)
 
 add_executable(tableshade_core_tests
   FrameBufferTest.cxx
+  GBufferPackingTest.cxx
   KernelEdgeCaseTest.cxx
   RandomFrame.cxx
   ShadingKernelTest.cxx

@@ -74,20 +74,26 @@ TEST(PassGBuffer, CapturesAmbientNormalsMaterialAndDepth)
     ++covered;
     const glm::vec3 n(
       frame.Data(Plane::NormalX)[i], frame.Data(Plane::NormalY)[i], frame.Data(Plane::NormalZ)[i]);
-    ASSERT_NEAR(glm::length(n), 1.0f, 1e-3f) << "pixel " << i;
+    // Octahedral normals are not unit length; the kernel divides by |N|.
+    ASSERT_GT(glm::length(n), 0.5f) << "pixel " << i;
     ASSERT_GT(n.z, -1e-3f) << "pixel " << i << ": normals face the viewer";
-    ASSERT_NEAR(frame.Data(Plane::AmbientR)[i], 0.2f * 0.2f, 1e-6f);
-    ASSERT_NEAR(frame.Data(Plane::AmbientB)[i], 0.2f * 0.9f, 1e-6f);
-    ASSERT_NEAR(frame.Data(Plane::DiffuseG)[i], 0.7f * 0.5f, 1e-6f);
+    // Colours travel as 12-bit values (GBufferPacking.h): within half a step.
+    constexpr float step = 0.5f / 4095.0f + 1e-6f;
+    ASSERT_NEAR(frame.Data(Plane::AmbientR)[i], 0.2f * 0.2f, step);
+    ASSERT_NEAR(frame.Data(Plane::AmbientB)[i], 0.2f * 0.9f, step);
+    ASSERT_NEAR(frame.Data(Plane::DiffuseG)[i], 0.7f * 0.5f, step);
     // vtkProperty::SetColor sets the specular colour too.
-    ASSERT_NEAR(frame.Data(Plane::SpecularR)[i], 0.4f * 0.2f, 1e-6f);
+    ASSERT_NEAR(frame.Data(Plane::SpecularR)[i], 0.4f * 0.2f, step);
     ASSERT_EQ(frame.Table().RowExponent(frame.SpecularRows()[i]), 30.0f);
   }
   EXPECT_EQ(covered, scene.pass->GetLastCoveredPixels());
   EXPECT_GT(covered, 96 * 96 / 5);
   // The centre pixel faces the camera.
   const std::size_t centre = 48 * 96 + 48;
-  EXPECT_GT(frame.Data(Plane::NormalZ)[centre], 0.99f);
+  const glm::vec3 middle(frame.Data(Plane::NormalX)[centre],
+    frame.Data(Plane::NormalY)[centre],
+    frame.Data(Plane::NormalZ)[centre]);
+  EXPECT_GT(middle.z / glm::length(middle), 0.99f);
 }
 
 TEST(PassGBuffer, MatchesTheReferenceOnTheCapturedGBuffer)

@@ -26,6 +26,7 @@ install(TARGETS TableShadeCore EXPORT TableShadeTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES
   FrameBuffer.h
+  GBufferPacking.h
   Light.h
   ReferenceShading.h
   ShadingKernel.h

@@ -2,6 +2,7 @@
 #include "vtkTableShadingPass.h"
 
 #include "FrameBuffer.h"
+#include "GBufferPacking.h"
 #include "ShadingKernel.h"
 
 #include "vtkCamera.h"
@@ -47,14 +48,45 @@
 namespace
 {
 // G-buffer colour attachments, in the order the fragment shader writes them.
+// Two RGBA32F texels per pixel, laid out as GBufferPacking.h says.
 enum Attachment : unsigned int
 {
-  AmbientTarget = 0, // rgb: ambient colour, a: opacity
-  NormalTarget,      // xyz: view-space normal
-  DiffuseTarget,     // rgb: diffuse coefficient x colour
-  SpecularTarget,    // rgb: specular coefficient x colour, a: specular power
+  NormalAmbientTarget = 0,
+  MaterialTarget,
   TargetCount
 };
+
+// Writes the G-buffer in the layout of GBufferPacking.h; the two must agree.
+const char* const PackingDeclarations = R"(
+float tablePack(float high, float low)
+{
+  return floor(clamp(high, 0.0, 1.0) * 4095.0 + 0.5) * 4096.0 +
+    floor(clamp(low, 0.0, 1.0) * 4095.0 + 0.5);
+}
+vec2 tableOctahedral(vec3 n)
+{
+  vec2 p = n.xy / max(abs(n.x) + abs(n.y) + abs(n.z), 1e-30);
+  if (n.z < 0.0)
+  {
+    p = (1.0 - abs(p.yx)) * vec2(p.x >= 0.0 ? 1.0 : -1.0, p.y >= 0.0 ? 1.0 : -1.0);
+  }
+  return p;
+}
+)";
+
+const char* const PackLit = R"(
+  gl_FragData[0] = vec4(tableOctahedral(normalVCVSOutput),
+    tablePack(ambientColor.r, ambientColor.g), tablePack(ambientColor.b, diffuseColor.r) + 1.0);
+  gl_FragData[1] = vec4(tablePack(diffuseColor.g, diffuseColor.b),
+    tablePack(specularColor.r, specularColor.g), tablePack(specularColor.b, 0.0), specularPower);
+)";
+
+// Unlit fragments keep VTK's colour as their "ambient" and are marked by a power of -1.
+const char* const PackUnlit = R"(
+  gl_FragData[0] = vec4(0.0, 0.0, tablePack(gl_FragData[0].r, gl_FragData[0].g),
+    tablePack(gl_FragData[0].b, 0.0) + 1.0);
+  gl_FragData[1] = vec4(0.0, 0.0, 0.0, -1.0);
+)";
 
 // Runs the core kernel's tasks through vtkSMPTools, so the application's SMP back end and
 // thread count decide the threading.
@@ -77,6 +109,9 @@ public:
   int ThreadCount() const override { return vtkSMPTools::GetEstimatedNumberOfThreads(); }
 };
 
+// A row index no table reaches: the kernel adds no specular term there.
+constexpr tableshade::SpecularRow NoSpecularRow = 0xFFFF;
+
 double Milliseconds(std::chrono::steady_clock::time_point from,
   std::chrono::steady_clock::time_point to)
 {
@@ -93,12 +128,11 @@ const char* const CompositeShader = R"(
 in vec2 texCoord;
 uniform sampler2D shadedColor;
 uniform sampler2D shadedDepth;
-uniform int keepBackground;
 //VTK::Output::Dec
 void main()
 {
   float depth = texture(shadedDepth, texCoord).r;
-  if (keepBackground == 1 && depth >= 1.0)
+  if (depth >= 1.0)
   {
     discard;
   }
@@ -314,7 +348,7 @@ struct vtkTableShadingPass::Internals
 
   void ReadTargets(vtkTableShadingPass* pass);
   void CollectLights(vtkRenderer* renderer, vtkCamera* camera);
-  void CompositeInto(vtkOpenGLRenderWindow* window, bool keepBackground);
+  void CompositeInto(vtkOpenGLRenderWindow* window);
 };
 
 vtkStandardNewMacro(vtkTableShadingPass);
@@ -429,7 +463,8 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
     state->vtkglClearDepth(1.0);
     state->vtkglDepthMask(GL_TRUE);
     state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    state->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    // Depth alone: pixels the geometry does not cover are never read from the colour targets.
+    state->vtkglClear(GL_DEPTH_BUFFER_BIT);
     // A state naming the G-buffer, so that a delegate's camera pass draws into its origin.
     vtkRenderState gbufferState(renderer);
     gbufferState.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
@@ -486,7 +521,12 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
     state->vtkglViewport(x, y, width, height);
     state->vtkglScissor(x, y, width, height);
     state->vtkglEnable(GL_SCISSOR_TEST);
-    this->Impl->CompositeInto(window, ownSteps);
+    if (!ownSteps && window->GetErase() && renderer->GetErase())
+    {
+      // The delegate cleared the G-buffer, not the window: the background is drawn here.
+      renderer->Clear();
+    }
+    this->Impl->CompositeInto(window);
   }
   const Clock::time_point composited = Clock::now();
   this->StageTimes[2] = Milliseconds(shadeStart, shaded);
@@ -495,6 +535,7 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
 
 void vtkTableShadingPass::Internals::ReadTargets(vtkTableShadingPass* pass)
 {
+  using namespace tableshade::packing;
   using tableshade::Plane;
   const std::size_t pixels = this->Frame.PixelCount();
   float* values = this->ReadBack.data();
@@ -504,43 +545,59 @@ void vtkTableShadingPass::Internals::ReadTargets(vtkTableShadingPass* pass)
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, this->Width, this->Height, GL_RGBA, GL_FLOAT, values);
   };
-  const auto spread = [&](Plane first)
+  float* depth = this->Frame.Data(Plane::Depth);
+  glReadPixels(0, 0, this->Width, this->Height, GL_DEPTH_COMPONENT, GL_FLOAT, depth);
+  float* plane[static_cast<int>(Plane::Count)];
+  for (int p = 0; p < static_cast<int>(Plane::Count); ++p)
   {
-    float* planes[3] = { this->Frame.Data(first),
-      this->Frame.Data(static_cast<Plane>(static_cast<int>(first) + 1)),
-      this->Frame.Data(static_cast<Plane>(static_cast<int>(first) + 2)) };
-    for (std::size_t i = 0; i < pixels; ++i)
-    {
-      planes[0][i] = values[4 * i];
-      planes[1][i] = values[4 * i + 1];
-      planes[2][i] = values[4 * i + 2];
-    }
-  };
-  read(AmbientTarget);
-  spread(Plane::AmbientR);
-  read(NormalTarget);
-  spread(Plane::NormalX);
-  read(DiffuseTarget);
-  spread(Plane::DiffuseR);
-  glReadPixels(
-    0, 0, this->Width, this->Height, GL_DEPTH_COMPONENT, GL_FLOAT, this->Frame.Data(Plane::Depth));
-  const float* depth = this->Frame.Data(Plane::Depth);
-  read(SpecularTarget);
-  spread(Plane::SpecularR);
-  // Specular power to table row; neighbouring pixels nearly always share a material.
-  tableshade::SpecularTable& table = this->Frame.Table();
-  tableshade::SpecularRow* rows = this->Frame.SpecularRows();
-  float lastPower = -1.0f;
-  tableshade::SpecularRow lastRow = 0;
+    plane[p] = this->Frame.Data(static_cast<Plane>(p));
+  }
+  const auto at = [&](Plane p) { return plane[static_cast<int>(p)]; };
+
+  read(NormalAmbientTarget);
   vtkIdType covered = 0;
   for (std::size_t i = 0; i < pixels; ++i)
   {
     if (!(depth[i] < 1.0f))
     {
-      continue; // background: no material, and no row for it
+      continue; // background: the composite leaves it to the renderer
     }
     ++covered;
-    const float power = values[4 * i + 3];
+    const float* texel = values + 4 * i;
+    const glm::vec3 normal = OctahedralDecode({ texel[0], texel[1] });
+    at(Plane::NormalX)[i] = normal.x;
+    at(Plane::NormalY)[i] = normal.y;
+    at(Plane::NormalZ)[i] = normal.z;
+    UnpackUnormPair(texel[2], at(Plane::AmbientR)[i], at(Plane::AmbientG)[i]);
+    UnpackUnormPair(texel[3] - AlphaOffset, at(Plane::AmbientB)[i], at(Plane::DiffuseR)[i]);
+  }
+  pass->LastCoveredPixels = covered;
+
+  read(MaterialTarget);
+  // Specular power to table row; neighbouring pixels nearly always share a material.
+  tableshade::SpecularTable& table = this->Frame.Table();
+  tableshade::SpecularRow* rows = this->Frame.SpecularRows();
+  float lastPower = -1.0f;
+  tableshade::SpecularRow lastRow = 0;
+  float unused = 0.0f;
+  for (std::size_t i = 0; i < pixels; ++i)
+  {
+    if (!(depth[i] < 1.0f))
+    {
+      continue;
+    }
+    const float* texel = values + 4 * i;
+    const float power = texel[3];
+    if (power == UnlitPower)
+    {
+      // Drawn without lighting: VTK's colour stands as it is.
+      at(Plane::NormalX)[i] = at(Plane::NormalY)[i] = at(Plane::NormalZ)[i] = 0.0f;
+      rows[i] = NoSpecularRow;
+      continue;
+    }
+    UnpackUnormPair(texel[0], at(Plane::DiffuseG)[i], at(Plane::DiffuseB)[i]);
+    UnpackUnormPair(texel[1], at(Plane::SpecularR)[i], at(Plane::SpecularG)[i]);
+    UnpackUnormPair(texel[2], at(Plane::SpecularB)[i], unused);
     if (power != lastPower)
     {
       lastPower = power;
@@ -548,7 +605,6 @@ void vtkTableShadingPass::Internals::ReadTargets(vtkTableShadingPass* pass)
     }
     rows[i] = lastRow;
   }
-  pass->LastCoveredPixels = covered;
 }
 
 // The renderer's lights in view coordinates, as vtkOpenGLRenderer hands them to its shaders.
@@ -599,8 +655,7 @@ void vtkTableShadingPass::Internals::CollectLights(vtkRenderer* renderer, vtkCam
   }
 }
 
-void vtkTableShadingPass::Internals::CompositeInto(vtkOpenGLRenderWindow* window,
-  bool keepBackground)
+void vtkTableShadingPass::Internals::CompositeInto(vtkOpenGLRenderWindow* window)
 {
   using tableshade::Plane;
   const std::size_t pixels = this->Frame.PixelCount();
@@ -653,7 +708,6 @@ void vtkTableShadingPass::Internals::CompositeInto(vtkOpenGLRenderWindow* window
   this->Depth->Activate();
   this->Quad->Program->SetUniformi("shadedColor", this->Shaded->GetTextureUnit());
   this->Quad->Program->SetUniformi("shadedDepth", this->Depth->GetTextureUnit());
-  this->Quad->Program->SetUniformi("keepBackground", keepBackground ? 1 : 0);
   this->Quad->Render();
   this->Depth->Deactivate();
   this->Shaded->Deactivate();
@@ -674,10 +728,13 @@ bool vtkTableShadingPass::PreReplaceShaderValues(std::string&,
 {
   if (vtkOpenGLPolyDataMapper::SafeDownCast(mapper) != nullptr)
   {
+    // After the texture step, so that nothing modulates the packed values afterwards.
     vtkShaderProgram::Substitute(fragmentShader,
-      "//VTK::Light::Impl",
-      "//VTK::Light::Impl\n  //VTK::TableShade::Impl\n",
+      "//VTK::TCoord::Impl",
+      "//VTK::TCoord::Impl\n  //VTK::TableShade::Impl\n",
       false);
+    vtkShaderProgram::Substitute(
+      fragmentShader, "//VTK::Light::Dec", "//VTK::Light::Dec\n//VTK::TableShade::Dec\n", false);
   }
   return true;
 }
@@ -700,23 +757,14 @@ bool vtkTableShadingPass::PostReplaceShaderValues(std::string&,
                    fragmentShader.find("ambientColor") != std::string::npos;
   if (lit)
   {
-    vtkShaderProgram::Substitute(fragmentShader,
-      "//VTK::TableShade::Impl",
-      "gl_FragData[0] = vec4(ambientColor, opacity);\n"
-      "  gl_FragData[1] = vec4(normalVCVSOutput, 1.0);\n"
-      "  gl_FragData[2] = vec4(diffuseColor, 1.0);\n"
-      "  gl_FragData[3] = vec4(specularColor, specularPower);\n",
-      false);
+    vtkShaderProgram::Substitute(fragmentShader, "//VTK::TableShade::Impl", PackLit, false);
   }
   else
   {
-    vtkShaderProgram::Substitute(fragmentShader,
-      "//VTK::TableShade::Impl",
-      "gl_FragData[1] = vec4(0.0);\n"
-      "  gl_FragData[2] = vec4(0.0);\n"
-      "  gl_FragData[3] = vec4(0.0);\n",
-      false);
+    vtkShaderProgram::Substitute(fragmentShader, "//VTK::TableShade::Impl", PackUnlit, false);
   }
+  vtkShaderProgram::Substitute(
+    fragmentShader, "//VTK::TableShade::Dec", PackingDeclarations, false);
   return true;
 }
 
