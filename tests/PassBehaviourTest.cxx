@@ -305,3 +305,51 @@ TEST(PassBehaviour, RendersAgainAfterReleasingGraphicsResources)
 }
 
 } // namespace
+
+#include "AllocationCounter.h"
+
+namespace
+{
+// VTK allocates during any frame, and its render-pass hooks (vtkOpenGLRenderPass::PreRender and
+// PostRender rebuild each prop's pass key) more so. What the pass must not do is allocate for
+// its own buffers in steady state: the count per frame is the same over frames and the same
+// at any window size. The counts are printed next to VTK's own.
+TEST(PassBehaviour, SteadyStateAllocationsDoNotGrowWithFramesOrSize)
+{
+  Scene scene;
+  Window w(160, 100);
+  w.window->AddRenderer(scene.renderer);
+  scene.renderer->ResetCamera();
+  const auto perFrame = [&](int frames)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      w.window->Render(); // warm-up: shaders, buffers, table rows
+    }
+    const std::size_t before = tableshade::test::AllocationCount();
+    for (int i = 0; i < frames; ++i)
+    {
+      w.window->Render();
+    }
+    return (tableshade::test::AllocationCount() - before) / frames;
+  };
+  const std::size_t small = perFrame(5);
+  const std::size_t smallLonger = perFrame(20);
+  w.window->SetSize(480, 300);
+  const std::size_t large = perFrame(5);
+  vtkNew<vtkRenderStepsPass> steps;
+  scene.renderer->SetPass(steps);
+  const std::size_t vtkSteps = perFrame(5);
+  scene.renderer->SetPass(nullptr);
+  const std::size_t native = perFrame(5);
+  std::printf("heap allocations per frame: pass %zu (160x100), %zu (20 frames), %zu (480x300); "
+              "vtkRenderStepsPass %zu; no pass %zu\n",
+    small,
+    smallLonger,
+    large,
+    vtkSteps,
+    native);
+  EXPECT_EQ(small, smallLonger);
+  EXPECT_EQ(small, large);
+}
+} // namespace

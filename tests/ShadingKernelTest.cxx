@@ -179,3 +179,28 @@ TEST(ShadingKernel, PowBasedSourcesAgreeWithTheTableWithinItsBound)
   }
 }
 } // namespace
+
+#include "AllocationCounter.h"
+
+namespace
+{
+TEST(ShadingKernel, SteadyStateFramesAllocateNothing)
+{
+  std::mt19937 random(21);
+  tableshade::FrameBuffer frame;
+  frame.Resize(128, 96);
+  const tableshade::test::RandomFrame scene = tableshade::test::MakeRandomFrame(frame, random, 8);
+  tableshade::ShadingKernel kernel;
+  tableshade::ThreadPool pool(2);
+  kernel.Prepare(frame, scene.lights, scene.settings, scene.view);
+  kernel.Shade(frame, pool);
+  const std::size_t before = tableshade::test::AllocationCount();
+  for (int i = 0; i < 10; ++i)
+  {
+    frame.Resize(128, 96);
+    kernel.Prepare(frame, scene.lights, scene.settings, scene.view);
+    kernel.Shade(frame, pool);
+  }
+  EXPECT_EQ(tableshade::test::AllocationCount() - before, 0u);
+}
+} // namespace

@@ -17,11 +17,14 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataNormals.h>
 #include <vtkSTLReader.h>
+#include <vtkSphereSource.h>
 #include <vtkXMLGenericDataObjectReader.h>
 #include <vtkXMLPolyDataReader.h>
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstdlib>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -136,10 +139,32 @@ void CheckFile(const std::string& path)
     throw UsageError("cannot read '" + path + "': the file is empty");
   }
 }
+
+// "sphere:N": a UV sphere of about N triangles (theta resolution twice phi's).
+vtkSmartPointer<vtkPolyData> ProceduralSphere(const std::string& spec)
+{
+  const std::string count = spec.substr(7);
+  char* end = nullptr;
+  const double triangles = std::strtod(count.c_str(), &end);
+  if (count.empty() || *end != '\0' || !(triangles >= 8.0) || triangles > 2.0e7)
+  {
+    throw UsageError("bad mesh '" + spec + "': expected sphere:TRIANGLES, 8..20000000");
+  }
+  const int phi = std::max(3, static_cast<int>(std::lround(0.5 + std::sqrt(triangles / 4.0))));
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetPhiResolution(phi);
+  sphere->SetThetaResolution(2 * phi);
+  sphere->Update();
+  return sphere->GetOutput();
+}
 } // namespace
 
 vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
 {
+  if (path.rfind("sphere:", 0) == 0)
+  {
+    return ProceduralSphere(path);
+  }
   CheckFile(path);
   const std::string extension = Extension(path);
   vtkSmartPointer<vtkAlgorithm> reader = ReaderFor(path, extension);

@@ -213,7 +213,7 @@ void PrintRenderUsage()
     "\n"
     "MESH: .vtp .vtk .ply .stl .obj (or .vtu .vti .vts .vtr, whose surface is taken). A mesh\n"
     "without point normals gets them from vtkPolyDataNormals (point normals, splitting off,\n"
-    "consistent polygon ordering).\n"
+    "consistent polygon ordering). MESH sphere:N is a procedural UV sphere of about N triangles.\n"
     "\n"
     "  -o PATH                  output PNG (default tableshade.png)\n"
     "  --size WxH               window size (default 960x540)\n"
