@@ -1,0 +1,343 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Bad meshes, odd parameters and odd windows through the pass: no crash, finite output in
+// [0, 1] everywhere, and agreement with VTK's own image where the models agree.
+#include "FrameBuffer.h"
+#include "vtkTableShadingPass.h"
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
+#include <vtkLight.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkSphereSource.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <vector>
+
+namespace
+{
+using tableshade::Plane;
+
+constexpr double NaN = std::numeric_limits<double>::quiet_NaN();
+
+vtkSmartPointer<vtkPolyData> Sphere()
+{
+  vtkNew<vtkSphereSource> source;
+  source->SetThetaResolution(32);
+  source->SetPhiResolution(16);
+  source->Update();
+  return source->GetOutput();
+}
+
+std::vector<unsigned char> Grab(vtkRenderWindow* window)
+{
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->ReadFrontBufferOff();
+  grab->SetInputBufferTypeToRGB();
+  grab->ShouldRerenderOff();
+  grab->Update();
+  auto* pixels =
+    vtkUnsignedCharArray::SafeDownCast(grab->GetOutput()->GetPointData()->GetScalars());
+  return { pixels->GetPointer(0), pixels->GetPointer(0) + pixels->GetNumberOfValues() };
+}
+
+struct Rig
+{
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkTableShadingPass> pass;
+  vtkNew<vtkRenderWindow> window;
+  vtkNew<vtkPolyDataMapper> mapper;
+  vtkNew<vtkActor> actor;
+
+  explicit Rig(vtkPolyData* mesh, int width = 96, int height = 72)
+  {
+    this->mapper->SetInputData(mesh);
+    this->actor->SetMapper(this->mapper);
+    this->actor->GetProperty()->SetSpecular(0.5);
+    this->actor->GetProperty()->SetSpecularPower(40.0);
+    this->renderer->AddActor(this->actor);
+    this->renderer->SetBackground(0.1, 0.2, 0.3);
+    this->pass->SetLocalViewer(false);
+    this->renderer->SetPass(this->pass);
+    this->window->SetOffScreenRendering(1);
+    this->window->SetMultiSamples(0);
+    this->window->SetSize(width, height);
+    this->window->AddRenderer(this->renderer);
+    this->renderer->ResetCamera();
+  }
+
+  // Every output value the CPU produced is finite and in [0, 1].
+  void ExpectFiniteOutput() const
+  {
+    const tableshade::FrameBuffer& frame = this->pass->GetFrameBuffer();
+    for (Plane plane : { Plane::OutputR, Plane::OutputG, Plane::OutputB })
+    {
+      for (std::size_t i = 0; i < frame.PixelCount(); ++i)
+      {
+        const float v = frame.Data(plane)[i];
+        ASSERT_TRUE(std::isfinite(v) && v >= 0.0f && v <= 1.0f) << "pixel " << i << ": " << v;
+      }
+    }
+  }
+
+  // The pass's image against VTK's own, within SPEC's tolerance.
+  void ExpectLikeNative()
+  {
+    this->window->Render();
+    this->ExpectFiniteOutput();
+    const std::vector<unsigned char> shaded = Grab(this->window);
+    this->renderer->SetPass(nullptr);
+    this->window->Render();
+    const std::vector<unsigned char> native = Grab(this->window);
+    this->renderer->SetPass(this->pass);
+    long compared = 0;
+    long within = 0;
+    int worst = 0;
+    for (std::size_t i = 0; i + 2 < shaded.size(); i += 3)
+    {
+      int d = 0;
+      for (int c = 0; c < 3; ++c)
+      {
+        d = std::max(d, std::abs(shaded[i + c] - native[i + c]));
+      }
+      worst = std::max(worst, d);
+      within += d <= 1 ? 1 : 0;
+      ++compared;
+    }
+    EXPECT_LE(worst, 2);
+    EXPECT_GE(100.0 * within / std::max(compared, 1L), 99.5);
+  }
+};
+
+TEST(PassRobustness, MeshWithoutNormalsShadesLikeVtk)
+{
+  vtkSmartPointer<vtkPolyData> mesh = Sphere();
+  mesh->GetPointData()->SetNormals(nullptr);
+  Rig rig(mesh);
+  rig.ExpectLikeNative();
+}
+
+TEST(PassRobustness, ZeroLengthAndNaNNormals)
+{
+  vtkSmartPointer<vtkPolyData> mesh = Sphere();
+  vtkDataArray* normals = mesh->GetPointData()->GetNormals();
+  for (vtkIdType i = 0; i < normals->GetNumberOfTuples(); i += 3)
+  {
+    normals->SetTuple3(i, 0.0, 0.0, 0.0);
+    if (i + 1 < normals->GetNumberOfTuples())
+    {
+      normals->SetTuple3(i + 1, NaN, NaN, NaN);
+    }
+  }
+  Rig rig(mesh);
+  rig.window->Render();
+  rig.ExpectFiniteOutput();
+}
+
+TEST(PassRobustness, NaNAndInfinitePointCoordinates)
+{
+  vtkSmartPointer<vtkPolyData> mesh = Sphere();
+  mesh->GetPoints()->SetPoint(5, NaN, 0.0, 0.0);
+  mesh->GetPoints()->SetPoint(9, std::numeric_limits<double>::infinity(), 1.0, 0.0);
+  Rig rig(mesh);
+  rig.renderer->ResetCamera(-1, 1, -1, 1, -1, 1);
+  rig.window->Render();
+  rig.ExpectFiniteOutput();
+}
+
+TEST(PassRobustness, EmptyPolyData)
+{
+  vtkNew<vtkPolyData> empty;
+  Rig rig(empty);
+  rig.window->Render();
+  EXPECT_EQ(rig.pass->GetLastCoveredPixels(), 0);
+  rig.ExpectLikeNative();
+}
+
+TEST(PassRobustness, DegenerateTriangles)
+{
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(0, 0, 0);
+  points->InsertNextPoint(1, 0, 0);
+  points->InsertNextPoint(2, 0, 0); // collinear: zero area
+  points->InsertNextPoint(0, 0, 0); // repeated point
+  vtkNew<vtkCellArray> triangles;
+  const vtkIdType a[3] = { 0, 1, 2 };
+  const vtkIdType b[3] = { 0, 3, 1 };
+  triangles->InsertNextCell(3, a);
+  triangles->InsertNextCell(3, b);
+  vtkNew<vtkPolyData> mesh;
+  mesh->SetPoints(points);
+  mesh->SetPolys(triangles);
+  Rig rig(mesh);
+  rig.window->Render();
+  rig.ExpectFiniteOutput();
+}
+
+TEST(PassRobustness, LinesAndVerticesRenderAsVtkRendersThem)
+{
+  vtkSmartPointer<vtkPolyData> sphere = Sphere();
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkCellArray> vertices;
+  for (vtkIdType i = 0; i + 1 < sphere->GetNumberOfPoints(); i += 2)
+  {
+    const vtkIdType line[2] = { i, i + 1 };
+    lines->InsertNextCell(2, line);
+    vertices->InsertNextCell(1, &i);
+  }
+  vtkNew<vtkPolyData> wires;
+  wires->SetPoints(sphere->GetPoints());
+  wires->SetLines(lines);
+  Rig lineRig(wires);
+  lineRig.ExpectLikeNative();
+  vtkNew<vtkPolyData> dots;
+  dots->SetPoints(sphere->GetPoints());
+  dots->SetVerts(vertices);
+  Rig dotRig(dots);
+  dotRig.actor->GetProperty()->SetPointSize(3);
+  dotRig.ExpectLikeNative();
+}
+
+TEST(PassRobustness, SpecularPowerAndCoefficientsAtTheirLimits)
+{
+  for (const double power : { 0.0, 128.0, 500.0, -3.0 })
+  {
+    for (const double specular : { 0.0, 1.0 })
+    {
+      Rig rig(Sphere());
+      rig.actor->GetProperty()->SetSpecularPower(power); // VTK clamps to [0, 128]
+      rig.actor->GetProperty()->SetSpecular(specular);
+      rig.ExpectLikeNative();
+    }
+  }
+}
+
+TEST(PassRobustness, NoLightsLightsOffAndZeroIntensity)
+{
+  {
+    Rig rig(Sphere());
+    rig.renderer->AutomaticLightCreationOff();
+    rig.renderer->RemoveAllLights();
+    rig.ExpectLikeNative();
+  }
+  {
+    Rig rig(Sphere());
+    rig.renderer->AutomaticLightCreationOff();
+    vtkNew<vtkLight> off;
+    off->SwitchOff();
+    rig.renderer->AddLight(off);
+    rig.ExpectLikeNative();
+  }
+  {
+    Rig rig(Sphere());
+    rig.renderer->AutomaticLightCreationOff();
+    vtkNew<vtkLight> dark;
+    dark->SetLightTypeToHeadlight();
+    dark->SetIntensity(0.0);
+    rig.renderer->AddLight(dark);
+    rig.ExpectLikeNative();
+  }
+}
+
+TEST(PassRobustness, TinyAndZeroSizedWindows)
+{
+  Rig one(Sphere(), 1, 1);
+  one.window->Render();
+  one.ExpectFiniteOutput();
+  Rig zero(Sphere(), 64, 64);
+  zero.window->Render();
+  zero.renderer->SetViewport(0.5, 0.5, 0.5, 0.5); // a viewport of no pixels
+  zero.window->Render();
+  EXPECT_EQ(zero.pass->GetLastCoveredPixels(), 0);
+}
+
+TEST(PassRobustness, ResizingEveryFrame)
+{
+  Rig rig(Sphere());
+  for (int i = 0; i < 12; ++i)
+  {
+    rig.window->SetSize(40 + 17 * i, 30 + 11 * (i % 5));
+    rig.window->Render();
+    rig.ExpectFiniteOutput();
+    ASSERT_EQ(rig.pass->GetFrameBuffer().Width(), 40 + 17 * i);
+  }
+  rig.ExpectLikeNative();
+}
+
+TEST(PassRobustness, PassRemovedAndAddedAgain)
+{
+  Rig rig(Sphere());
+  rig.window->Render();
+  for (int i = 0; i < 3; ++i)
+  {
+    rig.renderer->SetPass(nullptr);
+    rig.window->Render();
+    rig.pass->ReleaseGraphicsResources(rig.window);
+    rig.renderer->SetPass(rig.pass);
+    rig.window->Render();
+  }
+  rig.ExpectLikeNative();
+}
+
+TEST(PassRobustness, ParallelProjectionAndExtremeClippingRanges)
+{
+  Rig rig(Sphere());
+  rig.renderer->GetActiveCamera()->ParallelProjectionOn();
+  rig.renderer->ResetCamera();
+  rig.ExpectLikeNative();
+  rig.renderer->GetActiveCamera()->ParallelProjectionOff();
+  rig.renderer->GetActiveCamera()->SetClippingRange(1e-4, 1e5);
+  rig.ExpectLikeNative();
+}
+
+TEST(PassRobustness, CameraInsideTheMesh)
+{
+  Rig rig(Sphere());
+  rig.renderer->GetActiveCamera()->SetPosition(0.0, 0.0, 0.1);
+  rig.renderer->GetActiveCamera()->SetFocalPoint(0.0, 0.0, -1.0);
+  rig.renderer->ResetCameraClippingRange();
+  rig.window->Render();
+  rig.ExpectFiniteOutput();
+  EXPECT_GT(rig.pass->GetLastCoveredPixels(), 0); // back faces all round
+}
+
+TEST(PassRobustness, MultisamplingAndDepthPeeling)
+{
+  Rig msaa(Sphere());
+  msaa.window->SetMultiSamples(4);
+  msaa.window->Render();
+  msaa.ExpectFiniteOutput();
+
+  Rig peeling(Sphere());
+  vtkNew<vtkSphereSource> glassSource;
+  glassSource->SetCenter(0.2, 0.0, 0.6);
+  glassSource->SetRadius(0.3);
+  vtkNew<vtkPolyDataMapper> glassMapper;
+  glassMapper->SetInputConnection(glassSource->GetOutputPort());
+  vtkNew<vtkActor> glass;
+  glass->SetMapper(glassMapper);
+  glass->GetProperty()->SetOpacity(0.4);
+  peeling.renderer->AddActor(glass);
+  peeling.renderer->SetUseDepthPeeling(true);
+  peeling.renderer->SetMaximumNumberOfPeels(8);
+  peeling.renderer->SetOcclusionRatio(0.0);
+  peeling.ExpectLikeNative();
+}
+
+} // namespace
