@@ -18,6 +18,7 @@ TABLESHADE_PACKAGES=(
   libtheora-dev libgdal-dev liblz4-dev libtiff-dev libopenmpi-dev openmpi-bin libavcodec-dev
   libavformat-dev libswscale-dev libavutil-dev libgl-dev libx11-dev libeigen3-dev
   libglm-dev libhwy-dev libgtest-dev libgmock-dev libbenchmark-dev
+  clang libclang-rt-14-dev gnuplot-nox bc
   xvfb xauth libgl1-mesa-dri imagemagick
 )
 

@@ -76,3 +76,15 @@ if(TARGET tableshade)
   # agreement with the double-precision reference is PassGBuffer.MatchesTheReference...).
   tableshade_image_test(halfway_kit ARGS --lights kit --model halfway --extra-sphere)
 endif()
+
+# libFuzzer over the kernel's inputs (needs clang and its runtime, libclang-rt-14-dev).
+find_program(TABLESHADE_CLANGXX NAMES clang++-14 clang++)
+if(TABLESHADE_CLANGXX)
+  add_test(NAME kernel_fuzzer
+    COMMAND ${CMAKE_COMMAND} -DCLANG=${TABLESHADE_CLANGXX}
+      -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/fuzz -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/fuzz
+      -DSECONDS=60 -P ${CMAKE_CURRENT_SOURCE_DIR}/FuzzCheck.cmake)
+  set_tests_properties(kernel_fuzzer PROPERTIES LABELS "fuzz" TIMEOUT 600)
+else()
+  message(STATUS "TableShade: clang++ not found, the kernel fuzzer test is skipped")
+endif()

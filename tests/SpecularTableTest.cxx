@@ -117,6 +117,9 @@ TEST(SpecularTable, DefinedResultsAtTheEdges)
   EXPECT_EQ(table.Lookup(inf, row40), 1.0f);
   EXPECT_EQ(table.Lookup(1.0f, row40), 1.0f);
   EXPECT_EQ(table.Lookup(0.0f, row40), 0.0f);
+  // Negative zero is zero (found by the kernel fuzzer: its sign bit once indexed octave 256).
+  EXPECT_EQ(table.Lookup(-0.0f, row40), 0.0f);
+  EXPECT_EQ(table.Lookup(-0.0f, row0), 1.0f);
   for (float s : { 0.0f, 1e-40f, 1e-20f, 0.3f, 0.999f, 1.0f })
   {
     EXPECT_EQ(table.Lookup(s, row0), 1.0f) << s;

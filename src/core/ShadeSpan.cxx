@@ -107,7 +107,9 @@ struct TablePower
     const DU du;
     const MF valid = hn::Ge(s, hn::Zero(d));
     const VF clamped = hn::Min(hn::IfThenElseZero(valid, s), hn::Set(d, LargestBelowOne));
-    const auto bits = hn::BitCast(du, hn::Mul(clamped, hn::Set(d, SubnormalLift)));
+    // Without the sign bit: -0.0 passes s >= 0 and would index octave 256.
+    const auto bits = hn::And(
+      hn::BitCast(du, hn::Mul(clamped, hn::Set(d, SubnormalLift))), hn::Set(du, 0x7FFFFFFFu));
     const auto octave = hn::ShiftRight<23>(bits);
     const auto fraction = hn::And(bits, hn::Set(du, 0x7FFFFFu));
     const auto index = hn::ShiftRightSame(fraction, this->in.mantissaShift);

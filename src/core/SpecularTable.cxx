@@ -145,6 +145,7 @@ float SpecularTable::Lookup(float s, SpecularRow row) const
   const float lifted = std::min(s, LargestBelowOne) * SubnormalLift;
   std::uint32_t bits = 0;
   std::memcpy(&bits, &lifted, sizeof bits);
+  bits &= 0x7FFFFFFFu; // -0.0 passes s >= 0; its sign bit must not reach the octave index
   const std::uint32_t octave = bits >> 23;
   const std::uint32_t fraction = bits & 0x7FFFFFu;
   const std::uint32_t index = fraction >> this->MantissaShift_;

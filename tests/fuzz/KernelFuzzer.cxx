@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// libFuzzer over the kernel's inputs: arbitrary floats for every G-buffer plane, the lights,
+// the materials' exponents and the projection. Whatever comes in, every output must be finite
+// and in [0, 1].
+#include "ShadingKernel.h"
+
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+namespace
+{
+// Reads the fuzzer's bytes as floats; zeros once they run out.
+class Floats
+{
+public:
+  Floats(const std::uint8_t* data, std::size_t size)
+    : Data(data)
+    , Size(size)
+  {
+  }
+  float Next()
+  {
+    float value = 0.0f;
+    if (this->Offset + sizeof value <= this->Size)
+    {
+      std::memcpy(&value, this->Data + this->Offset, sizeof value);
+      this->Offset += sizeof value;
+    }
+    return value;
+  }
+  glm::vec3 Next3() { return { this->Next(), this->Next(), this->Next() }; }
+
+private:
+  const std::uint8_t* Data;
+  std::size_t Size;
+  std::size_t Offset = 0;
+};
+} // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+{
+  using tableshade::Plane;
+  Floats in(data, size);
+  tableshade::FrameBuffer frame(64);
+  frame.Resize(5, 3);
+  const float exponents[3] = { in.Next(), in.Next(), in.Next() };
+  for (float n : exponents)
+  {
+    frame.Table().RowFor(n);
+  }
+  for (std::size_t i = 0; i < frame.PixelCount(); ++i)
+  {
+    for (int p = 0; p < static_cast<int>(Plane::OutputR); ++p)
+    {
+      frame.Data(static_cast<Plane>(p))[i] = in.Next();
+    }
+    const float row = in.Next();
+    frame.SpecularRows()[i] = static_cast<tableshade::SpecularRow>(
+      std::isfinite(row) ? std::fmod(std::fabs(row), 5.0f) : 0.0f);
+  }
+  std::vector<tableshade::Light> lights(3);
+  for (tableshade::Light& light : lights)
+  {
+    light.positional = in.Next() > 0.0f;
+    light.color = in.Next3();
+    light.direction = in.Next3();
+    light.position = in.Next3();
+    light.attenuation = in.Next3();
+    light.coneAngle = in.Next();
+    light.spotExponent = in.Next();
+  }
+  tableshade::ShadingSettings settings;
+  settings.model =
+    in.Next() > 0.0f ? tableshade::SpecularModel::Reflection : tableshade::SpecularModel::Halfway;
+  settings.localViewer = in.Next() > 0.0f;
+  tableshade::ViewProjection view;
+  view.parallel = in.Next() > 0.0f;
+  for (int c = 0; c < 4; ++c)
+  {
+    for (int r = 0; r < 4; ++r)
+    {
+      view.projection[c][r] = in.Next();
+    }
+  }
+  tableshade::ShadingKernel kernel;
+  kernel.Prepare(frame, lights, settings, view);
+  kernel.ShadeRows(frame, 0, frame.Height());
+  for (Plane plane : { Plane::OutputR, Plane::OutputG, Plane::OutputB })
+  {
+    for (std::size_t i = 0; i < frame.PixelCount(); ++i)
+    {
+      const float v = frame.Data(plane)[i];
+      if (!(std::isfinite(v) && v >= 0.0f && v <= 1.0f))
+      {
+        std::abort();
+      }
+    }
+  }
+  return 0;
+}
