@@ -45,6 +45,10 @@ if(TABLESHADE_BUILD_VTK)
   message(STATUS "TableShade: VTK ${VTK_VERSION} from ${VTK_DIR}")
   add_subdirectory(src/vtk)
   add_subdirectory(src/cli)
+  if(TABLESHADE_HAVE_PARAVIEW)
+    # The ParaView plugin: a render view around the same pass (TableShade::Rendering).
+    add_subdirectory(plugin)
+  endif()
 endif()
 
 if(TABLESHADE_BUILD_TESTING)

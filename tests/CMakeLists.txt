@@ -77,6 +77,11 @@ if(TARGET tableshade)
   tableshade_image_test(halfway_kit ARGS --lights kit --model halfway --extra-sphere)
 endif()
 
+# The ParaView plugin, through pvbatch, pvpython, pvserver and mpiexec.
+if(TARGET TableShading AND TARGET tableshade)
+  add_subdirectory(paraview)
+endif()
+
 # libFuzzer over the kernel's inputs (needs clang and its runtime, libclang-rt-14-dev).
 find_program(TABLESHADE_CLANGXX NAMES clang++-14 clang++)
 if(TABLESHADE_CLANGXX)
@@ -87,4 +92,13 @@ if(TABLESHADE_CLANGXX)
   set_tests_properties(kernel_fuzzer PROPERTIES LABELS "fuzz" TIMEOUT 600)
 else()
   message(STATUS "TableShade: clang++ not found, the kernel fuzzer test is skipped")
+endif()
+
+# 2,000 frames with AddressSanitizer and LeakSanitizer, OpenGL errors checked after each stage.
+if(TARGET TableShadeRendering)
+  add_test(NAME long_run_sanitized
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/longrun
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/longrun -DVTK_DIR=${VTK_DIR} -DFRAMES=2000
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/LongRunCheck.cmake)
+  set_tests_properties(long_run_sanitized PROPERTIES LABELS "sanitize" TIMEOUT 900)
 endif()

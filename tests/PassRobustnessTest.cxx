@@ -131,6 +131,16 @@ TEST(PassRobustness, MeshWithoutNormalsShadesLikeVtk)
   mesh->GetPointData()->SetNormals(nullptr);
   Rig rig(mesh);
   rig.ExpectLikeNative();
+  // ... and table-shaded, with VTK's per-fragment (faceted) normals, not passed through.
+  rig.window->Render();
+  const tableshade::FrameBuffer& frame = rig.pass->GetFrameBuffer();
+  long withNormal = 0;
+  for (std::size_t i = 0; i < frame.PixelCount(); ++i)
+  {
+    const bool covered = frame.Data(Plane::Depth)[i] < 1.0f;
+    withNormal += covered && frame.Data(Plane::NormalZ)[i] != 0.0f ? 1 : 0;
+  }
+  EXPECT_EQ(withNormal, rig.pass->GetLastCoveredPixels());
 }
 
 TEST(PassRobustness, ZeroLengthAndNaNNormals)

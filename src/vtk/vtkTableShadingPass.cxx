@@ -388,6 +388,19 @@ void vtkTableShadingPass::PrintSelf(ostream& os, vtkIndent indent)
      << this->StageTimes[3] << "\n";
 }
 
+void vtkTableShadingPass::CheckGLError(const char* stage)
+{
+#ifdef TABLESHADE_CHECK_GL_ERRORS
+  // Only in builds that ask for it: glGetError synchronises with the driver.
+  for (GLenum error = glGetError(); error != GL_NO_ERROR; error = glGetError())
+  {
+    vtkErrorMacro("OpenGL error 0x" << std::hex << error << std::dec << " after " << stage);
+  }
+#else
+  (void)stage;
+#endif
+}
+
 void vtkTableShadingPass::Render(const vtkRenderState* s)
 {
   vtkOpenGLClearErrorMacro();
@@ -475,10 +488,12 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
     this->NumberOfRenderedProps += geometry->GetNumberOfRenderedProps();
     this->PostRender(&gbufferState);
     glFinish();
+    this->CheckGLError("drawing the G-buffer");
     const Clock::time_point drawn = Clock::now();
 
     // 2. Read-back into the CPU frame buffer.
     this->Impl->ReadTargets(this);
+    this->CheckGLError("reading the G-buffer back");
     const Clock::time_point read = Clock::now();
     this->StageTimes[0] = Milliseconds(start, drawn);
     this->StageTimes[1] = Milliseconds(drawn, read);
@@ -528,6 +543,7 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
     }
     this->Impl->CompositeInto(window);
   }
+  this->CheckGLError("compositing");
   const Clock::time_point composited = Clock::now();
   this->StageTimes[2] = Milliseconds(shadeStart, shaded);
   this->StageTimes[3] = Milliseconds(shaded, composited);

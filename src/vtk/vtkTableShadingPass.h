@@ -164,6 +164,8 @@ private:
   vtkTableShadingPass(const vtkTableShadingPass&) = delete;
   void operator=(const vtkTableShadingPass&) = delete;
 
+  void CheckGLError(const char* stage);
+
   struct Internals;
   std::unique_ptr<Internals> Impl;
 };

@@ -1,0 +1,29 @@
+# The long run, built on its own with AddressSanitizer/LeakSanitizer and OpenGL error checks,
+# from the same sources as the project (tests/LongRunCheck.cmake drives it).
+cmake_minimum_required(VERSION 3.16)
+project(TableShadeLongRun LANGUAGES C CXX)
+set(CMAKE_CXX_STANDARD 17)
+find_package(glm REQUIRED)
+find_package(hwy REQUIRED)
+find_package(VTK REQUIRED COMPONENTS CommonCore FiltersSources RenderingCore RenderingOpenGL2 glew)
+find_package(OpenGL REQUIRED)
+set(src ${CMAKE_CURRENT_SOURCE_DIR}/../../src)
+add_compile_options(-fsanitize=address -fno-omit-frame-pointer -g)
+add_link_options(-fsanitize=address)
+add_library(core STATIC ${src}/core/FrameBuffer.cxx ${src}/core/ShadeSpan.cxx
+  ${src}/core/ShadingKernel.cxx ${src}/core/SpecularTable.cxx ${src}/core/TaskRunner.cxx)
+target_include_directories(core PUBLIC ${src}/core)
+target_compile_definitions(core PRIVATE HWY_COMPILE_ONLY_STATIC=1)
+target_link_libraries(core PUBLIC glm::glm PRIVATE hwy::hwy)
+include(GenerateExportHeader)
+add_library(rendering STATIC ${src}/vtk/vtkTableShadingPass.cxx)
+generate_export_header(rendering BASE_NAME VTKTABLESHADERENDERING
+  EXPORT_FILE_NAME vtkTableShadeRenderingModule.h)
+target_include_directories(rendering PUBLIC ${src}/vtk ${CMAKE_CURRENT_BINARY_DIR})
+target_compile_definitions(rendering PRIVATE TABLESHADE_CHECK_GL_ERRORS
+  VTKTABLESHADERENDERING_STATIC_DEFINE)
+target_link_libraries(rendering PUBLIC core VTK::RenderingOpenGL2 VTK::RenderingCore VTK::glew OpenGL::GL)
+add_executable(long_run LongRun.cxx)
+target_compile_definitions(long_run PRIVATE VTKTABLESHADERENDERING_STATIC_DEFINE)
+target_link_libraries(long_run PRIVATE rendering VTK::FiltersSources)
+vtk_module_autoinit(TARGETS long_run MODULES VTK::RenderingOpenGL2)
