@@ -53,3 +53,16 @@ execute_process(COMMAND "${TABLESHADE}" diff "${baselines}/headlight.png" "${bas
 if(NOT result EQUAL 1)
   message(FATAL_ERROR "diff of two different scenes should exit 1, got ${result}")
 endif()
+# Truncated binary PLY and STL files: the header promises more than the file holds.
+file(WRITE "${WORK_DIR}/truncated.ply" "ply\nformat binary_little_endian 1.0\nelement vertex 1000\nproperty float x\nproperty float y\nproperty float z\nelement face 500\nproperty list uchar int vertex_indices\nend_header\nabcdefgh")
+string(REPEAT "x" 80 header)
+file(WRITE "${WORK_DIR}/truncated.stl" "${header}")
+file(APPEND "${WORK_DIR}/truncated.stl" "\xe8\x03\x00\x00 only a few bytes of triangles")
+foreach(bad truncated.ply truncated.stl)
+  execute_process(COMMAND "${TABLESHADE}" render "${WORK_DIR}/${bad}" -o "${WORK_DIR}/bad.png"
+    RESULT_VARIABLE result ERROR_VARIABLE error OUTPUT_QUIET)
+  string(STRIP "${error}" error)
+  if(NOT result OR EXISTS "${WORK_DIR}/bad.png" OR NOT error MATCHES "^tableshade: [^\n]*$")
+    message(FATAL_ERROR "'${bad}' should fail with one line: exit ${result}, '${error}'")
+  endif()
+endforeach()

@@ -351,3 +351,98 @@ TEST(PassRobustness, MultisamplingAndDepthPeeling)
 }
 
 } // namespace
+
+#include <vtkRegularPolygonSource.h>
+#include <vtkStripper.h>
+#include <vtkTriangleFilter.h>
+
+#include <fstream>
+#include <unistd.h>
+
+namespace
+{
+TEST(PassRobustness, PolygonsWithManyVerticesAndTriangleStrips)
+{
+  vtkNew<vtkRegularPolygonSource> polygon;
+  polygon->SetNumberOfSides(500); // one cell, 500 vertices
+  polygon->SetNormal(0.3, 0.2, 1.0);
+  polygon->Update();
+  Rig many(polygon->GetOutput());
+  many.ExpectLikeNative();
+  EXPECT_GT(many.pass->GetLastCoveredPixels(), 0);
+
+  vtkNew<vtkSphereSource> sphere;
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(sphere->GetOutputPort());
+  vtkNew<vtkStripper> stripper;
+  stripper->SetInputConnection(triangles->GetOutputPort());
+  stripper->Update();
+  ASSERT_GT(stripper->GetOutput()->GetNumberOfStrips(), 0);
+  Rig strips(stripper->GetOutput());
+  strips.ExpectLikeNative();
+}
+
+TEST(PassRobustness, HundredsOfActorsWithDistinctMaterials)
+{
+  Rig rig(Sphere(), 160, 120);
+  rig.renderer->RemoveAllViewProps();
+  std::vector<vtkSmartPointer<vtkActor>> actors;
+  for (int i = 0; i < 300; ++i)
+  {
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    vtkNew<vtkPolyDataMapper> mapper;
+    vtkNew<vtkSphereSource> source;
+    source->SetCenter(i % 20, i / 20, 0.0);
+    source->SetRadius(0.45);
+    mapper->SetInputConnection(source->GetOutputPort());
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor((i % 7) / 7.0, (i % 11) / 11.0, (i % 13) / 13.0);
+    actor->GetProperty()->SetSpecular(0.7);
+    actor->GetProperty()->SetSpecularPower(0.4 * i + 0.25); // 300 distinct powers
+    rig.renderer->AddActor(actor);
+    actors.push_back(actor);
+  }
+  rig.renderer->ResetCamera();
+  rig.ExpectLikeNative();
+  // One table row per distinct power that reached a pixel, no more.
+  EXPECT_LE(rig.pass->GetFrameBuffer().Table().RowCount(), 300u);
+  EXPECT_GT(rig.pass->GetFrameBuffer().Table().RowCount(), 100u);
+}
+
+TEST(PassRobustness, MillionsOfCellsInOneActor)
+{
+  vtkNew<vtkSphereSource> source;
+  source->SetThetaResolution(1420);
+  source->SetPhiResolution(710); // about 2 million triangles
+  source->Update();
+  ASSERT_GT(source->GetOutput()->GetNumberOfCells(), 2000000);
+  Rig rig(source->GetOutput(), 200, 150);
+  rig.ExpectLikeNative();
+}
+
+long ResidentMiB()
+{
+  std::ifstream statm("/proc/self/statm");
+  long pages = 0;
+  long resident = 0;
+  statm >> pages >> resident;
+  return resident * sysconf(_SC_PAGESIZE) / (1024 * 1024);
+}
+
+// 7680x4320 is 33.2 Mpixel: the CPU frame buffer is 66 bytes a pixel, the read-back buffer 16,
+// the composite buffer 4, so the pass needs about 2.9 GB; the whole process must stay under
+// 6 GB (the GPU targets live in Mesa's memory here: 40 more bytes a pixel).
+TEST(PassRobustness, EightKWindowWithinStatedMemory)
+{
+  Rig rig(Sphere(), 7680, 4320);
+  rig.window->Render();
+  rig.ExpectFiniteOutput();
+  EXPECT_EQ(rig.pass->GetFrameBuffer().Width(), 7680);
+  const long resident = ResidentMiB();
+  std::printf("7680x4320: resident %ld MiB, covered %lld pixels\n",
+    resident,
+    static_cast<long long>(rig.pass->GetLastCoveredPixels()));
+  EXPECT_LT(resident, 6 * 1024);
+  EXPECT_GT(rig.pass->GetLastCoveredPixels(), 7680L * 4320L / 10);
+}
+} // namespace

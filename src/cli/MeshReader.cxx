@@ -25,8 +25,11 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <vector>
 
 namespace tableshade::cli
 {
@@ -140,6 +143,182 @@ void CheckFile(const std::string& path)
   }
 }
 
+int PlyScalarBytes(const std::string& type)
+{
+  if (type == "char" || type == "uchar" || type == "int8" || type == "uint8")
+  {
+    return 1;
+  }
+  if (type == "short" || type == "ushort" || type == "int16" || type == "uint16")
+  {
+    return 2;
+  }
+  if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" ||
+      type == "float32")
+  {
+    return 4;
+  }
+  if (type == "double" || type == "float64")
+  {
+    return 8;
+  }
+  return 0;
+}
+
+// VTK's PLY reader reads past the end of a truncated binary file (it crashed here), so binary
+// PLY files are walked element by element first: every element and list must fit in the file.
+void CheckBinaryPly(const std::string& path)
+{
+  std::ifstream file(path, std::ios::binary);
+  std::string line;
+  std::getline(file, line);
+  if (line.rfind("ply", 0) != 0)
+  {
+    throw UsageError("cannot read '" + path + "': not a PLY file (no 'ply' header)");
+  }
+  struct Property
+  {
+    int bytes;     // fixed size, or the list's count size
+    int itemBytes; // list items; 0 for a scalar
+  };
+  struct Element
+  {
+    unsigned long long count;
+    std::vector<Property> properties;
+  };
+  std::vector<Element> elements;
+  bool binary = false;
+  bool bigEndian = false;
+  while (std::getline(file, line))
+  {
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    if (keyword == "format")
+    {
+      std::string format;
+      words >> format;
+      binary = format != "ascii";
+      bigEndian = format == "binary_big_endian";
+    }
+    else if (keyword == "element")
+    {
+      std::string name;
+      Element element{ 0, {} };
+      words >> name >> element.count;
+      elements.push_back(element);
+    }
+    else if (keyword == "property" && !elements.empty())
+    {
+      std::string type;
+      words >> type;
+      if (type == "list")
+      {
+        std::string countType;
+        std::string itemType;
+        words >> countType >> itemType;
+        elements.back().properties.push_back(
+          { PlyScalarBytes(countType), PlyScalarBytes(itemType) });
+      }
+      else
+      {
+        elements.back().properties.push_back({ PlyScalarBytes(type), 0 });
+      }
+      if (elements.back().properties.back().bytes == 0)
+      {
+        throw UsageError("cannot read '" + path + "': unknown PLY property type in '" + line + "'");
+      }
+    }
+    else if (keyword == "end_header")
+    {
+      break;
+    }
+  }
+  if (!file)
+  {
+    throw UsageError("cannot read '" + path + "': the PLY header has no end_header");
+  }
+  if (!binary)
+  {
+    return;
+  }
+  const auto readCount = [&](int bytes) -> unsigned long long
+  {
+    unsigned char raw[8] = {};
+    if (!file.read(reinterpret_cast<char*>(raw), bytes))
+    {
+      return ~0ull;
+    }
+    unsigned long long value = 0;
+    for (int i = 0; i < bytes; ++i)
+    {
+      const int shift = bigEndian ? 8 * (bytes - 1 - i) : 8 * i;
+      value |= static_cast<unsigned long long>(raw[i]) << shift;
+    }
+    return value;
+  };
+  for (const Element& element : elements)
+  {
+    for (unsigned long long e = 0; e < element.count; ++e)
+    {
+      for (const Property& property : element.properties)
+      {
+        std::streamoff skip = property.bytes;
+        if (property.itemBytes > 0)
+        {
+          const unsigned long long count = readCount(property.bytes);
+          if (count == ~0ull || count > (1ull << 32))
+          {
+            throw UsageError("cannot read '" + path + "': truncated or corrupt binary PLY");
+          }
+          skip = static_cast<std::streamoff>(
+            count * static_cast<unsigned long long>(property.itemBytes));
+        }
+        if (skip > 0 && !file.seekg(skip, std::ios::cur))
+        {
+          throw UsageError("cannot read '" + path + "': truncated or corrupt binary PLY");
+        }
+        if (file.peek() == std::char_traits<char>::eof() &&
+            !(e + 1 == element.count && &property == &element.properties.back() &&
+              &element == &elements.back()))
+        {
+          throw UsageError("cannot read '" + path + "': truncated binary PLY");
+        }
+      }
+    }
+    file.clear();
+  }
+}
+
+// A binary STL is an 80-byte header, a triangle count and 50 bytes per triangle.
+void CheckBinaryStl(const std::string& path)
+{
+  std::ifstream file(path, std::ios::binary | std::ios::ate);
+  const auto size = static_cast<unsigned long long>(file.tellg());
+  file.seekg(0);
+  std::string start(5, '\0');
+  file.read(&start[0], 5);
+  if (start == "solid" && size >= 84)
+  {
+    // An ASCII STL, or a binary one whose header starts with "solid": VTK's test decides.
+    file.seekg(80);
+  }
+  else if (size < 84)
+  {
+    throw UsageError("cannot read '" + path + "': too short for an STL file");
+  }
+  file.seekg(80);
+  unsigned char raw[4] = {};
+  file.read(reinterpret_cast<char*>(raw), 4);
+  const unsigned long long triangles =
+    raw[0] | raw[1] << 8 | raw[2] << 16 | static_cast<unsigned long long>(raw[3]) << 24;
+  if (start != "solid" && size < 84 + 50 * triangles)
+  {
+    throw UsageError("cannot read '" + path + "': truncated binary STL (" +
+                     std::to_string(triangles) + " triangles announced)");
+  }
+}
+
 // "sphere:N": a UV sphere of about N triangles (theta resolution twice phi's).
 vtkSmartPointer<vtkPolyData> ProceduralSphere(const std::string& spec)
 {
@@ -172,6 +351,14 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
   {
     throw UsageError("cannot read '" + path + "': unknown extension '" + extension +
                      "' (expected .vtp .vtk .ply .stl .obj .vtu .vti .vts .vtr)");
+  }
+  if (extension == ".ply")
+  {
+    CheckBinaryPly(path);
+  }
+  else if (extension == ".stl")
+  {
+    CheckBinaryStl(path);
   }
   ErrorCatcher errors;
   errors.Watch(reader);
