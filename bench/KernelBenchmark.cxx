@@ -10,6 +10,7 @@
 #include <cmath>
 #include <memory>
 #include <thread>
+#include <vector>
 
 namespace
 {
@@ -125,14 +126,15 @@ void BM_VectorExpLog(benchmark::State& state)
 void LightsAndThreads(benchmark::internal::Benchmark* b)
 {
   const int all = static_cast<int>(std::max(2u, std::thread::hardware_concurrency()));
+  std::vector<int> threadCounts = { 1, 2 };
+  if (all > 2)
+  {
+    threadCounts.push_back(all);
+  }
   for (int lights : { 1, 4, 8 })
   {
-    for (int threads : { 1, 2, all })
+    for (int threads : threadCounts)
     {
-      if (threads == all && all == 2)
-      {
-        continue;
-      }
       b->Args({ lights, threads });
     }
   }

@@ -26,6 +26,7 @@
 #include "vtkOpenGLState.h"
 #include "vtkOrderIndependentTranslucentPass.h"
 #include "vtkOverlayPass.h"
+#include "vtkProp.h"
 #include "vtkRenderPassCollection.h"
 #include "vtkRenderState.h"
 #include "vtkSMPTools.h"
@@ -190,6 +191,18 @@ public:
 
   void Render(const vtkRenderState* s) override
   {
+    // As vtkRenderer does: the translucent passes do full-screen work even with nothing to
+    // draw, so they run only when a prop has translucent geometry.
+    bool translucent = false;
+    for (int i = 0; i < s->GetPropArrayCount() && !translucent; ++i)
+    {
+      translucent = s->GetPropArray()[i]->HasTranslucentPolygonalGeometry() != 0;
+    }
+    this->NumberOfRenderedProps = 0;
+    if (!translucent)
+    {
+      return;
+    }
     vtkRenderer* renderer = s->GetRenderer();
     vtkRenderPass* chosen = this->OrderIndependent;
     if (renderer->GetUseDepthPeeling())
