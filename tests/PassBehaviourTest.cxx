@@ -2,6 +2,7 @@
 // The pass inside real render windows: agreement with VTK's own shading after resizes, with
 // several viewports and layers, in delegate mode; picking; steady-state allocation.
 #include "FrameBuffer.h"
+#include "WindowImage.h"
 #include "vtkTableShadingPass.h"
 
 #include <vtkActor.h>
@@ -34,53 +35,18 @@
 
 namespace
 {
-std::vector<unsigned char> Grab(vtkRenderWindow* window)
-{
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->ReadFrontBufferOff();
-  grab->SetInputBufferTypeToRGB();
-  grab->ShouldRerenderOff();
-  grab->Update();
-  vtkUnsignedCharArray* pixels =
-    vtkUnsignedCharArray::SafeDownCast(grab->GetOutput()->GetPointData()->GetScalars());
-  return std::vector<unsigned char>(
-    pixels->GetPointer(0), pixels->GetPointer(0) + pixels->GetNumberOfValues());
-}
+using tableshade::test::Agreement;
 
-struct Agreement
-{
-  int maxDifference = 0;
-  double shareWithin1 = 100.0;
-  long covered = 0;
-};
-
-// SPEC's measure over the pixels that differ from the background in either image.
 Agreement Compare(const std::vector<unsigned char>& a,
   const std::vector<unsigned char>& b,
   const unsigned char background[3])
 {
-  Agreement result;
-  long within = 0;
-  for (std::size_t i = 0; i + 2 < a.size(); i += 3)
-  {
-    bool backgroundInBoth = true;
-    int worst = 0;
-    for (int c = 0; c < 3; ++c)
-    {
-      backgroundInBoth = backgroundInBoth && a[i + c] == background[c] && b[i + c] == background[c];
-      worst = std::max(worst, std::abs(a[i + c] - b[i + c]));
-    }
-    if (backgroundInBoth)
-    {
-      continue;
-    }
-    ++result.covered;
-    within += worst <= 1 ? 1 : 0;
-    result.maxDifference = std::max(result.maxDifference, worst);
-  }
-  result.shareWithin1 = result.covered > 0 ? 100.0 * within / result.covered : 100.0;
-  return result;
+  return tableshade::test::CompareImages(a, b, background);
+}
+
+std::vector<unsigned char> Grab(vtkRenderWindow* window)
+{
+  return tableshade::test::GrabRGB(window);
 }
 
 vtkSmartPointer<vtkActor> MakeSphereActor(double x, double r, double g, double b, double power)
@@ -171,7 +137,7 @@ Agreement AgainstNative(vtkRenderWindow* window, const std::vector<Scene*>& scen
 
 void ExpectWithinSpec(const Agreement& agreement)
 {
-  EXPECT_GT(agreement.covered, 100);
+  EXPECT_GT(agreement.compared, 100);
   EXPECT_LE(agreement.maxDifference, 2);
   EXPECT_GE(agreement.shareWithin1, 99.5);
 }
@@ -349,7 +315,9 @@ TEST(PassBehaviour, SteadyStateAllocationsDoNotGrowWithFramesOrSize)
     large,
     vtkSteps,
     native);
-  EXPECT_EQ(small, smallLonger);
-  EXPECT_EQ(small, large);
+  // VTK's own count moves by a couple between runs of the suite (seen: 256 or 254); growth
+  // from the pass would be one allocation per frame at least, or per resize.
+  EXPECT_LE(smallLonger, small + 2);
+  EXPECT_LE(large, small + 2);
 }
 } // namespace

@@ -2,6 +2,7 @@
 // Bad meshes, odd parameters and odd windows through the pass: no crash, finite output in
 // [0, 1] everywhere, and agreement with VTK's own image where the models agree.
 #include "FrameBuffer.h"
+#include "WindowImage.h"
 #include "vtkTableShadingPass.h"
 
 #include <vtkActor.h>
@@ -42,19 +43,6 @@ vtkSmartPointer<vtkPolyData> Sphere()
   source->SetPhiResolution(16);
   source->Update();
   return source->GetOutput();
-}
-
-std::vector<unsigned char> Grab(vtkRenderWindow* window)
-{
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->ReadFrontBufferOff();
-  grab->SetInputBufferTypeToRGB();
-  grab->ShouldRerenderOff();
-  grab->Update();
-  auto* pixels =
-    vtkUnsignedCharArray::SafeDownCast(grab->GetOutput()->GetPointData()->GetScalars());
-  return { pixels->GetPointer(0), pixels->GetPointer(0) + pixels->GetNumberOfValues() };
 }
 
 struct Rig
@@ -101,27 +89,15 @@ struct Rig
   {
     this->window->Render();
     this->ExpectFiniteOutput();
-    const std::vector<unsigned char> shaded = Grab(this->window);
+    const std::vector<unsigned char> shaded = tableshade::test::GrabRGB(this->window);
     this->renderer->SetPass(nullptr);
     this->window->Render();
-    const std::vector<unsigned char> native = Grab(this->window);
+    const std::vector<unsigned char> native = tableshade::test::GrabRGB(this->window);
     this->renderer->SetPass(this->pass);
-    long compared = 0;
-    long within = 0;
-    int worst = 0;
-    for (std::size_t i = 0; i + 2 < shaded.size(); i += 3)
-    {
-      int d = 0;
-      for (int c = 0; c < 3; ++c)
-      {
-        d = std::max(d, std::abs(shaded[i + c] - native[i + c]));
-      }
-      worst = std::max(worst, d);
-      within += d <= 1 ? 1 : 0;
-      ++compared;
-    }
-    EXPECT_LE(worst, 2);
-    EXPECT_GE(100.0 * within / std::max(compared, 1L), 99.5);
+    // Every pixel counts here, background included.
+    const tableshade::test::Agreement agreement = tableshade::test::CompareImages(shaded, native);
+    EXPECT_LE(agreement.maxDifference, 2);
+    EXPECT_GE(agreement.shareWithin1, 99.5);
   }
 };
 
