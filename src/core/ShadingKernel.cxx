@@ -40,6 +40,8 @@ struct ShadeTask
   const ShadingKernel* kernel;
   FrameBuffer* frame;
   ShadingKernel::PowerSource power;
+  int rowBegin;
+  int rowEnd;
 };
 
 detail::PowerSource ToDetail(ShadingKernel::PowerSource power)
@@ -171,14 +173,30 @@ void ShadingKernel::ShadeRows(FrameBuffer& frame, int rowBegin, int rowEnd, Powe
 
 void ShadingKernel::Shade(FrameBuffer& frame, TaskRunner& runner, PowerSource power) const
 {
-  ShadeTask task{ this, &frame, power };
-  const int taskCount = (frame.Height() + RowsPerTask - 1) / RowsPerTask;
+  this->Shade(frame, runner, 0, frame.Height(), power);
+}
+
+void ShadingKernel::Shade(FrameBuffer& frame,
+  TaskRunner& runner,
+  int rowBegin,
+  int rowEnd,
+  PowerSource power) const
+{
+  rowBegin = std::max(rowBegin, 0);
+  rowEnd = std::min(rowEnd, frame.Height());
+  if (rowBegin >= rowEnd)
+  {
+    return;
+  }
+  ShadeTask task{ this, &frame, power, rowBegin, rowEnd };
+  const int taskCount = (rowEnd - rowBegin + RowsPerTask - 1) / RowsPerTask;
   runner.Run(
     taskCount,
     [](void* context, int index)
     {
       const auto* t = static_cast<const ShadeTask*>(context);
-      t->kernel->ShadeRows(*t->frame, index * RowsPerTask, (index + 1) * RowsPerTask, t->power);
+      const int first = t->rowBegin + index * RowsPerTask;
+      t->kernel->ShadeRows(*t->frame, first, std::min(first + RowsPerTask, t->rowEnd), t->power);
     },
     &task);
 }

@@ -68,6 +68,12 @@ public:
     PowerSource power = PowerSource::Table) const;
   /// Shades the whole frame, RowsPerTask rows per task.
   void Shade(FrameBuffer& frame, TaskRunner& runner, PowerSource power = PowerSource::Table) const;
+  /// Shades rows [rowBegin, rowEnd), RowsPerTask rows per task.
+  void Shade(FrameBuffer& frame,
+    TaskRunner& runner,
+    int rowBegin,
+    int rowEnd,
+    PowerSource power = PowerSource::Table) const;
 
   /// Lights that survived preparation (switched-off and degenerate lights are dropped).
   std::size_t ActiveLightCount() const { return this->Lights_.size(); }

@@ -41,6 +41,7 @@
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -362,6 +363,11 @@ struct vtkTableShadingPass::Internals
   void ReadTargets(vtkTableShadingPass* pass);
   void CollectLights(vtkRenderer* renderer, vtkCamera* camera);
   void CompositeInto(vtkOpenGLRenderWindow* window);
+
+  // Rows [CoveredBegin, CoveredEnd) of the viewport hold all its covered pixels: only they are
+  // read back, shaded, uploaded and composited.
+  int CoveredBegin = 0;
+  int CoveredEnd = 0;
 };
 
 vtkStandardNewMacro(vtkTableShadingPass);
@@ -538,7 +544,8 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
   }
   view.parallel = camera->GetParallelProjection() != 0;
   this->Impl->Kernel.Prepare(this->Impl->Frame, this->Impl->Lights, settings, view);
-  this->Impl->Kernel.Shade(this->Impl->Frame, this->Impl->Runner);
+  this->Impl->Kernel.Shade(
+    this->Impl->Frame, this->Impl->Runner, this->Impl->CoveredBegin, this->Impl->CoveredEnd);
   const Clock::time_point shaded = Clock::now();
 
   // 4. Composite colour and depth into the window.
@@ -554,7 +561,12 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
       // The delegate cleared the G-buffer, not the window: the background is drawn here.
       renderer->Clear();
     }
-    this->Impl->CompositeInto(window);
+    if (this->Impl->CoveredEnd > this->Impl->CoveredBegin)
+    {
+      state->vtkglScissor(
+        x, y + this->Impl->CoveredBegin, width, this->Impl->CoveredEnd - this->Impl->CoveredBegin);
+      this->Impl->CompositeInto(window);
+    }
   }
   this->CheckGLError("compositing");
   const Clock::time_point composited = Clock::now();
@@ -566,16 +578,38 @@ void vtkTableShadingPass::Internals::ReadTargets(vtkTableShadingPass* pass)
 {
   using namespace tableshade::packing;
   using tableshade::Plane;
-  const std::size_t pixels = this->Frame.PixelCount();
   float* values = this->ReadBack.data();
-  const auto read = [&](unsigned int target)
-  {
-    this->GBuffer->ActivateReadBuffer(target);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, this->Width, this->Height, GL_RGBA, GL_FLOAT, values);
-  };
   float* depth = this->Frame.Data(Plane::Depth);
   glReadPixels(0, 0, this->Width, this->Height, GL_DEPTH_COMPONENT, GL_FLOAT, depth);
+  const auto rowCovered = [&](int row)
+  {
+    const float* first = depth + static_cast<std::size_t>(row) * this->Width;
+    return std::any_of(first, first + this->Width, [](float z) { return z < 1.0f; });
+  };
+  int begin = 0;
+  while (begin < this->Height && !rowCovered(begin))
+  {
+    ++begin;
+  }
+  int end = this->Height;
+  while (end > begin && !rowCovered(end - 1))
+  {
+    --end;
+  }
+  this->CoveredBegin = begin;
+  this->CoveredEnd = end;
+  const std::size_t firstPixel = static_cast<std::size_t>(begin) * this->Width;
+  const std::size_t endPixel = static_cast<std::size_t>(end) * this->Width;
+  const auto read = [&](unsigned int target)
+  {
+    if (begin == end)
+    {
+      return;
+    }
+    this->GBuffer->ActivateReadBuffer(target);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, begin, this->Width, end - begin, GL_RGBA, GL_FLOAT, values + 4 * firstPixel);
+  };
   float* plane[static_cast<int>(Plane::Count)];
   for (int p = 0; p < static_cast<int>(Plane::Count); ++p)
   {
@@ -585,7 +619,7 @@ void vtkTableShadingPass::Internals::ReadTargets(vtkTableShadingPass* pass)
 
   read(NormalAmbientTarget);
   vtkIdType covered = 0;
-  for (std::size_t i = 0; i < pixels; ++i)
+  for (std::size_t i = firstPixel; i < endPixel; ++i)
   {
     if (!(depth[i] < 1.0f))
     {
@@ -609,7 +643,7 @@ void vtkTableShadingPass::Internals::ReadTargets(vtkTableShadingPass* pass)
   float lastPower = -1.0f;
   tableshade::SpecularRow lastRow = 0;
   float unused = 0.0f;
-  for (std::size_t i = 0; i < pixels; ++i)
+  for (std::size_t i = firstPixel; i < endPixel; ++i)
   {
     if (!(depth[i] < 1.0f))
     {
@@ -687,12 +721,13 @@ void vtkTableShadingPass::Internals::CollectLights(vtkRenderer* renderer, vtkCam
 void vtkTableShadingPass::Internals::CompositeInto(vtkOpenGLRenderWindow* window)
 {
   using tableshade::Plane;
-  const std::size_t pixels = this->Frame.PixelCount();
+  const std::size_t firstPixel = static_cast<std::size_t>(this->CoveredBegin) * this->Width;
+  const std::size_t endPixel = static_cast<std::size_t>(this->CoveredEnd) * this->Width;
   const float* out[3] = { this->Frame.Data(Plane::OutputR),
     this->Frame.Data(Plane::OutputG),
     this->Frame.Data(Plane::OutputB) };
   unsigned char* rgba = this->Composite.data();
-  for (std::size_t i = 0; i < pixels; ++i)
+  for (std::size_t i = firstPixel; i < endPixel; ++i)
   {
     for (int c = 0; c < 3; ++c)
     {
@@ -703,8 +738,15 @@ void vtkTableShadingPass::Internals::CompositeInto(vtkOpenGLRenderWindow* window
   }
   this->Shaded->Bind();
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexSubImage2D(
-    GL_TEXTURE_2D, 0, 0, 0, this->Width, this->Height, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+  glTexSubImage2D(GL_TEXTURE_2D,
+    0,
+    0,
+    this->CoveredBegin,
+    this->Width,
+    this->CoveredEnd - this->CoveredBegin,
+    GL_RGBA,
+    GL_UNSIGNED_BYTE,
+    rgba + 4 * firstPixel);
 
   if (this->Quad == nullptr)
   {
