@@ -40,7 +40,7 @@ if(TABLESHADE_BUILD_VTK)
   if(NOT TABLESHADE_HAVE_PARAVIEW)
     find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonMath
       FiltersCore FiltersGeometry FiltersSources IOGeometry IOImage IOLegacy IOPLY IOXML
-      RenderingCore RenderingOpenGL2 RenderingLOD InteractionStyle glew)
+      RenderingCore RenderingOpenGL2 glew)
   endif()
   message(STATUS "TableShade: VTK ${VTK_VERSION} from ${VTK_DIR}")
   add_subdirectory(src/vtk)
