@@ -117,20 +117,18 @@ struct TablePower
     const VF weight =
       hn::Mul(hn::ConvertTo(d, hn::BitCast(di, hn::And(fraction, hn::Set(du, remainderMask)))),
         hn::Set(d, 1.0f / static_cast<float>(remainderMask + 1u)));
-#if HWY_TARGET == HWY_SCALAR
-    const VI first =
-      hn::Add(hn::Mul(row, hn::Set(di, static_cast<std::int32_t>(this->in.mantissaLength))),
+    // Both ends of the interval sit side by side: one 64-bit element holds them.
+    const VI pair =
+      hn::Add(hn::Mul(row, hn::Set(di, static_cast<std::int32_t>(this->in.intervals))),
         hn::BitCast(di, index));
-    const VF low = hn::GatherIndex(d, this->in.mantissa, first);
-    const VF high = hn::GatherIndex(d, this->in.mantissa, hn::Add(first, hn::Set(di, 1)));
+#if HWY_TARGET == HWY_SCALAR
+    const VI first = hn::Add(pair, pair);
+    const VF low = hn::GatherIndex(d, this->in.mantissaPairs, first);
+    const VF high = hn::GatherIndex(d, this->in.mantissaPairs, hn::Add(first, hn::Set(di, 1)));
 #else
-    // Both ends of the interval in one 64-bit element: half as many gathered elements.
     const hn::Half<DI> dh;
     const hn::RepartitionToWide<DI> dw;
     const hn::Rebind<std::uint64_t, decltype(dw)> du64;
-    const VI pair =
-      hn::Add(hn::Mul(row, hn::Set(di, static_cast<std::int32_t>(this->in.mantissaLength - 1))),
-        hn::BitCast(di, index));
     const auto* pairs = reinterpret_cast<const std::uint64_t*>(this->in.mantissaPairs);
     const VF lower =
       hn::BitCast(d, hn::GatherIndex(du64, pairs, hn::PromoteTo(dw, hn::LowerHalf(dh, pair))));

@@ -145,12 +145,11 @@ void ShadingKernel::ShadeRows(FrameBuffer& frame, int rowBegin, int rowEnd, Powe
   in.rowCount = static_cast<std::uint32_t>(table.RowCount());
   if (in.rowCount > 0)
   {
-    in.mantissa = table.Mantissa(0);
     in.mantissaPairs = table.MantissaPairs(0);
     in.octave = table.Octave(0);
     in.exponents = table.Exponents();
   }
-  in.mantissaLength = static_cast<std::uint32_t>(table.Resolution()) + 1u;
+  in.intervals = static_cast<std::uint32_t>(table.Resolution());
   in.mantissaShift = table.MantissaShift();
   in.lights = this->Lights_.data();
   in.lightCount = static_cast<int>(this->Lights_.size());

@@ -45,12 +45,11 @@ struct SpanInputs
   float* out[3];
   int width;
   int height;
-  // The table: every row's mantissa samples and octave factors, contiguous.
-  const float* mantissa;
+  // The table: every row's interpolation pairs and octave factors, contiguous.
   const float* mantissaPairs;
   const float* octave;
   const float* exponents;
-  std::uint32_t mantissaLength;
+  std::uint32_t intervals; // per row: Resolution()
   int mantissaShift;
   std::uint32_t rowCount;
   const PreparedLight* lights;

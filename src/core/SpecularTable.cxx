@@ -44,7 +44,7 @@ SpecularTable::SpecularTable(int resolution)
 
 std::size_t SpecularTable::BytesPerRow() const
 {
-  return sizeof(float) * (3 * static_cast<std::size_t>(this->Resolution_) + 1 + OctaveCount);
+  return sizeof(float) * (2 * static_cast<std::size_t>(this->Resolution_) + OctaveCount);
 }
 
 float SpecularTable::CanonicalExponent(float n)
@@ -74,40 +74,37 @@ SpecularRow SpecularTable::RowFor(float n)
   }
   const float canonical = CanonicalExponent(n);
   const std::size_t row = this->Exponents_.size();
-  const std::size_t mantissaLength = static_cast<std::size_t>(this->Resolution_) + 1;
+  const std::size_t pairFloats = 2 * static_cast<std::size_t>(this->Resolution_);
   this->Exponents_.push_back(canonical);
-  this->Mantissas_.resize((row + 1) * mantissaLength);
+  this->Pairs_.resize((row + 1) * pairFloats);
   this->Octaves_.resize((row + 1) * OctaveCount);
-  const float* mantissa = this->Mantissas_.data() + row * mantissaLength;
-  this->BuildRow(canonical,
-    this->Mantissas_.data() + row * mantissaLength,
-    this->Octaves_.data() + row * OctaveCount);
-  const std::size_t intervals = static_cast<std::size_t>(this->Resolution_);
-  this->Pairs_.resize((row + 1) * 2 * intervals);
-  float* pairs = this->Pairs_.data() + row * 2 * intervals;
-  for (std::size_t i = 0; i < intervals; ++i)
-  {
-    pairs[2 * i] = mantissa[i];
-    pairs[2 * i + 1] = mantissa[i + 1];
-  }
+  this->BuildRow(
+    canonical, this->Pairs_.data() + row * pairFloats, this->Octaves_.data() + row * OctaveCount);
   return static_cast<SpecularRow>(row);
 }
 
 void SpecularTable::Clear()
 {
   this->Exponents_.clear();
-  this->Mantissas_.clear();
   this->Octaves_.clear();
   this->Pairs_.clear();
 }
 
-void SpecularTable::BuildRow(float n, float* mantissa, float* octave) const
+void SpecularTable::BuildRow(float n, float* pairs, float* octave) const
 {
   const double exponent = n;
-  for (int i = 0; i <= this->Resolution_; ++i)
+  const auto sample = [&](int i)
   {
-    const double halfX = 0.5 * (1.0 + static_cast<double>(i) / this->Resolution_);
-    mantissa[i] = static_cast<float>(std::pow(halfX, exponent));
+    return static_cast<float>(
+      std::pow(0.5 * (1.0 + static_cast<double>(i) / this->Resolution_), exponent));
+  };
+  float low = sample(0);
+  for (int i = 0; i < this->Resolution_; ++i)
+  {
+    const float high = sample(i + 1);
+    pairs[2 * i] = low;
+    pairs[2 * i + 1] = high;
+    low = high;
   }
   // Field 0 is s == 0 exactly (every subnormal was lifted to a normal float).
   octave[0] = n == 0.0f ? 1.0f : 0.0f;
@@ -115,11 +112,6 @@ void SpecularTable::BuildRow(float n, float* mantissa, float* octave) const
   {
     octave[e] = static_cast<float>(std::exp2(static_cast<double>(e - TopOctave) * exponent));
   }
-}
-
-const float* SpecularTable::Mantissa(SpecularRow row) const
-{
-  return this->Mantissas_.data() + row * (static_cast<std::size_t>(this->Resolution_) + 1);
 }
 
 const float* SpecularTable::MantissaPairs(SpecularRow row) const
@@ -152,8 +144,8 @@ float SpecularTable::Lookup(float s, SpecularRow row) const
   const std::uint32_t remainderMask = (1u << this->MantissaShift_) - 1u;
   const float weight =
     static_cast<float>(fraction & remainderMask) * (1.0f / static_cast<float>(remainderMask + 1u));
-  const float* mantissa = this->Mantissa(row);
-  const float value = mantissa[index] + weight * (mantissa[index + 1] - mantissa[index]);
+  const float* pair = this->MantissaPairs(row) + 2 * static_cast<std::size_t>(index);
+  const float value = pair[0] + weight * (pair[1] - pair[0]);
   return value * this->Octave(row)[octave];
 }
 

@@ -21,9 +21,11 @@ using SpecularRow = std::uint16_t;
  *
  * Layout of a row. s in (0, 1) is split exactly, from its float bits, into an octave e and a
  * mantissa x in [1, 2): s = (x / 2) * 2^-k. Then s^n = (x / 2)^n * 2^(-k n). A row stores both
- * factors: `Mantissa()` holds (x / 2)^n at Resolution() + 1 uniformly spaced x (interpolated
- * linearly), `Octave()` holds 2^(-k n) for every octave a float in [0, 1] can have, subnormals
- * included (s is scaled by 2^64 before splitting, which makes every subnormal a normal float).
+ * factors: `MantissaPairs()` holds (x / 2)^n at Resolution() + 1 uniformly spaced x, as the two
+ * ends of each of the Resolution() intervals (interpolated linearly; one 64-bit load fetches
+ * both ends, which is what vector look-ups gather), `Octave()` holds 2^(-k n) for every octave
+ * a float in [0, 1] can have, subnormals included (s is scaled by 2^64 before splitting, which
+ * makes every subnormal a normal float).
  * This keeps the relative spacing of samples constant, which is what both ends of VTK's range
  * need: n = 128 is steep near s = 1, n = 0.5 is steep near s = 0, and a uniform grid in s would
  * need about 16k samples per row to bound the error of both.
@@ -34,9 +36,7 @@ using SpecularRow = std::uint16_t;
  * default R = 1024 that is 4.9e-4 = 0.124/255 at n = 128, within the required 0.5/255 for every
  * R >= 512 (tests/SpecularTableTest.cxx checks it densely over s and n).
  *
- * Cost of a row: (3 R + 1 + OctaveCount) floats = 4 * (3 R + 192) bytes (the samples, the
- * same samples as interpolation pairs for vector look-ups, the octave factors); 13056 bytes for
- * R = 1024.
+ * Cost of a row: (2 R + OctaveCount) floats = 4 * (2 R + 191) bytes; 8956 bytes for R = 1024.
  *
  * Defined results: s < 0 and NaN give 0; s > 1 gives 1 (s is clamped to 1); n = 0 gives 1 for
  * every s >= 0 (0^0 = 1, as in the limit); n outside [0, 128] is clamped, NaN n is taken as 0.
@@ -75,14 +75,10 @@ public:
   /// s^n looked up in `row`, with the defined results above.
   float Lookup(float s, SpecularRow row) const;
 
-  // Raw rows, for vectorised look-ups; rows are contiguous, so row r's samples start at
-  // Mantissa(0) + r * (Resolution() + 1) and Octave(0) + r * OctaveCount.
-  const float* Mantissa(SpecularRow row) const;
-  const float* Octave(SpecularRow row) const;
-  /// Row r's samples as adjacent pairs (sample i, sample i + 1), i < Resolution(), starting
-  /// at MantissaPairs(0) + 2 * r * Resolution(): one 64-bit load fetches both ends of an
-  /// interpolation interval, which halves a vector look-up's gathered elements.
+  // Raw rows, for vectorised look-ups; rows are contiguous, so row r's pairs start at
+  // MantissaPairs(0) + 2 * r * Resolution() and its octave factors at Octave(0) + r * OctaveCount.
   const float* MantissaPairs(SpecularRow row) const;
+  const float* Octave(SpecularRow row) const;
   const float* Exponents() const { return this->Exponents_.data(); }
   /// Right shift that turns a float's 23 fraction bits into a mantissa sample index.
   int MantissaShift() const { return this->MantissaShift_; }
@@ -91,14 +87,13 @@ public:
   double ErrorBound() const;
 
 private:
-  void BuildRow(float n, float* mantissa, float* octave) const;
+  void BuildRow(float n, float* pairs, float* octave) const;
 
   int Resolution_;
   int MantissaShift_; // 23 - log2(Resolution_)
   std::vector<float> Exponents_;
-  std::vector<float> Mantissas_; // RowCount() x (Resolution_ + 1)
-  std::vector<float> Octaves_;   // RowCount() x OctaveCount
-  std::vector<float> Pairs_;     // RowCount() x Resolution_ x 2
+  std::vector<float> Octaves_; // RowCount() x OctaveCount
+  std::vector<float> Pairs_;   // RowCount() x Resolution_ x 2: (sample i, sample i + 1)
 };
 
 } // namespace tableshade
