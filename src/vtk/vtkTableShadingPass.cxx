@@ -40,6 +40,7 @@
 
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
+#include <glm/matrix.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -118,6 +119,20 @@ double Milliseconds(std::chrono::steady_clock::time_point from,
   std::chrono::steady_clock::time_point to)
 {
   return std::chrono::duration<double, std::milli>(to - from).count();
+}
+
+// The matrix VTK stores row-major, in glm's column-major form (the same matrix).
+glm::mat4 ToGlm(vtkMatrix4x4* m)
+{
+  glm::mat4 result(1.0f);
+  for (int row = 0; row < 4; ++row)
+  {
+    for (int column = 0; column < 4; ++column)
+    {
+      result[column][row] = static_cast<float>(m->GetElement(row, column));
+    }
+  }
+  return result;
 }
 
 glm::vec3 ToVec3(const double v[3])
@@ -277,23 +292,14 @@ struct vtkTableShadingPass::Internals
       delete this->Quad;
       this->Quad = nullptr;
     }
-    for (auto& target : this->Targets)
+    static_assert(TargetCount == 2, "every G-buffer target is released below");
+    for (auto* texture : { &this->Targets[0], &this->Targets[1], &this->Depth, &this->Shaded })
     {
-      if (target)
+      if (*texture)
       {
-        target->ReleaseGraphicsResources(w);
+        (*texture)->ReleaseGraphicsResources(w);
       }
-      target = nullptr;
-    }
-    if (this->Depth)
-    {
-      this->Depth->ReleaseGraphicsResources(w);
-      this->Depth = nullptr;
-    }
-    if (this->Shaded)
-    {
-      this->Shaded->ReleaseGraphicsResources(w);
-      this->Shaded = nullptr;
+      *texture = nullptr;
     }
     if (this->GBuffer)
     {
@@ -534,14 +540,8 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
   vtkMatrix4x4* worldToDisplay = nullptr;
   vtkOpenGLCamera::SafeDownCast(camera)->GetKeyMatrices(
     renderer, worldToView, normalMatrix, viewToDisplay, worldToDisplay);
-  // The key matrices are stored transposed for OpenGL, which is glm's column-major order.
-  for (int column = 0; column < 4; ++column)
-  {
-    for (int row = 0; row < 4; ++row)
-    {
-      view.projection[column][row] = static_cast<float>(viewToDisplay->GetElement(column, row));
-    }
-  }
+  // The key matrices (the very ones the mappers used) are stored transposed for OpenGL.
+  view.projection = glm::transpose(ToGlm(viewToDisplay));
   view.parallel = camera->GetParallelProjection() != 0;
   this->Impl->Kernel.Prepare(this->Impl->Frame, this->Impl->Lights, settings, view);
   this->Impl->Kernel.Shade(
@@ -674,15 +674,7 @@ void vtkTableShadingPass::Internals::ReadTargets(vtkTableShadingPass* pass)
 void vtkTableShadingPass::Internals::CollectLights(vtkRenderer* renderer, vtkCamera* camera)
 {
   this->Lights.clear();
-  vtkMatrix4x4* view = camera->GetModelViewTransformMatrix();
-  glm::mat4 worldToView(1.0f);
-  for (int row = 0; row < 4; ++row)
-  {
-    for (int column = 0; column < 4; ++column)
-    {
-      worldToView[column][row] = static_cast<float>(view->GetElement(row, column));
-    }
-  }
+  const glm::mat4 worldToView = ToGlm(camera->GetModelViewTransformMatrix());
   const glm::mat3 rotation(worldToView);
   vtkLightCollection* lights = renderer->GetLights();
   vtkCollectionSimpleIterator it;
