@@ -16,7 +16,6 @@ namespace
 {
 using tableshade::FrameBuffer;
 using tableshade::Light;
-using tableshade::Plane;
 using tableshade::ShadingKernel;
 using Source = ShadingKernel::PowerSource;
 
@@ -46,32 +45,34 @@ struct Frame
   {
     this->buffer.Resize(width, height);
     this->scene = tableshade::MakeSphereScene(this->buffer);
-    const float* depth = this->buffer.Data(Plane::Depth);
-    this->covered = static_cast<double>(std::count_if(
-                      depth, depth + this->buffer.PixelCount(), [](float z) { return z < 1.0f; })) /
-                    static_cast<double>(this->buffer.PixelCount());
+    std::size_t covered = 0;
+    for (int y = 0; y < height; ++y)
+    {
+      for (int x = 0; x < width; ++x)
+      {
+        covered += this->buffer.Pixel(x, y).covered ? 1 : 0;
+      }
+    }
+    this->covered = static_cast<double>(covered) / static_cast<double>(this->buffer.PixelCount());
   }
 };
 
-// Largest per-channel difference between the outputs of two sources, in 1/255.
+// Largest per-channel difference between two sources' colours before rounding, in 1/255.
 double MaxDifference(Frame& frame, ShadingKernel& kernel, Source a, Source b)
 {
   tableshade::SerialRunner serial;
-  kernel.Shade(frame.buffer, serial, a);
-  std::vector<float> first;
-  for (Plane p : { Plane::OutputR, Plane::OutputG, Plane::OutputB })
-  {
-    first.insert(
-      first.end(), frame.buffer.Data(p), frame.buffer.Data(p) + frame.buffer.PixelCount());
-  }
-  kernel.Shade(frame.buffer, serial, b);
+  tableshade::LinearImage first;
+  tableshade::LinearImage second;
+  first.Resize(frame.buffer.Width(), frame.buffer.Height());
+  second.Resize(frame.buffer.Width(), frame.buffer.Height());
+  kernel.Shade(frame.buffer, serial, a, &first);
+  kernel.Shade(frame.buffer, serial, b, &second);
   double worst = 0.0;
-  std::size_t k = 0;
-  for (Plane p : { Plane::OutputR, Plane::OutputG, Plane::OutputB })
+  for (int c = 0; c < 3; ++c)
   {
-    for (std::size_t i = 0; i < frame.buffer.PixelCount(); ++i, ++k)
+    for (std::size_t i = 0; i < frame.buffer.PixelCount(); ++i)
     {
-      worst = std::max(worst, static_cast<double>(std::abs(frame.buffer.Data(p)[i] - first[k])));
+      worst = std::max(worst, static_cast<double>(std::abs(first.Data(c)[i] - second.Data(c)[i])));
     }
   }
   return worst * 255.0;
@@ -97,13 +98,14 @@ void ShadeFrame(benchmark::State& state, Source source)
   for (auto _ : state)
   {
     kernel.Shade(frame.buffer, *runner, source);
-    benchmark::DoNotOptimize(frame.buffer.Data(Plane::OutputR)[0]);
+    benchmark::DoNotOptimize(frame.buffer.Output()[0]);
   }
   const double pixels = static_cast<double>(frame.buffer.PixelCount());
   state.counters["Mpixel/s"] =
     benchmark::Counter(pixels * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["covered%"] = 100.0 * frame.covered;
   state.counters["threads"] = threads;
+  state.counters["bytes/pixel"] = static_cast<double>(FrameBuffer::BytesPerPixel);
   if (source != Source::Table)
   {
     state.counters["maxdiff/255"] = MaxDifference(frame, kernel, Source::Table, source);

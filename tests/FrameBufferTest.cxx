@@ -6,20 +6,20 @@
 namespace
 {
 using tableshade::FrameBuffer;
-using tableshade::Plane;
+using tableshade::GBufferPixel;
 
 TEST(FrameBuffer, ResizingToTheSameSizeAllocatesNothing)
 {
   FrameBuffer frame;
   frame.Resize(640, 480);
   EXPECT_EQ(frame.AllocationCount(), 1u);
-  const float* depth = frame.Data(Plane::Depth);
+  const std::uint32_t* depth = frame.Depth();
   for (int i = 0; i < 10; ++i)
   {
     frame.Resize(640, 480);
   }
   EXPECT_EQ(frame.AllocationCount(), 1u);
-  EXPECT_EQ(frame.Data(Plane::Depth), depth);
+  EXPECT_EQ(frame.Depth(), depth);
 }
 
 TEST(FrameBuffer, ResizingReallocatesOnce)
@@ -29,20 +29,41 @@ TEST(FrameBuffer, ResizingReallocatesOnce)
   frame.Resize(800, 600);
   EXPECT_EQ(frame.AllocationCount(), 2u);
   EXPECT_EQ(frame.PixelCount(), 800u * 600u);
-  // Same pixel count, other shape: the planes' stride changes, so this is a new size too.
+  // Same pixel count, other shape: a new size too (rows change length).
   frame.Resize(600, 800);
   EXPECT_EQ(frame.AllocationCount(), 3u);
 }
 
-TEST(FrameBuffer, PlanesDoNotOverlap)
+TEST(FrameBuffer, TwentyEightBytesAPixel)
+{
+  // The two G-buffer texels as the GPU packs them, and the RGBA8 output.
+  EXPECT_EQ(FrameBuffer::BytesPerPixel, 28u);
+}
+
+TEST(FrameBuffer, PixelsRoundTripThroughThePacking)
 {
   FrameBuffer frame;
-  frame.Resize(33, 7);
-  for (int p = 0; p + 1 < static_cast<int>(Plane::Count); ++p)
-  {
-    EXPECT_GE(frame.Data(static_cast<Plane>(p + 1)) - frame.Data(static_cast<Plane>(p)),
-      static_cast<std::ptrdiff_t>(frame.PixelCount()));
-  }
+  frame.Resize(5, 4);
+  frame.ClearInputs();
+  GBufferPixel pixel;
+  pixel.covered = true;
+  pixel.lit = true;
+  pixel.depth = 0.25f;
+  pixel.normal = { 0.0f, 0.0f, -3.0f };
+  pixel.ambient = { 0.1f, 0.2f, 0.3f };
+  pixel.diffuse = { 0.4f, 0.5f, 0.6f };
+  pixel.specular = { 0.7f, 0.8f, 0.9f };
+  pixel.row = 17;
+  frame.SetPixel(4, 3, pixel);
+  const GBufferPixel back = frame.Pixel(4, 3);
+  EXPECT_TRUE(back.covered);
+  EXPECT_TRUE(back.lit);
+  EXPECT_EQ(back.row, 17);
+  EXPECT_NEAR(back.depth, 0.25f, 1e-7f);
+  EXPECT_NEAR(back.normal.z, -1.0f, 1e-6f);
+  EXPECT_NEAR(back.specular.b, 0.9f, 0.5f / 4095.0f + 1e-7f);
+  EXPECT_FALSE(frame.Pixel(3, 3).covered);
+  EXPECT_FALSE(frame.Pixel(0, 0).covered);
 }
 
 TEST(FrameBuffer, ZeroAndNegativeSizesHoldNoPixel)
@@ -53,7 +74,7 @@ TEST(FrameBuffer, ZeroAndNegativeSizesHoldNoPixel)
   frame.Resize(-5, -5);
   EXPECT_EQ(frame.Width(), 0);
   EXPECT_EQ(frame.PixelCount(), 0u);
-  frame.ClearInputs(0.0f, 0.0f, 0.0f);
+  frame.ClearInputs();
 }
 
 TEST(FrameBuffer, TableIsKeptUnlessTheResolutionChanges)
@@ -71,12 +92,22 @@ TEST(FrameBuffer, ClearInputsMarksEveryPixelAsBackground)
 {
   FrameBuffer frame;
   frame.Resize(4, 3);
-  frame.ClearInputs(0.2f, 0.3f, 0.4f);
-  for (std::size_t i = 0; i < frame.PixelCount(); ++i)
+  GBufferPixel pixel;
+  pixel.covered = true;
+  for (int y = 0; y < 3; ++y)
   {
-    EXPECT_EQ(frame.Data(Plane::Depth)[i], 1.0f);
-    EXPECT_EQ(frame.Data(Plane::AmbientG)[i], 0.3f);
-    EXPECT_EQ(frame.Data(Plane::NormalZ)[i], 0.0f);
+    for (int x = 0; x < 4; ++x)
+    {
+      frame.SetPixel(x, y, pixel);
+    }
+  }
+  frame.ClearInputs();
+  for (int y = 0; y < 3; ++y)
+  {
+    for (int x = 0; x < 4; ++x)
+    {
+      EXPECT_FALSE(frame.Pixel(x, y).covered);
+    }
   }
 }
 

@@ -10,31 +10,62 @@
 
 namespace
 {
+using tableshade::GBufferPixel;
 using namespace tableshade::packing;
 
-TEST(GBufferPacking, UnormPairsRoundTripWithinHalfAStep)
+GBufferPixel RoundTrip(const GBufferPixel& pixel)
+{
+  std::uint32_t surface[4];
+  std::uint32_t depth[2];
+  PackPixel(pixel, surface, depth);
+  return UnpackPixel(surface, depth);
+}
+
+TEST(GBufferPacking, EveryFieldRoundTripsWithinItsQuantisation)
 {
   std::mt19937 random(5);
   std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  const float colorStep = 0.5f / static_cast<float>(ColorMax) + 1e-7f;
   for (int i = 0; i < 100000; ++i)
   {
-    const float a = unit(random);
-    const float b = unit(random);
-    float x = 0.0f;
-    float y = 0.0f;
-    UnpackUnormPair(PackUnormPair(a, b), x, y);
-    ASSERT_LE(std::abs(x - a), 0.5f / UnormScale + 1e-7f);
-    ASSERT_LE(std::abs(y - b), 0.5f / UnormScale + 1e-7f);
+    GBufferPixel pixel;
+    pixel.covered = unit(random) < 0.5f;
+    pixel.lit = unit(random) < 0.5f;
+    pixel.depth = unit(random);
+    pixel.ambient = { unit(random), unit(random), unit(random) };
+    pixel.diffuse = { unit(random), unit(random), unit(random) };
+    pixel.specular = { unit(random), unit(random), unit(random) };
+    pixel.row = static_cast<int>(unit(random) * MaximumRows) - 1;
+    const GBufferPixel back = RoundTrip(pixel);
+    ASSERT_EQ(back.covered, pixel.covered);
+    ASSERT_EQ(back.lit, pixel.lit);
+    ASSERT_EQ(back.row, pixel.row);
+    ASSERT_NEAR(back.depth, pixel.depth, 1e-7f);
+    for (int c = 0; c < 3; ++c)
+    {
+      ASSERT_NEAR(back.ambient[c], pixel.ambient[c], colorStep);
+      ASSERT_NEAR(back.diffuse[c], pixel.diffuse[c], colorStep);
+      ASSERT_NEAR(back.specular[c], pixel.specular[c], colorStep);
+    }
   }
-  float x = 0.0f;
-  float y = 0.0f;
-  UnpackUnormPair(PackUnormPair(1.0f, 1.0f), x, y);
-  EXPECT_EQ(x, 1.0f);
-  EXPECT_EQ(y, 1.0f);
-  // Out of range and NaN are clamped (NaN to 0).
-  UnpackUnormPair(PackUnormPair(7.0f, std::numeric_limits<float>::quiet_NaN()), x, y);
-  EXPECT_EQ(x, 1.0f);
-  EXPECT_EQ(y, 0.0f);
+}
+
+TEST(GBufferPacking, OutOfRangeValuesAreClamped)
+{
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  GBufferPixel pixel;
+  pixel.depth = nan;
+  pixel.ambient = { 7.0f, -1.0f, nan };
+  pixel.normal = { nan, 0.0f, 1.0f };
+  pixel.row = MaximumRows + 5;
+  const GBufferPixel back = RoundTrip(pixel);
+  EXPECT_EQ(back.depth, 1.0f);
+  EXPECT_EQ(back.ambient, glm::vec3(1.0f, 0.0f, 0.0f));
+  EXPECT_EQ(back.row, -1);
+  EXPECT_TRUE(std::isfinite(glm::length(back.normal)));
+  GBufferPixel far;
+  far.depth = 2.0f;
+  EXPECT_EQ(RoundTrip(far).depth, 1.0f);
 }
 
 TEST(GBufferPacking, OctahedralNormalsKeepTheirDirection)
@@ -44,16 +75,23 @@ TEST(GBufferPacking, OctahedralNormalsKeepTheirDirection)
   double worst = 0.0;
   for (int i = 0; i < 100000; ++i)
   {
-    const glm::vec3 n = glm::normalize(glm::vec3(gauss(random), gauss(random), gauss(random)));
-    const glm::vec3 back = glm::normalize(OctahedralDecode(OctahedralEncode(n)));
-    worst = std::max(worst, static_cast<double>(glm::length(back - n)));
+    GBufferPixel pixel;
+    pixel.normal = glm::vec3(gauss(random), gauss(random), gauss(random)) * 37.0f;
+    const glm::vec3 n = glm::normalize(pixel.normal);
+    const glm::vec3 back = glm::normalize(RoundTrip(pixel).normal);
+    // The chord between unit vectors is the angle to within 1e-12 here (acos near 1 is not).
+    worst = std::max(worst, glm::length(glm::dvec3(back) - glm::dvec3(n)));
   }
-  // Float precision: an s error this small moves s^128 by under 1e-4.
-  EXPECT_LT(worst, 1e-6);
+  std::printf("octahedral 2 x 16 bits: worst angle %.3g rad\n", worst);
+  // Measured 6.4e-5. At s^128 the steepest slope of s^n in the angle is sqrt(128 / e) = 6.9 a
+  // radian: this bound keeps the specular error under 6.9e-4 = 0.18/255 per unit of light.
+  EXPECT_LT(worst, 1e-4);
   for (const glm::vec3 axis :
     { glm::vec3(0, 0, 1), glm::vec3(0, 0, -1), glm::vec3(1, 0, 0), glm::vec3(0, -1, 0) })
   {
-    EXPECT_LT(glm::length(glm::normalize(OctahedralDecode(OctahedralEncode(axis))) - axis), 1e-6f);
+    GBufferPixel pixel;
+    pixel.normal = axis;
+    EXPECT_LT(glm::length(glm::normalize(RoundTrip(pixel).normal) - axis), 1e-6f);
   }
 }
 

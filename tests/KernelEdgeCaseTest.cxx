@@ -18,10 +18,16 @@ using namespace tableshade;
 constexpr float NaN = std::numeric_limits<float>::quiet_NaN();
 constexpr float Inf = std::numeric_limits<float>::infinity();
 
+// Colours the G-buffer's 12 bits hold exactly, so that expected sums are exact too.
+constexpr float Ambient = 400.0f / 4095.0f;
+constexpr float Diffuse = 2048.0f / 4095.0f;
+constexpr float Specular = 1638.0f / 4095.0f;
+
 // A 1x1 frame whose pixel faces the camera from the middle of the view volume.
 struct OnePixel
 {
   FrameBuffer frame;
+  GBufferPixel pixel;
   ViewProjection view;
   ShadingSettings settings;
   std::vector<Light> lights;
@@ -29,39 +35,31 @@ struct OnePixel
   OnePixel()
   {
     this->frame.Resize(1, 1);
-    this->frame.ClearInputs(0.0f, 0.0f, 0.0f);
     this->view.projection = glm::perspective(glm::radians(30.0f), 1.0f, 1.0f, 10.0f);
-    this->Set(Plane::Depth, 0.9f);
-    this->SetNormal(0.0f, 0.0f, 1.0f);
-    this->Set(Plane::AmbientR, 0.1f);
-    this->Set(Plane::AmbientG, 0.1f);
-    this->Set(Plane::AmbientB, 0.1f);
-    for (Plane p : { Plane::DiffuseR, Plane::DiffuseG, Plane::DiffuseB })
-    {
-      this->Set(p, 0.5f);
-    }
-    for (Plane p : { Plane::SpecularR, Plane::SpecularG, Plane::SpecularB })
-    {
-      this->Set(p, 0.4f);
-    }
-    this->frame.SpecularRows()[0] = this->frame.Table().RowFor(20.0f);
+    this->pixel.covered = true;
+    this->pixel.lit = true;
+    this->pixel.depth = 0.9f;
+    this->pixel.normal = { 0.0f, 0.0f, 1.0f };
+    this->pixel.ambient = glm::vec3(Ambient);
+    this->pixel.diffuse = glm::vec3(Diffuse);
+    this->pixel.specular = glm::vec3(Specular);
+    this->pixel.row = this->frame.Table().RowFor(20.0f);
     this->lights.push_back(Light{});
   }
-  void Set(Plane plane, float value) { this->frame.Data(plane)[0] = value; }
-  void SetNormal(float x, float y, float z)
-  {
-    this->Set(Plane::NormalX, x);
-    this->Set(Plane::NormalY, y);
-    this->Set(Plane::NormalZ, z);
-  }
+  /// The kernel's colour before rounding to 8 bits.
   glm::vec3 Shade()
+  {
+    this->frame.SetPixel(0, 0, this->pixel);
+    return this->ShadePacked();
+  }
+  glm::vec3 ShadePacked()
   {
     ShadingKernel kernel;
     kernel.Prepare(this->frame, this->lights, this->settings, this->view);
-    kernel.ShadeRows(this->frame, 0, 1);
-    return { this->frame.Data(Plane::OutputR)[0],
-      this->frame.Data(Plane::OutputG)[0],
-      this->frame.Data(Plane::OutputB)[0] };
+    LinearImage linear;
+    linear.Resize(1, 1);
+    kernel.ShadeRect(this->frame, { 0, 0, 1, 1 }, ShadingKernel::PowerSource::Table, &linear);
+    return { linear.At(0, 0, 0), linear.At(1, 0, 0), linear.At(2, 0, 0) };
   }
 };
 
@@ -80,22 +78,22 @@ TEST(KernelEdgeCases, HeadOnHeadlightGivesAmbientPlusDiffusePlusFullSpecular)
   OnePixel p;
   p.settings.localViewer = false;
   const glm::vec3 c = p.Shade();
-  EXPECT_NEAR(c.x, 0.1f + 0.5f + 0.4f * 1.0f, 1e-6f);
+  EXPECT_NEAR(c.x, Ambient + Diffuse + Specular * 1.0f, 1e-6f);
 }
 
 TEST(KernelEdgeCases, ZeroLengthAndNonFiniteNormalsShadeAsAmbient)
 {
+  // The packing marks such pixels unlit (the G-buffer shader does the same).
   for (const glm::vec3 n : { glm::vec3(0.0f),
          glm::vec3(NaN, 0.0f, 1.0f),
          glm::vec3(Inf, 0.0f, 0.0f),
-         glm::vec3(1e-30f, 0.0f, 0.0f),
-         glm::vec3(3e38f, 3e38f, 3e38f) })
+         glm::vec3(0.0f, -Inf, 0.0f) })
   {
     OnePixel p;
-    p.SetNormal(n.x, n.y, n.z);
+    p.pixel.normal = n;
     const glm::vec3 c = p.Shade();
     ExpectUnitInterval(c);
-    EXPECT_FLOAT_EQ(c.x, 0.1f) << n.x << " " << n.y << " " << n.z;
+    EXPECT_FLOAT_EQ(c.x, Ambient) << n.x << " " << n.y << " " << n.z;
   }
 }
 
@@ -103,10 +101,10 @@ TEST(KernelEdgeCases, TinyAndHugeNormalsShadeLikeUnitOnes)
 {
   OnePixel unit;
   const glm::vec3 expected = unit.Shade();
-  for (float length : { 1e-6f, 1e-3f, 1e3f, 1e6f })
+  for (float length : { 1e-30f, 1e-6f, 1e-3f, 1e3f, 1e6f, 3e38f })
   {
     OnePixel p;
-    p.SetNormal(0.0f, 0.0f, length);
+    p.pixel.normal = { 0.0f, 0.0f, length };
     const glm::vec3 c = p.Shade();
     EXPECT_NEAR(c.x, expected.x, 1e-6f) << length;
   }
@@ -118,32 +116,32 @@ TEST(KernelEdgeCases, DegenerateHalfwayVectorGivesNoSpecular)
   OnePixel p;
   p.settings.localViewer = false;
   p.lights[0].direction = { 0.0f, 0.0f, -1.0f };
-  p.SetNormal(0.0f, 0.0f, -1.0f); // facing the light
+  p.pixel.normal = { 0.0f, 0.0f, -1.0f }; // facing the light
   const glm::vec3 c = p.Shade();
   ExpectUnitInterval(c);
-  EXPECT_NEAR(c.x, 0.1f + 0.5f, 1e-6f);
+  EXPECT_NEAR(c.x, Ambient + Diffuse, 1e-6f);
 }
 
 TEST(KernelEdgeCases, BackFacingToTheLightContributesNothing)
 {
   OnePixel p;
   p.lights[0].direction = { 0.0f, 0.0f, -1.0f };
-  EXPECT_FLOAT_EQ(p.Shade().x, 0.1f);
+  EXPECT_FLOAT_EQ(p.Shade().x, Ambient);
 }
 
 TEST(KernelEdgeCases, NonFiniteInputsGiveFiniteOutput)
 {
   OnePixel p;
-  p.Set(Plane::AmbientR, NaN);
-  p.Set(Plane::DiffuseG, Inf);
-  p.Set(Plane::SpecularB, -Inf);
-  p.Set(Plane::Depth, 0.5f);
+  p.pixel.ambient.r = NaN;
+  p.pixel.diffuse.g = Inf;
+  p.pixel.specular.b = -Inf;
+  p.pixel.depth = 0.5f;
   const glm::vec3 c = p.Shade();
   ExpectUnitInterval(c);
   EXPECT_EQ(c.y, 1.0f);
 
   OnePixel q;
-  q.Set(Plane::Depth, NaN);
+  q.pixel.depth = NaN;
   ExpectUnitInterval(q.Shade());
 }
 
@@ -164,7 +162,7 @@ TEST(KernelEdgeCases, BrokenLightsAreSwitchedOff)
   p.lights.push_back(farAway);
   p.lights.push_back(nonPositive);
   const glm::vec3 c = p.Shade();
-  EXPECT_FLOAT_EQ(c.x, 0.1f);
+  EXPECT_FLOAT_EQ(c.x, Ambient);
 }
 
 TEST(KernelEdgeCases, PositionalLightOnTheSurfaceIsFinite)
@@ -200,31 +198,40 @@ TEST(KernelEdgeCases, SpotConeEdgeIsHardAndFalloffUsesTheTable)
   const ReferencePixel reference = ReferenceShade(p.frame, p.lights, p.settings, p.view, 0, 0);
   const glm::vec3 inside = p.Shade();
   EXPECT_NEAR(inside.x, reference.color.x, 1e-5);
-  EXPECT_GT(inside.x, 0.1f + 0.5f * 0.8f);
+  EXPECT_GT(inside.x, Ambient + Diffuse * 0.8f);
   // 31 degrees off: outside, ambient only.
   const float outsideAngle = glm::radians(31.0f);
   p.lights[0].direction = { std::sin(outsideAngle), 0.0f, -std::cos(outsideAngle) };
-  EXPECT_FLOAT_EQ(p.Shade().x, 0.1f);
+  EXPECT_FLOAT_EQ(p.Shade().x, Ambient);
   // A cone of 90 degrees or more is no spot (VTK's rule): full light however it points.
   p.lights[0].coneAngle = 90.0f;
   p.lights[0].direction = { 1.0f, 0.0f, 0.0f };
-  EXPECT_NEAR(p.Shade().x, 0.1f + 0.5f + 0.4f, 1e-5f);
+  EXPECT_NEAR(p.Shade().x, Ambient + Diffuse + Specular, 1e-5f);
 }
 
-TEST(KernelEdgeCases, UncoveredPixelsKeepTheirAmbientColour)
+TEST(KernelEdgeCases, UncoveredPixelsAreTransparentBlack)
 {
   OnePixel p;
-  p.Set(Plane::Depth, 1.0f);
-  p.Set(Plane::AmbientR, 0.25f);
-  EXPECT_FLOAT_EQ(p.Shade().x, 0.25f);
+  p.pixel.covered = false;
+  EXPECT_EQ(p.Shade(), glm::vec3(0.0f));
+  EXPECT_EQ(p.frame.Output()[0], 0u);
+}
+
+TEST(KernelEdgeCases, UnlitSurfacesKeepTheirColourOpaque)
+{
+  OnePixel p;
+  p.pixel.lit = false;
+  p.pixel.ambient = { 1.0f, 0.0f, 2048.0f / 4095.0f };
+  EXPECT_EQ(p.Shade(), p.pixel.ambient);
+  EXPECT_EQ(p.frame.Output()[0], 0xFF8000FFu);
 }
 
 TEST(KernelEdgeCases, UnknownTableRowGivesNoSpecular)
 {
   OnePixel p;
-  p.frame.SpecularRows()[0] = 999;
+  p.pixel.row = 999;
   p.settings.localViewer = false;
-  EXPECT_NEAR(p.Shade().x, 0.1f + 0.5f, 1e-6f);
+  EXPECT_NEAR(p.Shade().x, Ambient + Diffuse, 1e-6f);
 }
 
 TEST(KernelEdgeCases, EmptyFramesAndNoLights)
@@ -237,12 +244,13 @@ TEST(KernelEdgeCases, EmptyFramesAndNoLights)
   kernel.Shade(empty, runner);
   OnePixel p;
   p.lights.clear();
-  EXPECT_FLOAT_EQ(p.Shade().x, 0.1f);
+  EXPECT_FLOAT_EQ(p.Shade().x, Ambient);
 }
 
 TEST(KernelEdgeCases, ArbitraryBitPatternsGiveFiniteOutputInTheUnitInterval)
 {
   std::mt19937 random(99);
+  const auto anyWord = [&] { return static_cast<std::uint32_t>(random()); };
   const auto anyFloat = [&]
   {
     const std::uint32_t bits = random();
@@ -252,10 +260,15 @@ TEST(KernelEdgeCases, ArbitraryBitPatternsGiveFiniteOutputInTheUnitInterval)
   };
   for (int trial = 0; trial < 2000; ++trial)
   {
+    // Every G-buffer word arbitrary, as an uncleared or corrupted target would hold them.
     OnePixel p;
-    for (int plane = 0; plane < static_cast<int>(Plane::OutputR); ++plane)
+    for (std::size_t w = 0; w < FrameBuffer::SurfaceWords; ++w)
     {
-      p.Set(static_cast<Plane>(plane), anyFloat());
+      p.frame.Surface()[w] = anyWord();
+    }
+    for (std::size_t w = 0; w < FrameBuffer::DepthWords; ++w)
+    {
+      p.frame.Depth()[w] = anyWord();
     }
     Light light;
     light.positional = trial % 2 == 0;
@@ -267,7 +280,7 @@ TEST(KernelEdgeCases, ArbitraryBitPatternsGiveFiniteOutputInTheUnitInterval)
     light.spotExponent = anyFloat();
     p.lights = { light, light };
     p.settings.model = trial % 3 == 0 ? SpecularModel::Reflection : SpecularModel::Halfway;
-    ExpectUnitInterval(p.Shade());
+    ExpectUnitInterval(p.ShadePacked());
   }
 }
 

@@ -21,10 +21,16 @@
 
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 namespace
 {
-using tableshade::Plane;
+using tableshade::GBufferPixel;
+
+bool InRegion(const int region[4], int x, int y)
+{
+  return x >= region[0] && y >= region[1] && x < region[0] + region[2] && y < region[1] + region[3];
+}
 
 struct SphereScene
 {
@@ -64,36 +70,80 @@ TEST(PassGBuffer, CapturesAmbientNormalsMaterialAndDepth)
   const tableshade::FrameBuffer& frame = scene.pass->GetFrameBuffer();
   ASSERT_EQ(frame.Width(), 96);
   ASSERT_EQ(frame.Height(), 96);
+  const int* region = scene.pass->GetLastShadedRegion();
   long covered = 0;
-  for (std::size_t i = 0; i < frame.PixelCount(); ++i)
+  for (int y = region[1]; y < region[1] + region[3]; ++y)
   {
-    if (!(frame.Data(Plane::Depth)[i] < 1.0f))
+    for (int x = region[0]; x < region[0] + region[2]; ++x)
     {
-      continue;
+      const GBufferPixel pixel = frame.Pixel(x, y);
+      if (!pixel.covered)
+      {
+        continue;
+      }
+      ++covered;
+      ASSERT_TRUE(pixel.lit) << "pixel " << x << "," << y;
+      ASSERT_GT(pixel.depth, 0.0f);
+      ASSERT_LT(pixel.depth, 1.0f);
+      // Octahedral normals are not unit length; the kernel divides by |N|.
+      const glm::vec3 n = pixel.normal;
+      ASSERT_GT(glm::length(n), 0.5f) << "pixel " << x << "," << y;
+      ASSERT_GT(n.z, -1e-3f) << "pixel " << x << "," << y << ": normals face the viewer";
+      // Colours travel as 12-bit values (GBufferPacking.h): within half a step.
+      constexpr float step = 0.5f / 4095.0f + 1e-6f;
+      ASSERT_NEAR(pixel.ambient.r, 0.2f * 0.2f, step);
+      ASSERT_NEAR(pixel.ambient.b, 0.2f * 0.9f, step);
+      ASSERT_NEAR(pixel.diffuse.g, 0.7f * 0.5f, step);
+      // vtkProperty::SetColor sets the specular colour too.
+      ASSERT_NEAR(pixel.specular.r, 0.4f * 0.2f, step);
+      ASSERT_GE(pixel.row, 0);
+      ASSERT_EQ(frame.Table().RowExponent(static_cast<tableshade::SpecularRow>(pixel.row)), 30.0f);
     }
-    ++covered;
-    const glm::vec3 n(
-      frame.Data(Plane::NormalX)[i], frame.Data(Plane::NormalY)[i], frame.Data(Plane::NormalZ)[i]);
-    // Octahedral normals are not unit length; the kernel divides by |N|.
-    ASSERT_GT(glm::length(n), 0.5f) << "pixel " << i;
-    ASSERT_GT(n.z, -1e-3f) << "pixel " << i << ": normals face the viewer";
-    // Colours travel as 12-bit values (GBufferPacking.h): within half a step.
-    constexpr float step = 0.5f / 4095.0f + 1e-6f;
-    ASSERT_NEAR(frame.Data(Plane::AmbientR)[i], 0.2f * 0.2f, step);
-    ASSERT_NEAR(frame.Data(Plane::AmbientB)[i], 0.2f * 0.9f, step);
-    ASSERT_NEAR(frame.Data(Plane::DiffuseG)[i], 0.7f * 0.5f, step);
-    // vtkProperty::SetColor sets the specular colour too.
-    ASSERT_NEAR(frame.Data(Plane::SpecularR)[i], 0.4f * 0.2f, step);
-    ASSERT_EQ(frame.Table().RowExponent(frame.SpecularRows()[i]), 30.0f);
   }
   EXPECT_EQ(covered, scene.pass->GetLastCoveredPixels());
   EXPECT_GT(covered, 96 * 96 / 5);
   // The centre pixel faces the camera.
-  const std::size_t centre = 48 * 96 + 48;
-  const glm::vec3 middle(frame.Data(Plane::NormalX)[centre],
-    frame.Data(Plane::NormalY)[centre],
-    frame.Data(Plane::NormalZ)[centre]);
+  ASSERT_TRUE(InRegion(region, 48, 48));
+  const glm::vec3 middle = frame.Pixel(48, 48).normal;
   EXPECT_GT(middle.z / glm::length(middle), 0.99f);
+}
+
+TEST(PassGBuffer, ShadedRegionHoldsEveryPixelVtkCovers)
+{
+  // VTK's own depth buffer says which pixels the geometry covers; the pass's region, from the
+  // projected bounds, must hold them all, and stay well short of the whole window.
+  SphereScene scene(160);
+  scene.actor->SetPosition(0.4, -0.3, 0.0);
+  scene.renderer->GetActiveCamera()->Azimuth(35.0);
+  scene.renderer->GetActiveCamera()->Zoom(0.6);
+  scene.renderer->SetPass(nullptr);
+  scene.window->Render();
+  std::vector<float> depth(160 * 160);
+  scene.window->GetZbufferData(0, 0, 159, 159, depth.data());
+  scene.renderer->SetPass(scene.pass);
+  scene.window->Render();
+  const int* region = scene.pass->GetLastShadedRegion();
+  long vtkCovered = 0;
+  for (int y = 0; y < 160; ++y)
+  {
+    for (int x = 0; x < 160; ++x)
+    {
+      if (depth[static_cast<std::size_t>(y) * 160 + x] < 1.0f)
+      {
+        ++vtkCovered;
+        ASSERT_TRUE(InRegion(region, x, y)) << "pixel " << x << "," << y;
+      }
+    }
+  }
+  EXPECT_GT(vtkCovered, 1000);
+  EXPECT_EQ(scene.pass->GetLastCoveredPixels(), vtkCovered);
+  EXPECT_LT(static_cast<long>(region[2]) * region[3], 160 * 160 / 2);
+  std::printf("region %d,%d %dx%d holds the %ld covered pixels\n",
+    region[0],
+    region[1],
+    region[2],
+    region[3],
+    vtkCovered);
 }
 
 TEST(PassGBuffer, MatchesTheReferenceOnTheCapturedGBuffer)
@@ -175,7 +225,7 @@ TEST(PassGBuffer, MatchesTheReferenceOnTheCapturedGBuffer)
     for (int x = 0; x < frame.Width(); ++x)
     {
       const std::size_t i = static_cast<std::size_t>(y) * frame.Width() + x;
-      if (!(frame.Data(Plane::Depth)[i] < 1.0f))
+      if (!InRegion(scene.pass->GetLastShadedRegion(), x, y) || !frame.Pixel(x, y).covered)
       {
         continue;
       }
@@ -186,14 +236,13 @@ TEST(PassGBuffer, MatchesTheReferenceOnTheCapturedGBuffer)
         continue;
       }
       ++compared;
-      const float got[3] = {
-        frame.Data(Plane::OutputR)[i], frame.Data(Plane::OutputG)[i], frame.Data(Plane::OutputB)[i]
-      };
       for (int c = 0; c < 3; ++c)
       {
+        const double got = ((frame.Output()[i] >> (8 * c)) & 0xFFu) / 255.0;
         const double weight = reference.specularWeight[c] + reference.spotWeight[c];
-        const double tolerance = tableError * weight + 2.0e-4 * (1.0 + weight);
-        const double difference = std::abs(got[c] - reference.color[c]);
+        // The output is 8-bit: rounding adds up to half a step to the kernel's own allowance.
+        const double tolerance = 0.5 / 255.0 + tableError * weight + 2.0e-4 * (1.0 + weight);
+        const double difference = std::abs(got - reference.color[c]);
         worst = std::max(worst, difference);
         ASSERT_LE(difference, tolerance) << "pixel " << x << "," << y << " channel " << c;
       }

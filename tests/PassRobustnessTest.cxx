@@ -32,7 +32,6 @@
 
 namespace
 {
-using tableshade::Plane;
 
 constexpr double NaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -70,16 +69,19 @@ struct Rig
     this->renderer->ResetCamera();
   }
 
-  // Every output value the CPU produced is finite and in [0, 1].
+  // The CPU's output over the shaded region: opaque exactly where a surface is, else 0.
   void ExpectFiniteOutput() const
   {
     const tableshade::FrameBuffer& frame = this->pass->GetFrameBuffer();
-    for (Plane plane : { Plane::OutputR, Plane::OutputG, Plane::OutputB })
+    const int* r = this->pass->GetLastShadedRegion();
+    for (int y = r[1]; y < r[1] + r[3]; ++y)
     {
-      for (std::size_t i = 0; i < frame.PixelCount(); ++i)
+      for (int x = r[0]; x < r[0] + r[2]; ++x)
       {
-        const float v = frame.Data(plane)[i];
-        ASSERT_TRUE(std::isfinite(v) && v >= 0.0f && v <= 1.0f) << "pixel " << i << ": " << v;
+        const std::uint32_t rgba = frame.Output()[static_cast<std::size_t>(y) * frame.Width() + x];
+        const bool covered = frame.Pixel(x, y).covered;
+        ASSERT_EQ(rgba >> 24, covered ? 255u : 0u) << "pixel " << x << "," << y;
+        ASSERT_TRUE(covered || rgba == 0u) << "pixel " << x << "," << y;
       }
     }
   }
@@ -110,13 +112,18 @@ TEST(PassRobustness, MeshWithoutNormalsShadesLikeVtk)
   // ... and table-shaded, with VTK's per-fragment (faceted) normals, not passed through.
   rig.window->Render();
   const tableshade::FrameBuffer& frame = rig.pass->GetFrameBuffer();
-  long withNormal = 0;
-  for (std::size_t i = 0; i < frame.PixelCount(); ++i)
+  const int* r = rig.pass->GetLastShadedRegion();
+  long lit = 0;
+  for (int y = r[1]; y < r[1] + r[3]; ++y)
   {
-    const bool covered = frame.Data(Plane::Depth)[i] < 1.0f;
-    withNormal += covered && frame.Data(Plane::NormalZ)[i] != 0.0f ? 1 : 0;
+    for (int x = r[0]; x < r[0] + r[2]; ++x)
+    {
+      const tableshade::GBufferPixel pixel = frame.Pixel(x, y);
+      lit += pixel.covered && pixel.lit ? 1 : 0;
+    }
   }
-  EXPECT_EQ(withNormal, rig.pass->GetLastCoveredPixels());
+  EXPECT_GT(lit, 0);
+  EXPECT_EQ(lit, rig.pass->GetLastCoveredPixels());
 }
 
 TEST(PassRobustness, ZeroLengthAndNaNNormals)

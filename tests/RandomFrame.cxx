@@ -72,32 +72,27 @@ RandomFrame MakeRandomFrame(FrameBuffer& frame, std::mt19937& random, int maxLig
   {
     rows[i] = frame.Table().RowFor(exponents[i]);
   }
-  frame.ClearInputs(0.1f, 0.2f, 0.3f);
-  for (std::size_t i = 0; i < frame.PixelCount(); ++i)
+  frame.ClearInputs();
+  for (int y = 0; y < frame.Height(); ++y)
   {
-    if (Uniform(random, 0.0f, 1.0f) < 0.1f)
+    for (int x = 0; x < frame.Width(); ++x)
     {
-      continue;
+      if (Uniform(random, 0.0f, 1.0f) < 0.1f)
+      {
+        continue;
+      }
+      GBufferPixel pixel;
+      pixel.covered = true;
+      // A few surfaces drawn without lighting, as lines without normals are.
+      pixel.lit = Uniform(random, 0.0f, 1.0f) >= 0.03f;
+      pixel.normal = Direction(random) * std::pow(10.0f, Uniform(random, -3.0f, 3.0f));
+      pixel.ambient = Color(random, 0.3f);
+      pixel.diffuse = Color(random, 0.8f);
+      pixel.specular = Color(random, 0.8f);
+      pixel.depth = Uniform(random, 0.05f, 0.999f);
+      pixel.row = rows[std::uniform_int_distribution<int>(0, 7)(random)];
+      frame.SetPixel(x, y, pixel);
     }
-    const float length = std::pow(10.0f, Uniform(random, -3.0f, 3.0f));
-    const glm::vec3 normal = Direction(random) * length;
-    const glm::vec3 ambient = Color(random, 0.3f);
-    const glm::vec3 diffuse = Color(random, 0.8f);
-    const glm::vec3 specular = Color(random, 0.8f);
-    frame.Data(Plane::Depth)[i] = Uniform(random, 0.05f, 0.999f);
-    frame.Data(Plane::NormalX)[i] = normal.x;
-    frame.Data(Plane::NormalY)[i] = normal.y;
-    frame.Data(Plane::NormalZ)[i] = normal.z;
-    frame.Data(Plane::AmbientR)[i] = ambient.r;
-    frame.Data(Plane::AmbientG)[i] = ambient.g;
-    frame.Data(Plane::AmbientB)[i] = ambient.b;
-    frame.Data(Plane::DiffuseR)[i] = diffuse.r;
-    frame.Data(Plane::DiffuseG)[i] = diffuse.g;
-    frame.Data(Plane::DiffuseB)[i] = diffuse.b;
-    frame.Data(Plane::SpecularR)[i] = specular.r;
-    frame.Data(Plane::SpecularG)[i] = specular.g;
-    frame.Data(Plane::SpecularB)[i] = specular.b;
-    frame.SpecularRows()[i] = rows[std::uniform_int_distribution<int>(0, 7)(random)];
   }
   return result;
 }

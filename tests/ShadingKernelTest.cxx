@@ -28,9 +28,11 @@ void Compare(FrameBuffer& frame, const test::RandomFrame& scene, Comparison& res
 {
   ShadingKernel kernel;
   kernel.Prepare(frame, scene.lights, scene.settings, scene.view);
-  kernel.ShadeRows(frame, 0, frame.Height());
+  LinearImage linear;
+  linear.Resize(frame.Width(), frame.Height());
+  kernel.ShadeRect(
+    frame, { 0, 0, frame.Width(), frame.Height() }, ShadingKernel::PowerSource::Table, &linear);
   const double tableError = frame.Table().ErrorBound();
-  const Plane outputs[3] = { Plane::OutputR, Plane::OutputG, Plane::OutputB };
   for (int y = 0; y < frame.Height(); ++y)
   {
     for (int x = 0; x < frame.Width(); ++x)
@@ -43,10 +45,9 @@ void Compare(FrameBuffer& frame, const test::RandomFrame& scene, Comparison& res
         continue;
       }
       ++result.compared;
-      const std::size_t i = static_cast<std::size_t>(y) * frame.Width() + x;
       for (int c = 0; c < 3; ++c)
       {
-        const double got = frame.Data(outputs[c])[i];
+        const double got = linear.At(c, x, y);
         const double difference = std::abs(got - reference.color[c]);
         const double weight = reference.specularWeight[c] + reference.spotWeight[c];
         const double tolerance = tableError * weight + FloatAllowance * (1.0 + weight);
@@ -97,11 +98,40 @@ TEST(ShadingKernel, ThreadedShadingEqualsSerialBitForBit)
   ThreadPool pool(4);
   kernel.Prepare(threaded, scene.lights, scene.settings, scene.view);
   kernel.Shade(threaded, pool);
-  for (Plane plane : { Plane::OutputR, Plane::OutputG, Plane::OutputB })
+  EXPECT_TRUE(
+    std::equal(serial.Output(), serial.Output() + serial.PixelCount(), threaded.Output()));
+}
+
+TEST(ShadingKernel, OutputIsTheLinearColourRoundedToEightBits)
+{
+  std::mt19937 random(9);
+  FrameBuffer frame;
+  frame.Resize(50, 40);
+  const test::RandomFrame scene = test::MakeRandomFrame(frame, random, 4);
+  ShadingKernel kernel;
+  kernel.Prepare(frame, scene.lights, scene.settings, scene.view);
+  LinearImage linear;
+  linear.Resize(frame.Width(), frame.Height());
+  const std::size_t reported = kernel.ShadeRect(
+    frame, { 0, 0, frame.Width(), frame.Height() }, ShadingKernel::PowerSource::Table, &linear);
+  int background = 0;
+  for (int y = 0; y < frame.Height(); ++y)
   {
-    EXPECT_TRUE(std::equal(
-      serial.Data(plane), serial.Data(plane) + serial.PixelCount(), threaded.Data(plane)));
+    for (int x = 0; x < frame.Width(); ++x)
+    {
+      const bool covered = frame.Pixel(x, y).covered;
+      background += covered ? 0 : 1;
+      const std::uint32_t rgba = frame.Output()[static_cast<std::size_t>(y) * frame.Width() + x];
+      ASSERT_EQ(rgba >> 24, covered ? 255u : 0u) << x << "," << y;
+      for (int c = 0; c < 3; ++c)
+      {
+        const auto expected = static_cast<std::uint32_t>(linear.At(c, x, y) * 255.0f + 0.5f);
+        ASSERT_EQ((rgba >> (8 * c)) & 0xFFu, covered ? expected : 0u) << x << "," << y;
+      }
+    }
   }
+  EXPECT_GT(background, 0);
+  EXPECT_EQ(reported, frame.PixelCount() - static_cast<std::size_t>(background));
 }
 
 TEST(ShadingKernel, PreparingAgainBuildsNoRow)
@@ -126,9 +156,9 @@ namespace
 {
 using namespace tableshade;
 
-TEST(ShadingKernel, RowByRowEqualsWholeFrameBitForBit)
+TEST(ShadingKernel, RectanglesEqualTheWholeFrameBitForBit)
 {
-  // Odd sizes: vectors wrap over row ends, and spans end mid-vector.
+  // Odd sizes: spans end mid-vector; pixels outside a rectangle are left as they were.
   for (const int width : { 1, 3, 17, 61 })
   {
     std::mt19937 random(width);
@@ -138,17 +168,23 @@ TEST(ShadingKernel, RowByRowEqualsWholeFrameBitForBit)
     FrameBuffer byRow = whole;
     ShadingKernel kernel;
     kernel.Prepare(whole, scene.lights, scene.settings, scene.view);
-    kernel.ShadeRows(whole, 0, whole.Height());
+    kernel.ShadeRect(whole, { 0, 0, whole.Width(), whole.Height() });
     kernel.Prepare(byRow, scene.lights, scene.settings, scene.view);
+    std::fill(byRow.Output(), byRow.Output() + byRow.PixelCount(), 0x12345678u);
+    // Columns split at an odd place, one row at a time.
+    const int split = width / 3;
     for (int row = 0; row < byRow.Height(); ++row)
     {
-      kernel.ShadeRows(byRow, row, row + 1);
+      kernel.ShadeRect(byRow, { split, row, width - split, 1 });
     }
-    for (Plane plane : { Plane::OutputR, Plane::OutputG, Plane::OutputB })
+    for (int y = 0; y < whole.Height(); ++y)
     {
-      EXPECT_TRUE(
-        std::equal(whole.Data(plane), whole.Data(plane) + whole.PixelCount(), byRow.Data(plane)))
-        << "width " << width;
+      for (int x = 0; x < width; ++x)
+      {
+        const std::size_t i = static_cast<std::size_t>(y) * width + x;
+        ASSERT_EQ(byRow.Output()[i], x < split ? 0x12345678u : whole.Output()[i])
+          << "width " << width << " pixel " << x << "," << y;
+      }
     }
   }
 }
@@ -161,18 +197,23 @@ TEST(ShadingKernel, PowBasedSourcesAgreeWithTheTableWithinItsBound)
   const test::RandomFrame scene = test::MakeRandomFrame(frame, random, 1);
   ShadingKernel kernel;
   kernel.Prepare(frame, scene.lights, scene.settings, scene.view);
-  kernel.ShadeRows(frame, 0, frame.Height());
-  const std::vector<float> table(
-    frame.Data(Plane::OutputR), frame.Data(Plane::OutputR) + frame.PixelCount());
+  const PixelRect all{ 0, 0, frame.Width(), frame.Height() };
+  LinearImage table;
+  table.Resize(frame.Width(), frame.Height());
+  kernel.ShadeRect(frame, all, ShadingKernel::PowerSource::Table, &table);
   for (auto source :
     { ShadingKernel::PowerSource::StdPow, ShadingKernel::PowerSource::VectorExpLog })
   {
-    kernel.ShadeRows(frame, 0, frame.Height(), source);
+    LinearImage other;
+    other.Resize(frame.Width(), frame.Height());
+    kernel.ShadeRect(frame, all, source, &other);
     double worst = 0.0;
     for (std::size_t i = 0; i < frame.PixelCount(); ++i)
     {
-      worst =
-        std::max(worst, static_cast<double>(std::abs(frame.Data(Plane::OutputR)[i] - table[i])));
+      for (int c = 0; c < 3; ++c)
+      {
+        worst = std::max(worst, static_cast<double>(std::abs(other.Data(c)[i] - table.Data(c)[i])));
+      }
     }
     // One light of colour at most 1.5 and specular colours at most 0.8.
     EXPECT_LE(worst, 1.5 * 0.8 * frame.Table().ErrorBound() + 1e-5);

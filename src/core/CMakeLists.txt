@@ -1,6 +1,7 @@
 # TableShade::Core: the VTK-free part (table, frame buffer, kernel).
 add_library(TableShadeCore
   FrameBuffer.cxx
+  GBufferPacking.cxx
   ReferenceShading.cxx
   ShadeSpan.cxx
   ShadingKernel.cxx
@@ -28,6 +29,8 @@ install(FILES
   FrameBuffer.h
   GBufferPacking.h
   Light.h
+  LinearImage.h
+  PixelRect.h
   ReferenceShading.h
   ShadingKernel.h
   ShadingSettings.h

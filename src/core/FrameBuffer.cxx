@@ -7,9 +7,8 @@ namespace tableshade
 {
 namespace
 {
-// Planes start on 64-byte boundaries relative to the first one, so vector loads of one plane
-// never straddle into the next.
-constexpr std::size_t PlaneAlignment = 64 / sizeof(float);
+// Vector loads of the last pixels of a row may read up to this many pixels past it.
+constexpr std::size_t PaddingPixels = 64;
 } // namespace
 
 FrameBuffer::FrameBuffer(int tableResolution)
@@ -27,23 +26,37 @@ void FrameBuffer::Resize(int width, int height)
   }
   this->Width_ = width;
   this->Height_ = height;
-  const std::size_t pixels = this->PixelCount();
-  this->PlaneStride_ = (pixels + PlaneAlignment - 1) / PlaneAlignment * PlaneAlignment;
+  const std::size_t pixels = this->PixelCount() + PaddingPixels;
   // Assigning fresh vectors (rather than resize) returns memory when shrinking.
-  this->Planes_ = std::vector<float>(this->PlaneStride_ * static_cast<std::size_t>(Plane::Count));
-  // Padded like the planes: vector loads of the last pixels stay inside the allocation.
-  this->Rows_ = std::vector<SpecularRow>(this->PlaneStride_);
+  this->Surface_ = std::vector<std::uint32_t>(pixels * SurfaceWords);
+  this->Depth_ = std::vector<std::uint32_t>(pixels * DepthWords);
+  this->Output_ = std::vector<std::uint32_t>(pixels);
   ++this->AllocationCount_;
 }
 
-float* FrameBuffer::Data(Plane plane)
+GBufferPixel FrameBuffer::Pixel(int x, int y) const
 {
-  return this->Planes_.data() + this->PlaneStride_ * static_cast<std::size_t>(plane);
+  const std::size_t i = this->Index(x, y);
+  return packing::UnpackPixel(
+    this->Surface_.data() + SurfaceWords * i, this->Depth_.data() + DepthWords * i);
 }
 
-const float* FrameBuffer::Data(Plane plane) const
+void FrameBuffer::SetPixel(int x, int y, const GBufferPixel& pixel)
 {
-  return this->Planes_.data() + this->PlaneStride_ * static_cast<std::size_t>(plane);
+  const std::size_t i = this->Index(x, y);
+  packing::PackPixel(
+    pixel, this->Surface_.data() + SurfaceWords * i, this->Depth_.data() + DepthWords * i);
+}
+
+float FrameBuffer::OutputChannel(int x, int y, int c) const
+{
+  const std::uint32_t rgba = this->Output_[this->Index(x, y)];
+  return static_cast<float>((rgba >> (8 * c)) & 0xFFu) / 255.0f;
+}
+
+void FrameBuffer::ClearInputs()
+{
+  std::fill(this->Depth_.begin(), this->Depth_.end(), 0u);
 }
 
 void FrameBuffer::SetTableResolution(int resolution)
@@ -53,30 +66,6 @@ void FrameBuffer::SetTableResolution(int resolution)
   {
     this->Table_ = candidate;
   }
-}
-
-void FrameBuffer::ClearInputs(float backgroundR, float backgroundG, float backgroundB)
-{
-  const std::size_t pixels = this->PixelCount();
-  const auto fill = [&](Plane plane, float value)
-  { std::fill_n(this->Data(plane), pixels, value); };
-  fill(Plane::AmbientR, backgroundR);
-  fill(Plane::AmbientG, backgroundG);
-  fill(Plane::AmbientB, backgroundB);
-  fill(Plane::Depth, 1.0f);
-  for (Plane plane : { Plane::NormalX,
-         Plane::NormalY,
-         Plane::NormalZ,
-         Plane::DiffuseR,
-         Plane::DiffuseG,
-         Plane::DiffuseB,
-         Plane::SpecularR,
-         Plane::SpecularG,
-         Plane::SpecularB })
-  {
-    fill(plane, 0.0f);
-  }
-  std::fill(this->Rows_.begin(), this->Rows_.end(), SpecularRow{ 0 });
 }
 
 } // namespace tableshade

@@ -2,6 +2,7 @@
 #ifndef TABLESHADE_FRAME_BUFFER_H
 #define TABLESHADE_FRAME_BUFFER_H
 
+#include "GBufferPacking.h"
 #include "SpecularTable.h"
 
 #include <cstddef>
@@ -11,37 +12,11 @@
 namespace tableshade
 {
 
-/// The per-pixel float planes of a frame, stored as a structure of arrays.
-enum class Plane : int
-{
-  // Inputs, as the GPU rendered them.
-  AmbientR,
-  AmbientG,
-  AmbientB,
-  /// Window depth in [0, 1]; 1 (the far plane) means no surface covers the pixel.
-  Depth,
-  /// Interpolated view-space surface normal; need not be unit length (the kernel divides).
-  NormalX,
-  NormalY,
-  NormalZ,
-  /// Diffuse coefficient times diffuse (or scalar-mapped) colour.
-  DiffuseR,
-  DiffuseG,
-  DiffuseB,
-  /// Specular coefficient times specular colour.
-  SpecularR,
-  SpecularG,
-  SpecularB,
-  // Output: ambient + diffuse + specular, clamped to [0, 1].
-  OutputR,
-  OutputG,
-  OutputB,
-  Count
-};
-
 /**
- * The CPU frame buffer of the patent: every per-pixel buffer one frame needs and the specular
- * table. Pixels are stored row by row from the bottom row up, as OpenGL reads them back.
+ * The CPU frame buffer of the patent: the G-buffer exactly as the GPU packed it (GBufferPacking.h,
+ * so that read-back writes straight into it), the shaded 8-bit output and the specular table.
+ * Pixels are stored row by row from the bottom row up, as OpenGL reads them back; 28 bytes a
+ * pixel in all.
  *
  * Resize() reallocates only when the size changes, so steady-state frames allocate nothing;
  * AllocationCount() makes that observable.
@@ -49,6 +24,11 @@ enum class Plane : int
 class FrameBuffer
 {
 public:
+  static constexpr std::size_t SurfaceWords = 4;
+  static constexpr std::size_t DepthWords = 2;
+  static constexpr std::size_t BytesPerPixel =
+    (SurfaceWords + DepthWords + 1) * sizeof(std::uint32_t);
+
   explicit FrameBuffer(int tableResolution = SpecularTable::DefaultResolution);
 
   /// Negative sizes are taken as 0; a 0-sized buffer is valid and holds no pixel.
@@ -59,33 +39,45 @@ public:
   {
     return static_cast<std::size_t>(this->Width_) * static_cast<std::size_t>(this->Height_);
   }
-  /// How many times the pixel planes were (re)allocated since construction.
+  /// How many times the pixel storage was (re)allocated since construction.
   std::uint64_t AllocationCount() const { return this->AllocationCount_; }
-  /// Bytes of pixel storage per pixel (planes and row indices; the table comes on top).
-  static constexpr std::size_t BytesPerPixel =
-    static_cast<std::size_t>(Plane::Count) * sizeof(float) + sizeof(SpecularRow);
 
-  float* Data(Plane plane);
-  const float* Data(Plane plane) const;
-  /// Per pixel: the SpecularTable row of the surface's specular power.
-  SpecularRow* SpecularRows() { return this->Rows_.data(); }
-  const SpecularRow* SpecularRows() const { return this->Rows_.data(); }
+  /// SurfaceWords per pixel: the RGBA32UI target of the G-buffer.
+  std::uint32_t* Surface() { return this->Surface_.data(); }
+  const std::uint32_t* Surface() const { return this->Surface_.data(); }
+  /// DepthWords per pixel: the RG32UI target of the G-buffer.
+  std::uint32_t* Depth() { return this->Depth_.data(); }
+  const std::uint32_t* Depth() const { return this->Depth_.data(); }
+  /// One RGBA8 colour per pixel, red in the least significant byte (GL_UNSIGNED_INT_8_8_8_8_REV);
+  /// alpha 255 where a surface covers the pixel, 0 elsewhere.
+  std::uint32_t* Output() { return this->Output_.data(); }
+  const std::uint32_t* Output() const { return this->Output_.data(); }
+
+  GBufferPixel Pixel(int x, int y) const;
+  void SetPixel(int x, int y, const GBufferPixel& pixel);
+  /// Output colour channel c (0..3) of a pixel, in [0, 1].
+  float OutputChannel(int x, int y, int c) const;
+  /// Every pixel background.
+  void ClearInputs();
 
   SpecularTable& Table() { return this->Table_; }
   const SpecularTable& Table() const { return this->Table_; }
   /// Replaces the table (dropping its rows) only when the resolution differs.
   void SetTableResolution(int resolution);
 
-  /// Sets every input plane to "background": ambient `background`, depth 1, no material.
-  void ClearInputs(float backgroundR, float backgroundG, float backgroundB);
-
 private:
+  std::size_t Index(int x, int y) const
+  {
+    return static_cast<std::size_t>(y) * static_cast<std::size_t>(this->Width_) +
+           static_cast<std::size_t>(x);
+  }
+
   int Width_ = 0;
   int Height_ = 0;
-  std::size_t PlaneStride_ = 0;
   std::uint64_t AllocationCount_ = 0;
-  std::vector<float> Planes_;
-  std::vector<SpecularRow> Rows_;
+  std::vector<std::uint32_t> Surface_;
+  std::vector<std::uint32_t> Depth_;
+  std::vector<std::uint32_t> Output_;
   SpecularTable Table_;
 };
 

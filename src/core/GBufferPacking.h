@@ -2,6 +2,8 @@
 #ifndef TABLESHADE_GBUFFER_PACKING_H
 #define TABLESHADE_GBUFFER_PACKING_H
 
+#include "SpecularTable.h"
+
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
@@ -11,42 +13,75 @@
 namespace tableshade
 {
 
+/// One G-buffer pixel, unpacked: what the GPU knows of the surface before lighting.
+struct GBufferPixel
+{
+  /// False for the background: no surface covers the pixel.
+  bool covered = false;
+  /// False for surfaces drawn without lighting (their colour is `ambient`, nothing is added).
+  bool lit = false;
+  /// Window depth in [0, 1].
+  float depth = 1.0f;
+  /// View-space normal; any length (it travels as a direction).
+  glm::vec3 normal{ 0.0f, 0.0f, 1.0f };
+  glm::vec3 ambient{ 0.0f };
+  /// Diffuse coefficient times diffuse (or scalar-mapped) colour.
+  glm::vec3 diffuse{ 0.0f };
+  /// Specular coefficient times specular colour.
+  glm::vec3 specular{ 0.0f };
+  /// The SpecularTable row of the specular power, or -1 for no specular term.
+  int row = -1;
+};
+
 /**
- * How a G-buffer pixel travels from the GPU in two RGBA32F texels (32 bytes instead of 64):
+ * How a G-buffer pixel travels from the GPU and sits in the CPU frame buffer: 24 bytes in two
+ * integer texels, an RGBA32UI "surface" texel and an RG32UI "depth" texel.
  *
- *   texel 0: normal, octahedral x | y | ambient r,g | ambient b, diffuse r (+ 1)
- *   texel 1: diffuse g,b | specular r,g | specular b, 0 | specular power
+ *   surface.x  octahedral normal: x, y as 16-bit signed normalised values
+ *   surface.y  ambient   r | g << 12 | (b >> 4) << 24        (12-bit colours)
+ *   surface.z  diffuse   r | g << 12 | (b >> 4) << 24
+ *   surface.w  specular  r | g << 12 | (b >> 4) << 24
+ *   depth.x    window depth as an unsigned fraction of DepthScale
+ *   depth.y    row field (12 bits: table row + 1, 0 = no specular) | CoveredBit | LitBit
+ *              | the low 4 bits of the three blues at BlueLowShift[0..2]
  *
- * Colours in [0, 1] travel as 12-bit unsigned normalised values, two to a float: the pair is the
- * integer hi * 4096 + lo < 2^24, which a float holds exactly (error 0.5/4095 = 0.03/255).
- * Normals are octahedral in full float precision. A power of -1 marks a fragment drawn without
- * lighting, which has no normal: the CPU adds nothing to its colour. Texel 0's alpha carries 1
- * more than its pair, because VTK's fragment shaders discard fragments whose alpha is <= 0.
- *
- * The GLSL writing this is in vtkTableShadingPass.cxx; the two must agree.
+ * A normal of zero or non-finite length marks the surface unlit. 12-bit colours are within 0.5/4095
+ * = 0.03/255 of their value; the octahedral normal is within about 3e-5 radians. Only the depth
+ * texel needs clearing: a cleared (zero) pixel is background, whatever its surface texel holds. The
+ * GLSL writing this is in vtkTableShadingPass.cxx; the two must agree (PassGBuffer tests compare
+ * them).
  */
 namespace packing
 {
-constexpr float UnormScale = 4095.0f;
-constexpr float PairBase = 4096.0f;
-constexpr float UnlitPower = -1.0f;
-constexpr float AlphaOffset = 1.0f;
+constexpr std::uint32_t ColorMax = 4095u;
+constexpr std::uint32_t RowFieldMask = 0xFFFu;
+/// Rows 0 .. MaximumRows - 1 fit the 12-bit row field next to "no specular".
+constexpr int MaximumRows = SpecularTable::MaximumRows;
+static_assert(MaximumRows + 1 <= static_cast<int>(RowFieldMask), "row field too narrow");
+constexpr std::uint32_t CoveredBit = 1u << 12;
+constexpr std::uint32_t LitBit = 1u << 13;
+constexpr int BlueLowShift[3] = { 16, 20, 24 };
+/// The largest float below 2^32: depth 1 maps to a value an unsigned integer holds.
+constexpr float DepthScale = 4294967040.0f;
+constexpr float SnormScale = 32767.0f;
 
-inline float PackUnormPair(float high, float low)
+inline std::uint32_t QuantizeColor(float v)
 {
-  const auto quantize = [](float v)
-  {
-    v = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
-    return std::floor(v * UnormScale + 0.5f);
-  };
-  return quantize(high) * PairBase + quantize(low);
+  v = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; // NaN gives 0
+  return static_cast<std::uint32_t>(v * static_cast<float>(ColorMax) + 0.5f);
 }
 
-inline void UnpackUnormPair(float packed, float& high, float& low)
+inline std::uint32_t QuantizeSnorm(float v)
 {
-  const auto bits = static_cast<std::uint32_t>(packed > 0.0f ? packed : 0.0f);
-  high = static_cast<float>((bits >> 12) & 4095u) * (1.0f / UnormScale);
-  low = static_cast<float>(bits & 4095u) * (1.0f / UnormScale);
+  v = v > -1.0f ? (v < 1.0f ? v : 1.0f) : -1.0f;
+  const auto q = static_cast<std::int32_t>(std::floor(v * SnormScale + 0.5f));
+  return static_cast<std::uint32_t>(q) & 0xFFFFu;
+}
+
+inline float SnormValue(std::uint32_t bits16)
+{
+  const auto q = static_cast<std::int16_t>(static_cast<std::uint16_t>(bits16));
+  return static_cast<float>(q) * (1.0f / SnormScale);
 }
 
 inline glm::vec2 OctahedralEncode(const glm::vec3& n)
@@ -76,6 +111,11 @@ inline glm::vec3 OctahedralDecode(const glm::vec2& p)
   }
   return n;
 }
+
+/// Writes `pixel` as the GPU would: 4 surface words and 2 depth words.
+void PackPixel(const GBufferPixel& pixel, std::uint32_t surface[4], std::uint32_t depth[2]);
+/// The pixel the words describe (quantised as they travelled).
+GBufferPixel UnpackPixel(const std::uint32_t surface[4], const std::uint32_t depth[2]);
 } // namespace packing
 
 } // namespace tableshade

@@ -44,24 +44,27 @@ ReferencePixel ReferenceShade(const FrameBuffer& frame,
   int x,
   int y)
 {
-  const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(frame.Width()) +
-                        static_cast<std::size_t>(x);
-  const auto at = [&](Plane plane) { return static_cast<double>(frame.Data(plane)[i]); };
-  const glm::dvec3 ambient(at(Plane::AmbientR), at(Plane::AmbientG), at(Plane::AmbientB));
-  const glm::dvec3 normal(at(Plane::NormalX), at(Plane::NormalY), at(Plane::NormalZ));
-  const glm::dvec3 diffuseColor(at(Plane::DiffuseR), at(Plane::DiffuseG), at(Plane::DiffuseB));
-  const glm::dvec3 specularColor(at(Plane::SpecularR), at(Plane::SpecularG), at(Plane::SpecularB));
-  const double depth = at(Plane::Depth);
+  const GBufferPixel pixel = frame.Pixel(x, y);
+  const glm::dvec3 ambient(pixel.ambient);
+  const glm::dvec3 normal(pixel.normal);
+  const glm::dvec3 diffuseColor(pixel.diffuse);
+  const glm::dvec3 specularColor(pixel.specular);
+  const double depth = pixel.depth;
 
   ReferencePixel result;
+  if (!pixel.covered)
+  {
+    return result; // no surface: 0
+  }
   result.color = glm::dvec3(Clamp01(ambient.x), Clamp01(ambient.y), Clamp01(ambient.z));
-  if (!(depth >= 0.0 && depth < 1.0) || !Usable(normal))
+  if (!pixel.lit || !Usable(normal))
   {
     return result;
   }
-  const SpecularRow row = frame.SpecularRows()[i];
-  const bool hasSpecular = row < frame.Table().RowCount();
-  const double exponent = hasSpecular ? frame.Table().RowExponent(row) : 0.0;
+  const bool hasSpecular =
+    pixel.row >= 0 && static_cast<std::size_t>(pixel.row) < frame.Table().RowCount();
+  const double exponent =
+    hasSpecular ? frame.Table().RowExponent(static_cast<SpecularRow>(pixel.row)) : 0.0;
 
   const glm::dmat4 inverse = glm::inverse(glm::dmat4(view.projection));
   const glm::dvec4 ndc(2.0 * (x + 0.5) / frame.Width() - 1.0,

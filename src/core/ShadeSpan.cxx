@@ -9,6 +9,7 @@
 #include <hwy/contrib/math/math-inl.h>
 #include <hwy/highway.h>
 
+#include "GBufferPacking.h"
 #include "SpanInputs.h"
 
 #include <algorithm>
@@ -26,7 +27,6 @@ namespace hn = hwy::HWY_NAMESPACE;
 using DF = hn::ScalableTag<float>;
 using DI = hn::RebindToSigned<DF>;
 using DU = hn::RebindToUnsigned<DF>;
-using D16 = hn::Rebind<std::uint16_t, DF>;
 using VF = hn::Vec<DF>;
 using VI = hn::Vec<DI>;
 using MF = hn::Mask<DF>;
@@ -204,74 +204,159 @@ struct ExpLogPower
   }
 };
 
+// 12-bit colour channels as GBufferPacking.h lays them out.
+HWY_INLINE VF ColorChannel(DF d, hn::Vec<DU> bits)
+{
+  const DI di;
+  return hn::Mul(hn::ConvertTo(d, hn::BitCast(di, bits)),
+    hn::Set(d, 1.0f / static_cast<float>(packing::ColorMax)));
+}
+
+HWY_INLINE Vec3 ColorTriple(DF d, hn::Vec<DU> word, hn::Vec<DU> flags, int blueLowShift)
+{
+  const DU du;
+  const auto mask = hn::Set(du, packing::ColorMax);
+  const auto blue = hn::Or(hn::ShiftLeft<4>(hn::ShiftRight<24>(word)),
+    hn::And(hn::ShiftRightSame(flags, blueLowShift), hn::Set(du, 0xFu)));
+  return { ColorChannel(d, hn::And(word, mask)),
+    ColorChannel(d, hn::And(hn::ShiftRight<12>(word), mask)),
+    ColorChannel(d, blue) };
+}
+
+// The octahedral normal: two 16-bit signed normalised values, x in the low half.
+HWY_INLINE Vec3 OctahedralNormal(DF d, hn::Vec<DU> word)
+{
+  const DI di;
+  const VF scale = hn::Set(d, 1.0f / packing::SnormScale);
+  const VF x =
+    hn::Mul(hn::ConvertTo(d, hn::ShiftRight<16>(hn::ShiftLeft<16>(hn::BitCast(di, word)))), scale);
+  const VF y = hn::Mul(hn::ConvertTo(d, hn::ShiftRight<16>(hn::BitCast(di, word))), scale);
+  const VF one = hn::Set(d, 1.0f);
+  const VF z = hn::Sub(hn::Sub(one, hn::Abs(x)), hn::Abs(y));
+  const MF lower = hn::Lt(z, hn::Zero(d));
+  return { hn::IfThenElse(lower, hn::CopySignToAbs(hn::Sub(one, hn::Abs(y)), x), x),
+    hn::IfThenElse(lower, hn::CopySignToAbs(hn::Sub(one, hn::Abs(x)), y), y),
+    z };
+}
+
+// The depth word as a fraction of DepthScale; u32 is converted in two exact halves.
+HWY_INLINE VF WindowDepth(DF d, hn::Vec<DU> word)
+{
+  const DU du;
+  const DI di;
+  const VF high = hn::ConvertTo(d, hn::BitCast(di, hn::ShiftRight<16>(word)));
+  const VF low = hn::ConvertTo(d, hn::BitCast(di, hn::And(word, hn::Set(du, 0xFFFFu))));
+  return hn::Mul(
+    hn::MulAdd(high, hn::Set(d, 65536.0f), low), hn::Set(d, 1.0f / packing::DepthScale));
+}
+
+// Colours in [0, 1] to RGBA8 words, rounded to nearest as OpenGL converts them.
+HWY_INLINE hn::Vec<DU> ToRgba8(DF d, const VF color[3], MF covered)
+{
+  const DU du;
+  const DI di;
+  const auto byte = [&](VF c)
+  {
+    return hn::BitCast(
+      du, hn::ConvertTo(di, hn::MulAdd(Saturate(d, c), hn::Set(d, 255.0f), hn::Set(d, 0.5f))));
+  };
+  const auto rgb = hn::Or(
+    byte(color[0]), hn::Or(hn::ShiftLeft<8>(byte(color[1])), hn::ShiftLeft<16>(byte(color[2]))));
+  return hn::IfThenElseZero(hn::RebindMask(du, covered), hn::Or(rgb, hn::Set(du, 0xFF000000u)));
+}
+
+// Stores `count` lanes without touching the pixels after them, which another task may own.
+template<typename D>
+HWY_INLINE void StoreFirst(D d, hn::Vec<D> v, std::size_t count, hn::TFromD<D>* to)
+{
+  if (count == hn::Lanes(d))
+  {
+    hn::StoreU(v, d, to);
+    return;
+  }
+  HWY_ALIGN hn::TFromD<D> lanes[hn::MaxLanes(D())];
+  hn::Store(v, d, lanes);
+  std::copy_n(lanes, count, to);
+}
+
+HWY_INLINE void StoreResult(const SpanInputs& in,
+  std::size_t i,
+  std::size_t count,
+  const VF color[3],
+  MF covered)
+{
+  const DF d;
+  const DU du;
+  StoreFirst(du, ToRgba8(d, color, covered), count, in.out + i);
+  if (in.linear[0] != nullptr)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      StoreFirst(d, hn::IfThenElseZero(covered, Saturate(d, color[c])), count, in.linear[c] + i);
+    }
+  }
+}
+
 template<typename Power>
-void ShadeSpanWith(const SpanInputs& in, std::size_t begin, std::size_t end, const Power& power)
+std::size_t ShadeSpanWith(const SpanInputs& in, int row, int xBegin, int xEnd, const Power& power)
 {
   const DF d;
   const DI di;
-  const D16 d16;
+  const DU du;
   const std::size_t lanes = hn::Lanes(d);
   const VF zero = hn::Zero(d);
   const VF one = hn::Set(d, 1.0f);
   const float* m = in.inverseProjection;
   const VF xScale = hn::Set(d, 2.0f / static_cast<float>(in.width));
   const VF yScale = hn::Set(d, 2.0f / static_cast<float>(in.height));
-  const VI width = hn::Set(di, in.width);
-  const VI lastColumn = hn::Set(di, in.width - 1);
   const VI rowLimit = hn::Set(di, static_cast<std::int32_t>(in.rowCount));
   const bool anySpecular = in.rowCount > 0;
   const Vec3 viewDirection{ zero, zero, one };
+  const std::size_t rowStart = static_cast<std::size_t>(row) * static_cast<std::size_t>(in.width);
+  const VF half = hn::Set(d, 0.5f);
+  const VF ndcY =
+    hn::MulAdd(hn::Add(hn::Set(d, static_cast<float>(row)), half), yScale, hn::Neg(one));
+  std::size_t coveredCount = 0;
 
-  for (std::size_t i = begin; i < end; i += lanes)
+  for (int x0 = xBegin; x0 < xEnd; x0 += static_cast<int>(lanes))
   {
-    const std::size_t count = std::min(lanes, end - i);
-    const VF ambient[3] = { hn::LoadU(d, in.ambient[0] + i),
-      hn::LoadU(d, in.ambient[1] + i),
-      hn::LoadU(d, in.ambient[2] + i) };
-    const VF depth = hn::LoadU(d, in.depth + i);
-    const Vec3 normal{
-      hn::LoadU(d, in.normal[0] + i), hn::LoadU(d, in.normal[1] + i), hn::LoadU(d, in.normal[2] + i)
-    };
-    const VF normalLengthSquared = Dot(normal, normal);
-    const MF shaded = hn::And(hn::And(hn::Lt(depth, one), hn::Ge(depth, zero)),
-      hn::And(hn::Gt(normalLengthSquared, zero), IsFiniteLane(d, normalLengthSquared)));
-    if (hn::AllFalse(d, shaded))
+    const std::size_t i = rowStart + static_cast<std::size_t>(x0);
+    const std::size_t count = std::min(lanes, static_cast<std::size_t>(xEnd - x0));
+    hn::Vec<DU> depthWord, flags;
+    hn::LoadInterleaved2(du, in.depth + 2 * i, depthWord, flags);
+    const MF covered =
+      hn::RebindMask(d, hn::Ne(hn::And(flags, hn::Set(du, packing::CoveredBit)), hn::Zero(du)));
+    if (hn::AllFalse(d, covered))
     {
-      // Background or unusable normals only: the ambient image as it is.
-      for (int c = 0; c < 3; ++c)
-      {
-        const VF result = Saturate(d, ambient[c]);
-        if (count == lanes)
-        {
-          hn::StoreU(result, d, in.out[c] + i);
-        }
-        else
-        {
-          hn::BlendedStore(result, hn::FirstN(d, count), d, in.out[c] + i);
-        }
-      }
+      const VF nothing[3] = { zero, zero, zero };
+      StoreResult(in, i, count, nothing, covered);
       continue;
     }
-    const VF inverseLength = hn::IfThenElseZero(
-      shaded, ReciprocalSqrt(d, hn::IfThenElse(shaded, normalLengthSquared, one)));
-    const Vec3 unit = Scale(normal, inverseLength);
+    coveredCount += hn::CountTrue(d, hn::And(covered, hn::FirstN(d, count)));
+    hn::Vec<DU> normalWord, ambientWord, diffuseWord, specularWord;
+    hn::LoadInterleaved4(
+      du, in.surface + 4 * i, normalWord, ambientWord, diffuseWord, specularWord);
+    const Vec3 ambientColor = ColorTriple(d, ambientWord, flags, packing::BlueLowShift[0]);
+    const VF ambient[3] = { ambientColor.x, ambientColor.y, ambientColor.z };
+    const MF shaded = hn::And(covered,
+      hn::RebindMask(d, hn::Ne(hn::And(flags, hn::Set(du, packing::LitBit)), hn::Zero(du))));
+    if (hn::AllFalse(d, shaded))
+    {
+      // Unlit surfaces only: the ambient image as it is.
+      StoreResult(in, i, count, ambient, covered);
+      continue;
+    }
+    const Vec3 normal = OctahedralNormal(d, normalWord);
+    // The decoded normal has |N|_1 = 1, so |N| is in [1/sqrt(3), 1]: never zero.
+    const Vec3 unit = Scale(normal, ReciprocalSqrt(d, Dot(normal, normal)));
 
     Vec3 position{ zero, zero, zero };
     if (in.needPosition)
     {
-      // Pixel coordinates of each lane; a vector may run over the end of a row.
-      VI x = hn::Add(hn::Set(di, static_cast<std::int32_t>(i % in.width)), hn::Iota(di, 0));
-      VI y = hn::Set(di, static_cast<std::int32_t>(i / in.width));
-      for (auto wrap = hn::Gt(x, lastColumn); !hn::AllFalse(di, wrap); wrap = hn::Gt(x, lastColumn))
-      {
-        x = hn::IfThenElse(wrap, hn::Sub(x, width), x);
-        y = hn::IfThenElse(wrap, hn::Add(y, hn::Set(di, 1)), y);
-      }
-      const VF half = hn::Set(d, 0.5f);
-      const VF ndcX = hn::MulAdd(hn::Add(hn::ConvertTo(d, x), half), xScale, hn::Neg(one));
-      const VF ndcY = hn::MulAdd(hn::Add(hn::ConvertTo(d, y), half), yScale, hn::Neg(one));
-      const VF ndcZ = hn::MulAdd(depth, hn::Set(d, 2.0f), hn::Neg(one));
-      const auto row = [&](int r)
+      const VF x = hn::Add(hn::Set(d, static_cast<float>(x0)), hn::Iota(d, 0.0f));
+      const VF ndcX = hn::MulAdd(hn::Add(x, half), xScale, hn::Neg(one));
+      const VF ndcZ = hn::MulAdd(WindowDepth(d, depthWord), hn::Set(d, 2.0f), hn::Neg(one));
+      const auto transformed = [&](int r)
       {
         return hn::MulAdd(hn::Set(d, m[r]),
           ndcX,
@@ -279,12 +364,12 @@ void ShadeSpanWith(const SpanInputs& in, std::size_t begin, std::size_t end, con
             ndcY,
             hn::MulAdd(hn::Set(d, m[8 + r]), ndcZ, hn::Set(d, m[12 + r]))));
       };
-      const VF w = row(3);
+      const VF w = transformed(3);
       const MF usable = hn::Ne(w, zero);
       const VF inverseW = hn::IfThenElseZero(usable, hn::Div(one, hn::IfThenElse(usable, w, one)));
-      position = {
-        hn::Mul(row(0), inverseW), hn::Mul(row(1), inverseW), hn::Mul(row(2), inverseW)
-      };
+      position = { hn::Mul(transformed(0), inverseW),
+        hn::Mul(transformed(1), inverseW),
+        hn::Mul(transformed(2), inverseW) };
     }
     const Vec3 toViewer =
       in.perPixelViewer
@@ -292,9 +377,14 @@ void ShadeSpanWith(const SpanInputs& in, std::size_t begin, std::size_t end, con
             d, { hn::Neg(position.x), hn::Neg(position.y), hn::Neg(position.z) }, viewDirection)
         : viewDirection;
 
-    VI specularRow = hn::PromoteTo(di, hn::LoadU(d16, in.rows + i));
-    const MF hasSpecular = hn::RebindMask(d, hn::Lt(specularRow, rowLimit));
-    specularRow = hn::IfThenElseZero(hn::Lt(specularRow, rowLimit), specularRow);
+    // Row field: table row + 1, 0 for none.
+    const VI rowField =
+      hn::Sub(hn::BitCast(di, hn::And(flags, hn::Set(du, packing::RowFieldMask))), hn::Set(di, 1));
+    const auto rowUsable = hn::And(hn::Gt(rowField, hn::Set(di, -1)), hn::Lt(rowField, rowLimit));
+    const MF hasSpecular = hn::RebindMask(d, rowUsable);
+    const VI specularRow = hn::IfThenElseZero(rowUsable, rowField);
+    const Vec3 diffuseColor = ColorTriple(d, diffuseWord, flags, packing::BlueLowShift[1]);
+    const Vec3 specularColor = ColorTriple(d, specularWord, flags, packing::BlueLowShift[2]);
 
     Vec3 diffuseSum{ zero, zero, zero };
     Vec3 specularSum{ zero, zero, zero };
@@ -364,37 +454,33 @@ void ShadeSpanWith(const SpanInputs& in, std::size_t begin, std::size_t end, con
       specularSum.z = hn::MulAdd(specularWeight, hn::Set(d, light.color[2]), specularSum.z);
     }
 
+    const VF diffuse[3] = { diffuseColor.x, diffuseColor.y, diffuseColor.z };
+    const VF specular[3] = { specularColor.x, specularColor.y, specularColor.z };
     const VF sums[2][3] = { { diffuseSum.x, diffuseSum.y, diffuseSum.z },
       { specularSum.x, specularSum.y, specularSum.z } };
+    VF color[3];
     for (int c = 0; c < 3; ++c)
     {
-      const VF lit = hn::MulAdd(hn::LoadU(d, in.specular[c] + i),
-        sums[1][c],
-        hn::MulAdd(hn::LoadU(d, in.diffuse[c] + i), sums[0][c], ambient[c]));
-      const VF result = Saturate(d, hn::IfThenElse(shaded, lit, ambient[c]));
-      if (count == lanes)
-      {
-        hn::StoreU(result, d, in.out[c] + i);
-      }
-      else
-      {
-        hn::BlendedStore(result, hn::FirstN(d, count), d, in.out[c] + i);
-      }
+      const VF lit =
+        hn::MulAdd(specular[c], sums[1][c], hn::MulAdd(diffuse[c], sums[0][c], ambient[c]));
+      color[c] = hn::IfThenElse(shaded, lit, ambient[c]);
     }
+    StoreResult(in, i, count, color, covered);
   }
+  return coveredCount;
 }
 
-void ShadeSpanTable(const SpanInputs& in, std::size_t begin, std::size_t end)
+std::size_t ShadeSpanTable(const SpanInputs& in, int row, int xBegin, int xEnd)
 {
-  ShadeSpanWith(in, begin, end, TablePower{ in });
+  return ShadeSpanWith(in, row, xBegin, xEnd, TablePower{ in });
 }
-void ShadeSpanStdPow(const SpanInputs& in, std::size_t begin, std::size_t end)
+std::size_t ShadeSpanStdPow(const SpanInputs& in, int row, int xBegin, int xEnd)
 {
-  ShadeSpanWith(in, begin, end, StdPower{ in });
+  return ShadeSpanWith(in, row, xBegin, xEnd, StdPower{ in });
 }
-void ShadeSpanExpLog(const SpanInputs& in, std::size_t begin, std::size_t end)
+std::size_t ShadeSpanExpLog(const SpanInputs& in, int row, int xBegin, int xEnd)
 {
-  ShadeSpanWith(in, begin, end, ExpLogPower{ in });
+  return ShadeSpanWith(in, row, xBegin, xEnd, ExpLogPower{ in });
 }
 
 } // namespace HWY_NAMESPACE
@@ -411,20 +497,18 @@ HWY_EXPORT(ShadeSpanTable);
 HWY_EXPORT(ShadeSpanStdPow);
 HWY_EXPORT(ShadeSpanExpLog);
 
-void ShadeSpan(const SpanInputs& inputs, std::size_t begin, std::size_t end, PowerSource power)
+std::size_t ShadeSpan(const SpanInputs& inputs, int row, int xBegin, int xEnd, PowerSource power)
 {
   switch (power)
   {
-    case PowerSource::Table:
-      HWY_DYNAMIC_DISPATCH(ShadeSpanTable)(inputs, begin, end);
-      break;
     case PowerSource::StdPow:
-      HWY_DYNAMIC_DISPATCH(ShadeSpanStdPow)(inputs, begin, end);
-      break;
+      return HWY_DYNAMIC_DISPATCH(ShadeSpanStdPow)(inputs, row, xBegin, xEnd);
     case PowerSource::VectorExpLog:
-      HWY_DYNAMIC_DISPATCH(ShadeSpanExpLog)(inputs, begin, end);
+      return HWY_DYNAMIC_DISPATCH(ShadeSpanExpLog)(inputs, row, xBegin, xEnd);
+    case PowerSource::Table:
       break;
   }
+  return HWY_DYNAMIC_DISPATCH(ShadeSpanTable)(inputs, row, xBegin, xEnd);
 }
 } // namespace detail
 } // namespace tableshade

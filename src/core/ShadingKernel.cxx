@@ -6,6 +6,7 @@
 #include <glm/trigonometric.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 namespace tableshade
@@ -40,8 +41,9 @@ struct ShadeTask
   const ShadingKernel* kernel;
   FrameBuffer* frame;
   ShadingKernel::PowerSource power;
-  int rowBegin;
-  int rowEnd;
+  PixelRect rect;
+  LinearImage* linear;
+  std::atomic<std::size_t> covered;
 };
 
 detail::PowerSource ToDetail(ShadingKernel::PowerSource power)
@@ -120,26 +122,27 @@ void ShadingKernel::Prepare(FrameBuffer& frame,
   this->InverseProjection_ = glm::inverse(view.projection);
 }
 
-void ShadingKernel::ShadeRows(FrameBuffer& frame, int rowBegin, int rowEnd, PowerSource power) const
+std::size_t ShadingKernel::ShadeRect(FrameBuffer& frame,
+  const PixelRect& rect,
+  PowerSource power,
+  LinearImage* linear) const
 {
-  rowBegin = std::max(rowBegin, 0);
-  rowEnd = std::min(rowEnd, frame.Height());
-  if (rowBegin >= rowEnd || frame.Width() == 0)
+  const PixelRect clipped = rect.ClippedTo(frame.Width(), frame.Height());
+  if (clipped.Empty())
   {
-    return;
+    return 0;
   }
   const SpecularTable& table = frame.Table();
   detail::SpanInputs in{};
+  in.surface = frame.Surface();
+  in.depth = frame.Depth();
+  in.out = frame.Output();
+  const bool linearFits =
+    linear != nullptr && linear->Width() == frame.Width() && linear->Height() == frame.Height();
   for (int c = 0; c < 3; ++c)
   {
-    in.ambient[c] = frame.Data(static_cast<Plane>(static_cast<int>(Plane::AmbientR) + c));
-    in.normal[c] = frame.Data(static_cast<Plane>(static_cast<int>(Plane::NormalX) + c));
-    in.diffuse[c] = frame.Data(static_cast<Plane>(static_cast<int>(Plane::DiffuseR) + c));
-    in.specular[c] = frame.Data(static_cast<Plane>(static_cast<int>(Plane::SpecularR) + c));
-    in.out[c] = frame.Data(static_cast<Plane>(static_cast<int>(Plane::OutputR) + c));
+    in.linear[c] = linearFits ? linear->Data(c) : nullptr;
   }
-  in.depth = frame.Data(Plane::Depth);
-  in.rows = frame.SpecularRows();
   in.width = frame.Width();
   in.height = frame.Height();
   in.rowCount = static_cast<std::uint32_t>(table.RowCount());
@@ -163,41 +166,39 @@ void ShadingKernel::ShadeRows(FrameBuffer& frame, int rowBegin, int rowEnd, Powe
       in.inverseProjection[4 * column + row] = this->InverseProjection_[column][row];
     }
   }
-  const std::size_t width = static_cast<std::size_t>(frame.Width());
-  detail::ShadeSpan(in,
-    static_cast<std::size_t>(rowBegin) * width,
-    static_cast<std::size_t>(rowEnd) * width,
-    ToDetail(power));
-}
-
-void ShadingKernel::Shade(FrameBuffer& frame, TaskRunner& runner, PowerSource power) const
-{
-  this->Shade(frame, runner, 0, frame.Height(), power);
-}
-
-void ShadingKernel::Shade(FrameBuffer& frame,
-  TaskRunner& runner,
-  int rowBegin,
-  int rowEnd,
-  PowerSource power) const
-{
-  rowBegin = std::max(rowBegin, 0);
-  rowEnd = std::min(rowEnd, frame.Height());
-  if (rowBegin >= rowEnd)
+  std::size_t covered = 0;
+  for (int row = clipped.y; row < clipped.y + clipped.height; ++row)
   {
-    return;
+    covered += detail::ShadeSpan(in, row, clipped.x, clipped.x + clipped.width, ToDetail(power));
   }
-  ShadeTask task{ this, &frame, power, rowBegin, rowEnd };
-  const int taskCount = (rowEnd - rowBegin + RowsPerTask - 1) / RowsPerTask;
+  return covered;
+}
+
+std::size_t ShadingKernel::Shade(FrameBuffer& frame,
+  TaskRunner& runner,
+  const PixelRect& rect,
+  PowerSource power,
+  LinearImage* linear) const
+{
+  const PixelRect clipped = rect.ClippedTo(frame.Width(), frame.Height());
+  if (clipped.Empty())
+  {
+    return 0;
+  }
+  ShadeTask task{ this, &frame, power, clipped, linear, { 0 } };
+  const int taskCount = (clipped.height + RowsPerTask - 1) / RowsPerTask;
   runner.Run(
     taskCount,
     [](void* context, int index)
     {
-      const auto* t = static_cast<const ShadeTask*>(context);
-      const int first = t->rowBegin + index * RowsPerTask;
-      t->kernel->ShadeRows(*t->frame, first, std::min(first + RowsPerTask, t->rowEnd), t->power);
+      auto* t = static_cast<ShadeTask*>(context);
+      PixelRect band = t->rect;
+      band.y += index * RowsPerTask;
+      band.height = std::min(RowsPerTask, t->rect.y + t->rect.height - band.y);
+      t->covered += t->kernel->ShadeRect(*t->frame, band, t->power, t->linear);
     },
     &task);
+  return task.covered.load();
 }
 
 } // namespace tableshade

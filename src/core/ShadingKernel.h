@@ -4,6 +4,8 @@
 
 #include "FrameBuffer.h"
 #include "Light.h"
+#include "LinearImage.h"
+#include "PixelRect.h"
 #include "ShadingSettings.h"
 #include "SpanInputs.h"
 #include "TaskRunner.h"
@@ -27,7 +29,8 @@ namespace tableshade
  * use VTK's attenuation 1 / (a0 + a1 d + a2 d^2) (non-positive denominators switch the light
  * off, the factor is capped at AttenuationLimit) and its spot cone, whose falloff coneDot^e is a
  * table look-up too. Whatever the inputs, the output is finite and in [0, 1]: a zero-length or
- * non-finite normal shades as ambient only.
+ * non-finite normal shades as ambient only. Pixels no surface covers get 0 (alpha 0 included);
+ * surfaces drawn without lighting keep their ambient colour.
  *
  * Prepare() once per frame (it resolves table rows, which may build one when a new exponent
  * appears), then Shade() or ShadeRows(), which only read the kernel and may run concurrently.
@@ -61,19 +64,27 @@ public:
     this->Prepare(frame, lights.data(), lights.size(), settings, view);
   }
 
-  /// Shades rows [rowBegin, rowEnd) of the frame's output planes.
-  void ShadeRows(FrameBuffer& frame,
-    int rowBegin,
-    int rowEnd,
-    PowerSource power = PowerSource::Table) const;
-  /// Shades the whole frame, RowsPerTask rows per task.
-  void Shade(FrameBuffer& frame, TaskRunner& runner, PowerSource power = PowerSource::Table) const;
-  /// Shades rows [rowBegin, rowEnd), RowsPerTask rows per task.
-  void Shade(FrameBuffer& frame,
+  /// Shades the pixels of `rect` (clipped to the frame) into the frame's output; with `linear`
+  /// (sized like the frame), also writes the colours before rounding there. Returns how many
+  /// of the pixels a surface covers.
+  std::size_t ShadeRect(FrameBuffer& frame,
+    const PixelRect& rect,
+    PowerSource power = PowerSource::Table,
+    LinearImage* linear = nullptr) const;
+  /// The same, RowsPerTask rows per task of `runner`.
+  std::size_t Shade(FrameBuffer& frame,
     TaskRunner& runner,
-    int rowBegin,
-    int rowEnd,
-    PowerSource power = PowerSource::Table) const;
+    const PixelRect& rect,
+    PowerSource power = PowerSource::Table,
+    LinearImage* linear = nullptr) const;
+  /// Shades the whole frame.
+  std::size_t Shade(FrameBuffer& frame,
+    TaskRunner& runner,
+    PowerSource power = PowerSource::Table,
+    LinearImage* linear = nullptr) const
+  {
+    return this->Shade(frame, runner, { 0, 0, frame.Width(), frame.Height() }, power, linear);
+  }
 
   /// Lights that survived preparation (switched-off and degenerate lights are dropped).
   std::size_t ActiveLightCount() const { return this->Lights_.size(); }

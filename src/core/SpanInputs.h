@@ -36,13 +36,11 @@ enum class PowerSource
 
 struct SpanInputs
 {
-  const float* ambient[3];
-  const float* depth;
-  const float* normal[3];
-  const float* diffuse[3];
-  const float* specular[3];
-  const SpecularRow* rows;
-  float* out[3];
+  // The frame buffer as GBufferPacking.h lays it out.
+  const std::uint32_t* surface; // SurfaceWords per pixel
+  const std::uint32_t* depth;   // DepthWords per pixel
+  std::uint32_t* out;           // RGBA8 per pixel
+  float* linear[3];             // when not null: the colours before rounding (measurement only)
   int width;
   int height;
   // The table: every row's interpolation pairs and octave factors, contiguous.
@@ -60,8 +58,9 @@ struct SpanInputs
   float inverseProjection[16]; // column-major
 };
 
-/// Shades pixels [begin, end) of the frame (row-major, bottom row first).
-void ShadeSpan(const SpanInputs& inputs, std::size_t begin, std::size_t end, PowerSource power);
+/// Shades pixels [xBegin, xEnd) of one row of the frame (rows counted from the bottom);
+/// returns how many of them a surface covers.
+std::size_t ShadeSpan(const SpanInputs& inputs, int row, int xBegin, int xEnd, PowerSource power);
 
 } // namespace tableshade::detail
 

@@ -73,6 +73,13 @@ SpecularRow SpecularTable::RowFor(float n)
     return existing;
   }
   const float canonical = CanonicalExponent(n);
+  if (this->Exponents_.size() >= static_cast<std::size_t>(MaximumRows))
+  {
+    const auto nearest = std::min_element(this->Exponents_.begin(),
+      this->Exponents_.end(),
+      [canonical](float a, float b) { return std::abs(a - canonical) < std::abs(b - canonical); });
+    return static_cast<SpecularRow>(nearest - this->Exponents_.begin());
+  }
   const std::size_t row = this->Exponents_.size();
   const std::size_t pairFloats = 2 * static_cast<std::size_t>(this->Resolution_);
   this->Exponents_.push_back(canonical);

@@ -50,6 +50,8 @@ public:
   static constexpr int MaximumResolution = 65536;
   /// Octaves of s * 2^64 for s in [0, 1): float exponent fields 0 .. 190.
   static constexpr int OctaveCount = 191;
+  /// Rows a table holds at most (what the G-buffer's 12-bit row field can name).
+  static constexpr int MaximumRows = 4094;
 
   /// `resolution` (intervals of the mantissa factor) is clamped to
   /// [MinimumResolution, MaximumResolution] and rounded up to a power of two.
@@ -62,7 +64,8 @@ public:
   /// The exponent n as the table stores it: clamped to [0, 128], NaN taken as 0.
   static float CanonicalExponent(float n);
 
-  /// The row of exponent n, built if it does not exist yet. Rows are never removed, so a
+  /// The row of exponent n, built if it does not exist yet; once MaximumRows rows exist, the
+  /// row of the nearest stored exponent. Rows are never removed, so a
   /// returned row stays valid for the lifetime of the table (or until Clear()).
   SpecularRow RowFor(float n);
   /// The row of exponent n if it exists; `found` says whether it did.

@@ -48,7 +48,6 @@ SyntheticScene MakeSphereScene(FrameBuffer& frame)
     { { 2.6f, -0.2f, -9.5f }, 1.1f, { 0.3f, 0.4f, 0.95f }, 128.0f },
     { { 0.0f, -41.5f, -12.0f }, 40.0f, { 0.8f, 0.8f, 0.75f }, 7.3f },
   };
-  const float background[3] = { 0.1f, 0.12f, 0.18f };
   SyntheticScene scene;
   const float aspect = frame.Height() > 0
                          ? static_cast<float>(frame.Width()) / static_cast<float>(frame.Height())
@@ -78,7 +77,7 @@ SyntheticScene MakeSphereScene(FrameBuffer& frame)
   {
     rows[i] = table.RowFor(spheres[i].specularPower);
   }
-  frame.ClearInputs(background[0], background[1], background[2]);
+  frame.ClearInputs();
   const glm::mat4 inverse = glm::inverse(scene.view.projection);
   for (int y = 0; y < frame.Height(); ++y)
   {
@@ -108,23 +107,17 @@ SyntheticScene MakeSphereScene(FrameBuffer& frame)
       const Sphere& sphere = spheres[hit];
       const glm::vec3 point = nearest * ray;
       const glm::vec4 clip = scene.view.projection * glm::vec4(point, 1.0f);
-      const std::size_t i = static_cast<std::size_t>(y) * frame.Width() + x;
+      GBufferPixel pixel;
+      pixel.covered = true;
+      pixel.lit = true;
+      pixel.depth = 0.5f * (clip.z / clip.w) + 0.5f;
       // A non-unit normal, as interpolation leaves them: the kernel must divide by |N|.
-      const glm::vec3 normal = (point - sphere.center) * (0.7f + 0.2f * hit);
-      frame.Data(Plane::Depth)[i] = 0.5f * (clip.z / clip.w) + 0.5f;
-      frame.Data(Plane::NormalX)[i] = normal.x;
-      frame.Data(Plane::NormalY)[i] = normal.y;
-      frame.Data(Plane::NormalZ)[i] = normal.z;
-      frame.Data(Plane::AmbientR)[i] = Ambient * sphere.color.r;
-      frame.Data(Plane::AmbientG)[i] = Ambient * sphere.color.g;
-      frame.Data(Plane::AmbientB)[i] = Ambient * sphere.color.b;
-      frame.Data(Plane::DiffuseR)[i] = Diffuse * sphere.color.r;
-      frame.Data(Plane::DiffuseG)[i] = Diffuse * sphere.color.g;
-      frame.Data(Plane::DiffuseB)[i] = Diffuse * sphere.color.b;
-      frame.Data(Plane::SpecularR)[i] = Specular;
-      frame.Data(Plane::SpecularG)[i] = Specular;
-      frame.Data(Plane::SpecularB)[i] = Specular;
-      frame.SpecularRows()[i] = rows[hit];
+      pixel.normal = (point - sphere.center) * (0.7f + 0.2f * hit);
+      pixel.ambient = Ambient * sphere.color;
+      pixel.diffuse = Diffuse * sphere.color;
+      pixel.specular = glm::vec3(Specular);
+      pixel.row = rows[hit];
+      frame.SetPixel(x, y, pixel);
     }
   }
   return scene;

@@ -5,12 +5,15 @@
 #include "GBufferPacking.h"
 #include "ShadingKernel.h"
 
+#include "vtkActor.h"
+#include "vtkBoundingBox.h"
 #include "vtkCamera.h"
 #include "vtkCameraPass.h"
 #include "vtkDualDepthPeelingPass.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkLightsPass.h"
+#include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpaquePass.h"
@@ -27,6 +30,7 @@
 #include "vtkOrderIndependentTranslucentPass.h"
 #include "vtkOverlayPass.h"
 #include "vtkProp.h"
+#include "vtkProperty.h"
 #include "vtkRenderPassCollection.h"
 #include "vtkRenderState.h"
 #include "vtkSMPTools.h"
@@ -38,6 +42,7 @@
 #include "vtkVolumetricPass.h"
 #include "vtk_glew.h"
 
+#include <glm/common.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/matrix.hpp>
@@ -50,45 +55,78 @@
 
 namespace
 {
-// G-buffer colour attachments, in the order the fragment shader writes them.
-// Two RGBA32F texels per pixel, laid out as GBufferPacking.h says.
+// G-buffer colour attachments, in the order the fragment shader writes them: the integer
+// texels of GBufferPacking.h, which the read-back copies into the FrameBuffer as they are.
 enum Attachment : unsigned int
 {
-  NormalAmbientTarget = 0,
-  MaterialTarget,
+  SurfaceTarget = 0, // RGBA32UI
+  CoverageTarget,    // RG32UI: depth, row and flags
   TargetCount
 };
 
-// Writes the G-buffer in the layout of GBufferPacking.h; the two must agree.
+// GLSL 1.50 has integer outputs but no layout locations; VTK binds only its own vec4 outputs.
+const char* const PackingExtension = R"(//VTK::System::Dec
+#extension GL_ARB_explicit_attrib_location : require
+)";
+
+// Writes the G-buffer in the layout of GBufferPacking.h; the two must agree. VTK's own writes to
+// gl_FragData land in tableVtkColor instead (its code keeps working, e.g. its alpha discard).
 const char* const PackingDeclarations = R"(
-float tablePack(float high, float low)
+layout(location = 0) out uvec4 tableSurface;
+layout(location = 1) out uvec2 tableCoverage;
+vec4 tableVtkColor[2];
+uniform int tableRowFront;
+uniform int tableRowBack;
+uint tableColor12(float v)
 {
-  return floor(clamp(high, 0.0, 1.0) * 4095.0 + 0.5) * 4096.0 +
-    floor(clamp(low, 0.0, 1.0) * 4095.0 + 0.5);
+  return uint(clamp(v, 0.0, 1.0) * 4095.0 + 0.5);
 }
-vec2 tableOctahedral(vec3 n)
+uint tableSnorm16(float v)
+{
+  return uint(int(floor(clamp(v, -1.0, 1.0) * 32767.0 + 0.5))) & 0xFFFFu;
+}
+// r | g << 12 | (b >> 4) << 24, and the low 4 bits of b.
+uvec2 tableTriple(vec3 c)
+{
+  uint b = tableColor12(c.b);
+  return uvec2(tableColor12(c.r) | (tableColor12(c.g) << 12u) | ((b >> 4u) << 24u), b & 15u);
+}
+uint tableDepth()
+{
+  return uint(clamp(gl_FragCoord.z, 0.0, 1.0) * 4294967040.0);
+}
+uint tableOctahedral(vec3 n)
 {
   vec2 p = n.xy / max(abs(n.x) + abs(n.y) + abs(n.z), 1e-30);
   if (n.z < 0.0)
   {
     p = (1.0 - abs(p.yx)) * vec2(p.x >= 0.0 ? 1.0 : -1.0, p.y >= 0.0 ? 1.0 : -1.0);
   }
-  return p;
+  return tableSnorm16(p.x) | (tableSnorm16(p.y) << 16u);
 }
 )";
 
 const char* const PackLit = R"(
-  gl_FragData[0] = vec4(tableOctahedral(normalVCVSOutput),
-    tablePack(ambientColor.r, ambientColor.g), tablePack(ambientColor.b, diffuseColor.r) + 1.0);
-  gl_FragData[1] = vec4(tablePack(diffuseColor.g, diffuseColor.b),
-    tablePack(specularColor.r, specularColor.g), tablePack(specularColor.b, 0.0), specularPower);
+  {
+    float tableL1 = abs(normalVCVSOutput.x) + abs(normalVCVSOutput.y) + abs(normalVCVSOutput.z);
+    bool tableLit = tableL1 > 0.0 && !isinf(tableL1) && !isnan(tableL1);
+    uvec2 tableA = tableTriple(ambientColor);
+    uvec2 tableD = tableTriple(diffuseColor);
+    uvec2 tableS = tableTriple(specularColor);
+    uint tableRow = uint(gl_FrontFacing ? tableRowFront : tableRowBack) & 4095u;
+    tableSurface = uvec4(tableOctahedral(normalVCVSOutput), tableA.x, tableD.x, tableS.x);
+    tableCoverage = uvec2(tableDepth(), tableRow | 4096u | (tableLit ? 8192u : 0u) |
+      (tableA.y << 16u) | (tableD.y << 20u) | (tableS.y << 24u));
+  }
 )";
 
-// Unlit fragments keep VTK's colour as their "ambient" and are marked by a power of -1.
+// Unlit fragments keep VTK's colour as their "ambient", without a normal or a material.
 const char* const PackUnlit = R"(
-  gl_FragData[0] = vec4(0.0, 0.0, tablePack(gl_FragData[0].r, gl_FragData[0].g),
-    tablePack(gl_FragData[0].b, 0.0) + 1.0);
-  gl_FragData[1] = vec4(0.0, 0.0, 0.0, -1.0);
+  {
+    uvec2 tableA = tableTriple(tableVtkColor[0].rgb);
+    tableSurface = uvec4(0u, tableA.x, 0u, 0u);
+    tableCoverage = uvec2(tableDepth(), 4096u | (tableA.y << 16u));
+  }
 )";
 
 // Runs the core kernel's tasks through vtkSMPTools, so the application's SMP back end and
@@ -138,6 +176,72 @@ glm::mat4 ToGlm(vtkMatrix4x4* m)
 glm::vec3 ToVec3(const double v[3])
 {
   return { static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]) };
+}
+
+// The pixels of a width x height viewport that the props can cover: their bounding boxes
+// projected by the matrix the mappers use, widened by the widest line or point. The whole
+// viewport when a prop has no bounds or a box reaches behind the eye.
+tableshade::PixelRect ProjectedBounds(const vtkRenderState* s,
+  const glm::mat4& worldToClip,
+  int width,
+  int height)
+{
+  const tableshade::PixelRect whole{ 0, 0, width, height };
+  vtkBoundingBox box;
+  double widest = 1.0;
+  for (int i = 0; i < s->GetPropArrayCount(); ++i)
+  {
+    vtkProp* prop = s->GetPropArray()[i];
+    if (prop == nullptr || !prop->GetVisibility())
+    {
+      continue;
+    }
+    const double* bounds = prop->GetBounds();
+    if (bounds == nullptr)
+    {
+      return whole;
+    }
+    if (!vtkMath::AreBoundsInitialized(bounds) ||
+        !std::isfinite(bounds[0] + bounds[1] + bounds[2] + bounds[3] + bounds[4] + bounds[5]))
+    {
+      continue; // nothing to draw (empty data; NaN points draw nothing either)
+    }
+    box.AddBounds(bounds);
+    if (vtkActor* actor = vtkActor::SafeDownCast(prop))
+    {
+      vtkProperty* property = actor->GetProperty();
+      widest = std::max({ widest,
+        static_cast<double>(property->GetLineWidth()),
+        static_cast<double>(property->GetPointSize()) });
+    }
+  }
+  if (!box.IsValid())
+  {
+    return {};
+  }
+  glm::vec2 low(2.0f);
+  glm::vec2 high(-2.0f);
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    double point[3];
+    box.GetCorner(corner, point);
+    const glm::vec4 clip = worldToClip * glm::vec4(ToVec3(point), 1.0f);
+    if (!(clip.w > 1e-6f * (std::abs(clip.x) + std::abs(clip.y) + std::abs(clip.z))))
+    {
+      return whole; // at or behind the eye: the projection is unbounded
+    }
+    const glm::vec2 ndc = glm::clamp(glm::vec2(clip) / clip.w, glm::vec2(-2.0f), glm::vec2(2.0f));
+    low = glm::min(low, ndc);
+    high = glm::max(high, ndc);
+  }
+  // Rasterisation rounds to pixel centres, wide lines and points reach half their width out.
+  const int margin = 2 + static_cast<int>(std::ceil(widest / 2.0));
+  const auto pixel = [](float ndc, int size) { return (ndc + 1.0f) * 0.5f * size; };
+  const int x0 = static_cast<int>(std::floor(pixel(low.x, width))) - margin;
+  const int y0 = static_cast<int>(std::floor(pixel(low.y, height))) - margin;
+  const int x1 = static_cast<int>(std::ceil(pixel(high.x, width))) + margin;
+  const int y1 = static_cast<int>(std::ceil(pixel(high.y, height))) + margin;
+  return tableshade::PixelRect{ x0, y0, x1 - x0, y1 - y0 }.ClippedTo(width, height);
 }
 
 const char* const CompositeShader = R"(
@@ -253,8 +357,6 @@ struct vtkTableShadingPass::Internals
   tableshade::ShadingKernel Kernel;
   std::vector<tableshade::Light> Lights;
   SMPTaskRunner Runner;
-  std::vector<float> ReadBack;          // one attachment, RGBA float
-  std::vector<unsigned char> Composite; // shaded output, RGBA8
 
   vtkSmartPointer<vtkOpenGLFramebufferObject> GBuffer;
   vtkSmartPointer<vtkTextureObject> Targets[TargetCount];
@@ -326,10 +428,16 @@ struct vtkTableShadingPass::Internals
   {
     if (!this->GBuffer)
     {
-      for (auto& target : this->Targets)
+      const int components[TargetCount] = { 4, 2 };
+      const unsigned int formats[TargetCount][2] = { { GL_RGBA32UI, GL_RGBA_INTEGER },
+        { GL_RG32UI, GL_RG_INTEGER } };
+      for (unsigned int i = 0; i < TargetCount; ++i)
       {
-        target = this->MakeTexture(window);
-        target->Allocate2D(width, height, 4, VTK_FLOAT);
+        this->Targets[i] = this->MakeTexture(window);
+        this->Targets[i]->SetInternalFormat(formats[i][0]);
+        this->Targets[i]->SetFormat(formats[i][1]);
+        this->Targets[i]->SetDataType(GL_UNSIGNED_INT);
+        this->Targets[i]->Allocate2D(width, height, components[i], VTK_UNSIGNED_INT);
       }
       this->Depth = this->MakeTexture(window);
       this->Depth->AllocateDepth(width, height, vtkTextureObject::Float32);
@@ -355,25 +463,18 @@ struct vtkTableShadingPass::Internals
       this->Depth->Resize(width, height);
       this->Shaded->Resize(width, height);
     }
-    if (width != this->Width || height != this->Height)
-    {
-      const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-      this->ReadBack.resize(4 * pixels);
-      this->Composite.resize(4 * pixels);
-      this->Width = width;
-      this->Height = height;
-    }
+    this->Width = width;
+    this->Height = height;
     this->Frame.Resize(width, height);
   }
 
-  void ReadTargets(vtkTableShadingPass* pass);
+  void ReadTargets(vtkOpenGLState* state);
   void CollectLights(vtkRenderer* renderer, vtkCamera* camera);
   void CompositeInto(vtkOpenGLRenderWindow* window);
 
-  // Rows [CoveredBegin, CoveredEnd) of the viewport hold all its covered pixels: only they are
-  // read back, shaded, uploaded and composited.
-  int CoveredBegin = 0;
-  int CoveredEnd = 0;
+  // The part of the viewport the opaque props can cover (their projected bounds): only it is
+  // cleared, read back, shaded, uploaded and composited.
+  tableshade::PixelRect Covered;
 };
 
 vtkStandardNewMacro(vtkTableShadingPass);
@@ -408,6 +509,9 @@ void vtkTableShadingPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TableResolution: " << this->TableResolution << "\n";
   os << indent << "TableRows: " << this->Impl->Frame.Table().RowCount() << "\n";
   os << indent << "LastCoveredPixels: " << this->LastCoveredPixels << "\n";
+  os << indent << "LastShadedRegion: " << this->LastShadedRegion[0] << ", "
+     << this->LastShadedRegion[1] << ", " << this->LastShadedRegion[2] << " x "
+     << this->LastShadedRegion[3] << "\n";
   os << indent << "LastStageTimes (ms): G-buffer " << this->StageTimes[0] << ", read-back "
      << this->StageTimes[1] << ", shade " << this->StageTimes[2] << ", composite "
      << this->StageTimes[3] << "\n";
@@ -473,6 +577,7 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
   if (width <= 0 || height <= 0)
   {
     this->LastCoveredPixels = 0;
+    std::fill_n(this->LastShadedRegion, 4, 0);
     return;
   }
   const bool ownSteps = geometry != this->DelegatePass;
@@ -480,29 +585,49 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
   this->Impl->PrepareTargets(window, width, height);
   vtkOpenGLState* state = window->GetState();
 
+  vtkCamera* camera = renderer->GetActiveCamera();
+  vtkMatrix4x4* worldToView = nullptr;
+  vtkMatrix3x3* normalMatrix = nullptr;
+  vtkMatrix4x4* viewToDisplay = nullptr;
+  vtkMatrix4x4* worldToDisplay = nullptr;
+  vtkOpenGLCamera::SafeDownCast(camera)->GetKeyMatrices(
+    renderer, worldToView, normalMatrix, viewToDisplay, worldToDisplay);
+  // The key matrices (the very ones the mappers use) are stored transposed for OpenGL.
+  this->Impl->Covered = ProjectedBounds(s, glm::transpose(ToGlm(worldToDisplay)), width, height);
+  const tableshade::PixelRect& covered = this->Impl->Covered;
+  this->LastShadedRegion[0] = covered.x;
+  this->LastShadedRegion[1] = covered.y;
+  this->LastShadedRegion[2] = covered.width;
+  this->LastShadedRegion[3] = covered.height;
+
   // 1. The ambient pass and the G-buffer, in one draw of the geometry.
   const Clock::time_point start = Clock::now();
   state->PushFramebufferBindings();
   {
     vtkOpenGLState::ScopedglViewport savedViewport(state);
     vtkOpenGLState::ScopedglScissor savedScissor(state);
-    vtkOpenGLState::ScopedglClearColor savedClearColor(state);
-    // The G-buffer holds data, not colours to blend (the specular target's alpha is a power).
+    vtkOpenGLState::ScopedglEnableDisable savedScissorTest(state, GL_SCISSOR_TEST);
+    // The G-buffer holds data, not colours to blend.
     vtkOpenGLState::ScopedglEnableDisable savedBlend(state, GL_BLEND);
     state->vtkglDisable(GL_BLEND);
     this->Impl->GBuffer->Bind();
     this->Impl->GBuffer->ActivateDrawBuffers(TargetCount);
     this->Impl->GBuffer->StartNonOrtho(width, height);
     // The window's viewport and scissor are in window coordinates; the G-buffer holds this
-    // renderer's viewport alone.
+    // renderer's viewport alone, and only the covered rectangle of it is used.
     state->vtkglViewport(0, 0, width, height);
-    state->vtkglScissor(0, 0, width, height);
-    state->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
+    state->vtkglScissor(covered.x, covered.y, covered.width, covered.height);
+    state->vtkglEnable(GL_SCISSOR_TEST);
     state->vtkglClearDepth(1.0);
     state->vtkglDepthMask(GL_TRUE);
     state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    // Depth alone: pixels the geometry does not cover are never read from the colour targets.
     state->vtkglClear(GL_DEPTH_BUFFER_BIT);
+    // Zero coverage words mark the background; the surface target needs no clearing.
+    const GLuint background[4] = { 0, 0, 0, 0 };
+    glClearBufferuiv(GL_COLOR, CoverageTarget, background);
+    // Until a polygonal mapper draws (SetShaderParameters), only the surface target is a draw
+    // buffer: a delegate's glClear, undefined on integer targets, cannot touch the coverage.
+    this->Impl->GBuffer->ActivateDrawBuffers(1);
     // A state naming the G-buffer, so that a delegate's camera pass draws into its origin.
     vtkRenderState gbufferState(renderer);
     gbufferState.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
@@ -517,7 +642,7 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
     const Clock::time_point drawn = Clock::now();
 
     // 2. Read-back into the CPU frame buffer.
-    this->Impl->ReadTargets(this);
+    this->Impl->ReadTargets(state);
     this->CheckGLError("reading the G-buffer back");
     const Clock::time_point read = Clock::now();
     this->StageTimes[0] = Milliseconds(start, drawn);
@@ -527,25 +652,17 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
 
   // 3. Diffuse and table-driven specular for every light, on the CPU.
   const Clock::time_point shadeStart = Clock::now();
-  vtkCamera* camera = renderer->GetActiveCamera();
   this->Impl->CollectLights(renderer, camera);
   tableshade::ShadingSettings settings;
   settings.model = this->SpecularModel == REFLECTION ? tableshade::SpecularModel::Reflection
                                                      : tableshade::SpecularModel::Halfway;
   settings.localViewer = this->LocalViewer;
   tableshade::ViewProjection view;
-  vtkMatrix4x4* worldToView = nullptr;
-  vtkMatrix3x3* normalMatrix = nullptr;
-  vtkMatrix4x4* viewToDisplay = nullptr;
-  vtkMatrix4x4* worldToDisplay = nullptr;
-  vtkOpenGLCamera::SafeDownCast(camera)->GetKeyMatrices(
-    renderer, worldToView, normalMatrix, viewToDisplay, worldToDisplay);
-  // The key matrices (the very ones the mappers used) are stored transposed for OpenGL.
   view.projection = glm::transpose(ToGlm(viewToDisplay));
   view.parallel = camera->GetParallelProjection() != 0;
   this->Impl->Kernel.Prepare(this->Impl->Frame, this->Impl->Lights, settings, view);
-  this->Impl->Kernel.Shade(
-    this->Impl->Frame, this->Impl->Runner, this->Impl->CoveredBegin, this->Impl->CoveredEnd);
+  this->LastCoveredPixels = static_cast<vtkIdType>(
+    this->Impl->Kernel.Shade(this->Impl->Frame, this->Impl->Runner, covered));
   const Clock::time_point shaded = Clock::now();
 
   // 4. Composite colour and depth into the window.
@@ -561,10 +678,9 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
       // The delegate cleared the G-buffer, not the window: the background is drawn here.
       renderer->Clear();
     }
-    if (this->Impl->CoveredEnd > this->Impl->CoveredBegin)
+    if (!covered.Empty())
     {
-      state->vtkglScissor(
-        x, y + this->Impl->CoveredBegin, width, this->Impl->CoveredEnd - this->Impl->CoveredBegin);
+      state->vtkglScissor(x + covered.x, y + covered.y, covered.width, covered.height);
       this->Impl->CompositeInto(window);
     }
   }
@@ -574,100 +690,35 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
   this->StageTimes[3] = Milliseconds(shaded, composited);
 }
 
-void vtkTableShadingPass::Internals::ReadTargets(vtkTableShadingPass* pass)
+// Both targets, covered rectangle only, straight into the frame buffer's packed storage. Pixel
+// store settings go through the state: VTK caches them, and its own reads trust the cache.
+void vtkTableShadingPass::Internals::ReadTargets(vtkOpenGLState* state)
 {
-  using namespace tableshade::packing;
-  using tableshade::Plane;
-  float* values = this->ReadBack.data();
-  float* depth = this->Frame.Data(Plane::Depth);
-  glReadPixels(0, 0, this->Width, this->Height, GL_DEPTH_COMPONENT, GL_FLOAT, depth);
-  const auto rowCovered = [&](int row)
+  const tableshade::PixelRect& r = this->Covered;
+  if (r.Empty())
   {
-    const float* first = depth + static_cast<std::size_t>(row) * this->Width;
-    return std::any_of(first, first + this->Width, [](float z) { return z < 1.0f; });
-  };
-  int begin = 0;
-  while (begin < this->Height && !rowCovered(begin))
-  {
-    ++begin;
+    return;
   }
-  int end = this->Height;
-  while (end > begin && !rowCovered(end - 1))
-  {
-    --end;
-  }
-  this->CoveredBegin = begin;
-  this->CoveredEnd = end;
-  const std::size_t firstPixel = static_cast<std::size_t>(begin) * this->Width;
-  const std::size_t endPixel = static_cast<std::size_t>(end) * this->Width;
-  const auto read = [&](unsigned int target)
-  {
-    if (begin == end)
-    {
-      return;
-    }
-    this->GBuffer->ActivateReadBuffer(target);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, begin, this->Width, end - begin, GL_RGBA, GL_FLOAT, values + 4 * firstPixel);
-  };
-  float* plane[static_cast<int>(Plane::Count)];
-  for (int p = 0; p < static_cast<int>(Plane::Count); ++p)
-  {
-    plane[p] = this->Frame.Data(static_cast<Plane>(p));
-  }
-  const auto at = [&](Plane p) { return plane[static_cast<int>(p)]; };
-
-  read(NormalAmbientTarget);
-  vtkIdType covered = 0;
-  for (std::size_t i = firstPixel; i < endPixel; ++i)
-  {
-    if (!(depth[i] < 1.0f))
-    {
-      continue; // background: the composite leaves it to the renderer
-    }
-    ++covered;
-    const float* texel = values + 4 * i;
-    const glm::vec3 normal = OctahedralDecode({ texel[0], texel[1] });
-    at(Plane::NormalX)[i] = normal.x;
-    at(Plane::NormalY)[i] = normal.y;
-    at(Plane::NormalZ)[i] = normal.z;
-    UnpackUnormPair(texel[2], at(Plane::AmbientR)[i], at(Plane::AmbientG)[i]);
-    UnpackUnormPair(texel[3] - AlphaOffset, at(Plane::AmbientB)[i], at(Plane::DiffuseR)[i]);
-  }
-  pass->LastCoveredPixels = covered;
-
-  read(MaterialTarget);
-  // Specular power to table row; neighbouring pixels nearly always share a material.
-  tableshade::SpecularTable& table = this->Frame.Table();
-  tableshade::SpecularRow* rows = this->Frame.SpecularRows();
-  float lastPower = -1.0f;
-  tableshade::SpecularRow lastRow = 0;
-  float unused = 0.0f;
-  for (std::size_t i = firstPixel; i < endPixel; ++i)
-  {
-    if (!(depth[i] < 1.0f))
-    {
-      continue;
-    }
-    const float* texel = values + 4 * i;
-    const float power = texel[3];
-    if (power == UnlitPower)
-    {
-      // Drawn without lighting: VTK's colour stands as it is.
-      at(Plane::NormalX)[i] = at(Plane::NormalY)[i] = at(Plane::NormalZ)[i] = 0.0f;
-      rows[i] = NoSpecularRow;
-      continue;
-    }
-    UnpackUnormPair(texel[0], at(Plane::DiffuseG)[i], at(Plane::DiffuseB)[i]);
-    UnpackUnormPair(texel[1], at(Plane::SpecularR)[i], at(Plane::SpecularG)[i]);
-    UnpackUnormPair(texel[2], at(Plane::SpecularB)[i], unused);
-    if (power != lastPower)
-    {
-      lastPower = power;
-      lastRow = table.RowFor(power);
-    }
-    rows[i] = lastRow;
-  }
+  const std::size_t first = static_cast<std::size_t>(r.y) * this->Width + r.x;
+  state->vtkglPixelStorei(GL_PACK_ALIGNMENT, 4);
+  state->vtkglPixelStorei(GL_PACK_ROW_LENGTH, this->Width);
+  this->GBuffer->ActivateReadBuffer(CoverageTarget);
+  glReadPixels(r.x,
+    r.y,
+    r.width,
+    r.height,
+    GL_RG_INTEGER,
+    GL_UNSIGNED_INT,
+    this->Frame.Depth() + tableshade::FrameBuffer::DepthWords * first);
+  this->GBuffer->ActivateReadBuffer(SurfaceTarget);
+  glReadPixels(r.x,
+    r.y,
+    r.width,
+    r.height,
+    GL_RGBA_INTEGER,
+    GL_UNSIGNED_INT,
+    this->Frame.Surface() + tableshade::FrameBuffer::SurfaceWords * first);
+  state->vtkglPixelStorei(GL_PACK_ROW_LENGTH, 0);
 }
 
 // The renderer's lights in view coordinates, as vtkOpenGLRenderer hands them to its shaders.
@@ -712,33 +763,21 @@ void vtkTableShadingPass::Internals::CollectLights(vtkRenderer* renderer, vtkCam
 
 void vtkTableShadingPass::Internals::CompositeInto(vtkOpenGLRenderWindow* window)
 {
-  using tableshade::Plane;
-  const std::size_t firstPixel = static_cast<std::size_t>(this->CoveredBegin) * this->Width;
-  const std::size_t endPixel = static_cast<std::size_t>(this->CoveredEnd) * this->Width;
-  const float* out[3] = { this->Frame.Data(Plane::OutputR),
-    this->Frame.Data(Plane::OutputG),
-    this->Frame.Data(Plane::OutputB) };
-  unsigned char* rgba = this->Composite.data();
-  for (std::size_t i = firstPixel; i < endPixel; ++i)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      // Round to nearest, as OpenGL converts floats to 8-bit normalised colour.
-      rgba[4 * i + c] = static_cast<unsigned char>(out[c][i] * 255.0f + 0.5f);
-    }
-    rgba[4 * i + 3] = 255;
-  }
+  const tableshade::PixelRect& r = this->Covered;
+  vtkOpenGLState* state = window->GetState();
   this->Shaded->Bind();
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  state->vtkglPixelStorei(GL_UNPACK_ROW_LENGTH, this->Width);
   glTexSubImage2D(GL_TEXTURE_2D,
     0,
-    0,
-    this->CoveredBegin,
-    this->Width,
-    this->CoveredEnd - this->CoveredBegin,
+    r.x,
+    r.y,
+    r.width,
+    r.height,
     GL_RGBA,
-    GL_UNSIGNED_BYTE,
-    rgba + 4 * firstPixel);
+    GL_UNSIGNED_INT_8_8_8_8_REV,
+    this->Frame.Output() + static_cast<std::size_t>(r.y) * this->Width + r.x);
+  state->vtkglPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
 
   if (this->Quad == nullptr)
   {
@@ -756,7 +795,6 @@ void vtkTableShadingPass::Internals::CompositeInto(vtkOpenGLRenderWindow* window
     vtkGenericWarningMacro("vtkTableShadingPass: the composite shader did not compile.");
     return;
   }
-  vtkOpenGLState* state = window->GetState();
   vtkOpenGLState::ScopedglEnableDisable savedBlend(state, GL_BLEND);
   vtkOpenGLState::ScopedglEnableDisable savedDepthTest(state, GL_DEPTH_TEST);
   vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(state);
@@ -828,21 +866,40 @@ bool vtkTableShadingPass::PostReplaceShaderValues(std::string&,
   }
   vtkShaderProgram::Substitute(
     fragmentShader, "//VTK::TableShade::Dec", PackingDeclarations, false);
+  vtkShaderProgram::Substitute(fragmentShader, "gl_FragData[", "tableVtkColor[", true);
+  vtkShaderProgram::Substitute(fragmentShader, "//VTK::System::Dec", PackingExtension, false);
   return true;
 }
 
-bool vtkTableShadingPass::SetShaderParameters(vtkShaderProgram*,
+bool vtkTableShadingPass::SetShaderParameters(vtkShaderProgram* program,
   vtkAbstractMapper* mapper,
-  vtkProp*,
+  vtkProp* prop,
   vtkOpenGLVertexArrayObject*)
 {
-  // Other mappers (volumes, images) only know one colour output.
-  if (this->Impl->GBuffer)
+  if (!this->Impl->GBuffer)
   {
-    this->Impl->GBuffer->ActivateDrawBuffers(
-      vtkOpenGLPolyDataMapper::SafeDownCast(mapper) != nullptr
-        ? static_cast<unsigned int>(TargetCount)
-        : 1u);
+    return true;
+  }
+  const bool polyData = vtkOpenGLPolyDataMapper::SafeDownCast(mapper) != nullptr;
+  // Other mappers (volumes, images) only know one colour output.
+  this->Impl->GBuffer->ActivateDrawBuffers(polyData ? static_cast<unsigned int>(TargetCount) : 1u);
+  if (polyData && program != nullptr && program->IsUniformUsed("tableRowFront"))
+  {
+    // The table row of the material's specular power (and of the back faces' own property).
+    tableshade::SpecularTable& table = this->Impl->Frame.Table();
+    const auto rowField = [&table](vtkProperty* property)
+    {
+      return property != nullptr
+               ? table.RowFor(static_cast<float>(property->GetSpecularPower())) + 1
+               : 0;
+    };
+    vtkActor* actor = vtkActor::SafeDownCast(prop);
+    const int front = actor != nullptr ? rowField(actor->GetProperty()) : 0;
+    const int back = actor != nullptr && actor->GetBackfaceProperty() != nullptr
+                       ? rowField(actor->GetBackfaceProperty())
+                       : front;
+    program->SetUniformi("tableRowFront", front);
+    program->SetUniformi("tableRowBack", back);
   }
   return true;
 }

@@ -116,6 +116,13 @@ public:
    */
   vtkGetMacro(LastCoveredPixels, vtkIdType);
 
+  /**
+   * The part of the viewport the last frame cleared, read back, shaded and composited: x, y,
+   * width and height in viewport pixels, the props' bounding boxes projected (the whole viewport
+   * when a prop has no bounds or reaches behind the eye).
+   */
+  vtkGetVector4Macro(LastShadedRegion, int);
+
   void Render(const vtkRenderState* s) override;
   void ReleaseGraphicsResources(vtkWindow* w) override;
 
@@ -146,7 +153,8 @@ public:
   void RenderTableShaded(const vtkRenderState* s, vtkRenderPass* geometry);
 
   /**
-   * The CPU frame buffer of the last frame (inputs as read back, and the shaded output).
+   * The CPU frame buffer of the last frame (the G-buffer as read back, and the shaded output).
+   * Only the pixels of GetLastShadedRegion() belong to the last frame.
    */
   const tableshade::FrameBuffer& GetFrameBuffer() const;
 
@@ -159,6 +167,7 @@ protected:
   int TableResolution = 1024;
   double StageTimes[4] = { -1.0, -1.0, -1.0, -1.0 };
   vtkIdType LastCoveredPixels = 0;
+  int LastShadedRegion[4] = { 0, 0, 0, 0 };
 
 private:
   vtkTableShadingPass(const vtkTableShadingPass&) = delete;

@@ -7,7 +7,7 @@ find_package(glm REQUIRED)
 find_package(hwy REQUIRED)
 set(core ${CMAKE_CURRENT_SOURCE_DIR}/../../src/core)
 add_executable(kernel_fuzzer KernelFuzzer.cxx
-  ${core}/FrameBuffer.cxx ${core}/ShadeSpan.cxx ${core}/ShadingKernel.cxx
+  ${core}/FrameBuffer.cxx ${core}/GBufferPacking.cxx ${core}/ShadeSpan.cxx ${core}/ShadingKernel.cxx
   ${core}/SpecularTable.cxx ${core}/TaskRunner.cxx)
 target_include_directories(kernel_fuzzer PRIVATE ${core})
 # One Highway target (this CPU's) keeps the instrumented build short; the default build
@@ -17,3 +17,6 @@ target_compile_options(kernel_fuzzer PRIVATE -O1 -g -march=native
   -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
 target_link_options(kernel_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_libraries(kernel_fuzzer PRIVATE glm::glm hwy::hwy)
+# clang 14 crashes (salvageDebugInfo, AVX-512 instruction selection) on the kernel with full
+# debug information; line tables are enough for the fuzzer's stack traces.
+set_source_files_properties(${core}/ShadeSpan.cxx PROPERTIES COMPILE_OPTIONS -gline-tables-only)

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// libFuzzer over the kernel's inputs: arbitrary floats for every G-buffer plane, the lights,
-// the materials' exponents and the projection. Whatever comes in, every output must be finite
-// and in [0, 1].
+// libFuzzer over the kernel's inputs: arbitrary bits for every G-buffer word, arbitrary floats
+// for the lights, the materials' exponents and the projection. Whatever comes in, every colour
+// must be finite and in [0, 1], and the 8-bit output its rounding.
 #include "ShadingKernel.h"
 
 #include <cmath>
@@ -32,6 +32,13 @@ public:
     return value;
   }
   glm::vec3 Next3() { return { this->Next(), this->Next(), this->Next() }; }
+  std::uint32_t NextWord()
+  {
+    const float value = this->Next();
+    std::uint32_t word = 0;
+    std::memcpy(&word, &value, sizeof word);
+    return word;
+  }
 
 private:
   const std::uint8_t* Data;
@@ -42,7 +49,6 @@ private:
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
-  using tableshade::Plane;
   Floats in(data, size);
   tableshade::FrameBuffer frame(64);
   frame.Resize(5, 3);
@@ -53,13 +59,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   for (std::size_t i = 0; i < frame.PixelCount(); ++i)
   {
-    for (int p = 0; p < static_cast<int>(Plane::OutputR); ++p)
+    for (std::size_t w = 0; w < tableshade::FrameBuffer::SurfaceWords; ++w)
     {
-      frame.Data(static_cast<Plane>(p))[i] = in.Next();
+      frame.Surface()[tableshade::FrameBuffer::SurfaceWords * i + w] = in.NextWord();
     }
-    const float row = in.Next();
-    frame.SpecularRows()[i] = static_cast<tableshade::SpecularRow>(
-      std::isfinite(row) ? std::fmod(std::fabs(row), 5.0f) : 0.0f);
+    for (std::size_t w = 0; w < tableshade::FrameBuffer::DepthWords; ++w)
+    {
+      frame.Depth()[tableshade::FrameBuffer::DepthWords * i + w] = in.NextWord();
+    }
   }
   std::vector<tableshade::Light> lights(3);
   for (tableshade::Light& light : lights)
@@ -87,13 +94,22 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   tableshade::ShadingKernel kernel;
   kernel.Prepare(frame, lights, settings, view);
-  kernel.ShadeRows(frame, 0, frame.Height());
-  for (Plane plane : { Plane::OutputR, Plane::OutputG, Plane::OutputB })
+  tableshade::LinearImage linear;
+  linear.Resize(frame.Width(), frame.Height());
+  kernel.ShadeRect(frame,
+    { 0, 0, frame.Width(), frame.Height() },
+    tableshade::ShadingKernel::PowerSource::Table,
+    &linear);
+  for (std::size_t i = 0; i < frame.PixelCount(); ++i)
   {
-    for (std::size_t i = 0; i < frame.PixelCount(); ++i)
+    for (int c = 0; c < 3; ++c)
     {
-      const float v = frame.Data(plane)[i];
+      const float v = linear.Data(c)[i];
       if (!(std::isfinite(v) && v >= 0.0f && v <= 1.0f))
+      {
+        std::abort();
+      }
+      if (((frame.Output()[i] >> (8 * c)) & 0xFFu) != static_cast<std::uint32_t>(v * 255.0f + 0.5f))
       {
         std::abort();
       }

@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "GBufferPacking.h"
+
+#include <algorithm>
+
+namespace tableshade::packing
+{
+namespace
+{
+std::uint32_t PackTriple(const glm::vec3& color, std::uint32_t& blueLow)
+{
+  const std::uint32_t b = QuantizeColor(color.b);
+  blueLow = b & 0xFu;
+  return QuantizeColor(color.r) | QuantizeColor(color.g) << 12 | (b >> 4) << 24;
+}
+
+glm::vec3 UnpackTriple(std::uint32_t word, std::uint32_t blueLow)
+{
+  constexpr float scale = 1.0f / static_cast<float>(ColorMax);
+  return glm::vec3(static_cast<float>(word & ColorMax) * scale,
+    static_cast<float>((word >> 12) & ColorMax) * scale,
+    static_cast<float>((word >> 24) << 4 | blueLow) * scale);
+}
+} // namespace
+
+void PackPixel(const GBufferPixel& pixel, std::uint32_t surface[4], std::uint32_t depth[2])
+{
+  const glm::vec2 octahedral = OctahedralEncode(pixel.normal);
+  surface[0] = QuantizeSnorm(octahedral.x) | QuantizeSnorm(octahedral.y) << 16;
+  std::uint32_t flags = 0;
+  const glm::vec3* colors[3] = { &pixel.ambient, &pixel.diffuse, &pixel.specular };
+  for (int c = 0; c < 3; ++c)
+  {
+    std::uint32_t blueLow = 0;
+    surface[1 + c] = PackTriple(*colors[c], blueLow);
+    flags |= blueLow << BlueLowShift[c];
+  }
+  const float z = std::isnan(pixel.depth) ? 1.0f : std::clamp(pixel.depth, 0.0f, 1.0f);
+  depth[0] = static_cast<std::uint32_t>(z * DepthScale);
+  const bool hasRow = pixel.row >= 0 && pixel.row < MaximumRows;
+  flags |= hasRow ? static_cast<std::uint32_t>(pixel.row + 1) : 0u;
+  flags |= pixel.covered ? CoveredBit : 0u;
+  // Without a direction to shade with, a surface is taken as unlit (the G-buffer shader agrees).
+  const float l1 = std::abs(pixel.normal.x) + std::abs(pixel.normal.y) + std::abs(pixel.normal.z);
+  flags |= pixel.lit && l1 > 0.0f && std::isfinite(l1) ? LitBit : 0u;
+  depth[1] = flags;
+}
+
+GBufferPixel UnpackPixel(const std::uint32_t surface[4], const std::uint32_t depth[2])
+{
+  GBufferPixel pixel;
+  const std::uint32_t flags = depth[1];
+  pixel.covered = (flags & CoveredBit) != 0;
+  pixel.lit = (flags & LitBit) != 0;
+  pixel.depth = static_cast<float>(depth[0]) * (1.0f / DepthScale);
+  pixel.normal =
+    OctahedralDecode(glm::vec2(SnormValue(surface[0] & 0xFFFFu), SnormValue(surface[0] >> 16)));
+  glm::vec3* colors[3] = { &pixel.ambient, &pixel.diffuse, &pixel.specular };
+  for (int c = 0; c < 3; ++c)
+  {
+    *colors[c] = UnpackTriple(surface[1 + c], (flags >> BlueLowShift[c]) & 0xFu);
+  }
+  pixel.row = static_cast<int>(flags & RowFieldMask) - 1;
+  return pixel;
+}
+
+} // namespace tableshade::packing
