@@ -153,7 +153,7 @@ TEST(SpecularTable, ResolutionIsClampedToPowersOfTwo)
   EXPECT_EQ(SpecularTable(1).Resolution(), SpecularTable::MinimumResolution);
   EXPECT_EQ(SpecularTable(-5).Resolution(), SpecularTable::MinimumResolution);
   EXPECT_EQ(SpecularTable(1 << 30).Resolution(), SpecularTable::MaximumResolution);
-  EXPECT_EQ(SpecularTable().BytesPerRow(), 4u * (2 * 1024 + 191));
+  EXPECT_EQ(SpecularTable().BytesPerRow(), 4u * (1024 + 191));
 }
 
 } // namespace

@@ -117,26 +117,16 @@ struct TablePower
     const VF weight =
       hn::Mul(hn::ConvertTo(d, hn::BitCast(di, hn::And(fraction, hn::Set(du, remainderMask)))),
         hn::Set(d, 1.0f / static_cast<float>(remainderMask + 1u)));
-    // Both ends of the interval sit side by side: one 64-bit element holds them.
+    // Both ends of the interval share one 32-bit word: one gather fetches them.
     const VI pair =
       hn::Add(hn::Mul(row, hn::Set(di, static_cast<std::int32_t>(this->in.intervals))),
         hn::BitCast(di, index));
-#if HWY_TARGET == HWY_SCALAR
-    const VI first = hn::Add(pair, pair);
-    const VF low = hn::GatherIndex(d, this->in.mantissaPairs, first);
-    const VF high = hn::GatherIndex(d, this->in.mantissaPairs, hn::Add(first, hn::Set(di, 1)));
-#else
-    const hn::Half<DI> dh;
-    const hn::RepartitionToWide<DI> dw;
-    const hn::Rebind<std::uint64_t, decltype(dw)> du64;
-    const auto* pairs = reinterpret_cast<const std::uint64_t*>(this->in.mantissaPairs);
-    const VF lower =
-      hn::BitCast(d, hn::GatherIndex(du64, pairs, hn::PromoteTo(dw, hn::LowerHalf(dh, pair))));
-    const VF upper =
-      hn::BitCast(d, hn::GatherIndex(du64, pairs, hn::PromoteTo(dw, hn::UpperHalf(dh, pair))));
-    const VF low = hn::ConcatEven(d, upper, lower);
-    const VF high = hn::ConcatOdd(d, upper, lower);
-#endif
+    const auto* words = reinterpret_cast<const std::int32_t*>(this->in.mantissaPairs);
+    const auto samples = hn::BitCast(du, hn::GatherIndex(di, words, pair));
+    const VF scale = hn::Set(d, 1.0f / SpecularTable::SampleScale);
+    const VF low = hn::Mul(
+      hn::ConvertTo(d, hn::BitCast(di, hn::And(samples, hn::Set(du, 0xFFFFu)))), scale);
+    const VF high = hn::Mul(hn::ConvertTo(d, hn::BitCast(di, hn::ShiftRight<16>(samples))), scale);
     const VF factor = this->OctaveFactor(d, s, row, hn::BitCast(di, octave));
     return WithEdges(d, s, hn::Mul(hn::MulAdd(weight, hn::Sub(high, low), low), factor));
   }

@@ -44,7 +44,7 @@ struct SpanInputs
   int width;
   int height;
   // The table: every row's interpolation pairs and octave factors, contiguous.
-  const float* mantissaPairs;
+  const std::uint32_t* mantissaPairs; // 16-bit sample pairs, one word per interval
   const float* octave;
   const float* exponents;
   std::uint32_t intervals; // per row: Resolution()

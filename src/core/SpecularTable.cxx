@@ -44,7 +44,8 @@ SpecularTable::SpecularTable(int resolution)
 
 std::size_t SpecularTable::BytesPerRow() const
 {
-  return sizeof(float) * (2 * static_cast<std::size_t>(this->Resolution_) + OctaveCount);
+  return sizeof(std::uint32_t) * static_cast<std::size_t>(this->Resolution_) +
+         sizeof(float) * OctaveCount;
 }
 
 float SpecularTable::CanonicalExponent(float n)
@@ -81,12 +82,12 @@ SpecularRow SpecularTable::RowFor(float n)
     return static_cast<SpecularRow>(nearest - this->Exponents_.begin());
   }
   const std::size_t row = this->Exponents_.size();
-  const std::size_t pairFloats = 2 * static_cast<std::size_t>(this->Resolution_);
+  const std::size_t intervals = static_cast<std::size_t>(this->Resolution_);
   this->Exponents_.push_back(canonical);
-  this->Pairs_.resize((row + 1) * pairFloats);
+  this->Pairs_.resize((row + 1) * intervals);
   this->Octaves_.resize((row + 1) * OctaveCount);
   this->BuildRow(
-    canonical, this->Pairs_.data() + row * pairFloats, this->Octaves_.data() + row * OctaveCount);
+    canonical, this->Pairs_.data() + row * intervals, this->Octaves_.data() + row * OctaveCount);
   return static_cast<SpecularRow>(row);
 }
 
@@ -97,20 +98,19 @@ void SpecularTable::Clear()
   this->Pairs_.clear();
 }
 
-void SpecularTable::BuildRow(float n, float* pairs, float* octave) const
+void SpecularTable::BuildRow(float n, std::uint32_t* pairs, float* octave) const
 {
   const double exponent = n;
   const auto sample = [&](int i)
   {
-    return static_cast<float>(
-      std::pow(0.5 * (1.0 + static_cast<double>(i) / this->Resolution_), exponent));
+    const double value = std::pow(0.5 * (1.0 + static_cast<double>(i) / this->Resolution_), exponent);
+    return static_cast<std::uint32_t>(std::lround(value * SampleScale));
   };
-  float low = sample(0);
+  std::uint32_t low = sample(0);
   for (int i = 0; i < this->Resolution_; ++i)
   {
-    const float high = sample(i + 1);
-    pairs[2 * i] = low;
-    pairs[2 * i + 1] = high;
+    const std::uint32_t high = sample(i + 1);
+    pairs[i] = low | high << 16;
     low = high;
   }
   // Field 0 is s == 0 exactly (every subnormal was lifted to a normal float).
@@ -121,9 +121,9 @@ void SpecularTable::BuildRow(float n, float* pairs, float* octave) const
   }
 }
 
-const float* SpecularTable::MantissaPairs(SpecularRow row) const
+const std::uint32_t* SpecularTable::MantissaPairs(SpecularRow row) const
 {
-  return this->Pairs_.data() + row * 2 * static_cast<std::size_t>(this->Resolution_);
+  return this->Pairs_.data() + row * static_cast<std::size_t>(this->Resolution_);
 }
 
 const float* SpecularTable::Octave(SpecularRow row) const
@@ -151,8 +151,10 @@ float SpecularTable::Lookup(float s, SpecularRow row) const
   const std::uint32_t remainderMask = (1u << this->MantissaShift_) - 1u;
   const float weight =
     static_cast<float>(fraction & remainderMask) * (1.0f / static_cast<float>(remainderMask + 1u));
-  const float* pair = this->MantissaPairs(row) + 2 * static_cast<std::size_t>(index);
-  const float value = pair[0] + weight * (pair[1] - pair[0]);
+  const std::uint32_t pair = this->MantissaPairs(row)[index];
+  const auto low = static_cast<float>(pair & 0xFFFFu);
+  const auto high = static_cast<float>(pair >> 16);
+  const float value = (low + weight * (high - low)) * (1.0f / SampleScale);
   return value * this->Octave(row)[octave];
 }
 
@@ -160,8 +162,9 @@ double SpecularTable::ErrorBound() const
 {
   const double n = MaximumExponent;
   const double r = this->Resolution_;
-  // Interpolation bound at the steepest exponent plus float rounding of the stored values.
-  return n * (n - 1.0) / (32.0 * r * r) + 0x1p-22;
+  // Interpolation bound at the steepest exponent, the samples' 16-bit rounding, and float
+  // rounding in the look-up.
+  return n * (n - 1.0) / (32.0 * r * r) + 0.5 / SampleScale + 0x1p-22;
 }
 
 } // namespace tableshade

@@ -78,9 +78,15 @@ public:
   /// s^n looked up in `row`, with the defined results above.
   float Lookup(float s, SpecularRow row) const;
 
+  /// Mantissa samples are unsigned 16-bit fractions of 1 (absolute error 0.5/65535 = 0.002/255,
+  /// and the octave factor that multiplies them is at most 1); interval i of a row is one
+  /// 32-bit word, sample i in the low half and sample i + 1 in the high half, so that one
+  /// 32-bit gather fetches both ends.
+  static constexpr float SampleScale = 65535.0f;
+
   // Raw rows, for vectorised look-ups; rows are contiguous, so row r's pairs start at
-  // MantissaPairs(0) + 2 * r * Resolution() and its octave factors at Octave(0) + r * OctaveCount.
-  const float* MantissaPairs(SpecularRow row) const;
+  // MantissaPairs(0) + r * Resolution() and its octave factors at Octave(0) + r * OctaveCount.
+  const std::uint32_t* MantissaPairs(SpecularRow row) const;
   const float* Octave(SpecularRow row) const;
   const float* Exponents() const { return this->Exponents_.data(); }
   /// Right shift that turns a float's 23 fraction bits into a mantissa sample index.
@@ -90,13 +96,13 @@ public:
   double ErrorBound() const;
 
 private:
-  void BuildRow(float n, float* pairs, float* octave) const;
+  void BuildRow(float n, std::uint32_t* pairs, float* octave) const;
 
   int Resolution_;
   int MantissaShift_; // 23 - log2(Resolution_)
   std::vector<float> Exponents_;
   std::vector<float> Octaves_; // RowCount() x OctaveCount
-  std::vector<float> Pairs_;   // RowCount() x Resolution_ x 2: (sample i, sample i + 1)
+  std::vector<std::uint32_t> Pairs_; // RowCount() x Resolution_: sample i | sample i + 1 << 16
 };
 
 } // namespace tableshade
