@@ -123,10 +123,9 @@ struct TablePower
         hn::BitCast(di, index));
     const auto* words = reinterpret_cast<const std::int32_t*>(this->in.mantissaPairs);
     const auto samples = hn::BitCast(du, hn::GatherIndex(di, words, pair));
-    const VF scale = hn::Set(d, 1.0f / SpecularTable::SampleScale);
-    const VF low = hn::Mul(
-      hn::ConvertTo(d, hn::BitCast(di, hn::And(samples, hn::Set(du, 0xFFFFu)))), scale);
-    const VF high = hn::Mul(hn::ConvertTo(d, hn::BitCast(di, hn::ShiftRight<16>(samples))), scale);
+    const VF low = hn::ConvertTo(d, hn::BitCast(di, hn::And(samples, hn::Set(du, 0xFFFFu))));
+    const VF high = hn::ConvertTo(d, hn::BitCast(di, hn::ShiftRight<16>(samples)));
+    // Octave factors are stored divided by SampleScale: the samples stay integers here.
     const VF factor = this->OctaveFactor(d, s, row, hn::BitCast(di, octave));
     return WithEdges(d, s, hn::Mul(hn::MulAdd(weight, hn::Sub(high, low), low), factor));
   }

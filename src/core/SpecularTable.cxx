@@ -103,7 +103,8 @@ void SpecularTable::BuildRow(float n, std::uint32_t* pairs, float* octave) const
   const double exponent = n;
   const auto sample = [&](int i)
   {
-    const double value = std::pow(0.5 * (1.0 + static_cast<double>(i) / this->Resolution_), exponent);
+    const double value =
+      std::pow(0.5 * (1.0 + static_cast<double>(i) / this->Resolution_), exponent);
     return static_cast<std::uint32_t>(std::lround(value * SampleScale));
   };
   std::uint32_t low = sample(0);
@@ -114,10 +115,11 @@ void SpecularTable::BuildRow(float n, std::uint32_t* pairs, float* octave) const
     low = high;
   }
   // Field 0 is s == 0 exactly (every subnormal was lifted to a normal float).
-  octave[0] = n == 0.0f ? 1.0f : 0.0f;
+  octave[0] = n == 0.0f ? 1.0f / SampleScale : 0.0f;
   for (int e = 1; e < OctaveCount; ++e)
   {
-    octave[e] = static_cast<float>(std::exp2(static_cast<double>(e - TopOctave) * exponent));
+    octave[e] = static_cast<float>(
+      std::exp2(static_cast<double>(e - TopOctave) * exponent) / static_cast<double>(SampleScale));
   }
 }
 
@@ -154,8 +156,7 @@ float SpecularTable::Lookup(float s, SpecularRow row) const
   const std::uint32_t pair = this->MantissaPairs(row)[index];
   const auto low = static_cast<float>(pair & 0xFFFFu);
   const auto high = static_cast<float>(pair >> 16);
-  const float value = (low + weight * (high - low)) * (1.0f / SampleScale);
-  return value * this->Octave(row)[octave];
+  return (low + weight * (high - low)) * this->Octave(row)[octave];
 }
 
 double SpecularTable::ErrorBound() const

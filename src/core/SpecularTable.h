@@ -85,7 +85,8 @@ public:
   static constexpr float SampleScale = 65535.0f;
 
   // Raw rows, for vectorised look-ups; rows are contiguous, so row r's pairs start at
-  // MantissaPairs(0) + r * Resolution() and its octave factors at Octave(0) + r * OctaveCount.
+  // MantissaPairs(0) + r * Resolution() and its octave factors, stored divided by SampleScale so
+  // that the samples need no scaling, at Octave(0) + r * OctaveCount.
   const std::uint32_t* MantissaPairs(SpecularRow row) const;
   const float* Octave(SpecularRow row) const;
   const float* Exponents() const { return this->Exponents_.data(); }
@@ -101,7 +102,7 @@ private:
   int Resolution_;
   int MantissaShift_; // 23 - log2(Resolution_)
   std::vector<float> Exponents_;
-  std::vector<float> Octaves_; // RowCount() x OctaveCount
+  std::vector<float> Octaves_;       // RowCount() x OctaveCount
   std::vector<std::uint32_t> Pairs_; // RowCount() x Resolution_: sample i | sample i + 1 << 16
 };
 
