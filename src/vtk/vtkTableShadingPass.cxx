@@ -473,7 +473,7 @@ struct vtkTableShadingPass::Internals
   void CompositeInto(vtkOpenGLRenderWindow* window);
 
   // The part of the viewport the opaque props can cover (their projected bounds): only it is
-  // cleared, read back, shaded, uploaded and composited.
+  // read back, shaded, uploaded and composited.
   tableshade::PixelRect Covered;
 };
 
@@ -614,9 +614,10 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
     this->Impl->GBuffer->ActivateDrawBuffers(TargetCount);
     this->Impl->GBuffer->StartNonOrtho(width, height);
     // The window's viewport and scissor are in window coordinates; the G-buffer holds this
-    // renderer's viewport alone, and only the covered rectangle of it is used.
+    // renderer's viewport alone. Only the covered rectangle is used, but whole-target clears
+    // are the fast ones (llvmpipe measured 4K G-buffer stages of 33 ms scissored, 30 ms whole).
     state->vtkglViewport(0, 0, width, height);
-    state->vtkglScissor(covered.x, covered.y, covered.width, covered.height);
+    state->vtkglScissor(0, 0, width, height);
     state->vtkglEnable(GL_SCISSOR_TEST);
     state->vtkglClearDepth(1.0);
     state->vtkglDepthMask(GL_TRUE);

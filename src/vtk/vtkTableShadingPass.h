@@ -117,7 +117,7 @@ public:
   vtkGetMacro(LastCoveredPixels, vtkIdType);
 
   /**
-   * The part of the viewport the last frame cleared, read back, shaded and composited: x, y,
+   * The part of the viewport the last frame read back, shaded and composited: x, y,
    * width and height in viewport pixels, the props' bounding boxes projected (the whole viewport
    * when a prop has no bounds or reaches behind the eye).
    */
