@@ -116,7 +116,7 @@ struct TablePower
     const std::uint32_t remainderMask = (1u << this->in.mantissaShift) - 1u;
     const VF weight =
       hn::Mul(hn::ConvertTo(d, hn::BitCast(di, hn::And(fraction, hn::Set(du, remainderMask)))),
-        hn::Set(d, 1.0f / static_cast<float>(remainderMask + 1u)));
+        hn::Set(d, this->in.weightScale));
     // Both ends of the interval share one 32-bit word: one gather fetches them.
     const VI pair =
       hn::Add(hn::Mul(row, hn::Set(di, static_cast<std::int32_t>(this->in.intervals))),

@@ -154,6 +154,7 @@ std::size_t ShadingKernel::ShadeRect(FrameBuffer& frame,
   }
   in.intervals = static_cast<std::uint32_t>(table.Resolution());
   in.mantissaShift = table.MantissaShift();
+  in.weightScale = std::ldexp(1.0f, -in.mantissaShift);
   in.lights = this->Lights_.data();
   in.lightCount = static_cast<int>(this->Lights_.size());
   in.needPosition = this->NeedPosition_;

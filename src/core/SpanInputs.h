@@ -49,6 +49,7 @@ struct SpanInputs
   const float* exponents;
   std::uint32_t intervals; // per row: Resolution()
   int mantissaShift;
+  float weightScale; // 2^-mantissaShift: the remainder bits as an interpolation weight
   std::uint32_t rowCount;
   const PreparedLight* lights;
   int lightCount;
