@@ -65,6 +65,7 @@ set key top left
 set datafile separator "\t"
 plot "$out/stages.tsv" using 2:xtic(1) title "G-buffer draw", '' using 3 title "read-back", \
      '' using 4 title "CPU shade", '' using 5 title "composite", \
+     '' using 0:6 with linespoints lw 2 pt 5 title "the pass (whole frame)", \
      '' using 0:7 with linespoints lw 2 pt 7 title "VTK's own shading (whole frame)"
 PLOT
 fi

@@ -308,6 +308,15 @@ TEST(PassRobustness, CameraInsideTheMesh)
   rig.window->Render();
   rig.ExpectFiniteOutput();
   EXPECT_GT(rig.pass->GetLastCoveredPixels(), 0); // back faces all round
+  // The bounding box reaches behind the eye: its projection is unbounded, so the whole
+  // viewport is shaded, and every pixel is covered.
+  const int* region = rig.pass->GetLastShadedRegion();
+  int size[2];
+  rig.renderer->GetTiledSize(&size[0], &size[1]);
+  EXPECT_EQ(region[2], size[0]);
+  EXPECT_EQ(region[3], size[1]);
+  EXPECT_EQ(rig.pass->GetLastCoveredPixels(), static_cast<vtkIdType>(size[0]) * size[1]);
+  rig.ExpectLikeNative();
 }
 
 TEST(PassRobustness, MultisamplingAndDepthPeeling)
