@@ -88,6 +88,31 @@ TEST(FrameBuffer, TableIsKeptUnlessTheResolutionChanges)
   EXPECT_EQ(frame.Table().RowCount(), 0u);
 }
 
+TEST(FrameBuffer, PixelsOfEarlierFramesAreBackgroundUntilTheTagsRunOut)
+{
+  FrameBuffer frame;
+  frame.Resize(3, 1);
+  frame.ClearInputs();
+  GBufferPixel pixel;
+  pixel.covered = true;
+  frame.SetPixel(0, 0, pixel);
+  EXPECT_TRUE(frame.Pixel(0, 0).covered);
+  // Each later frame sees the pixel as background; none of them clears anything...
+  for (std::uint32_t tag = 2; tag <= tableshade::packing::MaximumFrameTag; ++tag)
+  {
+    EXPECT_TRUE(frame.NextFrameTag());
+    EXPECT_EQ(frame.FrameTag(), tag);
+    EXPECT_FALSE(frame.Pixel(0, 0).covered) << tag;
+    frame.SetPixel(1, 0, pixel);
+  }
+  // ... until the tags run out: then the words are cleared and tag 1 comes back, with no
+  // pixel of tag 1 left over.
+  EXPECT_FALSE(frame.NextFrameTag());
+  EXPECT_EQ(frame.FrameTag(), 1u);
+  EXPECT_FALSE(frame.Pixel(0, 0).covered);
+  EXPECT_FALSE(frame.Pixel(1, 0).covered);
+}
+
 TEST(FrameBuffer, ClearInputsMarksEveryPixelAsBackground)
 {
   FrameBuffer frame;

@@ -17,8 +17,8 @@ GBufferPixel RoundTrip(const GBufferPixel& pixel)
 {
   std::uint32_t surface[4];
   std::uint32_t depth[2];
-  PackPixel(pixel, surface, depth);
-  return UnpackPixel(surface, depth);
+  PackPixel(pixel, 7, surface, depth);
+  return UnpackPixel(surface, depth, 7);
 }
 
 TEST(GBufferPacking, EveryFieldRoundTripsWithinItsQuantisation)
@@ -48,6 +48,23 @@ TEST(GBufferPacking, EveryFieldRoundTripsWithinItsQuantisation)
       ASSERT_NEAR(back.specular[c], pixel.specular[c], colorStep);
     }
   }
+}
+
+TEST(GBufferPacking, OnlyTheFramesOwnTagCountsAsCovered)
+{
+  GBufferPixel pixel;
+  pixel.covered = true;
+  std::uint32_t surface[4];
+  std::uint32_t depth[2];
+  PackPixel(pixel, 3, surface, depth);
+  EXPECT_TRUE(UnpackPixel(surface, depth, 3).covered);
+  for (std::uint32_t other = 0; other <= MaximumFrameTag; ++other)
+  {
+    EXPECT_EQ(UnpackPixel(surface, depth, other).covered, other == 3) << other;
+  }
+  // A cleared word (tag 0) is no frame's, not even one whose tag is 0.
+  const std::uint32_t cleared[2] = { 0, 0 };
+  EXPECT_FALSE(UnpackPixel(surface, cleared, 0).covered);
 }
 
 TEST(GBufferPacking, OutOfRangeValuesAreClamped)

@@ -270,6 +270,12 @@ TEST(KernelEdgeCases, ArbitraryBitPatternsGiveFiniteOutputInTheUnitInterval)
     {
       p.frame.Depth()[w] = anyWord();
     }
+    if (trial % 4 != 0)
+    {
+      // Mostly this frame's tag, so that the arbitrary words are shaded, not skipped.
+      const std::uint32_t tag = p.frame.FrameTag() << packing::FrameTagShift;
+      p.frame.Depth()[1] = (p.frame.Depth()[1] & ((1u << packing::FrameTagShift) - 1u)) | tag;
+    }
     Light light;
     light.positional = trial % 2 == 0;
     light.color = { anyFloat(), anyFloat(), anyFloat() };

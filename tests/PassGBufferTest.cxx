@@ -19,6 +19,7 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -144,6 +145,29 @@ TEST(PassGBuffer, ShadedRegionHoldsEveryPixelVtkCovers)
     region[2],
     region[3],
     vtkCovered);
+}
+
+TEST(PassGBuffer, PixelsOfEarlierFramesNeverCountAsCovered)
+{
+  // The coverage target is cleared only when its 15 frame tags run out: a sphere moving across
+  // the window for 40 frames (two wraps) must cover exactly the pixels VTK's own render covers,
+  // frame by frame, never a pixel left from an earlier frame.
+  SphereScene scene(120);
+  scene.renderer->GetActiveCamera()->Zoom(0.5);
+  std::vector<float> depth(120 * 120);
+  for (int frame = 0; frame < 40; ++frame)
+  {
+    scene.actor->SetPosition(-1.5 + 0.075 * frame, 0.02 * frame, 0.0);
+    scene.renderer->SetPass(nullptr);
+    scene.window->Render();
+    scene.window->GetZbufferData(0, 0, 119, 119, depth.data());
+    const long vtkCovered =
+      std::count_if(depth.begin(), depth.end(), [](float z) { return z < 1.0f; });
+    scene.renderer->SetPass(scene.pass);
+    scene.window->Render();
+    ASSERT_GT(vtkCovered, 100) << "frame " << frame;
+    ASSERT_EQ(scene.pass->GetLastCoveredPixels(), vtkCovered) << "frame " << frame;
+  }
 }
 
 TEST(PassGBuffer, MatchesTheReferenceOnTheCapturedGBuffer)

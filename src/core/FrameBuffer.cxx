@@ -37,15 +37,18 @@ void FrameBuffer::Resize(int width, int height)
 GBufferPixel FrameBuffer::Pixel(int x, int y) const
 {
   const std::size_t i = this->Index(x, y);
-  return packing::UnpackPixel(
-    this->Surface_.data() + SurfaceWords * i, this->Depth_.data() + DepthWords * i);
+  return packing::UnpackPixel(this->Surface_.data() + SurfaceWords * i,
+    this->Depth_.data() + DepthWords * i,
+    this->FrameTag_);
 }
 
 void FrameBuffer::SetPixel(int x, int y, const GBufferPixel& pixel)
 {
   const std::size_t i = this->Index(x, y);
-  packing::PackPixel(
-    pixel, this->Surface_.data() + SurfaceWords * i, this->Depth_.data() + DepthWords * i);
+  packing::PackPixel(pixel,
+    this->FrameTag_,
+    this->Surface_.data() + SurfaceWords * i,
+    this->Depth_.data() + DepthWords * i);
 }
 
 float FrameBuffer::OutputChannel(int x, int y, int c) const
@@ -57,6 +60,18 @@ float FrameBuffer::OutputChannel(int x, int y, int c) const
 void FrameBuffer::ClearInputs()
 {
   std::fill(this->Depth_.begin(), this->Depth_.end(), 0u);
+  this->FrameTag_ = 1;
+}
+
+bool FrameBuffer::NextFrameTag()
+{
+  if (this->FrameTag_ >= packing::MaximumFrameTag)
+  {
+    this->ClearInputs();
+    return false;
+  }
+  ++this->FrameTag_;
+  return true;
 }
 
 void FrameBuffer::SetTableResolution(int resolution)

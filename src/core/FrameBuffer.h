@@ -53,11 +53,18 @@ public:
   std::uint32_t* Output() { return this->Output_.data(); }
   const std::uint32_t* Output() const { return this->Output_.data(); }
 
+  /// The tag of the frame the G-buffer words belong to (GBufferPacking.h): pixels whose tag
+  /// differs are background. 1 after construction and ClearInputs().
+  std::uint32_t FrameTag() const { return this->FrameTag_; }
+  /// Moves to the next frame's tag; when the tags have run out, clears the depth words and
+  /// starts over at 1 instead, and returns false (a GPU target must then be cleared too).
+  bool NextFrameTag();
+
   GBufferPixel Pixel(int x, int y) const;
   void SetPixel(int x, int y, const GBufferPixel& pixel);
   /// Output colour channel c (0..3) of a pixel, in [0, 1].
   float OutputChannel(int x, int y, int c) const;
-  /// Every pixel background.
+  /// Every pixel background (depth words zeroed, tag 1).
   void ClearInputs();
 
   SpecularTable& Table() { return this->Table_; }
@@ -75,6 +82,7 @@ private:
   int Width_ = 0;
   int Height_ = 0;
   std::uint64_t AllocationCount_ = 0;
+  std::uint32_t FrameTag_ = 1;
   std::vector<std::uint32_t> Surface_;
   std::vector<std::uint32_t> Depth_;
   std::vector<std::uint32_t> Output_;

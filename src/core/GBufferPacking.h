@@ -42,14 +42,16 @@ struct GBufferPixel
  *   surface.z  diffuse   r | g << 12 | (b >> 4) << 24
  *   surface.w  specular  r | g << 12 | (b >> 4) << 24
  *   depth.x    window depth as an unsigned fraction of DepthScale
- *   depth.y    row field (12 bits: table row + 1, 0 = no specular) | CoveredBit | LitBit
+ *   depth.y    row field (12 bits: table row + 1, 0 = no specular) | LitBit
  *              | the low 4 bits of the three blues at BlueLowShift[0..2]
+ *              | the frame tag (4 bits at FrameTagShift)
  *
  * A normal of zero or non-finite length marks the surface unlit. 12-bit colours are within 0.5/4095
- * = 0.03/255 of their value; the octahedral normal is within about 3e-5 radians. Only the depth
- * texel needs clearing: a cleared (zero) pixel is background, whatever its surface texel holds. The
- * GLSL writing this is in vtkTableShadingPass.cxx; the two must agree (PassGBuffer tests compare
- * them).
+ * = 0.03/255 of their value; the octahedral normal is within about 6e-5 radians. A pixel is
+ * covered when its frame tag is the frame's: tags 1 to MaximumFrameTag are used in turn and the
+ * depth target is cleared to zero (tag 0, never a frame's) only when they run out, so that 14
+ * frames in 15 need no clear; the surface texel of an uncovered pixel is never read. The GLSL
+ * writing this is in vtkTableShadingPass.cxx; the two must agree (PassGBuffer tests compare them).
  */
 namespace packing
 {
@@ -58,8 +60,9 @@ constexpr std::uint32_t RowFieldMask = 0xFFFu;
 /// Rows 0 .. MaximumRows - 1 fit the 12-bit row field next to "no specular".
 constexpr int MaximumRows = SpecularTable::MaximumRows;
 static_assert(MaximumRows + 1 <= static_cast<int>(RowFieldMask), "row field too narrow");
-constexpr std::uint32_t CoveredBit = 1u << 12;
 constexpr std::uint32_t LitBit = 1u << 13;
+constexpr int FrameTagShift = 28;
+constexpr std::uint32_t MaximumFrameTag = 15u;
 constexpr int BlueLowShift[3] = { 16, 20, 24 };
 /// The largest float below 2^32: depth 1 maps to a value an unsigned integer holds.
 constexpr float DepthScale = 4294967040.0f;
@@ -112,10 +115,17 @@ inline glm::vec3 OctahedralDecode(const glm::vec2& p)
   return n;
 }
 
-/// Writes `pixel` as the GPU would: 4 surface words and 2 depth words.
-void PackPixel(const GBufferPixel& pixel, std::uint32_t surface[4], std::uint32_t depth[2]);
-/// The pixel the words describe (quantised as they travelled).
-GBufferPixel UnpackPixel(const std::uint32_t surface[4], const std::uint32_t depth[2]);
+/// Writes `pixel` as the GPU would in the frame tagged `frameTag` (1 .. MaximumFrameTag):
+/// 4 surface words and 2 depth words.
+void PackPixel(const GBufferPixel& pixel,
+  std::uint32_t frameTag,
+  std::uint32_t surface[4],
+  std::uint32_t depth[2]);
+/// The pixel the words describe (quantised as they travelled), as the frame tagged `frameTag`
+/// sees it: covered only when written in that frame.
+GBufferPixel UnpackPixel(const std::uint32_t surface[4],
+  const std::uint32_t depth[2],
+  std::uint32_t frameTag);
 } // namespace packing
 
 } // namespace tableshade

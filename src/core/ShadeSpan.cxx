@@ -313,8 +313,8 @@ std::size_t ShadeSpanWith(const SpanInputs& in, int row, int xBegin, int xEnd, c
     const std::size_t count = std::min(lanes, static_cast<std::size_t>(xEnd - x0));
     hn::Vec<DU> depthWord, flags;
     hn::LoadInterleaved2(du, in.depth + 2 * i, depthWord, flags);
-    const MF covered =
-      hn::RebindMask(d, hn::Ne(hn::And(flags, hn::Set(du, packing::CoveredBit)), hn::Zero(du)));
+    const MF covered = hn::RebindMask(
+      d, hn::Eq(hn::ShiftRight<packing::FrameTagShift>(flags), hn::Set(du, in.frameTag)));
     if (hn::AllFalse(d, covered))
     {
       const VF nothing[3] = { zero, zero, zero };

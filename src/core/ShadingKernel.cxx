@@ -137,6 +137,7 @@ std::size_t ShadingKernel::ShadeRect(FrameBuffer& frame,
   in.surface = frame.Surface();
   in.depth = frame.Depth();
   in.out = frame.Output();
+  in.frameTag = frame.FrameTag();
   const bool linearFits =
     linear != nullptr && linear->Width() == frame.Width() && linear->Height() == frame.Height();
   for (int c = 0; c < 3; ++c)

@@ -41,6 +41,7 @@ struct SpanInputs
   const std::uint32_t* depth;   // DepthWords per pixel
   std::uint32_t* out;           // RGBA8 per pixel
   float* linear[3];             // when not null: the colours before rounding (measurement only)
+  std::uint32_t frameTag;       // covered pixels carry it (never 0)
   int width;
   int height;
   // The table: every row's interpolation pairs and octave factors, contiguous.

@@ -77,6 +77,7 @@ layout(location = 1) out uvec2 tableCoverage;
 vec4 tableVtkColor[2];
 uniform int tableRowFront;
 uniform int tableRowBack;
+uniform int tableFrameTag;
 uint tableColor12(float v)
 {
   return uint(clamp(v, 0.0, 1.0) * 4095.0 + 0.5);
@@ -94,6 +95,10 @@ uvec2 tableTriple(vec3 c)
 uint tableDepth()
 {
   return uint(clamp(gl_FragCoord.z, 0.0, 1.0) * 4294967040.0);
+}
+uint tableCovered()
+{
+  return uint(tableFrameTag) << 28u;
 }
 uint tableOctahedral(vec3 n)
 {
@@ -115,7 +120,7 @@ const char* const PackLit = R"(
     uvec2 tableS = tableTriple(specularColor);
     uint tableRow = uint(gl_FrontFacing ? tableRowFront : tableRowBack) & 4095u;
     tableSurface = uvec4(tableOctahedral(normalVCVSOutput), tableA.x, tableD.x, tableS.x);
-    tableCoverage = uvec2(tableDepth(), tableRow | 4096u | (tableLit ? 8192u : 0u) |
+    tableCoverage = uvec2(tableDepth(), tableRow | tableCovered() | (tableLit ? 8192u : 0u) |
       (tableA.y << 16u) | (tableD.y << 20u) | (tableS.y << 24u));
   }
 )";
@@ -125,7 +130,7 @@ const char* const PackUnlit = R"(
   {
     uvec2 tableA = tableTriple(tableVtkColor[0].rgb);
     tableSurface = uvec4(0u, tableA.x, 0u, 0u);
-    tableCoverage = uvec2(tableDepth(), 4096u | (tableA.y << 16u));
+    tableCoverage = uvec2(tableDepth(), tableCovered() | (tableA.y << 16u));
   }
 )";
 
@@ -410,6 +415,7 @@ struct vtkTableShadingPass::Internals
     }
     this->Width = 0;
     this->Height = 0;
+    this->CoverageCleared = false;
   }
 
   vtkSmartPointer<vtkTextureObject> MakeTexture(vtkOpenGLRenderWindow* window)
@@ -463,6 +469,10 @@ struct vtkTableShadingPass::Internals
       this->Depth->Resize(width, height);
       this->Shaded->Resize(width, height);
     }
+    if (width != this->Width || height != this->Height)
+    {
+      this->CoverageCleared = false;
+    }
     this->Width = width;
     this->Height = height;
     this->Frame.Resize(width, height);
@@ -475,6 +485,8 @@ struct vtkTableShadingPass::Internals
   // The part of the viewport the opaque props can cover (their projected bounds): only it is
   // read back, shaded, uploaded and composited.
   tableshade::PixelRect Covered;
+  // False until the coverage target has been cleared since it was (re)allocated.
+  bool CoverageCleared = false;
 };
 
 vtkStandardNewMacro(vtkTableShadingPass);
@@ -600,6 +612,15 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
   this->LastShadedRegion[2] = covered.width;
   this->LastShadedRegion[3] = covered.height;
 
+  // This frame's coverage tag (GBufferPacking.h): the coverage target is cleared only when the
+  // targets are new or the tags have run out.
+  const bool clearCoverage = !this->Impl->CoverageCleared || !this->Impl->Frame.NextFrameTag();
+  if (clearCoverage)
+  {
+    this->Impl->Frame.ClearInputs();
+    this->Impl->CoverageCleared = true;
+  }
+
   // 1. The ambient pass and the G-buffer, in one draw of the geometry.
   const Clock::time_point start = Clock::now();
   state->PushFramebufferBindings();
@@ -623,9 +644,13 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
     state->vtkglDepthMask(GL_TRUE);
     state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     state->vtkglClear(GL_DEPTH_BUFFER_BIT);
-    // Zero coverage words mark the background; the surface target needs no clearing.
-    const GLuint background[4] = { 0, 0, 0, 0 };
-    glClearBufferuiv(GL_COLOR, CoverageTarget, background);
+    // Words of earlier frames' tags mark the background, zero words (tag 0) too; the surface
+    // target needs no clearing.
+    if (clearCoverage)
+    {
+      const GLuint background[4] = { 0, 0, 0, 0 };
+      glClearBufferuiv(GL_COLOR, CoverageTarget, background);
+    }
     // Until a polygonal mapper draws (SetShaderParameters), only the surface target is a draw
     // buffer: a delegate's glClear, undefined on integer targets, cannot touch the coverage.
     this->Impl->GBuffer->ActivateDrawBuffers(1);
@@ -901,6 +926,10 @@ bool vtkTableShadingPass::SetShaderParameters(vtkShaderProgram* program,
                        : front;
     program->SetUniformi("tableRowFront", front);
     program->SetUniformi("tableRowBack", back);
+  }
+  if (polyData && program != nullptr && program->IsUniformUsed("tableFrameTag"))
+  {
+    program->SetUniformi("tableFrameTag", static_cast<int>(this->Impl->Frame.FrameTag()));
   }
   return true;
 }

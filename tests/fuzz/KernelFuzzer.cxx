@@ -67,6 +67,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     {
       frame.Depth()[tableshade::FrameBuffer::DepthWords * i + w] = in.NextWord();
     }
+    if (i % 2 == 1)
+    {
+      // Half the pixels carry the frame's tag, so that their arbitrary words are shaded.
+      constexpr int shift = tableshade::packing::FrameTagShift;
+      std::uint32_t& flags = frame.Depth()[tableshade::FrameBuffer::DepthWords * i + 1];
+      flags = (flags & ((1u << shift) - 1u)) | frame.FrameTag() << shift;
+    }
   }
   std::vector<tableshade::Light> lights(3);
   for (tableshade::Light& light : lights)
