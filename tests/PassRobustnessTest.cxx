@@ -25,6 +25,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -143,15 +144,41 @@ TEST(PassRobustness, ZeroLengthAndNaNNormals)
   rig.ExpectFiniteOutput();
 }
 
+// Covers what VTK's own render of the rig covers (its z-buffer), pixel count for pixel count.
+long NativeCoveredPixels(Rig& rig)
+{
+  int size[2];
+  rig.renderer->GetTiledSize(&size[0], &size[1]);
+  std::vector<float> depth(static_cast<std::size_t>(size[0]) * size[1]);
+  rig.renderer->SetPass(nullptr);
+  rig.window->Render();
+  rig.window->GetZbufferData(0, 0, size[0] - 1, size[1] - 1, depth.data());
+  rig.renderer->SetPass(rig.pass);
+  return std::count_if(depth.begin(), depth.end(), [](float z) { return z < 1.0f; });
+}
+
 TEST(PassRobustness, NaNAndInfinitePointCoordinates)
 {
+  // NaN points: VTK drops their triangles and draws the rest; so does the pass.
+  vtkSmartPointer<vtkPolyData> withNaN = Sphere();
+  withNaN->GetPoints()->SetPoint(5, NaN, 0.0, 0.0);
+  Rig nan(withNaN);
+  const long nanCovered = NativeCoveredPixels(nan);
+  nan.window->Render();
+  nan.ExpectFiniteOutput();
+  EXPECT_GT(nanCovered, 100);
+  EXPECT_EQ(nan.pass->GetLastCoveredPixels(), nanCovered);
+  // With an infinite point too, VTK draws nothing of the mesh (its coordinate shift and scale
+  // fail): neither does the pass.
   vtkSmartPointer<vtkPolyData> mesh = Sphere();
   mesh->GetPoints()->SetPoint(5, NaN, 0.0, 0.0);
   mesh->GetPoints()->SetPoint(9, std::numeric_limits<double>::infinity(), 1.0, 0.0);
   Rig rig(mesh);
   rig.renderer->ResetCamera(-1, 1, -1, 1, -1, 1);
+  const long covered = NativeCoveredPixels(rig);
   rig.window->Render();
   rig.ExpectFiniteOutput();
+  EXPECT_EQ(rig.pass->GetLastCoveredPixels(), covered);
 }
 
 TEST(PassRobustness, EmptyPolyData)

@@ -206,10 +206,13 @@ tableshade::PixelRect ProjectedBounds(const vtkRenderState* s,
     {
       return whole;
     }
-    if (!vtkMath::AreBoundsInitialized(bounds) ||
-        !std::isfinite(bounds[0] + bounds[1] + bounds[2] + bounds[3] + bounds[4] + bounds[5]))
+    if (!vtkMath::AreBoundsInitialized(bounds))
     {
-      continue; // nothing to draw (empty data; NaN points draw nothing either)
+      continue; // nothing to draw (empty data)
+    }
+    if (!std::isfinite(bounds[0] + bounds[1] + bounds[2] + bounds[3] + bounds[4] + bounds[5]))
+    {
+      return whole; // infinite coordinates: what they draw is not bounded
     }
     box.AddBounds(bounds);
     if (vtkActor* actor = vtkActor::SafeDownCast(prop))
