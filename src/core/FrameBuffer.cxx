@@ -51,12 +51,6 @@ void FrameBuffer::SetPixel(int x, int y, const GBufferPixel& pixel)
     this->Depth_.data() + DepthWords * i);
 }
 
-float FrameBuffer::OutputChannel(int x, int y, int c) const
-{
-  const std::uint32_t rgba = this->Output_[this->Index(x, y)];
-  return static_cast<float>((rgba >> (8 * c)) & 0xFFu) / 255.0f;
-}
-
 void FrameBuffer::ClearInputs()
 {
   std::fill(this->Depth_.begin(), this->Depth_.end(), 0u);

@@ -62,8 +62,6 @@ public:
 
   GBufferPixel Pixel(int x, int y) const;
   void SetPixel(int x, int y, const GBufferPixel& pixel);
-  /// Output colour channel c (0..3) of a pixel, in [0, 1].
-  float OutputChannel(int x, int y, int c) const;
   /// Every pixel background (depth words zeroed, tag 1).
   void ClearInputs();
 

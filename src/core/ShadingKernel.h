@@ -33,7 +33,7 @@ namespace tableshade
  * surfaces drawn without lighting keep their ambient colour.
  *
  * Prepare() once per frame (it resolves table rows, which may build one when a new exponent
- * appears), then Shade() or ShadeRows(), which only read the kernel and may run concurrently.
+ * appears), then Shade() or ShadeRect(), which only read the kernel and may run concurrently.
  */
 class ShadingKernel
 {
