@@ -64,9 +64,12 @@ enum Attachment : unsigned int
   TargetCount
 };
 
-// GLSL 1.50 has integer outputs but no layout locations; VTK binds only its own vec4 outputs.
+// GLSL 1.50 has integer outputs but no layout locations, and VTK binds only its own vec4
+// outputs; GLSL ES 3.00 and GLSL 3.30 have the locations built in.
 const char* const PackingExtension = R"(//VTK::System::Dec
+#if __VERSION__ < 330 && !defined(GL_ES)
 #extension GL_ARB_explicit_attrib_location : require
+#endif
 )";
 
 // Writes the G-buffer in the layout of GBufferPacking.h; the two must agree. VTK's own writes to
