@@ -8,7 +8,9 @@
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkHardwareSelector.h>
+#include <vtkImageActor.h>
 #include <vtkImageData.h>
+#include <vtkImageMapper3D.h>
 #include <vtkInformation.h>
 #include <vtkLight.h>
 #include <vtkNew.h>
@@ -140,6 +142,34 @@ void ExpectWithinSpec(const Agreement& agreement)
   EXPECT_GT(agreement.compared, 100);
   EXPECT_LE(agreement.maxDifference, 2);
   EXPECT_GE(agreement.shareWithin1, 99.5);
+}
+
+TEST(PassBehaviour, ImageActorsInTheOpaqueStepStayAsVtkDrawsThem)
+{
+  // vtkImageActor draws a textured quad through a polydata mapper, without lighting: it
+  // travels as an unlit surface and keeps VTK's colour.
+  Scene scene;
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(32, 24, 1);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  auto* texels = static_cast<unsigned char*>(image->GetScalarPointer());
+  for (int i = 0; i < 32 * 24; ++i)
+  {
+    texels[3 * i] = static_cast<unsigned char>(8 * (i % 32));
+    texels[3 * i + 1] = static_cast<unsigned char>(10 * (i / 32));
+    texels[3 * i + 2] = 200;
+  }
+  vtkNew<vtkImageActor> slice;
+  slice->GetMapper()->SetInputData(image);
+  slice->SetPosition(-1.2, -0.9, -1.5);
+  slice->SetScale(0.06);
+  slice->InterpolateOff();
+  scene.renderer->AddActor(slice);
+  Window w(200, 120);
+  w.window->AddRenderer(scene.renderer);
+  scene.renderer->ResetCamera();
+  ExpectWithinSpec(AgainstNative(w.window, { &scene }));
+  EXPECT_GT(scene.pass->GetLastCoveredPixels(), 0);
 }
 
 TEST(PassBehaviour, AgreesWithNativeShadingAfterResizes)

@@ -116,11 +116,12 @@ uint tableOctahedral(vec3 n)
 
 const char* const PackLit = R"(
   {
+    vec3 tableModulation = //VTK::TableShade::Modulation;
     float tableL1 = abs(normalVCVSOutput.x) + abs(normalVCVSOutput.y) + abs(normalVCVSOutput.z);
     bool tableLit = tableL1 > 0.0 && !isinf(tableL1) && !isnan(tableL1);
-    uvec2 tableA = tableTriple(ambientColor);
-    uvec2 tableD = tableTriple(diffuseColor);
-    uvec2 tableS = tableTriple(specularColor);
+    uvec2 tableA = tableTriple(ambientColor * tableModulation);
+    uvec2 tableD = tableTriple(diffuseColor * tableModulation);
+    uvec2 tableS = tableTriple(specularColor * tableModulation);
     uint tableRow = uint(gl_FrontFacing ? tableRowFront : tableRowBack) & 4095u;
     tableSurface = uvec4(tableOctahedral(normalVCVSOutput), tableA.x, tableD.x, tableS.x);
     tableCoverage = uvec2(tableDepth(), tableRow | tableCovered() | (tableLit ? 8192u : 0u) |
@@ -891,6 +892,18 @@ bool vtkTableShadingPass::PostReplaceShaderValues(std::string&,
   if (lit)
   {
     vtkShaderProgram::Substitute(fragmentShader, "//VTK::TableShade::Impl", PackLit, false);
+    // A texture that VTK multiplies onto the lit colour (vtkOpenGLPolyDataMapper's TCoord::Impl,
+    // e.g. vtkImageActor's slice) multiplies every term here, ambient to specular: the same sum.
+    const bool modulated =
+      fragmentShader.find("gl_FragData[0] * tcolor") != std::string::npos ||
+      fragmentShader.find("clamp(gl_FragData[0],0.0,1.0) * tcolor") != std::string::npos;
+    const bool frontOnly = fragmentShader.find("showTexturesOnBackface") != std::string::npos;
+    const char* modulation =
+      !modulated  ? "vec3(1.0)"
+      : frontOnly ? "(gl_FrontFacing || showTexturesOnBackface) ? tcolor.rgb : vec3(1.0)"
+                  : "tcolor.rgb";
+    vtkShaderProgram::Substitute(
+      fragmentShader, "//VTK::TableShade::Modulation", modulation, false);
   }
   else
   {
