@@ -61,10 +61,8 @@ struct Frame
 double MaxDifference(Frame& frame, ShadingKernel& kernel, Source a, Source b)
 {
   tableshade::SerialRunner serial;
-  tableshade::LinearImage first;
-  tableshade::LinearImage second;
-  first.Resize(frame.buffer.Width(), frame.buffer.Height());
-  second.Resize(frame.buffer.Width(), frame.buffer.Height());
+  tableshade::LinearImage first(frame.buffer.Width(), frame.buffer.Height());
+  tableshade::LinearImage second(frame.buffer.Width(), frame.buffer.Height());
   kernel.Shade(frame.buffer, serial, a, &first);
   kernel.Shade(frame.buffer, serial, b, &second);
   double worst = 0.0;

@@ -56,8 +56,7 @@ struct OnePixel
   {
     ShadingKernel kernel;
     kernel.Prepare(this->frame, this->lights, this->settings, this->view);
-    LinearImage linear;
-    linear.Resize(1, 1);
+    LinearImage linear(1, 1);
     kernel.ShadeRect(this->frame, { 0, 0, 1, 1 }, ShadingKernel::PowerSource::Table, &linear);
     return { linear.At(0, 0, 0), linear.At(1, 0, 0), linear.At(2, 0, 0) };
   }

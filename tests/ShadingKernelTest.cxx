@@ -28,8 +28,7 @@ void Compare(FrameBuffer& frame, const test::RandomFrame& scene, Comparison& res
 {
   ShadingKernel kernel;
   kernel.Prepare(frame, scene.lights, scene.settings, scene.view);
-  LinearImage linear;
-  linear.Resize(frame.Width(), frame.Height());
+  LinearImage linear(frame.Width(), frame.Height());
   kernel.ShadeRect(
     frame, { 0, 0, frame.Width(), frame.Height() }, ShadingKernel::PowerSource::Table, &linear);
   const double tableError = frame.Table().ErrorBound();
@@ -110,8 +109,7 @@ TEST(ShadingKernel, OutputIsTheLinearColourRoundedToEightBits)
   const test::RandomFrame scene = test::MakeRandomFrame(frame, random, 4);
   ShadingKernel kernel;
   kernel.Prepare(frame, scene.lights, scene.settings, scene.view);
-  LinearImage linear;
-  linear.Resize(frame.Width(), frame.Height());
+  LinearImage linear(frame.Width(), frame.Height());
   const std::size_t reported = kernel.ShadeRect(
     frame, { 0, 0, frame.Width(), frame.Height() }, ShadingKernel::PowerSource::Table, &linear);
   int background = 0;
@@ -198,14 +196,12 @@ TEST(ShadingKernel, PowBasedSourcesAgreeWithTheTableWithinItsBound)
   ShadingKernel kernel;
   kernel.Prepare(frame, scene.lights, scene.settings, scene.view);
   const PixelRect all{ 0, 0, frame.Width(), frame.Height() };
-  LinearImage table;
-  table.Resize(frame.Width(), frame.Height());
+  LinearImage table(frame.Width(), frame.Height());
   kernel.ShadeRect(frame, all, ShadingKernel::PowerSource::Table, &table);
   for (auto source :
     { ShadingKernel::PowerSource::StdPow, ShadingKernel::PowerSource::VectorExpLog })
   {
-    LinearImage other;
-    other.Resize(frame.Width(), frame.Height());
+    LinearImage other(frame.Width(), frame.Height());
     kernel.ShadeRect(frame, all, source, &other);
     double worst = 0.0;
     for (std::size_t i = 0; i < frame.PixelCount(); ++i)

@@ -15,6 +15,9 @@ namespace tableshade
 class LinearImage
 {
 public:
+  LinearImage() = default;
+  LinearImage(int width, int height) { this->Resize(width, height); }
+
   void Resize(int width, int height)
   {
     this->Width_ = width > 0 ? width : 0;

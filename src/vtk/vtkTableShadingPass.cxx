@@ -620,12 +620,16 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
   this->LastShadedRegion[3] = covered.height;
 
   // This frame's coverage tag (GBufferPacking.h): the coverage target is cleared only when the
-  // targets are new or the tags have run out.
-  const bool clearCoverage = !this->Impl->CoverageCleared || !this->Impl->Frame.NextFrameTag();
-  if (clearCoverage)
+  // targets are new or the tags have run out (NextFrameTag() then clears the CPU words itself).
+  bool clearCoverage = true;
+  if (!this->Impl->CoverageCleared)
   {
     this->Impl->Frame.ClearInputs();
     this->Impl->CoverageCleared = true;
+  }
+  else
+  {
+    clearCoverage = !this->Impl->Frame.NextFrameTag();
   }
 
   // 1. The ambient pass and the G-buffer, in one draw of the geometry.

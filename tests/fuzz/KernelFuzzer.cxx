@@ -101,8 +101,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   tableshade::ShadingKernel kernel;
   kernel.Prepare(frame, lights, settings, view);
-  tableshade::LinearImage linear;
-  linear.Resize(frame.Width(), frame.Height());
+  tableshade::LinearImage linear(frame.Width(), frame.Height());
   kernel.ShadeRect(frame,
     { 0, 0, frame.Width(), frame.Height() },
     tableshade::ShadingKernel::PowerSource::Table,
