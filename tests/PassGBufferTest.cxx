@@ -147,6 +147,51 @@ TEST(PassGBuffer, ShadedRegionHoldsEveryPixelVtkCovers)
     vtkCovered);
 }
 
+// The window's depth after the pass against VTK's own, pixel by pixel. With the depth cleared
+// the pass copies the G-buffer's depth (same format as the window's): exactly VTK's; with the
+// depth buffer preserved it writes the covered pixels' depth from its composite shader instead.
+TEST(PassGBuffer, WindowDepthIsVtksWhetherCopiedOrDrawn)
+{
+  SphereScene scene(128);
+  scene.actor->SetPosition(0.3, 0.2, 0.0);
+  scene.renderer->GetActiveCamera()->Zoom(0.8);
+  const std::size_t pixels = 128 * 128;
+  const auto depthOf = [&scene, pixels](vtkRenderPass* pass)
+  {
+    scene.renderer->SetPass(pass);
+    scene.window->Render();
+    std::vector<float> depth(pixels);
+    scene.window->GetZbufferData(0, 0, 127, 127, depth.data());
+    return depth;
+  };
+  const std::vector<float> native = depthOf(nullptr);
+  const long vtkCovered =
+    std::count_if(native.begin(), native.end(), [](float z) { return z < 1.0f; });
+  ASSERT_GT(vtkCovered, 2000);
+
+  const auto expectSameDepth = [&native, pixels](
+                                 const std::vector<float>& depth, float tolerance, const char* how)
+  {
+    float worst = 0.0f;
+    for (std::size_t i = 0; i < pixels; ++i)
+    {
+      worst = std::max(worst, std::abs(depth[i] - native[i]));
+    }
+    EXPECT_LE(worst, tolerance) << how;
+  };
+  expectSameDepth(depthOf(scene.pass), 0.0f, "copied");
+  EXPECT_EQ(scene.pass->GetLastCoveredPixels(), vtkCovered);
+
+  // An empty frame clears the depth; the next, with the depth preserved, has no clear to rely on.
+  scene.actor->VisibilityOff();
+  depthOf(nullptr);
+  scene.actor->VisibilityOn();
+  scene.renderer->PreserveDepthBufferOn();
+  // Through a float texture and gl_FragDepth: a few float steps below 1.
+  expectSameDepth(depthOf(scene.pass), 4.0f * 0x1p-24f, "drawn by the composite shader");
+  EXPECT_EQ(scene.pass->GetLastCoveredPixels(), vtkCovered);
+}
+
 TEST(PassGBuffer, PixelsOfEarlierFramesNeverCountAsCovered)
 {
   // The coverage target is cleared only when its 15 frame tags run out: a sphere moving across

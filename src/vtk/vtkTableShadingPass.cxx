@@ -273,6 +273,88 @@ void main()
   gl_FragDepth = depth;
 }
 )";
+
+// The colour alone, after the G-buffer's depth was copied into the window: the quad lies on the
+// far plane and passes the depth test (GL_GREATER) exactly where the copied depth is nearer, at
+// the covered pixels; the others keep the background, and an early depth test skips them.
+const char* const FarQuadVertexShader = R"(
+//VTK::System::Dec
+in vec4 ndCoordIn;
+in vec2 texCoordIn;
+out vec2 texCoord;
+void main()
+{
+  gl_Position = vec4(ndCoordIn.xy, 1.0, 1.0);
+  texCoord = texCoordIn;
+}
+)";
+
+const char* const CompositeColorShader = R"(
+//VTK::System::Dec
+in vec2 texCoord;
+uniform sampler2D shadedColor;
+//VTK::Output::Dec
+void main()
+{
+  gl_FragData[0] = texture(shadedColor, texCoord);
+}
+)";
+
+// The vtkTextureObject depth format of the draw framebuffer's depth, for a G-buffer depth that
+// glBlitFramebuffer can copy into it (the formats must match); -1 where the draw framebuffer
+// has no depth, depth with stencil (which a depth-only target cannot match) or samples (a
+// single-sampled source cannot be blitted into them).
+int DrawFramebufferDepthFormat()
+{
+  GLint samples = 0;
+  glGetIntegerv(GL_SAMPLES, &samples);
+  if (samples != 0)
+  {
+    return -1;
+  }
+  GLint drawFramebuffer = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &drawFramebuffer);
+  const GLenum attachment = drawFramebuffer == 0 ? GL_DEPTH : GL_DEPTH_ATTACHMENT;
+  GLint objectType = GL_NONE;
+  glGetFramebufferAttachmentParameteriv(
+    GL_DRAW_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &objectType);
+  if (objectType == GL_NONE)
+  {
+    return -1;
+  }
+  GLint depthBits = 0;
+  GLint stencilBits = 0;
+  GLint componentType = GL_NONE;
+  glGetFramebufferAttachmentParameteriv(
+    GL_DRAW_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &depthBits);
+  glGetFramebufferAttachmentParameteriv(
+    GL_DRAW_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, &stencilBits);
+  glGetFramebufferAttachmentParameteriv(
+    GL_DRAW_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, &componentType);
+  if (stencilBits != 0)
+  {
+    return -1;
+  }
+  if (componentType == GL_FLOAT && depthBits == 32)
+  {
+    return vtkTextureObject::Float32;
+  }
+  if (componentType == GL_UNSIGNED_NORMALIZED)
+  {
+    switch (depthBits)
+    {
+      case 16:
+        return vtkTextureObject::Fixed16;
+      case 24:
+        return vtkTextureObject::Fixed24;
+      case 32:
+        return vtkTextureObject::Fixed32;
+      default:
+        break;
+    }
+  }
+  return -1;
+}
 } // namespace
 
 // The opaque step of the pass's own render-steps chain: hands the opaque geometry to the pass
@@ -374,7 +456,8 @@ struct vtkTableShadingPass::Internals
   vtkSmartPointer<vtkTextureObject> Targets[TargetCount];
   vtkSmartPointer<vtkTextureObject> Depth;
   vtkSmartPointer<vtkTextureObject> Shaded;
-  vtkOpenGLQuadHelper* Quad = nullptr;
+  vtkOpenGLQuadHelper* Quad = nullptr;      // colour and depth
+  vtkOpenGLQuadHelper* ColorQuad = nullptr; // colour, after the depth was copied
   int Width = 0;
   int Height = 0;
 
@@ -401,10 +484,10 @@ struct vtkTableShadingPass::Internals
 
   void Release(vtkWindow* w)
   {
-    if (this->Quad != nullptr)
+    for (vtkOpenGLQuadHelper** quad : { &this->Quad, &this->ColorQuad })
     {
-      delete this->Quad;
-      this->Quad = nullptr;
+      delete *quad;
+      *quad = nullptr;
     }
     static_assert(TargetCount == 2, "every G-buffer target is released below");
     for (auto* texture : { &this->Targets[0], &this->Targets[1], &this->Depth, &this->Shaded })
@@ -436,9 +519,11 @@ struct vtkTableShadingPass::Internals
     return texture;
   }
 
-  // Creates the GPU targets on first use and resizes them when the viewport's size changes.
-  void PrepareTargets(vtkOpenGLRenderWindow* window, int width, int height)
+  // Creates the GPU targets on first use and resizes them when the viewport's size changes. The
+  // depth target takes the window's depth format where a copy can use it (windowDepth >= 0).
+  void PrepareTargets(vtkOpenGLRenderWindow* window, int width, int height, int windowDepth)
   {
+    const int depthFormat = windowDepth >= 0 ? windowDepth : this->DepthFormat;
     if (!this->GBuffer)
     {
       const int components[TargetCount] = { 4, 2 };
@@ -453,7 +538,8 @@ struct vtkTableShadingPass::Internals
         this->Targets[i]->Allocate2D(width, height, components[i], VTK_UNSIGNED_INT);
       }
       this->Depth = this->MakeTexture(window);
-      this->Depth->AllocateDepth(width, height, vtkTextureObject::Float32);
+      this->Depth->AllocateDepth(width, height, depthFormat);
+      this->DepthFormat = depthFormat;
       this->Shaded = this->MakeTexture(window);
       this->Shaded->Allocate2D(width, height, 4, VTK_UNSIGNED_CHAR);
       this->GBuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
@@ -467,14 +553,26 @@ struct vtkTableShadingPass::Internals
       this->GBuffer->AddDepthAttachment(this->Depth);
       window->GetState()->PopFramebufferBindings();
     }
-    else if (width != this->Width || height != this->Height)
+    else
     {
-      for (auto& target : this->Targets)
+      const bool resized = width != this->Width || height != this->Height;
+      if (depthFormat != this->DepthFormat)
       {
-        target->Resize(width, height);
+        this->Depth->AllocateDepth(width, height, depthFormat);
+        this->DepthFormat = depthFormat;
       }
-      this->Depth->Resize(width, height);
-      this->Shaded->Resize(width, height);
+      else if (resized)
+      {
+        this->Depth->Resize(width, height);
+      }
+      if (resized)
+      {
+        for (auto& target : this->Targets)
+        {
+          target->Resize(width, height);
+        }
+        this->Shaded->Resize(width, height);
+      }
     }
     if (width != this->Width || height != this->Height)
     {
@@ -487,11 +585,14 @@ struct vtkTableShadingPass::Internals
 
   void ReadTargets(vtkOpenGLState* state);
   void CollectLights(vtkRenderer* renderer, vtkCamera* camera);
-  void CompositeInto(vtkOpenGLRenderWindow* window);
+  void CompositeInto(vtkOpenGLRenderWindow* window, bool copyDepth, int originX, int originY);
+  void CopyDepthInto(vtkOpenGLState* state, int originX, int originY);
 
   // The part of the viewport the opaque props can cover (their projected bounds): only it is
   // read back, shaded, uploaded and composited.
   tableshade::PixelRect Covered;
+  // The depth target's vtkTextureObject format.
+  int DepthFormat = vtkTextureObject::Float32;
   // False until the coverage target has been cleared since it was (re)allocated.
   bool CoverageCleared = false;
 };
@@ -507,11 +608,9 @@ vtkTableShadingPass::vtkTableShadingPass()
 vtkTableShadingPass::~vtkTableShadingPass()
 {
   this->Impl->Opaque->Owner = nullptr;
-  if (this->Impl->Quad != nullptr)
-  {
-    // Without a window at hand the GL objects are left to the context's destruction.
-    delete this->Impl->Quad;
-  }
+  // Without a window at hand the GL objects are left to the context's destruction.
+  delete this->Impl->Quad;
+  delete this->Impl->ColorQuad;
 }
 
 const tableshade::FrameBuffer& vtkTableShadingPass::GetFrameBuffer() const
@@ -601,7 +700,9 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
   }
   const bool ownSteps = geometry != this->DelegatePass;
   this->Impl->Frame.SetTableResolution(this->TableResolution);
-  this->Impl->PrepareTargets(window, width, height);
+  // Queried while the window's draw framebuffer (the composite's target) is bound.
+  const int windowDepth = DrawFramebufferDepthFormat();
+  this->Impl->PrepareTargets(window, width, height, windowDepth);
   vtkOpenGLState* state = window->GetState();
 
   vtkCamera* camera = renderer->GetActiveCamera();
@@ -718,7 +819,13 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
     if (!covered.Empty())
     {
       state->vtkglScissor(x + covered.x, y + covered.y, covered.width, covered.height);
-      this->Impl->CompositeInto(window);
+      // vtkOpenGLRenderer::Clear() clears depth to 1.0 unless the depth buffer is preserved:
+      // then the rectangle's uncovered pixels hold the same 1.0 in the window and the G-buffer,
+      // and the whole rectangle's depth can be copied.
+      const bool copyDepth = windowDepth >= 0 && windowDepth == this->Impl->DepthFormat &&
+                             window->GetErase() && renderer->GetErase() &&
+                             !renderer->GetPreserveDepthBuffer();
+      this->Impl->CompositeInto(window, copyDepth, x, y);
     }
   }
   this->CheckGLError("compositing");
@@ -798,7 +905,10 @@ void vtkTableShadingPass::Internals::CollectLights(vtkRenderer* renderer, vtkCam
   }
 }
 
-void vtkTableShadingPass::Internals::CompositeInto(vtkOpenGLRenderWindow* window)
+void vtkTableShadingPass::Internals::CompositeInto(vtkOpenGLRenderWindow* window,
+  bool copyDepth,
+  int originX,
+  int originY)
 {
   const tableshade::PixelRect& r = this->Covered;
   vtkOpenGLState* state = window->GetState();
@@ -816,18 +926,22 @@ void vtkTableShadingPass::Internals::CompositeInto(vtkOpenGLRenderWindow* window
     this->Frame.Output() + static_cast<std::size_t>(r.y) * this->Width + r.x);
   state->vtkglPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
 
-  if (this->Quad == nullptr)
+  // A copied depth leaves the quad the colour alone: no gl_FragDepth, no depth texture.
+  vtkOpenGLQuadHelper*& quad = copyDepth ? this->ColorQuad : this->Quad;
+  if (quad == nullptr)
   {
-    this->Quad = new vtkOpenGLQuadHelper(window,
-      vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(),
-      CompositeShader,
-      "");
+    quad = copyDepth
+             ? new vtkOpenGLQuadHelper(window, FarQuadVertexShader, CompositeColorShader, "")
+             : new vtkOpenGLQuadHelper(window,
+                 vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(),
+                 CompositeShader,
+                 "");
   }
   else
   {
-    window->GetShaderCache()->ReadyShaderProgram(this->Quad->Program);
+    window->GetShaderCache()->ReadyShaderProgram(quad->Program);
   }
-  if (this->Quad->Program == nullptr || !this->Quad->Program->GetCompiled())
+  if (quad->Program == nullptr || !quad->Program->GetCompiled())
   {
     vtkGenericWarningMacro("vtkTableShadingPass: the composite shader did not compile.");
     return;
@@ -838,17 +952,53 @@ void vtkTableShadingPass::Internals::CompositeInto(vtkOpenGLRenderWindow* window
   vtkOpenGLState::ScopedglDepthMask savedDepthMask(state);
   vtkOpenGLState::ScopedglColorMask savedColorMask(state);
   state->vtkglDisable(GL_BLEND);
-  state->vtkglEnable(GL_DEPTH_TEST);
-  state->vtkglDepthFunc(GL_ALWAYS);
-  state->vtkglDepthMask(GL_TRUE);
   state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  if (copyDepth)
+  {
+    state->vtkglDepthMask(GL_TRUE);
+    this->CopyDepthInto(state, originX, originY);
+    state->vtkglEnable(GL_DEPTH_TEST);
+    state->vtkglDepthFunc(GL_GREATER);
+    state->vtkglDepthMask(GL_FALSE);
+  }
+  else
+  {
+    state->vtkglEnable(GL_DEPTH_TEST);
+    state->vtkglDepthFunc(GL_ALWAYS);
+    state->vtkglDepthMask(GL_TRUE);
+    this->Depth->Activate();
+    quad->Program->SetUniformi("shadedDepth", this->Depth->GetTextureUnit());
+  }
   this->Shaded->Activate();
-  this->Depth->Activate();
-  this->Quad->Program->SetUniformi("shadedColor", this->Shaded->GetTextureUnit());
-  this->Quad->Program->SetUniformi("shadedDepth", this->Depth->GetTextureUnit());
-  this->Quad->Render();
-  this->Depth->Deactivate();
+  quad->Program->SetUniformi("shadedColor", this->Shaded->GetTextureUnit());
+  quad->Render();
   this->Shaded->Deactivate();
+  if (!copyDepth)
+  {
+    this->Depth->Deactivate();
+  }
+}
+
+// The covered rectangle of the G-buffer's depth into the draw framebuffer at the renderer's
+// origin. Without the scissor test, so that the driver may copy instead of drawing.
+void vtkTableShadingPass::Internals::CopyDepthInto(vtkOpenGLState* state, int originX, int originY)
+{
+  const tableshade::PixelRect& r = this->Covered;
+  vtkOpenGLState::ScopedglEnableDisable savedScissorTest(state, GL_SCISSOR_TEST);
+  state->vtkglDisable(GL_SCISSOR_TEST);
+  state->PushReadFramebufferBinding();
+  this->GBuffer->Bind(GL_READ_FRAMEBUFFER);
+  state->vtkglBlitFramebuffer(r.x,
+    r.y,
+    r.x + r.width,
+    r.y + r.height,
+    originX + r.x,
+    originY + r.y,
+    originX + r.x + r.width,
+    originY + r.y + r.height,
+    GL_DEPTH_BUFFER_BIT,
+    GL_NEAREST);
+  state->PopReadFramebufferBinding();
 }
 
 void vtkTableShadingPass::ReleaseGraphicsResources(vtkWindow* w)
