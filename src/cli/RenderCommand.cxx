@@ -235,7 +235,10 @@ void PrintRenderUsage()
     "  --viewer local|infinite  vector to the viewer (default local)\n"
     "  --table-resolution R     intervals per table row, 16..65536 (default 1024)\n"
     "  --native                 VTK's own shading instead of the pass\n"
-    "  --frames N               render N frames and print median times (default 1)\n");
+    "  --frames N               render N frames and print median times (default 1)\n"
+    "  --compare                with --frames N: N frames of the pass and N of VTK's own\n"
+    "                           shading in one process, in turn; medians and the median\n"
+    "                           of the N per-pair ratios (the PNG is the pass's)\n");
 }
 
 RenderOptions ParseRenderOptions(int argc, char** argv, int first)
@@ -348,6 +351,10 @@ RenderOptions ParseRenderOptions(int argc, char** argv, int first)
     {
       options.native = true;
     }
+    else if (argument == "--compare")
+    {
+      options.compare = true;
+    }
     else if (argument == "--frames")
     {
       options.frames = ParseInteger(argument, cursor.Value(argument), 1, 100000);
@@ -369,8 +376,130 @@ RenderOptions ParseRenderOptions(int argc, char** argv, int first)
   {
     throw UsageError("render needs a mesh file (see tableshade render --help)");
   }
+  if (options.compare && options.native)
+  {
+    throw UsageError("--compare already renders VTK's own shading: drop --native");
+  }
   return options;
 }
+
+namespace
+{
+// One window showing the scene, shaded by `pass`, or by VTK itself where it is null.
+vtkSmartPointer<vtkRenderWindow> MakeWindow(vtkPolyData* mesh,
+  const RenderOptions& options,
+  vtkTableShadingPass* pass)
+{
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(options.background[0], options.background[1], options.background[2]);
+  renderer->AddActor(MakeActor(mesh, options));
+  double bounds[6];
+  mesh->GetBounds(bounds);
+  if (options.extraSphere)
+  {
+    renderer->AddActor(MakeSphere(bounds, false, 1.0));
+  }
+  if (options.glassOpacity > 0.0)
+  {
+    renderer->AddActor(MakeSphere(bounds, true, options.glassOpacity));
+  }
+  AddLights(renderer, options.lights);
+  if (pass != nullptr)
+  {
+    renderer->SetPass(pass);
+  }
+
+  auto window = vtkSmartPointer<vtkRenderWindow>::New();
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(options.width, options.height);
+  window->AddRenderer(renderer);
+
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetParallelProjection(options.parallel);
+  renderer->ResetCamera();
+  camera->Azimuth(options.azimuth);
+  camera->Elevation(options.elevation);
+  camera->OrthogonalizeViewUp();
+  camera->Zoom(options.zoom);
+  renderer->ResetCameraClippingRange();
+  return window;
+}
+
+double TimedFrame(vtkRenderWindow* window)
+{
+  const auto start = std::chrono::steady_clock::now();
+  window->Render();
+  window->WaitForCompletion();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+    .count();
+}
+
+struct StageTimes
+{
+  std::vector<double> stages[4];
+
+  void Add(vtkTableShadingPass* pass)
+  {
+    this->stages[0].push_back(pass->GetLastGBufferTime());
+    this->stages[1].push_back(pass->GetLastReadBackTime());
+    this->stages[2].push_back(pass->GetLastShadeTime());
+    this->stages[3].push_back(pass->GetLastCompositeTime());
+  }
+  void Print() const
+  {
+    std::fprintf(stderr,
+      " (G-buffer %.2f, read-back %.2f, shade %.2f, composite %.2f)",
+      Median(this->stages[0]),
+      Median(this->stages[1]),
+      Median(this->stages[2]),
+      Median(this->stages[3]));
+  }
+};
+
+// The pass's window and VTK's own, in one process, a frame of each in turn (which goes first
+// alternates): both see the same machine, and each pair gives one ratio.
+void CompareFrames(vtkRenderWindow* passWindow,
+  vtkRenderWindow* nativeWindow,
+  vtkTableShadingPass* pass,
+  const RenderOptions& options)
+{
+  std::vector<double> passTimes;
+  std::vector<double> nativeTimes;
+  std::vector<double> ratios;
+  StageTimes stages;
+  for (int frame = 0; frame < options.frames; ++frame)
+  {
+    double passTime = 0.0;
+    double nativeTime = 0.0;
+    if (frame % 2 == 0)
+    {
+      passTime = TimedFrame(passWindow);
+      nativeTime = TimedFrame(nativeWindow);
+    }
+    else
+    {
+      nativeTime = TimedFrame(nativeWindow);
+      passTime = TimedFrame(passWindow);
+    }
+    stages.Add(pass);
+    passTimes.push_back(passTime);
+    nativeTimes.push_back(nativeTime);
+    ratios.push_back(passTime / nativeTime);
+  }
+  std::fprintf(stderr,
+    "compare %dx%d, %d frame pairs: pass median frame %.2f ms, native median frame %.2f ms, "
+    "median ratio %.3f",
+    options.width,
+    options.height,
+    options.frames,
+    Median(passTimes),
+    Median(nativeTimes),
+    Median(ratios));
+  stages.Print();
+  std::fprintf(stderr, "\n");
+}
+} // namespace
 
 int RunRender(const RenderOptions& options)
 {
@@ -386,81 +515,46 @@ int RunRender(const RenderOptions& options)
     elevation->Update();
     mesh = vtkPolyData::SafeDownCast(elevation->GetOutput());
   }
-  vtkNew<vtkRenderer> renderer;
-  renderer->SetBackground(options.background[0], options.background[1], options.background[2]);
-  renderer->AddActor(MakeActor(mesh, options));
-  double bounds[6];
-  mesh->GetBounds(bounds);
-  if (options.extraSphere)
-  {
-    renderer->AddActor(MakeSphere(bounds, false, 1.0));
-  }
-  if (options.glassOpacity > 0.0)
-  {
-    renderer->AddActor(MakeSphere(bounds, true, options.glassOpacity));
-  }
-  AddLights(renderer, options.lights);
 
   vtkNew<vtkTableShadingPass> pass;
   pass->SetSpecularModel(
     options.model == "reflection" ? vtkTableShadingPass::REFLECTION : vtkTableShadingPass::HALFWAY);
   pass->SetLocalViewer(options.viewer == "local");
   pass->SetTableResolution(options.tableResolution);
-  if (!options.native)
+  vtkSmartPointer<vtkRenderWindow> window =
+    MakeWindow(mesh, options, options.native ? nullptr : pass.Get());
+
+  if (options.compare)
   {
-    renderer->SetPass(pass);
+    vtkSmartPointer<vtkRenderWindow> nativeWindow = MakeWindow(mesh, options, nullptr);
+    CompareFrames(window, nativeWindow, pass, options);
   }
-
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(options.width, options.height);
-  window->AddRenderer(renderer);
-
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetParallelProjection(options.parallel);
-  renderer->ResetCamera();
-  camera->Azimuth(options.azimuth);
-  camera->Elevation(options.elevation);
-  camera->OrthogonalizeViewUp();
-  camera->Zoom(options.zoom);
-  renderer->ResetCameraClippingRange();
-
-  std::vector<double> frameTimes;
-  std::vector<double> stages[4];
-  for (int frame = 0; frame < options.frames; ++frame)
+  else
   {
-    const auto start = std::chrono::steady_clock::now();
-    window->Render();
-    window->WaitForCompletion();
-    frameTimes.push_back(
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-    stages[0].push_back(pass->GetLastGBufferTime());
-    stages[1].push_back(pass->GetLastReadBackTime());
-    stages[2].push_back(pass->GetLastShadeTime());
-    stages[3].push_back(pass->GetLastCompositeTime());
-  }
-  WriteWindow(window, options.output);
-  if (options.frames > 1)
-  {
-    std::fprintf(stderr,
-      "%s %dx%d, %d frames: median frame %.2f ms",
-      options.native ? "native" : "pass",
-      options.width,
-      options.height,
-      options.frames,
-      Median(frameTimes));
-    if (!options.native)
+    std::vector<double> frameTimes;
+    StageTimes stages;
+    for (int frame = 0; frame < options.frames; ++frame)
+    {
+      frameTimes.push_back(TimedFrame(window));
+      stages.Add(pass);
+    }
+    if (options.frames > 1)
     {
       std::fprintf(stderr,
-        " (G-buffer %.2f, read-back %.2f, shade %.2f, composite %.2f)",
-        Median(stages[0]),
-        Median(stages[1]),
-        Median(stages[2]),
-        Median(stages[3]));
+        "%s %dx%d, %d frames: median frame %.2f ms",
+        options.native ? "native" : "pass",
+        options.width,
+        options.height,
+        options.frames,
+        Median(frameTimes));
+      if (!options.native)
+      {
+        stages.Print();
+      }
+      std::fprintf(stderr, "\n");
     }
-    std::fprintf(stderr, "\n");
   }
+  WriteWindow(window, options.output);
   std::printf("%s\n", AbsolutePath(options.output).c_str());
   return 0;
 }

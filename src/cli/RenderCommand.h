@@ -35,6 +35,8 @@ struct RenderOptions
   std::string model = "halfway";
   std::string viewer = "local";
   bool native = false;
+  /// Time the pass against VTK's own shading, frame pairs in one process.
+  bool compare = false;
   int frames = 1;
   int tableResolution = 1024;
 };
