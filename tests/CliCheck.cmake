@@ -18,6 +18,7 @@ set(cases
   "render;${MESH};--lights;0"
   "render;${MESH};--model;phong"
   "render;${MESH};--bogus"
+  "render;${MESH};--compare;--native"
   "render;${MESH};-o"
   "render"
   "render;${WORK_DIR}/missing.ply"
@@ -39,6 +40,13 @@ execute_process(COMMAND "${TABLESHADE}" render "${MESH}" -o "${WORK_DIR}/no/such
   RESULT_VARIABLE result ERROR_VARIABLE error)
 if(NOT result OR NOT error MATCHES "cannot write")
   message(FATAL_ERROR "unwritable output should fail: exit ${result}, '${error}'")
+endif()
+# --compare: both shadings in one process, their medians and the median ratio; the pass's image.
+execute_process(COMMAND "${TABLESHADE}" render "${MESH}" --size 160x90 --frames 3 --compare
+  -o "${WORK_DIR}/compare.png" RESULT_VARIABLE result ERROR_VARIABLE error OUTPUT_QUIET)
+if(result OR NOT EXISTS "${WORK_DIR}/compare.png" OR NOT error MATCHES
+    "compare 160x90, 3 frame pairs: pass median frame [0-9.]+ ms, native median frame [0-9.]+ ms, median ratio [0-9.]+ \\(G-buffer [0-9.]+")
+  message(FATAL_ERROR "--compare: exit ${result}, '${error}'")
 endif()
 # diff: identical images pass, different ones fail the limits with exit 1.
 get_filename_component(data "${MESH}" DIRECTORY)
