@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ReferenceShading.h"
 #include "ShadingKernel.h"
+#include "TaskRunner.h"
 
 #include <glm/ext/matrix_clip_space.hpp>
 #include <glm/trigonometric.hpp>
@@ -208,12 +209,60 @@ TEST(KernelEdgeCases, SpotConeEdgeIsHardAndFalloffUsesTheTable)
   EXPECT_NEAR(p.Shade().x, Ambient + Diffuse + Specular, 1e-5f);
 }
 
-TEST(KernelEdgeCases, UncoveredPixelsAreTransparentBlack)
+TEST(KernelEdgeCases, UncoveredPixelsKeepTheBackgroundTheOutputHolds)
 {
   OnePixel p;
   p.pixel.covered = false;
+  p.frame.Output()[0] = 0x80402010u;
   EXPECT_EQ(p.Shade(), glm::vec3(0.0f));
-  EXPECT_EQ(p.frame.Output()[0], 0u);
+  EXPECT_EQ(p.frame.Output()[0], 0x80402010u);
+}
+
+TEST(KernelEdgeCases, OnlyCoveredPixelsOfTheRectangleAreWritten)
+{
+  // Rows wider than any vector, with a ragged tail, covered and uncovered pixels mixed within
+  // vectors; two threads over the rows; a rectangle that leaves pixels on every side.
+  const int width = 67;
+  const int height = 9;
+  OnePixel p;
+  p.frame.Resize(width, height);
+  for (int y = 0; y < height; ++y)
+  {
+    for (int x = 0; x < width; ++x)
+    {
+      GBufferPixel pixel = p.pixel;
+      pixel.covered = (x * 7 + y * 3) % 5 < 2;
+      p.frame.SetPixel(x, y, pixel);
+      p.frame.Output()[y * width + x] = 0x01000000u + static_cast<std::uint32_t>(y * width + x);
+    }
+  }
+  ShadingKernel kernel;
+  kernel.Prepare(p.frame, p.lights, p.settings, p.view);
+  ThreadPool pool(2);
+  const PixelRect rect{ 2, 1, width - 5, height - 3 };
+  const std::size_t covered = kernel.Shade(p.frame, pool, rect);
+  std::size_t written = 0;
+  for (int y = 0; y < height; ++y)
+  {
+    for (int x = 0; x < width; ++x)
+    {
+      const std::uint32_t background = 0x01000000u + static_cast<std::uint32_t>(y * width + x);
+      const std::uint32_t rgba = p.frame.Output()[y * width + x];
+      const bool inside =
+        x >= rect.x && y >= rect.y && x < rect.x + rect.width && y < rect.y + rect.height;
+      if (inside && p.frame.Pixel(x, y).covered)
+      {
+        ++written;
+        EXPECT_EQ(rgba >> 24, 0xFFu) << x << "," << y;
+      }
+      else
+      {
+        EXPECT_EQ(rgba, background) << x << "," << y;
+      }
+    }
+  }
+  EXPECT_EQ(written, covered);
+  EXPECT_GT(written, 100u);
 }
 
 TEST(KernelEdgeCases, UnlitSurfacesKeepTheirColourOpaque)

@@ -156,7 +156,8 @@ using namespace tableshade;
 
 TEST(ShadingKernel, RectanglesEqualTheWholeFrameBitForBit)
 {
-  // Odd sizes: spans end mid-vector; pixels outside a rectangle are left as they were.
+  // Odd sizes: spans end mid-vector; pixels outside a rectangle, and uncovered ones, are left
+  // as they were.
   for (const int width : { 1, 3, 17, 61 })
   {
     std::mt19937 random(width);
@@ -180,7 +181,8 @@ TEST(ShadingKernel, RectanglesEqualTheWholeFrameBitForBit)
       for (int x = 0; x < width; ++x)
       {
         const std::size_t i = static_cast<std::size_t>(y) * width + x;
-        ASSERT_EQ(byRow.Output()[i], x < split ? 0x12345678u : whole.Output()[i])
+        const bool written = x >= split && whole.Pixel(x, y).covered;
+        ASSERT_EQ(byRow.Output()[i], written ? whole.Output()[i] : 0x12345678u)
           << "width " << width << " pixel " << x << "," << y;
       }
     }

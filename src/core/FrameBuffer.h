@@ -48,8 +48,9 @@ public:
   /// DepthWords per pixel: the RG32UI target of the G-buffer.
   std::uint32_t* Depth() { return this->Depth_.data(); }
   const std::uint32_t* Depth() const { return this->Depth_.data(); }
-  /// One RGBA8 colour per pixel, red in the least significant byte (GL_UNSIGNED_INT_8_8_8_8_REV);
-  /// alpha 255 where a surface covers the pixel, 0 elsewhere.
+  /// One RGBA8 colour per pixel, red in the least significant byte (GL_UNSIGNED_INT_8_8_8_8_REV).
+  /// The kernel writes the covered pixels, opaque; the others keep what the caller put there
+  /// (the pass: the window's background). Zero after (re)allocation.
   std::uint32_t* Output() { return this->Output_.data(); }
   const std::uint32_t* Output() const { return this->Output_.data(); }
 

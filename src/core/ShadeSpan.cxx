@@ -239,8 +239,8 @@ HWY_INLINE VF WindowDepth(DF d, hn::Vec<DU> word)
     hn::MulAdd(high, hn::Set(d, 65536.0f), low), hn::Set(d, 1.0f / packing::DepthScale));
 }
 
-// Colours in [0, 1] to RGBA8 words, rounded to nearest as OpenGL converts them.
-HWY_INLINE hn::Vec<DU> ToRgba8(DF d, const VF color[3], MF covered)
+// Colours in [0, 1] to opaque RGBA8 words, rounded to nearest as OpenGL converts them.
+HWY_INLINE hn::Vec<DU> ToRgba8(DF d, const VF color[3])
 {
   const DU du;
   const DI di;
@@ -251,7 +251,7 @@ HWY_INLINE hn::Vec<DU> ToRgba8(DF d, const VF color[3], MF covered)
   };
   const auto rgb = hn::Or(
     byte(color[0]), hn::Or(hn::ShiftLeft<8>(byte(color[1])), hn::ShiftLeft<16>(byte(color[2]))));
-  return hn::IfThenElseZero(hn::RebindMask(du, covered), hn::Or(rgb, hn::Set(du, 0xFF000000u)));
+  return hn::Or(rgb, hn::Set(du, 0xFF000000u));
 }
 
 // Stores `count` lanes without touching the pixels after them, which another task may own.
@@ -268,15 +268,32 @@ HWY_INLINE void StoreFirst(D d, hn::Vec<D> v, std::size_t count, hn::TFromD<D>* 
   std::copy_n(lanes, count, to);
 }
 
-HWY_INLINE void StoreResult(const SpanInputs& in,
+// The covered lanes of `count` into the output; the others keep what it holds (the background
+// the caller put there). Only whole vectors use a masked store: its emulation on targets
+// without one rewrites every lane, and the lanes after `count` may belong to another task.
+HWY_INLINE void StoreCovered(hn::Vec<DU> rgba, MF covered, std::size_t count, std::uint32_t* to)
+{
+  const DU du;
+  const auto keep = hn::RebindMask(du, covered);
+  if (count == hn::Lanes(du))
+  {
+    hn::BlendedStore(rgba, keep, du, to);
+    return;
+  }
+  HWY_ALIGN std::uint32_t lanes[hn::MaxLanes(DU())] = {};
+  std::copy_n(to, count, lanes);
+  hn::Store(hn::IfThenElse(keep, rgba, hn::Load(du, lanes)), du, lanes);
+  std::copy_n(lanes, count, to);
+}
+
+// The linear colours (tests, benchmarks) are written whole: 0 where nothing is covered.
+HWY_INLINE void StoreLinear(const SpanInputs& in,
   std::size_t i,
   std::size_t count,
   const VF color[3],
   MF covered)
 {
   const DF d;
-  const DU du;
-  StoreFirst(du, ToRgba8(d, color, covered), count, in.out + i);
   if (in.linear[0] != nullptr)
   {
     for (int c = 0; c < 3; ++c)
@@ -284,6 +301,17 @@ HWY_INLINE void StoreResult(const SpanInputs& in,
       StoreFirst(d, hn::IfThenElseZero(covered, Saturate(d, color[c])), count, in.linear[c] + i);
     }
   }
+}
+
+HWY_INLINE void StoreResult(const SpanInputs& in,
+  std::size_t i,
+  std::size_t count,
+  const VF color[3],
+  MF covered)
+{
+  const DF d;
+  StoreCovered(ToRgba8(d, color), covered, count, in.out + i);
+  StoreLinear(in, i, count, color, covered);
 }
 
 template<typename Power>
@@ -318,7 +346,7 @@ std::size_t ShadeSpanWith(const SpanInputs& in, int row, int xBegin, int xEnd, c
     if (hn::AllFalse(d, covered))
     {
       const VF nothing[3] = { zero, zero, zero };
-      StoreResult(in, i, count, nothing, covered);
+      StoreLinear(in, i, count, nothing, covered);
       continue;
     }
     coveredCount += hn::CountTrue(d, hn::And(covered, hn::FirstN(d, count)));

@@ -64,9 +64,9 @@ public:
     this->Prepare(frame, lights.data(), lights.size(), settings, view);
   }
 
-  /// Shades the pixels of `rect` (clipped to the frame) into the frame's output; with `linear`
-  /// (sized like the frame), also writes the colours before rounding there. Returns how many
-  /// of the pixels a surface covers.
+  /// Shades the covered pixels of `rect` (clipped to the frame) into the frame's output, where
+  /// the uncovered ones keep their value; with `linear` (sized like the frame), also writes the
+  /// colours before rounding there, 0 where uncovered. Returns how many pixels are covered.
   std::size_t ShadeRect(FrameBuffer& frame,
     const PixelRect& rect,
     PowerSource power = PowerSource::Table,
