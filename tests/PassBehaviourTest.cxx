@@ -250,6 +250,41 @@ TEST(PassBehaviour, LayeredRenderersKeepTheLayerBelow)
   ExpectWithinSpec(AgainstNative(w.window, { &below, &above }));
 }
 
+TEST(PassBehaviour, GradientBackgroundStaysExactlyAsVtkDrawsIt)
+{
+  // The composite writes the whole covered rectangle: around the surfaces, the window's own
+  // pixels must come back unchanged, here a gradient no single clear colour could stand for.
+  Scene scene;
+  scene.renderer->GradientBackgroundOn();
+  scene.renderer->SetBackground2(0.9, 0.6, 0.1);
+  Window w(160, 100);
+  w.window->AddRenderer(scene.renderer);
+  scene.renderer->ResetCamera();
+  w.window->Render();
+  const std::vector<unsigned char> shaded = Grab(w.window);
+  const int* region = scene.pass->GetLastShadedRegion();
+  ASSERT_GT(region[2] * region[3], 160 * 100 / 4);
+  scene.renderer->SetPass(nullptr);
+  w.window->Render();
+  const std::vector<unsigned char> native = Grab(w.window);
+  std::vector<float> depth(160 * 100);
+  w.window->GetZbufferData(0, 0, 159, 99, depth.data());
+  long background = 0;
+  for (std::size_t i = 0; i < depth.size(); ++i)
+  {
+    if (depth[i] == 1.0f)
+    {
+      ++background;
+      for (int c = 0; c < 3; ++c)
+      {
+        ASSERT_EQ(shaded[3 * i + c], native[3 * i + c]) << "pixel " << i;
+      }
+    }
+  }
+  EXPECT_GT(background, 4000);
+  ExpectWithinSpec(Compare(shaded, native, nullptr));
+}
+
 TEST(PassBehaviour, DelegateModeShadesWhatTheDelegateDraws)
 {
   Scene scene;

@@ -70,7 +70,8 @@ struct Rig
     this->renderer->ResetCamera();
   }
 
-  // The CPU's output over the shaded region: opaque exactly where a surface is, else 0.
+  // The CPU's output over the shaded region: opaque where a surface is (the other pixels hold
+  // what the pass put there for the composite: ExpectLikeNative checks the final image).
   void ExpectFiniteOutput() const
   {
     const tableshade::FrameBuffer& frame = this->pass->GetFrameBuffer();
@@ -81,8 +82,7 @@ struct Rig
       {
         const std::uint32_t rgba = frame.Output()[static_cast<std::size_t>(y) * frame.Width() + x];
         const bool covered = frame.Pixel(x, y).covered;
-        ASSERT_EQ(rgba >> 24, covered ? 255u : 0u) << "pixel " << x << "," << y;
-        ASSERT_TRUE(covered || rgba == 0u) << "pixel " << x << "," << y;
+        ASSERT_TRUE(!covered || rgba >> 24 == 255u) << "pixel " << x << "," << y;
       }
     }
   }

@@ -4,6 +4,7 @@
 #include "FrameBuffer.h"
 #include "GBufferPacking.h"
 #include "ShadingKernel.h"
+#include "TaskRunner.h"
 
 #include "vtkActor.h"
 #include "vtkBoundingBox.h"
@@ -50,6 +51,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -138,13 +141,27 @@ const char* const PackUnlit = R"(
   }
 )";
 
-// Runs the core kernel's tasks through vtkSMPTools, so the application's SMP back end and
-// thread count decide the threading.
+// Runs the core kernel's tasks as the application's vtkSMPTools set-up says: its back end and
+// its thread count. VTK 9.2's STDThread back end starts and joins new threads in every For,
+// which cost as much as the shading itself (a 1080p frame's shade stage: 3.2 ms through it,
+// 1.6 ms on threads that stay); with that back end the tasks run on a pool of the same
+// number of threads that lives as long as the pass. Other back ends keep threads of their own.
 class SMPTaskRunner final : public tableshade::TaskRunner
 {
 public:
   void Run(int count, tableshade::TaskFunction function, void* context) override
   {
+    const int threads = vtkSMPTools::GetEstimatedNumberOfThreads();
+    if (threads > 1 && std::strcmp(vtkSMPTools::GetBackend(), "STDThread") == 0)
+    {
+      if (!this->Pool || this->Pool->ThreadCount() != threads)
+      {
+        this->Pool.reset(new tableshade::ThreadPool(threads));
+      }
+      this->Pool->Run(count, function, context);
+      return;
+    }
+    this->Pool.reset();
     vtkSMPTools::For(0,
       count,
       1,
@@ -157,6 +174,9 @@ public:
       });
   }
   int ThreadCount() const override { return vtkSMPTools::GetEstimatedNumberOfThreads(); }
+
+private:
+  std::unique_ptr<tableshade::ThreadPool> Pool;
 };
 
 // A row index no table reaches: the kernel adds no specular term there.
@@ -274,47 +294,21 @@ void main()
 }
 )";
 
-// The colour alone, after the G-buffer's depth was copied into the window: the quad lies on the
-// far plane and passes the depth test (GL_GREATER) exactly where the copied depth is nearer, at
-// the covered pixels; the others keep the background, and an early depth test skips them.
-const char* const FarQuadVertexShader = R"(
-//VTK::System::Dec
-in vec4 ndCoordIn;
-in vec2 texCoordIn;
-out vec2 texCoord;
-void main()
+// What the composite draws into: the framebuffer bound for drawing when the pass starts (the
+// window's, or a delegating pass's). The copy composite needs its depth in a format a depth
+// target can take, and one RGBA8 colour buffer that reads back as the output's words.
+struct WindowTarget
 {
-  gl_Position = vec4(ndCoordIn.xy, 1.0, 1.0);
-  texCoord = texCoordIn;
-}
-)";
+  unsigned int framebuffer = 0;
+  unsigned int colorBuffer = GL_NONE;
+  int depthFormat = -1; // a vtkTextureObject depth format, -1 for none usable
+  bool rgba8 = false;
+};
 
-const char* const CompositeColorShader = R"(
-//VTK::System::Dec
-in vec2 texCoord;
-uniform sampler2D shadedColor;
-//VTK::Output::Dec
-void main()
+// The vtkTextureObject depth format equal to the attachment's, -1 for depth with stencil
+// (which a depth-only target cannot match) or none.
+int DepthFormatOf(GLenum attachment)
 {
-  gl_FragData[0] = texture(shadedColor, texCoord);
-}
-)";
-
-// The vtkTextureObject depth format of the draw framebuffer's depth, for a G-buffer depth that
-// glBlitFramebuffer can copy into it (the formats must match); -1 where the draw framebuffer
-// has no depth, depth with stencil (which a depth-only target cannot match) or samples (a
-// single-sampled source cannot be blitted into them).
-int DrawFramebufferDepthFormat()
-{
-  GLint samples = 0;
-  glGetIntegerv(GL_SAMPLES, &samples);
-  if (samples != 0)
-  {
-    return -1;
-  }
-  GLint drawFramebuffer = 0;
-  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &drawFramebuffer);
-  const GLenum attachment = drawFramebuffer == 0 ? GL_DEPTH : GL_DEPTH_ATTACHMENT;
   GLint objectType = GL_NONE;
   glGetFramebufferAttachmentParameteriv(
     GL_DRAW_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &objectType);
@@ -354,6 +348,59 @@ int DrawFramebufferDepthFormat()
     }
   }
   return -1;
+}
+
+bool IsRgba8(GLenum attachment)
+{
+  GLint objectType = GL_NONE;
+  glGetFramebufferAttachmentParameteriv(
+    GL_DRAW_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &objectType);
+  if (objectType == GL_NONE)
+  {
+    return false;
+  }
+  GLint componentType = GL_NONE;
+  glGetFramebufferAttachmentParameteriv(
+    GL_DRAW_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, &componentType);
+  const GLenum sizes[4] = { GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE,
+    GL_FRAMEBUFFER_ATTACHMENT_GREEN_SIZE,
+    GL_FRAMEBUFFER_ATTACHMENT_BLUE_SIZE,
+    GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE };
+  for (const GLenum size : sizes)
+  {
+    GLint bits = 0;
+    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, attachment, size, &bits);
+    if (bits != 8)
+    {
+      return false;
+    }
+  }
+  return componentType == GL_UNSIGNED_NORMALIZED;
+}
+
+// A handful of state queries, no synchronisation with the driver.
+WindowTarget QueryDrawFramebuffer()
+{
+  WindowTarget target;
+  GLint framebuffer = 0;
+  GLint samples = 0;
+  GLint second = GL_NONE;
+  GLint first = GL_NONE;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer);
+  glGetIntegerv(GL_SAMPLES, &samples);
+  glGetIntegerv(GL_DRAW_BUFFER0, &first);
+  glGetIntegerv(GL_DRAW_BUFFER1, &second);
+  // VTK draws into framebuffer objects of its own; the default framebuffer, and multisampled
+  // ones (a single-sampled source cannot be blitted into them), get the drawn composite.
+  if (framebuffer == 0 || samples != 0)
+  {
+    return target;
+  }
+  target.framebuffer = static_cast<unsigned int>(framebuffer);
+  target.depthFormat = DepthFormatOf(GL_DEPTH_ATTACHMENT);
+  target.colorBuffer = static_cast<unsigned int>(first);
+  target.rgba8 = first != GL_NONE && second == GL_NONE && IsRgba8(static_cast<GLenum>(first));
+  return target;
 }
 } // namespace
 
@@ -456,8 +503,9 @@ struct vtkTableShadingPass::Internals
   vtkSmartPointer<vtkTextureObject> Targets[TargetCount];
   vtkSmartPointer<vtkTextureObject> Depth;
   vtkSmartPointer<vtkTextureObject> Shaded;
-  vtkOpenGLQuadHelper* Quad = nullptr;      // colour and depth
-  vtkOpenGLQuadHelper* ColorQuad = nullptr; // colour, after the depth was copied
+  // The shaded colour and the G-buffer's depth, the copy composite's source.
+  vtkSmartPointer<vtkOpenGLFramebufferObject> CompositeSource;
+  vtkOpenGLQuadHelper* Quad = nullptr; // the drawn composite
   int Width = 0;
   int Height = 0;
 
@@ -484,11 +532,8 @@ struct vtkTableShadingPass::Internals
 
   void Release(vtkWindow* w)
   {
-    for (vtkOpenGLQuadHelper** quad : { &this->Quad, &this->ColorQuad })
-    {
-      delete *quad;
-      *quad = nullptr;
-    }
+    delete this->Quad;
+    this->Quad = nullptr;
     static_assert(TargetCount == 2, "every G-buffer target is released below");
     for (auto* texture : { &this->Targets[0], &this->Targets[1], &this->Depth, &this->Shaded })
     {
@@ -498,10 +543,13 @@ struct vtkTableShadingPass::Internals
       }
       *texture = nullptr;
     }
-    if (this->GBuffer)
+    for (auto* framebuffer : { &this->GBuffer, &this->CompositeSource })
     {
-      this->GBuffer->ReleaseGraphicsResources(w);
-      this->GBuffer = nullptr;
+      if (*framebuffer)
+      {
+        (*framebuffer)->ReleaseGraphicsResources(w);
+      }
+      *framebuffer = nullptr;
     }
     this->Width = 0;
     this->Height = 0;
@@ -551,6 +599,11 @@ struct vtkTableShadingPass::Internals
         this->GBuffer->AddColorAttachment(i, this->Targets[i]);
       }
       this->GBuffer->AddDepthAttachment(this->Depth);
+      this->CompositeSource = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+      this->CompositeSource->SetContext(window);
+      this->CompositeSource->Bind();
+      this->CompositeSource->AddColorAttachment(0, this->Shaded);
+      this->CompositeSource->AddDepthAttachment(this->Depth);
       window->GetState()->PopFramebufferBindings();
     }
     else
@@ -585,8 +638,10 @@ struct vtkTableShadingPass::Internals
 
   void ReadTargets(vtkOpenGLState* state);
   void CollectLights(vtkRenderer* renderer, vtkCamera* camera);
-  void CompositeInto(vtkOpenGLRenderWindow* window, bool copyDepth, int originX, int originY);
-  void CopyDepthInto(vtkOpenGLState* state, int originX, int originY);
+  void ReadWindowColor(vtkOpenGLState* state, const WindowTarget& target, int originX, int originY);
+  void CompositeInto(vtkOpenGLRenderWindow* window, bool copy, int originX, int originY);
+  void CopyInto(vtkOpenGLState* state, int originX, int originY);
+  void DrawInto(vtkOpenGLRenderWindow* window);
 
   // The part of the viewport the opaque props can cover (their projected bounds): only it is
   // read back, shaded, uploaded and composited.
@@ -610,7 +665,6 @@ vtkTableShadingPass::~vtkTableShadingPass()
   this->Impl->Opaque->Owner = nullptr;
   // Without a window at hand the GL objects are left to the context's destruction.
   delete this->Impl->Quad;
-  delete this->Impl->ColorQuad;
 }
 
 const tableshade::FrameBuffer& vtkTableShadingPass::GetFrameBuffer() const
@@ -701,8 +755,8 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
   const bool ownSteps = geometry != this->DelegatePass;
   this->Impl->Frame.SetTableResolution(this->TableResolution);
   // Queried while the window's draw framebuffer (the composite's target) is bound.
-  const int windowDepth = DrawFramebufferDepthFormat();
-  this->Impl->PrepareTargets(window, width, height, windowDepth);
+  const WindowTarget target = QueryDrawFramebuffer();
+  this->Impl->PrepareTargets(window, width, height, target.depthFormat);
   vtkOpenGLState* state = window->GetState();
 
   vtkCamera* camera = renderer->GetActiveCamera();
@@ -788,6 +842,30 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
   }
   state->PopFramebufferBindings();
 
+  vtkOpenGLState::ScopedglViewport savedViewport(state);
+  vtkOpenGLState::ScopedglScissor savedScissor(state);
+  vtkOpenGLState::ScopedglEnableDisable savedScissorTest(state, GL_SCISSOR_TEST);
+  state->vtkglViewport(x, y, width, height);
+  state->vtkglScissor(x, y, width, height);
+  state->vtkglEnable(GL_SCISSOR_TEST);
+  if (!ownSteps && window->GetErase() && renderer->GetErase())
+  {
+    // The delegate cleared the G-buffer, not the window: the background is drawn here.
+    renderer->Clear();
+  }
+  // The copy composite writes the whole rectangle: the window's own pixels where nothing is
+  // covered (read back first) and the G-buffer's depth, which holds 1.0 there, as the window
+  // does once vtkOpenGLRenderer::Clear() has cleared it (unless the depth is preserved).
+  const bool copy = !covered.Empty() && target.rgba8 && target.depthFormat >= 0 &&
+                    target.depthFormat == this->Impl->DepthFormat && window->GetErase() &&
+                    renderer->GetErase() && !renderer->GetPreserveDepthBuffer();
+  if (copy)
+  {
+    const Clock::time_point readStart = Clock::now();
+    this->Impl->ReadWindowColor(state, target, x, y);
+    this->StageTimes[1] += Milliseconds(readStart, Clock::now());
+  }
+
   // 3. Diffuse and table-driven specular for every light, on the CPU.
   const Clock::time_point shadeStart = Clock::now();
   this->Impl->CollectLights(renderer, camera);
@@ -804,29 +882,10 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
   const Clock::time_point shaded = Clock::now();
 
   // 4. Composite colour and depth into the window.
+  if (!covered.Empty())
   {
-    vtkOpenGLState::ScopedglViewport savedViewport(state);
-    vtkOpenGLState::ScopedglScissor savedScissor(state);
-    vtkOpenGLState::ScopedglEnableDisable savedScissorTest(state, GL_SCISSOR_TEST);
-    state->vtkglViewport(x, y, width, height);
-    state->vtkglScissor(x, y, width, height);
-    state->vtkglEnable(GL_SCISSOR_TEST);
-    if (!ownSteps && window->GetErase() && renderer->GetErase())
-    {
-      // The delegate cleared the G-buffer, not the window: the background is drawn here.
-      renderer->Clear();
-    }
-    if (!covered.Empty())
-    {
-      state->vtkglScissor(x + covered.x, y + covered.y, covered.width, covered.height);
-      // vtkOpenGLRenderer::Clear() clears depth to 1.0 unless the depth buffer is preserved:
-      // then the rectangle's uncovered pixels hold the same 1.0 in the window and the G-buffer,
-      // and the whole rectangle's depth can be copied.
-      const bool copyDepth = windowDepth >= 0 && windowDepth == this->Impl->DepthFormat &&
-                             window->GetErase() && renderer->GetErase() &&
-                             !renderer->GetPreserveDepthBuffer();
-      this->Impl->CompositeInto(window, copyDepth, x, y);
-    }
+    state->vtkglScissor(x + covered.x, y + covered.y, covered.width, covered.height);
+    this->Impl->CompositeInto(window, copy, x, y);
   }
   this->CheckGLError("compositing");
   const Clock::time_point composited = Clock::now();
@@ -905,8 +964,35 @@ void vtkTableShadingPass::Internals::CollectLights(vtkRenderer* renderer, vtkCam
   }
 }
 
+// The window's pixels of the covered rectangle into the output: the kernel leaves the
+// uncovered ones as they are, and the copy composite writes them back unchanged.
+void vtkTableShadingPass::Internals::ReadWindowColor(vtkOpenGLState* state,
+  const WindowTarget& target,
+  int originX,
+  int originY)
+{
+  const tableshade::PixelRect& r = this->Covered;
+  state->PushReadFramebufferBinding();
+  state->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer);
+  state->vtkglReadBuffer(target.colorBuffer);
+  state->vtkglPixelStorei(GL_PACK_ALIGNMENT, 4);
+  state->vtkglPixelStorei(GL_PACK_ROW_LENGTH, this->Width);
+  glReadPixels(originX + r.x,
+    originY + r.y,
+    r.width,
+    r.height,
+    GL_RGBA,
+    GL_UNSIGNED_INT_8_8_8_8_REV,
+    this->Frame.Output() + static_cast<std::size_t>(r.y) * this->Width + r.x);
+  state->vtkglPixelStorei(GL_PACK_ROW_LENGTH, 0);
+  state->PopReadFramebufferBinding();
+}
+
+// The output's rectangle is uploaded; then either copied with the G-buffer's depth (a blit,
+// which drivers do as a copy when the formats match) or drawn by a quad that writes the
+// covered pixels' colour and depth and discards the others.
 void vtkTableShadingPass::Internals::CompositeInto(vtkOpenGLRenderWindow* window,
-  bool copyDepth,
+  bool copy,
   int originX,
   int originY)
 {
@@ -925,23 +1011,57 @@ void vtkTableShadingPass::Internals::CompositeInto(vtkOpenGLRenderWindow* window
     GL_UNSIGNED_INT_8_8_8_8_REV,
     this->Frame.Output() + static_cast<std::size_t>(r.y) * this->Width + r.x);
   state->vtkglPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
-
-  // A copied depth leaves the quad the colour alone: no gl_FragDepth, no depth texture.
-  vtkOpenGLQuadHelper*& quad = copyDepth ? this->ColorQuad : this->Quad;
-  if (quad == nullptr)
+  if (copy)
   {
-    quad = copyDepth
-             ? new vtkOpenGLQuadHelper(window, FarQuadVertexShader, CompositeColorShader, "")
-             : new vtkOpenGLQuadHelper(window,
-                 vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(),
-                 CompositeShader,
-                 "");
+    this->CopyInto(state, originX, originY);
   }
   else
   {
-    window->GetShaderCache()->ReadyShaderProgram(quad->Program);
+    this->DrawInto(window);
   }
-  if (quad->Program == nullptr || !quad->Program->GetCompiled())
+}
+
+void vtkTableShadingPass::Internals::CopyInto(vtkOpenGLState* state, int originX, int originY)
+{
+  const tableshade::PixelRect& r = this->Covered;
+  // The blit honours the scissor test and the write masks; a scissored blit is no plain copy.
+  vtkOpenGLState::ScopedglEnableDisable savedScissorTest(state, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglDepthMask savedDepthMask(state);
+  vtkOpenGLState::ScopedglColorMask savedColorMask(state);
+  state->vtkglDisable(GL_SCISSOR_TEST);
+  state->vtkglDepthMask(GL_TRUE);
+  state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  state->PushReadFramebufferBinding();
+  this->CompositeSource->Bind(GL_READ_FRAMEBUFFER);
+  this->CompositeSource->ActivateReadBuffer(0);
+  state->vtkglBlitFramebuffer(r.x,
+    r.y,
+    r.x + r.width,
+    r.y + r.height,
+    originX + r.x,
+    originY + r.y,
+    originX + r.x + r.width,
+    originY + r.y + r.height,
+    GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT,
+    GL_NEAREST);
+  state->PopReadFramebufferBinding();
+}
+
+void vtkTableShadingPass::Internals::DrawInto(vtkOpenGLRenderWindow* window)
+{
+  vtkOpenGLState* state = window->GetState();
+  if (this->Quad == nullptr)
+  {
+    this->Quad = new vtkOpenGLQuadHelper(window,
+      vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(),
+      CompositeShader,
+      "");
+  }
+  else
+  {
+    window->GetShaderCache()->ReadyShaderProgram(this->Quad->Program);
+  }
+  if (this->Quad->Program == nullptr || !this->Quad->Program->GetCompiled())
   {
     vtkGenericWarningMacro("vtkTableShadingPass: the composite shader did not compile.");
     return;
@@ -952,53 +1072,17 @@ void vtkTableShadingPass::Internals::CompositeInto(vtkOpenGLRenderWindow* window
   vtkOpenGLState::ScopedglDepthMask savedDepthMask(state);
   vtkOpenGLState::ScopedglColorMask savedColorMask(state);
   state->vtkglDisable(GL_BLEND);
+  state->vtkglEnable(GL_DEPTH_TEST);
+  state->vtkglDepthFunc(GL_ALWAYS);
+  state->vtkglDepthMask(GL_TRUE);
   state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-  if (copyDepth)
-  {
-    state->vtkglDepthMask(GL_TRUE);
-    this->CopyDepthInto(state, originX, originY);
-    state->vtkglEnable(GL_DEPTH_TEST);
-    state->vtkglDepthFunc(GL_GREATER);
-    state->vtkglDepthMask(GL_FALSE);
-  }
-  else
-  {
-    state->vtkglEnable(GL_DEPTH_TEST);
-    state->vtkglDepthFunc(GL_ALWAYS);
-    state->vtkglDepthMask(GL_TRUE);
-    this->Depth->Activate();
-    quad->Program->SetUniformi("shadedDepth", this->Depth->GetTextureUnit());
-  }
   this->Shaded->Activate();
-  quad->Program->SetUniformi("shadedColor", this->Shaded->GetTextureUnit());
-  quad->Render();
+  this->Depth->Activate();
+  this->Quad->Program->SetUniformi("shadedColor", this->Shaded->GetTextureUnit());
+  this->Quad->Program->SetUniformi("shadedDepth", this->Depth->GetTextureUnit());
+  this->Quad->Render();
+  this->Depth->Deactivate();
   this->Shaded->Deactivate();
-  if (!copyDepth)
-  {
-    this->Depth->Deactivate();
-  }
-}
-
-// The covered rectangle of the G-buffer's depth into the draw framebuffer at the renderer's
-// origin. Without the scissor test, so that the driver may copy instead of drawing.
-void vtkTableShadingPass::Internals::CopyDepthInto(vtkOpenGLState* state, int originX, int originY)
-{
-  const tableshade::PixelRect& r = this->Covered;
-  vtkOpenGLState::ScopedglEnableDisable savedScissorTest(state, GL_SCISSOR_TEST);
-  state->vtkglDisable(GL_SCISSOR_TEST);
-  state->PushReadFramebufferBinding();
-  this->GBuffer->Bind(GL_READ_FRAMEBUFFER);
-  state->vtkglBlitFramebuffer(r.x,
-    r.y,
-    r.x + r.width,
-    r.y + r.height,
-    originX + r.x,
-    originY + r.y,
-    originX + r.x + r.width,
-    originY + r.y + r.height,
-    GL_DEPTH_BUFFER_BIT,
-    GL_NEAREST);
-  state->PopReadFramebufferBinding();
 }
 
 void vtkTableShadingPass::ReleaseGraphicsResources(vtkWindow* w)
