@@ -446,14 +446,19 @@ struct StageTimes
     this->stages[2].push_back(pass->GetLastShadeTime());
     this->stages[3].push_back(pass->GetLastCompositeTime());
   }
-  void Print() const
+  void Print(vtkTableShadingPass* pass) const
   {
+    const int* region = pass->GetLastShadedRegion();
     std::fprintf(stderr,
-      " (G-buffer %.2f, read-back %.2f, shade %.2f, composite %.2f)",
+      " (G-buffer %.2f, read-back %.2f, shade %.2f, composite %.2f; %lld pixels covered in a "
+      "%dx%d region)",
       Median(this->stages[0]),
       Median(this->stages[1]),
       Median(this->stages[2]),
-      Median(this->stages[3]));
+      Median(this->stages[3]),
+      static_cast<long long>(pass->GetLastCoveredPixels()),
+      region[2],
+      region[3]);
   }
 };
 
@@ -496,7 +501,7 @@ void CompareFrames(vtkRenderWindow* passWindow,
     Median(passTimes),
     Median(nativeTimes),
     Median(ratios));
-  stages.Print();
+  stages.Print(pass);
   std::fprintf(stderr, "\n");
 }
 } // namespace
@@ -549,7 +554,7 @@ int RunRender(const RenderOptions& options)
         Median(frameTimes));
       if (!options.native)
       {
-        stages.Print();
+        stages.Print(pass);
       }
       std::fprintf(stderr, "\n");
     }
