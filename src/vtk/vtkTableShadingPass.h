@@ -11,7 +11,12 @@
  * depth. That G-buffer is read back into a CPU tableshade::FrameBuffer, where every light of
  * the renderer adds its diffuse term and its specular term s^n, looked up in a
  * tableshade::SpecularTable indexed by s and n. The result is composited back into the render
- * window, colour and depth, so that what VTK draws afterwards is depth-tested against it.
+ * window, colour and depth, so that what VTK draws afterwards is depth-tested against it: as a
+ * copy of the covered rectangle where the window's framebuffer allows (single-sampled, one
+ * RGBA8 colour buffer, a depth cleared this frame), else by a quad writing gl_FragDepth.
+ *
+ * The CPU shading runs on vtkSMPTools' threads; with the STDThread back end (which in VTK 9.2
+ * starts threads for every vtkSMPTools::For) on a pool of as many threads owned by the pass.
  *
  * Usage in a VTK application:
  * @code
