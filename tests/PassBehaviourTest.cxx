@@ -7,6 +7,7 @@
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
+#include <vtkFramebufferPass.h>
 #include <vtkHardwareSelector.h>
 #include <vtkImageActor.h>
 #include <vtkImageData.h>
@@ -26,6 +27,7 @@
 #include <vtkSelectionNode.h>
 #include <vtkSmartPointer.h>
 #include <vtkSphereSource.h>
+#include <vtkTextureObject.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
 
@@ -283,6 +285,29 @@ TEST(PassBehaviour, GradientBackgroundStaysExactlyAsVtkDrawsIt)
   }
   EXPECT_GT(background, 4000);
   ExpectWithinSpec(Compare(shaded, native, nullptr));
+}
+
+TEST(PassBehaviour, FollowsTheDepthFormatOfTheFramebufferItDrawsInto)
+{
+  // First frames into the window (32-bit depth here), then inside a vtkFramebufferPass whose
+  // RGBA8 target has 24-bit depth: the G-buffer's depth must change format with it, or the
+  // copy into the target fails and the surfaces are lost.
+  Scene scene;
+  Window w(160, 100);
+  w.window->AddRenderer(scene.renderer);
+  scene.renderer->ResetCamera();
+  w.window->Render();
+  vtkNew<vtkFramebufferPass> framebuffer;
+  framebuffer->SetDepthFormat(vtkTextureObject::Fixed24);
+  framebuffer->SetDelegatePass(scene.pass);
+  scene.renderer->SetPass(framebuffer);
+  w.window->Render();
+  const std::vector<unsigned char> shaded = Grab(w.window);
+  scene.renderer->SetPass(nullptr);
+  w.window->Render();
+  const std::vector<unsigned char> native = Grab(w.window);
+  ExpectWithinSpec(Compare(shaded, native, Scene::Background));
+  framebuffer->ReleaseGraphicsResources(w.window);
 }
 
 TEST(PassBehaviour, DelegateModeShadesWhatTheDelegateDraws)

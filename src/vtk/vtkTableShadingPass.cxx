@@ -611,6 +611,8 @@ struct vtkTableShadingPass::Internals
       const bool resized = width != this->Width || height != this->Height;
       if (depthFormat != this->DepthFormat)
       {
+        // AllocateDepth keeps a format once set: forget it first.
+        this->Depth->ResetFormatAndType();
         this->Depth->AllocateDepth(width, height, depthFormat);
         this->DepthFormat = depthFormat;
       }
@@ -756,7 +758,7 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
   this->Impl->Frame.SetTableResolution(this->TableResolution);
   // Queried while the window's draw framebuffer (the composite's target) is bound.
   const WindowTarget target = QueryDrawFramebuffer();
-  this->Impl->PrepareTargets(window, width, height, target.depthFormat);
+  this->Impl->PrepareTargets(window, width, height, target.rgba8 ? target.depthFormat : -1);
   vtkOpenGLState* state = window->GetState();
 
   vtkCamera* camera = renderer->GetActiveCamera();
@@ -974,6 +976,9 @@ void vtkTableShadingPass::Internals::ReadWindowColor(vtkOpenGLState* state,
   const tableshade::PixelRect& r = this->Covered;
   state->PushReadFramebufferBinding();
   state->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer);
+  // The read buffer belongs to that framebuffer object: it is given back afterwards.
+  GLint readBuffer = GL_NONE;
+  glGetIntegerv(GL_READ_BUFFER, &readBuffer);
   state->vtkglReadBuffer(target.colorBuffer);
   state->vtkglPixelStorei(GL_PACK_ALIGNMENT, 4);
   state->vtkglPixelStorei(GL_PACK_ROW_LENGTH, this->Width);
@@ -985,6 +990,7 @@ void vtkTableShadingPass::Internals::ReadWindowColor(vtkOpenGLState* state,
     GL_UNSIGNED_INT_8_8_8_8_REV,
     this->Frame.Output() + static_cast<std::size_t>(r.y) * this->Width + r.x);
   state->vtkglPixelStorei(GL_PACK_ROW_LENGTH, 0);
+  state->vtkglReadBuffer(static_cast<unsigned int>(readBuffer));
   state->PopReadFramebufferBinding();
 }
 
