@@ -269,8 +269,9 @@ HWY_INLINE void StoreFirst(D d, hn::Vec<D> v, std::size_t count, hn::TFromD<D>* 
 }
 
 // The covered lanes of `count` into the output; the others keep what it holds (the background
-// the caller put there). Only whole vectors use a masked store: its emulation on targets
-// without one rewrites every lane, and the lanes after `count` may belong to another task.
+// the caller put there). Only whole vectors use a masked store: Highway does not promise that
+// one leaves the masked-off lanes' memory untouched on every target, and the lanes after
+// `count` may belong to another task.
 HWY_INLINE void StoreCovered(hn::Vec<DU> rgba, MF covered, std::size_t count, std::uint32_t* to)
 {
   const DU du;
