@@ -310,6 +310,32 @@ TEST(PassBehaviour, FollowsTheDepthFormatOfTheFramebufferItDrawsInto)
   framebuffer->ReleaseGraphicsResources(w.window);
 }
 
+TEST(PassBehaviour, InsideAFramebufferPassWithAViewportOffTheOrigin)
+{
+  // vtkFramebufferPass renders its delegate into a framebuffer holding the viewport alone, from
+  // its origin: the pass must composite there, not at the viewport's place in the window. The
+  // reference is VTK's own shading through the same kind of enclosing pass.
+  Scene scene;
+  Window w(200, 100);
+  scene.renderer->SetViewport(0.5, 0.0, 1.0, 1.0);
+  w.window->AddRenderer(scene.renderer);
+  scene.renderer->ResetCamera();
+  vtkNew<vtkFramebufferPass> withTable;
+  withTable->SetDelegatePass(scene.pass);
+  scene.renderer->SetPass(withTable);
+  w.window->Render();
+  const std::vector<unsigned char> shaded = Grab(w.window);
+  vtkNew<vtkRenderStepsPass> steps;
+  vtkNew<vtkFramebufferPass> withVtk;
+  withVtk->SetDelegatePass(steps);
+  scene.renderer->SetPass(withVtk);
+  w.window->Render();
+  const std::vector<unsigned char> native = Grab(w.window);
+  ExpectWithinSpec(Compare(shaded, native, Scene::Background));
+  withTable->ReleaseGraphicsResources(w.window);
+  withVtk->ReleaseGraphicsResources(w.window);
+}
+
 TEST(PassBehaviour, DelegateModeShadesWhatTheDelegateDraws)
 {
   Scene scene;

@@ -747,7 +747,19 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
   int height = 0;
   int x = 0;
   int y = 0;
-  renderer->GetTiledSizeAndOrigin(&width, &height, &x, &y);
+  if (s->GetFrameBuffer() == nullptr)
+  {
+    renderer->GetTiledSizeAndOrigin(&width, &height, &x, &y);
+  }
+  else
+  {
+    // An enclosing pass's framebuffer holds this renderer's viewport alone, from its origin (as
+    // vtkFramebufferPass and vtkSSAOPass lay theirs out).
+    int size[2] = { 0, 0 };
+    s->GetWindowSize(size);
+    width = size[0];
+    height = size[1];
+  }
   if (width <= 0 || height <= 0)
   {
     this->LastCoveredPixels = 0;
