@@ -294,6 +294,32 @@ void main()
 }
 )";
 
+// Rows of `width` pixels of 4-byte multiples for one transfer between the GPU and CPU memory,
+// through the state: VTK caches these settings and its own transfers trust the cache.
+class ScopedRowLayout
+{
+public:
+  enum Transfer
+  {
+    Read,
+    Upload
+  };
+  ScopedRowLayout(vtkOpenGLState* state, Transfer transfer, int width)
+    : State(state)
+    , RowLength(transfer == Read ? GL_PACK_ROW_LENGTH : GL_UNPACK_ROW_LENGTH)
+  {
+    this->State->vtkglPixelStorei(transfer == Read ? GL_PACK_ALIGNMENT : GL_UNPACK_ALIGNMENT, 4);
+    this->State->vtkglPixelStorei(this->RowLength, width);
+  }
+  ~ScopedRowLayout() { this->State->vtkglPixelStorei(this->RowLength, 0); }
+  ScopedRowLayout(const ScopedRowLayout&) = delete;
+  ScopedRowLayout& operator=(const ScopedRowLayout&) = delete;
+
+private:
+  vtkOpenGLState* State;
+  GLenum RowLength;
+};
+
 // What the composite draws into: the framebuffer bound for drawing when the pass starts (the
 // window's, or a delegating pass's). The copy composite needs its depth in a format a depth
 // target can take, and one RGBA8 colour buffer that reads back as the output's words.
@@ -303,6 +329,8 @@ struct WindowTarget
   unsigned int colorBuffer = GL_NONE;
   int depthFormat = -1; // a vtkTextureObject depth format, -1 for none usable
   bool rgba8 = false;
+
+  bool Copyable() const { return this->rgba8 && this->depthFormat >= 0; }
 };
 
 // The vtkTextureObject depth format equal to the attachment's, -1 for depth with stencil
@@ -572,6 +600,7 @@ struct vtkTableShadingPass::Internals
   void PrepareTargets(vtkOpenGLRenderWindow* window, int width, int height, int windowDepth)
   {
     const int depthFormat = windowDepth >= 0 ? windowDepth : this->DepthFormat;
+    const bool resized = width != this->Width || height != this->Height;
     if (!this->GBuffer)
     {
       const int components[TargetCount] = { 4, 2 };
@@ -608,7 +637,6 @@ struct vtkTableShadingPass::Internals
     }
     else
     {
-      const bool resized = width != this->Width || height != this->Height;
       if (depthFormat != this->DepthFormat)
       {
         // AllocateDepth keeps a format once set: forget it first.
@@ -629,7 +657,7 @@ struct vtkTableShadingPass::Internals
         this->Shaded->Resize(width, height);
       }
     }
-    if (width != this->Width || height != this->Height)
+    if (resized)
     {
       this->CoverageCleared = false;
     }
@@ -770,7 +798,7 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
   this->Impl->Frame.SetTableResolution(this->TableResolution);
   // Queried while the window's draw framebuffer (the composite's target) is bound.
   const WindowTarget target = QueryDrawFramebuffer();
-  this->Impl->PrepareTargets(window, width, height, target.rgba8 ? target.depthFormat : -1);
+  this->Impl->PrepareTargets(window, width, height, target.Copyable() ? target.depthFormat : -1);
   vtkOpenGLState* state = window->GetState();
 
   vtkCamera* camera = renderer->GetActiveCamera();
@@ -870,8 +898,8 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
   // The copy composite writes the whole rectangle: the window's own pixels where nothing is
   // covered (read back first) and the G-buffer's depth, which holds 1.0 there, as the window
   // does once vtkOpenGLRenderer::Clear() has cleared it (unless the depth is preserved).
-  const bool copy = !covered.Empty() && target.rgba8 && target.depthFormat >= 0 &&
-                    target.depthFormat == this->Impl->DepthFormat && window->GetErase() &&
+  // PrepareTargets gave the G-buffer's depth the target's format.
+  const bool copy = !covered.Empty() && target.Copyable() && window->GetErase() &&
                     renderer->GetErase() && !renderer->GetPreserveDepthBuffer();
   if (copy)
   {
@@ -907,8 +935,7 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
   this->StageTimes[3] = Milliseconds(shaded, composited);
 }
 
-// Both targets, covered rectangle only, straight into the frame buffer's packed storage. Pixel
-// store settings go through the state: VTK caches them, and its own reads trust the cache.
+// Both targets, covered rectangle only, straight into the frame buffer's packed storage.
 void vtkTableShadingPass::Internals::ReadTargets(vtkOpenGLState* state)
 {
   const tableshade::PixelRect& r = this->Covered;
@@ -917,8 +944,7 @@ void vtkTableShadingPass::Internals::ReadTargets(vtkOpenGLState* state)
     return;
   }
   const std::size_t first = static_cast<std::size_t>(r.y) * this->Width + r.x;
-  state->vtkglPixelStorei(GL_PACK_ALIGNMENT, 4);
-  state->vtkglPixelStorei(GL_PACK_ROW_LENGTH, this->Width);
+  const ScopedRowLayout layout(state, ScopedRowLayout::Read, this->Width);
   this->GBuffer->ActivateReadBuffer(CoverageTarget);
   glReadPixels(r.x,
     r.y,
@@ -935,7 +961,6 @@ void vtkTableShadingPass::Internals::ReadTargets(vtkOpenGLState* state)
     GL_RGBA_INTEGER,
     GL_UNSIGNED_INT,
     this->Frame.Surface() + tableshade::FrameBuffer::SurfaceWords * first);
-  state->vtkglPixelStorei(GL_PACK_ROW_LENGTH, 0);
 }
 
 // The renderer's lights in view coordinates, as vtkOpenGLRenderer hands them to its shaders.
@@ -992,16 +1017,16 @@ void vtkTableShadingPass::Internals::ReadWindowColor(vtkOpenGLState* state,
   GLint readBuffer = GL_NONE;
   glGetIntegerv(GL_READ_BUFFER, &readBuffer);
   state->vtkglReadBuffer(target.colorBuffer);
-  state->vtkglPixelStorei(GL_PACK_ALIGNMENT, 4);
-  state->vtkglPixelStorei(GL_PACK_ROW_LENGTH, this->Width);
-  glReadPixels(originX + r.x,
-    originY + r.y,
-    r.width,
-    r.height,
-    GL_RGBA,
-    GL_UNSIGNED_INT_8_8_8_8_REV,
-    this->Frame.Output() + static_cast<std::size_t>(r.y) * this->Width + r.x);
-  state->vtkglPixelStorei(GL_PACK_ROW_LENGTH, 0);
+  {
+    const ScopedRowLayout layout(state, ScopedRowLayout::Read, this->Width);
+    glReadPixels(originX + r.x,
+      originY + r.y,
+      r.width,
+      r.height,
+      GL_RGBA,
+      GL_UNSIGNED_INT_8_8_8_8_REV,
+      this->Frame.Output() + static_cast<std::size_t>(r.y) * this->Width + r.x);
+  }
   state->vtkglReadBuffer(static_cast<unsigned int>(readBuffer));
   state->PopReadFramebufferBinding();
 }
@@ -1017,18 +1042,18 @@ void vtkTableShadingPass::Internals::CompositeInto(vtkOpenGLRenderWindow* window
   const tableshade::PixelRect& r = this->Covered;
   vtkOpenGLState* state = window->GetState();
   this->Shaded->Bind();
-  state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  state->vtkglPixelStorei(GL_UNPACK_ROW_LENGTH, this->Width);
-  glTexSubImage2D(GL_TEXTURE_2D,
-    0,
-    r.x,
-    r.y,
-    r.width,
-    r.height,
-    GL_RGBA,
-    GL_UNSIGNED_INT_8_8_8_8_REV,
-    this->Frame.Output() + static_cast<std::size_t>(r.y) * this->Width + r.x);
-  state->vtkglPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  {
+    const ScopedRowLayout layout(state, ScopedRowLayout::Upload, this->Width);
+    glTexSubImage2D(GL_TEXTURE_2D,
+      0,
+      r.x,
+      r.y,
+      r.width,
+      r.height,
+      GL_RGBA,
+      GL_UNSIGNED_INT_8_8_8_8_REV,
+      this->Frame.Output() + static_cast<std::size_t>(r.y) * this->Width + r.x);
+  }
   if (copy)
   {
     this->CopyInto(state, originX, originY);
