@@ -252,6 +252,31 @@ TEST(PassBehaviour, LayeredRenderersKeepTheLayerBelow)
   ExpectWithinSpec(AgainstNative(w.window, { &below, &above }));
 }
 
+TEST(PassBehaviour, APreservedDepthBufferHidesWhatTheLayerBelowCovers)
+{
+  // A layer that keeps the depth of the one below (PreserveDepthBufferOn) draws its surfaces
+  // against that depth, as VTK does: the sphere of the layer above passes behind the sphere
+  // below, half hidden, not drawn over it.
+  Scene below;
+  Scene above;
+  below.renderer->RemoveActor(below.left);
+  above.renderer->RemoveActor(above.right);
+  above.left->SetPosition(0.9, 0.2, -0.6);
+  above.renderer->SetLayer(1);
+  above.renderer->PreserveDepthBufferOn();
+  above.renderer->SetBackground(0, 0, 0);
+  Window w(160, 100);
+  w.window->SetNumberOfLayers(2);
+  w.window->AddRenderer(below.renderer);
+  w.window->AddRenderer(above.renderer);
+  below.renderer->ResetCamera();
+  below.renderer->GetActiveCamera()->Zoom(0.8);
+  above.renderer->SetActiveCamera(below.renderer->GetActiveCamera());
+  const Agreement agreement = AgainstNative(w.window, { &below, &above });
+  ExpectWithinSpec(agreement);
+  EXPECT_GT(above.pass->GetLastCoveredPixels(), 200);
+}
+
 TEST(PassBehaviour, GradientBackgroundStaysExactlyAsVtkDrawsIt)
 {
   // The composite writes the whole covered rectangle: around the surfaces, the window's own

@@ -12,6 +12,7 @@
 #include <vtkOpenGLCamera.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
+#include <vtkRenderStepsPass.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
@@ -147,10 +148,12 @@ TEST(PassGBuffer, ShadedRegionHoldsEveryPixelVtkCovers)
     vtkCovered);
 }
 
-// The window's depth after the pass against VTK's own, pixel by pixel. With the depth cleared
-// the pass copies the G-buffer's depth (same format as the window's): exactly VTK's; with the
-// depth buffer preserved it writes the covered pixels' depth from its composite shader instead.
-TEST(PassGBuffer, WindowDepthIsVtksWhetherCopiedOrDrawn)
+// The window's depth after the pass against VTK's own, pixel by pixel. With its own render steps
+// the pass draws the G-buffer against the window's depth itself: VTK's exactly, also when the
+// depth buffer is preserved. A delegate draws into the G-buffer's own depth, which the composite
+// copies (same format as the window's: exactly VTK's) or, with the depth buffer preserved,
+// writes from its shader for the covered pixels.
+TEST(PassGBuffer, WindowDepthIsVtksWhetherSharedCopiedOrDrawn)
 {
   SphereScene scene(128);
   scene.actor->SetPosition(0.3, 0.2, 0.0);
@@ -179,16 +182,29 @@ TEST(PassGBuffer, WindowDepthIsVtksWhetherCopiedOrDrawn)
     }
     EXPECT_LE(worst, tolerance) << how;
   };
-  expectSameDepth(depthOf(scene.pass), 0.0f, "copied");
+  // An empty frame clears the depth; a frame after it with the depth preserved has no clear to
+  // rely on.
+  const auto withDepthPreserved = [&](vtkRenderPass* pass)
+  {
+    scene.actor->VisibilityOff();
+    depthOf(nullptr);
+    scene.actor->VisibilityOn();
+    scene.renderer->PreserveDepthBufferOn();
+    std::vector<float> depth = depthOf(pass);
+    scene.renderer->PreserveDepthBufferOff();
+    return depth;
+  };
+  expectSameDepth(depthOf(scene.pass), 0.0f, "shared");
+  EXPECT_EQ(scene.pass->GetLastCoveredPixels(), vtkCovered);
+  expectSameDepth(withDepthPreserved(scene.pass), 0.0f, "shared, depth preserved");
   EXPECT_EQ(scene.pass->GetLastCoveredPixels(), vtkCovered);
 
-  // An empty frame clears the depth; the next, with the depth preserved, has no clear to rely on.
-  scene.actor->VisibilityOff();
-  depthOf(nullptr);
-  scene.actor->VisibilityOn();
-  scene.renderer->PreserveDepthBufferOn();
+  vtkNew<vtkRenderStepsPass> steps;
+  scene.pass->SetDelegatePass(steps);
+  expectSameDepth(depthOf(scene.pass), 0.0f, "copied");
+  EXPECT_EQ(scene.pass->GetLastCoveredPixels(), vtkCovered);
   // Through a float texture and gl_FragDepth: a few float steps below 1.
-  expectSameDepth(depthOf(scene.pass), 4.0f * 0x1p-24f, "drawn by the composite shader");
+  expectSameDepth(withDepthPreserved(scene.pass), 4.0f * 0x1p-24f, "drawn by the composite shader");
   EXPECT_EQ(scene.pass->GetLastCoveredPixels(), vtkCovered);
 }
 

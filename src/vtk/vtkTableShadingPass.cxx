@@ -430,6 +430,36 @@ WindowTarget QueryDrawFramebuffer()
   target.rgba8 = first != GL_NONE && second == GL_NONE && IsRgba8(static_cast<GLenum>(first));
   return target;
 }
+
+// The depth texture of the framebuffer object the composite draws into, when the G-buffer can be
+// drawn against it in place of its own: VTK's object (the window's render framebuffer or an
+// enclosing pass's), bound for drawing, single-sampled, its colour copyable, exactly the size of
+// the G-buffer and holding it at its origin. Null otherwise.
+vtkTextureObject* ShareableDepth(const vtkRenderState* s,
+  vtkOpenGLRenderWindow* window,
+  const WindowTarget& target,
+  int x,
+  int y,
+  int width,
+  int height)
+{
+  vtkOpenGLFramebufferObject* framebuffer =
+    s->GetFrameBuffer() != nullptr ? vtkOpenGLFramebufferObject::SafeDownCast(s->GetFrameBuffer())
+                                   : window->GetRenderFramebuffer();
+  if (framebuffer == nullptr || target.framebuffer == 0 || !target.rgba8 || x != 0 || y != 0 ||
+      framebuffer->GetFBOIndex() != target.framebuffer)
+  {
+    return nullptr;
+  }
+  vtkTextureObject* depth = framebuffer->GetDepthAttachmentAsTextureObject();
+  if (depth == nullptr || depth->GetTarget() != GL_TEXTURE_2D || depth->GetSamples() != 0 ||
+      depth->GetWidth() != static_cast<unsigned int>(width) ||
+      depth->GetHeight() != static_cast<unsigned int>(height))
+  {
+    return nullptr;
+  }
+  return depth;
+}
 } // namespace
 
 // The opaque step of the pass's own render-steps chain: hands the opaque geometry to the pass
@@ -579,9 +609,21 @@ struct vtkTableShadingPass::Internals
       }
       *framebuffer = nullptr;
     }
+    this->AttachedDepth = nullptr;
     this->Width = 0;
     this->Height = 0;
     this->CoverageCleared = false;
+  }
+
+  // The G-buffer draws against `depth`: its own target, or the one of the framebuffer it is
+  // composited into (ShareableDepth), which then needs neither a clear nor a copy.
+  void AttachDepth(vtkTextureObject* depth)
+  {
+    if (depth != this->AttachedDepth)
+    {
+      this->GBuffer->AddDepthAttachment(depth);
+      this->AttachedDepth = depth;
+    }
   }
 
   vtkSmartPointer<vtkTextureObject> MakeTexture(vtkOpenGLRenderWindow* window)
@@ -628,6 +670,7 @@ struct vtkTableShadingPass::Internals
         this->GBuffer->AddColorAttachment(i, this->Targets[i]);
       }
       this->GBuffer->AddDepthAttachment(this->Depth);
+      this->AttachedDepth = this->Depth;
       this->CompositeSource = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
       this->CompositeSource->SetContext(window);
       this->CompositeSource->Bind();
@@ -669,8 +712,12 @@ struct vtkTableShadingPass::Internals
   void ReadTargets(vtkOpenGLState* state);
   void CollectLights(vtkRenderer* renderer, vtkCamera* camera);
   void ReadWindowColor(vtkOpenGLState* state, const WindowTarget& target, int originX, int originY);
-  void CompositeInto(vtkOpenGLRenderWindow* window, bool copy, int originX, int originY);
-  void CopyInto(vtkOpenGLState* state, int originX, int originY);
+  void CompositeInto(vtkOpenGLRenderWindow* window,
+    bool copy,
+    bool withDepth,
+    int originX,
+    int originY);
+  void CopyInto(vtkOpenGLState* state, bool withDepth, int originX, int originY);
   void DrawInto(vtkOpenGLRenderWindow* window);
 
   // The part of the viewport the opaque props can cover (their projected bounds): only it is
@@ -678,6 +725,8 @@ struct vtkTableShadingPass::Internals
   tableshade::PixelRect Covered;
   // The depth target's vtkTextureObject format.
   int DepthFormat = vtkTextureObject::Float32;
+  // The G-buffer's depth attachment: Depth or a shared one (held by the framebuffer object).
+  vtkTextureObject* AttachedDepth = nullptr;
   // False until the coverage target has been cleared since it was (re)allocated.
   bool CoverageCleared = false;
 };
@@ -798,7 +847,13 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
   this->Impl->Frame.SetTableResolution(this->TableResolution);
   // Queried while the window's draw framebuffer (the composite's target) is bound.
   const WindowTarget target = QueryDrawFramebuffer();
-  this->Impl->PrepareTargets(window, width, height, target.Copyable() ? target.depthFormat : -1);
+  // With its own render steps the pass draws the opaque geometry where VTK would, after the
+  // camera pass has cleared (or, as asked, kept) the target's depth: the G-buffer can use it.
+  vtkTextureObject* sharedDepth =
+    ownSteps ? ShareableDepth(s, window, target, x, y, width, height) : nullptr;
+  this->Impl->PrepareTargets(
+    window, width, height, sharedDepth == nullptr && target.Copyable() ? target.depthFormat : -1);
+  this->Impl->AttachDepth(sharedDepth != nullptr ? sharedDepth : this->Impl->Depth.Get());
   vtkOpenGLState* state = window->GetState();
 
   vtkCamera* camera = renderer->GetActiveCamera();
@@ -848,10 +903,13 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
     state->vtkglViewport(0, 0, width, height);
     state->vtkglScissor(0, 0, width, height);
     state->vtkglEnable(GL_SCISSOR_TEST);
-    state->vtkglClearDepth(1.0);
-    state->vtkglDepthMask(GL_TRUE);
     state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    state->vtkglClear(GL_DEPTH_BUFFER_BIT);
+    if (sharedDepth == nullptr)
+    {
+      state->vtkglClearDepth(1.0);
+      state->vtkglDepthMask(GL_TRUE);
+      state->vtkglClear(GL_DEPTH_BUFFER_BIT);
+    }
     // Words of earlier frames' tags mark the background, zero words (tag 0) too; the surface
     // target needs no clearing.
     if (clearCoverage)
@@ -895,12 +953,15 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
     // The delegate cleared the G-buffer, not the window: the background is drawn here.
     renderer->Clear();
   }
-  // The copy composite writes the whole rectangle: the window's own pixels where nothing is
-  // covered (read back first) and the G-buffer's depth, which holds 1.0 there, as the window
-  // does once vtkOpenGLRenderer::Clear() has cleared it (unless the depth is preserved).
+  // The copy composite writes the whole rectangle's colour: the window's own pixels where
+  // nothing is covered (read back first). A shared depth already holds the surfaces' depth;
+  // otherwise the G-buffer's is copied too, which holds 1.0 where nothing is covered, as the
+  // window does once vtkOpenGLRenderer::Clear() has cleared it (unless the depth is preserved).
   // PrepareTargets gave the G-buffer's depth the target's format.
-  const bool copy = !covered.Empty() && target.Copyable() && window->GetErase() &&
-                    renderer->GetErase() && !renderer->GetPreserveDepthBuffer();
+  const bool copy =
+    !covered.Empty() &&
+    (sharedDepth != nullptr || (target.Copyable() && window->GetErase() && renderer->GetErase() &&
+                                 !renderer->GetPreserveDepthBuffer()));
   if (copy)
   {
     const Clock::time_point readStart = Clock::now();
@@ -927,7 +988,7 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
   if (!covered.Empty())
   {
     state->vtkglScissor(x + covered.x, y + covered.y, covered.width, covered.height);
-    this->Impl->CompositeInto(window, copy, x, y);
+    this->Impl->CompositeInto(window, copy, sharedDepth == nullptr, x, y);
   }
   this->CheckGLError("compositing");
   const Clock::time_point composited = Clock::now();
@@ -1036,6 +1097,7 @@ void vtkTableShadingPass::Internals::ReadWindowColor(vtkOpenGLState* state,
 // covered pixels' colour and depth and discards the others.
 void vtkTableShadingPass::Internals::CompositeInto(vtkOpenGLRenderWindow* window,
   bool copy,
+  bool withDepth,
   int originX,
   int originY)
 {
@@ -1056,7 +1118,7 @@ void vtkTableShadingPass::Internals::CompositeInto(vtkOpenGLRenderWindow* window
   }
   if (copy)
   {
-    this->CopyInto(state, originX, originY);
+    this->CopyInto(state, withDepth, originX, originY);
   }
   else
   {
@@ -1064,7 +1126,10 @@ void vtkTableShadingPass::Internals::CompositeInto(vtkOpenGLRenderWindow* window
   }
 }
 
-void vtkTableShadingPass::Internals::CopyInto(vtkOpenGLState* state, int originX, int originY)
+void vtkTableShadingPass::Internals::CopyInto(vtkOpenGLState* state,
+  bool withDepth,
+  int originX,
+  int originY)
 {
   const tableshade::PixelRect& r = this->Covered;
   // The blit honours the scissor test and the write masks; a scissored blit is no plain copy.
@@ -1085,7 +1150,7 @@ void vtkTableShadingPass::Internals::CopyInto(vtkOpenGLState* state, int originX
     originY + r.y,
     originX + r.x + r.width,
     originY + r.y + r.height,
-    GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT,
+    withDepth ? GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT : GL_COLOR_BUFFER_BIT,
     GL_NEAREST);
   state->PopReadFramebufferBinding();
 }
