@@ -369,6 +369,15 @@ TEST(PassRobustness, MultisamplingAndDepthPeeling)
   peeling.ExpectLikeNative();
 }
 
+TEST(PassRobustness, StencilCapableWindow)
+{
+  // The window's depth is then a depth-stencil texture, which the G-buffer draws against as it
+  // is (only its depth is attached).
+  Rig stencil(Sphere());
+  stencil.window->SetStencilCapable(1);
+  stencil.ExpectLikeNative();
+}
+
 } // namespace
 
 #include <vtkRegularPolygonSource.h>
