@@ -155,6 +155,19 @@ struct TablePower
   }
 };
 
+// Each lane's exponent n; a broadcast where the vector holds one material, as it nearly always
+// does, which spares the pow-based sources a gather per look-up.
+HWY_INLINE VF Exponents(DF d, const SpanInputs& in, VI row)
+{
+  const DI di;
+  const std::int32_t first = hn::GetLane(row);
+  if (hn::AllTrue(di, hn::Eq(row, hn::Set(di, first))))
+  {
+    return hn::Set(d, in.exponents[first]);
+  }
+  return hn::GatherIndex(d, in.exponents, row);
+}
+
 // std::pow lane by lane, for measurement only.
 struct StdPower
 {
@@ -162,7 +175,7 @@ struct StdPower
 
   HWY_INLINE VF operator()(DF d, VF s, VI row) const
   {
-    const VF n = hn::GatherIndex(d, this->in.exponents, row);
+    const VF n = Exponents(d, this->in, row);
     HWY_ALIGN float base[hn::MaxLanes(DF())];
     HWY_ALIGN float exponent[hn::MaxLanes(DF())];
     hn::Store(hn::Max(hn::Min(s, hn::Set(d, 1.0f)), hn::Zero(d)), d, base);
@@ -182,7 +195,7 @@ struct ExpLogPower
 
   HWY_INLINE VF operator()(DF d, VF s, VI row) const
   {
-    const VF n = hn::GatherIndex(d, this->in.exponents, row);
+    const VF n = Exponents(d, this->in, row);
     const MF positive = hn::Gt(s, hn::Zero(d));
     const VF safe = hn::IfThenElse(positive, hn::Min(s, hn::Set(d, 1.0f)), hn::Set(d, 1.0f));
     const VF exponent = hn::Max(hn::Mul(n, hn::Log(d, safe)), hn::Set(d, -100.0f));
