@@ -10,6 +10,11 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${1:-$root/build}
 tableshade=$build/src/cli/tableshade
 frames=${FRAMES:-15}
+# glibc trims the heap top that llvmpipe frees at the end of a frame and faults it back in the
+# next; how often depends on what else the process allocates, so one window's frames can be
+# inflated by the other's (seen: VTK's 50k-sphere frame 19 ms or 52 ms beside two builds of the
+# pass). Trimming off for the whole process takes that out of both windows' frames.
+export GLIBC_TUNABLES=${GLIBC_TUNABLES-glibc.malloc.trim_threshold=536870912:glibc.malloc.top_pad=67108864}
 repeats=${REPEATS:-3}
 out=$root/bench/results
 mkdir -p "$out"
