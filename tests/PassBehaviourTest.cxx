@@ -235,21 +235,34 @@ TEST(PassBehaviour, SeveralViewportsInOneWindow)
   ExpectWithinSpec(AgainstNative(w.window, { &a, &b }));
 }
 
-TEST(PassBehaviour, LayeredRenderersKeepTheLayerBelow)
+// Two scenes in a window of two layers, `above` over `below`, each through its pass.
+struct TwoLayers
 {
   Scene below;
   Scene above;
-  above.renderer->SetLayer(1);
-  above.renderer->RemoveActor(above.left);
-  above.renderer->SetBackground(0, 0, 0);
-  Window w(160, 100);
-  w.window->SetNumberOfLayers(2);
-  w.window->AddRenderer(below.renderer);
-  w.window->AddRenderer(above.renderer);
-  below.renderer->ResetCamera();
-  above.renderer->ResetCamera();
-  above.renderer->GetActiveCamera()->Zoom(0.5);
-  ExpectWithinSpec(AgainstNative(w.window, { &below, &above }));
+  Window w{ 160, 100 };
+  TwoLayers()
+  {
+    this->above.renderer->SetLayer(1);
+    this->above.renderer->SetBackground(0, 0, 0);
+    this->w.window->SetNumberOfLayers(2);
+    this->w.window->AddRenderer(this->below.renderer);
+    this->w.window->AddRenderer(this->above.renderer);
+  }
+  Agreement AgainstNative()
+  {
+    return ::AgainstNative(this->w.window, { &this->below, &this->above });
+  }
+};
+
+TEST(PassBehaviour, LayeredRenderersKeepTheLayerBelow)
+{
+  TwoLayers layers;
+  layers.above.renderer->RemoveActor(layers.above.left);
+  layers.below.renderer->ResetCamera();
+  layers.above.renderer->ResetCamera();
+  layers.above.renderer->GetActiveCamera()->Zoom(0.5);
+  ExpectWithinSpec(layers.AgainstNative());
 }
 
 TEST(PassBehaviour, APreservedDepthBufferHidesWhatTheLayerBelowCovers)
@@ -257,24 +270,16 @@ TEST(PassBehaviour, APreservedDepthBufferHidesWhatTheLayerBelowCovers)
   // A layer that keeps the depth of the one below (PreserveDepthBufferOn) draws its surfaces
   // against that depth, as VTK does: the sphere of the layer above passes behind the sphere
   // below, half hidden, not drawn over it.
-  Scene below;
-  Scene above;
-  below.renderer->RemoveActor(below.left);
-  above.renderer->RemoveActor(above.right);
-  above.left->SetPosition(0.9, 0.2, -0.6);
-  above.renderer->SetLayer(1);
-  above.renderer->PreserveDepthBufferOn();
-  above.renderer->SetBackground(0, 0, 0);
-  Window w(160, 100);
-  w.window->SetNumberOfLayers(2);
-  w.window->AddRenderer(below.renderer);
-  w.window->AddRenderer(above.renderer);
-  below.renderer->ResetCamera();
-  below.renderer->GetActiveCamera()->Zoom(0.8);
-  above.renderer->SetActiveCamera(below.renderer->GetActiveCamera());
-  const Agreement agreement = AgainstNative(w.window, { &below, &above });
-  ExpectWithinSpec(agreement);
-  EXPECT_GT(above.pass->GetLastCoveredPixels(), 200);
+  TwoLayers layers;
+  layers.below.renderer->RemoveActor(layers.below.left);
+  layers.above.renderer->RemoveActor(layers.above.right);
+  layers.above.left->SetPosition(0.9, 0.2, -0.6);
+  layers.above.renderer->PreserveDepthBufferOn();
+  layers.below.renderer->ResetCamera();
+  layers.below.renderer->GetActiveCamera()->Zoom(0.8);
+  layers.above.renderer->SetActiveCamera(layers.below.renderer->GetActiveCamera());
+  ExpectWithinSpec(layers.AgainstNative());
+  EXPECT_GT(layers.above.pass->GetLastCoveredPixels(), 200);
 }
 
 TEST(PassBehaviour, GradientBackgroundStaysExactlyAsVtkDrawsIt)

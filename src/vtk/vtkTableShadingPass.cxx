@@ -609,7 +609,6 @@ struct vtkTableShadingPass::Internals
       }
       *framebuffer = nullptr;
     }
-    this->AttachedDepth = nullptr;
     this->Width = 0;
     this->Height = 0;
     this->CoverageCleared = false;
@@ -619,12 +618,14 @@ struct vtkTableShadingPass::Internals
   // composited into (ShareableDepth), which then needs neither a clear nor a copy.
   void AttachDepth(vtkTextureObject* depth)
   {
-    if (depth != this->AttachedDepth)
+    if (depth != this->GBuffer->GetDepthAttachmentAsTextureObject())
     {
       this->GBuffer->AddDepthAttachment(depth);
-      this->AttachedDepth = depth;
     }
   }
+
+  // False while the G-buffer draws against the target's depth.
+  bool HasOwnDepth() { return this->GBuffer->GetDepthAttachmentAsTextureObject() == this->Depth; }
 
   vtkSmartPointer<vtkTextureObject> MakeTexture(vtkOpenGLRenderWindow* window)
   {
@@ -670,7 +671,6 @@ struct vtkTableShadingPass::Internals
         this->GBuffer->AddColorAttachment(i, this->Targets[i]);
       }
       this->GBuffer->AddDepthAttachment(this->Depth);
-      this->AttachedDepth = this->Depth;
       this->CompositeSource = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
       this->CompositeSource->SetContext(window);
       this->CompositeSource->Bind();
@@ -712,12 +712,8 @@ struct vtkTableShadingPass::Internals
   void ReadTargets(vtkOpenGLState* state);
   void CollectLights(vtkRenderer* renderer, vtkCamera* camera);
   void ReadWindowColor(vtkOpenGLState* state, const WindowTarget& target, int originX, int originY);
-  void CompositeInto(vtkOpenGLRenderWindow* window,
-    bool copy,
-    bool withDepth,
-    int originX,
-    int originY);
-  void CopyInto(vtkOpenGLState* state, bool withDepth, int originX, int originY);
+  void CompositeInto(vtkOpenGLRenderWindow* window, bool copy, int originX, int originY);
+  void CopyInto(vtkOpenGLState* state, int originX, int originY);
   void DrawInto(vtkOpenGLRenderWindow* window);
 
   // The part of the viewport the opaque props can cover (their projected bounds): only it is
@@ -725,8 +721,6 @@ struct vtkTableShadingPass::Internals
   tableshade::PixelRect Covered;
   // The depth target's vtkTextureObject format.
   int DepthFormat = vtkTextureObject::Float32;
-  // The G-buffer's depth attachment: Depth or a shared one (held by the framebuffer object).
-  vtkTextureObject* AttachedDepth = nullptr;
   // False until the coverage target has been cleared since it was (re)allocated.
   bool CoverageCleared = false;
 };
@@ -988,7 +982,7 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
   if (!covered.Empty())
   {
     state->vtkglScissor(x + covered.x, y + covered.y, covered.width, covered.height);
-    this->Impl->CompositeInto(window, copy, sharedDepth == nullptr, x, y);
+    this->Impl->CompositeInto(window, copy, x, y);
   }
   this->CheckGLError("compositing");
   const Clock::time_point composited = Clock::now();
@@ -1092,12 +1086,12 @@ void vtkTableShadingPass::Internals::ReadWindowColor(vtkOpenGLState* state,
   state->PopReadFramebufferBinding();
 }
 
-// The output's rectangle is uploaded; then either copied with the G-buffer's depth (a blit,
-// which drivers do as a copy when the formats match) or drawn by a quad that writes the
-// covered pixels' colour and depth and discards the others.
+// The output's rectangle is uploaded; then either copied, with the G-buffer's own depth unless
+// the target's depth was drawn into directly (a blit, which drivers do as a copy when the
+// formats match), or drawn by a quad that writes the covered pixels' colour and depth and
+// discards the others.
 void vtkTableShadingPass::Internals::CompositeInto(vtkOpenGLRenderWindow* window,
   bool copy,
-  bool withDepth,
   int originX,
   int originY)
 {
@@ -1118,7 +1112,7 @@ void vtkTableShadingPass::Internals::CompositeInto(vtkOpenGLRenderWindow* window
   }
   if (copy)
   {
-    this->CopyInto(state, withDepth, originX, originY);
+    this->CopyInto(state, originX, originY);
   }
   else
   {
@@ -1126,10 +1120,7 @@ void vtkTableShadingPass::Internals::CompositeInto(vtkOpenGLRenderWindow* window
   }
 }
 
-void vtkTableShadingPass::Internals::CopyInto(vtkOpenGLState* state,
-  bool withDepth,
-  int originX,
-  int originY)
+void vtkTableShadingPass::Internals::CopyInto(vtkOpenGLState* state, int originX, int originY)
 {
   const tableshade::PixelRect& r = this->Covered;
   // The blit honours the scissor test and the write masks; a scissored blit is no plain copy.
@@ -1150,7 +1141,7 @@ void vtkTableShadingPass::Internals::CopyInto(vtkOpenGLState* state,
     originY + r.y,
     originX + r.x + r.width,
     originY + r.y + r.height,
-    withDepth ? GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT : GL_COLOR_BUFFER_BIT,
+    this->HasOwnDepth() ? GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT : GL_COLOR_BUFFER_BIT,
     GL_NEAREST);
   state->PopReadFramebufferBinding();
 }
