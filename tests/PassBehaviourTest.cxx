@@ -249,9 +249,9 @@ struct TwoLayers
     this->w.window->AddRenderer(this->below.renderer);
     this->w.window->AddRenderer(this->above.renderer);
   }
-  Agreement AgainstNative()
+  Agreement BothAgainstNative()
   {
-    return ::AgainstNative(this->w.window, { &this->below, &this->above });
+    return AgainstNative(this->w.window, { &this->below, &this->above });
   }
 };
 
@@ -262,7 +262,7 @@ TEST(PassBehaviour, LayeredRenderersKeepTheLayerBelow)
   layers.below.renderer->ResetCamera();
   layers.above.renderer->ResetCamera();
   layers.above.renderer->GetActiveCamera()->Zoom(0.5);
-  ExpectWithinSpec(layers.AgainstNative());
+  ExpectWithinSpec(layers.BothAgainstNative());
 }
 
 TEST(PassBehaviour, APreservedDepthBufferHidesWhatTheLayerBelowCovers)
@@ -278,7 +278,7 @@ TEST(PassBehaviour, APreservedDepthBufferHidesWhatTheLayerBelowCovers)
   layers.below.renderer->ResetCamera();
   layers.below.renderer->GetActiveCamera()->Zoom(0.8);
   layers.above.renderer->SetActiveCamera(layers.below.renderer->GetActiveCamera());
-  ExpectWithinSpec(layers.AgainstNative());
+  ExpectWithinSpec(layers.BothAgainstNative());
   EXPECT_GT(layers.above.pass->GetLastCoveredPixels(), 200);
 }
 
