@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 namespace
 {
@@ -130,6 +131,57 @@ TEST(ShadingKernel, OutputIsTheLinearColourRoundedToEightBits)
   }
   EXPECT_GT(background, 0);
   EXPECT_EQ(reported, frame.PixelCount() - static_cast<std::size_t>(background));
+}
+
+TEST(ShadingKernel, OneMaterialAmongOtherRowsItDoesNotNeedMatchesTheReference)
+{
+  // The kernel looks a vector's row up once when every lane that needs one has the same row.
+  // Here the shaded pixels all have one exponent, among background pixels that still hold an
+  // earlier frame's words of another row and unlit pixels packed with a third: a wrong choice
+  // of row would show in the shaded pixels' specular.
+  std::mt19937 random(11);
+  FrameBuffer frame;
+  frame.Resize(67, 9);
+  test::RandomFrame scene = test::MakeRandomFrame(frame, random, 8);
+  const SpecularRow shadedRow = frame.Table().RowFor(40.0f);
+  const SpecularRow staleRow = frame.Table().RowFor(2.0f);
+  const SpecularRow unlitRow = frame.Table().RowFor(110.0f);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  std::vector<GBufferPixel> pixels;
+  for (int y = 0; y < frame.Height(); ++y)
+  {
+    for (int x = 0; x < frame.Width(); ++x)
+    {
+      GBufferPixel pixel = frame.Pixel(x, y);
+      pixel.covered = true;
+      pixel.lit = true;
+      pixel.row = staleRow;
+      frame.SetPixel(x, y, pixel);
+      const float kind = unit(random);
+      pixel.covered = kind >= 0.15f;
+      pixel.lit = kind >= 0.25f;
+      pixel.row = pixel.lit ? shadedRow : unlitRow;
+      pixels.push_back(pixel);
+    }
+  }
+  ASSERT_TRUE(frame.NextFrameTag());
+  int shaded = 0;
+  for (int y = 0; y < frame.Height(); ++y)
+  {
+    for (int x = 0; x < frame.Width(); ++x)
+    {
+      const GBufferPixel& pixel = pixels[static_cast<std::size_t>(y) * frame.Width() + x];
+      if (pixel.covered)
+      {
+        frame.SetPixel(x, y, pixel);
+        shaded += pixel.lit ? 1 : 0;
+      }
+    }
+  }
+  Comparison result;
+  Compare(frame, scene, result);
+  EXPECT_GT(shaded, frame.Width() * frame.Height() / 2);
+  EXPECT_GT(result.compared, static_cast<long>(frame.PixelCount() * 9 / 10));
 }
 
 TEST(ShadingKernel, PreparingAgainBuildsNoRow)

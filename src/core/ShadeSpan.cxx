@@ -95,13 +95,44 @@ HWY_INLINE VF WithEdges(DF d, VF s, VF inside)
     hn::IfThenElseZero(hn::Ge(s, hn::Zero(d)), inside));
 }
 
+// The table rows of one vector's lanes. Nearly every vector holds one material: then `uniform`
+// names its row, and the sources look it up once a vector instead of once a look-up.
+struct Rows
+{
+  VI lanes;
+  std::int32_t uniform; // -1 when the lanes' rows differ
+};
+
+HWY_INLINE Rows SameRow(DI di, std::int32_t row)
+{
+  return { hn::Set(di, row), row };
+}
+
+// The rows of the lanes that need one; the others take theirs, so that a vector with one
+// material and some background or unlit lanes still counts as one row. With no lane needing
+// one, any row will do: every lane's look-up is discarded.
+HWY_INLINE Rows RowsOf(DI di, VI row, hn::Mask<DI> needed)
+{
+  const std::int32_t largest =
+    hn::GetLane(hn::MaxOfLanes(di, hn::IfThenElse(needed, row, hn::Set(di, -1))));
+  if (largest < 0)
+  {
+    return SameRow(di, 0);
+  }
+  if (hn::AllTrue(di, hn::Or(hn::Not(needed), hn::Eq(row, hn::Set(di, largest)))))
+  {
+    return SameRow(di, largest);
+  }
+  return { row, -1 };
+}
+
 // s^n from the SpecularTable: split s into octave and mantissa by its float bits, interpolate
 // the mantissa factor, multiply by the octave factor (see SpecularTable.h).
 struct TablePower
 {
   const SpanInputs& in;
 
-  HWY_INLINE VF operator()(DF d, VF s, VI row) const
+  HWY_INLINE VF operator()(DF d, VF s, const Rows& rows) const
   {
     const DI di;
     const DU du;
@@ -112,60 +143,58 @@ struct TablePower
       hn::BitCast(du, hn::Mul(clamped, hn::Set(d, SubnormalLift))), hn::Set(du, 0x7FFFFFFFu));
     const auto octave = hn::ShiftRight<23>(bits);
     const auto fraction = hn::And(bits, hn::Set(du, 0x7FFFFFu));
-    const auto index = hn::ShiftRightSame(fraction, this->in.mantissaShift);
+    const VI index = hn::BitCast(di, hn::ShiftRightSame(fraction, this->in.mantissaShift));
     const std::uint32_t remainderMask = (1u << this->in.mantissaShift) - 1u;
     const VF weight =
       hn::Mul(hn::ConvertTo(d, hn::BitCast(di, hn::And(fraction, hn::Set(du, remainderMask)))),
         hn::Set(d, this->in.weightScale));
     // Both ends of the interval share one 32-bit word: one gather fetches them.
-    const VI pair =
-      hn::Add(hn::Mul(row, hn::Set(di, static_cast<std::int32_t>(this->in.intervals))),
-        hn::BitCast(di, index));
     const auto* words = reinterpret_cast<const std::int32_t*>(this->in.mantissaPairs);
-    const auto samples = hn::BitCast(du, hn::GatherIndex(di, words, pair));
+    const auto samples = hn::BitCast(du,
+      rows.uniform >= 0
+        ? hn::GatherIndex(
+            di, words + static_cast<std::size_t>(rows.uniform) * this->in.intervals, index)
+        : hn::GatherIndex(di,
+            words,
+            hn::Add(hn::Mul(rows.lanes, hn::Set(di, static_cast<std::int32_t>(this->in.intervals))),
+              index)));
     const VF low = hn::ConvertTo(d, hn::BitCast(di, hn::And(samples, hn::Set(du, 0xFFFFu))));
     const VF high = hn::ConvertTo(d, hn::BitCast(di, hn::ShiftRight<16>(samples)));
     // Octave factors are stored divided by SampleScale: the samples stay integers here.
-    const VF factor = this->OctaveFactor(d, s, row, hn::BitCast(di, octave));
+    const VF factor = this->OctaveFactor(d, valid, rows, hn::BitCast(di, octave));
     return WithEdges(d, s, hn::Mul(hn::MulAdd(weight, hn::Sub(high, low), low), factor));
   }
 
-  // The octave factor. Within one material (one row) and the top Lanes() octaves, which is
-  // nearly every vector, it comes from a register permute instead of a gather.
-  HWY_INLINE VF OctaveFactor(DF d, VF s, VI row, VI octave) const
+  // The octave factor. Within one row and the top Lanes() octaves, which is nearly every
+  // vector, it comes from a register permute instead of a gather.
+  HWY_INLINE VF OctaveFactor(DF d, MF valid, const Rows& rows, VI octave) const
   {
     const DI di;
     constexpr int Top = SpecularTable::OctaveCount - 1;
     const int lanes = static_cast<int>(hn::Lanes(d));
     // Lanes with s < 0 or NaN are discarded by WithEdges: any octave will do for them.
-    const VI wanted =
-      hn::IfThenElse(hn::RebindMask(di, hn::Ge(s, hn::Zero(d))), octave, hn::Set(di, Top));
-    const std::int32_t firstRow = hn::GetLane(row);
-    if (lanes > 1 && hn::AllTrue(di, hn::Eq(row, hn::Set(di, firstRow))) &&
-        hn::AllTrue(di, hn::Gt(wanted, hn::Set(di, Top - lanes))))
+    const VI wanted = hn::IfThenElse(hn::RebindMask(di, valid), octave, hn::Set(di, Top));
+    if (lanes > 1 && rows.uniform >= 0 && hn::AllTrue(di, hn::Gt(wanted, hn::Set(di, Top - lanes))))
     {
       const float* top = this->in.octave +
-                         static_cast<std::size_t>(firstRow) * SpecularTable::OctaveCount +
+                         static_cast<std::size_t>(rows.uniform) * SpecularTable::OctaveCount +
                          (Top - lanes + 1);
       return hn::TableLookupLanes(
         hn::LoadU(d, top), hn::IndicesFromVec(d, hn::Sub(wanted, hn::Set(di, Top - lanes + 1))));
     }
-    const VI index = hn::Add(hn::Mul(row, hn::Set(di, SpecularTable::OctaveCount)), wanted);
+    const VI index = hn::Add(hn::Mul(rows.lanes, hn::Set(di, SpecularTable::OctaveCount)), wanted);
     return hn::GatherIndex(d, this->in.octave, index);
   }
 };
 
-// Each lane's exponent n; a broadcast where the vector holds one material, as it nearly always
-// does, which spares the pow-based sources a gather per look-up.
-HWY_INLINE VF Exponents(DF d, const SpanInputs& in, VI row)
+// Each lane's exponent n: a broadcast where the vector holds one row.
+HWY_INLINE VF Exponents(DF d, const SpanInputs& in, const Rows& rows)
 {
-  const DI di;
-  const std::int32_t first = hn::GetLane(row);
-  if (hn::AllTrue(di, hn::Eq(row, hn::Set(di, first))))
+  if (rows.uniform >= 0)
   {
-    return hn::Set(d, in.exponents[first]);
+    return hn::Set(d, in.exponents[rows.uniform]);
   }
-  return hn::GatherIndex(d, in.exponents, row);
+  return hn::GatherIndex(d, in.exponents, rows.lanes);
 }
 
 // std::pow lane by lane, for measurement only.
@@ -173,9 +202,9 @@ struct StdPower
 {
   const SpanInputs& in;
 
-  HWY_INLINE VF operator()(DF d, VF s, VI row) const
+  HWY_INLINE VF operator()(DF d, VF s, const Rows& rows) const
   {
-    const VF n = Exponents(d, this->in, row);
+    const VF n = Exponents(d, this->in, rows);
     HWY_ALIGN float base[hn::MaxLanes(DF())];
     HWY_ALIGN float exponent[hn::MaxLanes(DF())];
     hn::Store(hn::Max(hn::Min(s, hn::Set(d, 1.0f)), hn::Zero(d)), d, base);
@@ -193,9 +222,9 @@ struct ExpLogPower
 {
   const SpanInputs& in;
 
-  HWY_INLINE VF operator()(DF d, VF s, VI row) const
+  HWY_INLINE VF operator()(DF d, VF s, const Rows& rows) const
   {
-    const VF n = Exponents(d, this->in, row);
+    const VF n = Exponents(d, this->in, rows);
     const MF positive = hn::Gt(s, hn::Zero(d));
     const VF safe = hn::IfThenElse(positive, hn::Min(s, hn::Set(d, 1.0f)), hn::Set(d, 1.0f));
     const VF exponent = hn::Max(hn::Mul(n, hn::Log(d, safe)), hn::Set(d, -100.0f));
@@ -413,7 +442,9 @@ std::size_t ShadeSpanWith(const SpanInputs& in, int row, int xBegin, int xEnd, c
       hn::Sub(hn::BitCast(di, hn::And(flags, hn::Set(du, packing::RowFieldMask))), hn::Set(di, 1));
     const auto rowUsable = hn::And(hn::Gt(rowField, hn::Set(di, -1)), hn::Lt(rowField, rowLimit));
     const MF hasSpecular = hn::RebindMask(d, rowUsable);
-    const VI specularRow = hn::IfThenElseZero(rowUsable, rowField);
+    const Rows specularRows = RowsOf(di,
+      hn::IfThenElseZero(rowUsable, rowField),
+      hn::RebindMask(di, hn::And(shaded, hasSpecular)));
     const Vec3 diffuseColor = ColorTriple(d, diffuseWord, flags, packing::BlueLowShift[1]);
     const Vec3 specularColor = ColorTriple(d, specularWord, flags, packing::BlueLowShift[2]);
 
@@ -439,7 +470,7 @@ std::size_t ShadeSpanWith(const SpanInputs& in, int row, int xBegin, int xEnd, c
         if (light.spot)
         {
           const VF coneDot = hn::Neg(Dot(toLight, Splat(d, light.spotAxis)));
-          const VF falloff = power(d, coneDot, hn::Set(di, light.spotRow));
+          const VF falloff = power(d, coneDot, SameRow(di, light.spotRow));
           attenuation = hn::IfThenElseZero(
             hn::Ge(coneDot, hn::Set(d, light.coneCosine)), hn::Mul(attenuation, falloff));
         }
@@ -479,7 +510,7 @@ std::size_t ShadeSpanWith(const SpanInputs& in, int row, int xBegin, int xEnd, c
         s = Dot(reflected, toViewer);
       }
       const VF specularWeight = hn::IfThenElseZero(
-        hn::And(lit, hasSpecular), hn::Mul(attenuation, power(d, s, specularRow)));
+        hn::And(lit, hasSpecular), hn::Mul(attenuation, power(d, s, specularRows)));
       specularSum.x = hn::MulAdd(specularWeight, hn::Set(d, light.color[0]), specularSum.x);
       specularSum.y = hn::MulAdd(specularWeight, hn::Set(d, light.color[1]), specularSum.y);
       specularSum.z = hn::MulAdd(specularWeight, hn::Set(d, light.color[2]), specularSum.z);
