@@ -490,7 +490,11 @@ std::size_t ShadeSpanWith(const SpanInputs& in, int row, int xBegin, int xEnd, c
         continue;
       }
       VF s;
-      if (in.model == SpecularModel::Halfway)
+      if (light.fixedHalfway)
+      {
+        s = Dot(unit, Splat(d, light.halfway));
+      }
+      else if (in.model == SpecularModel::Halfway)
       {
         const Vec3 halfway{ hn::Add(toLight.x, toViewer.x),
           hn::Add(toLight.y, toViewer.y),

@@ -118,6 +118,19 @@ void ShadingKernel::Prepare(FrameBuffer& frame,
     this->Lights_.push_back(prepared);
   }
   this->PerPixelViewer_ = settings.localViewer && !view.parallel;
+  if (!this->PerPixelViewer_ && settings.model == SpecularModel::Halfway)
+  {
+    // The viewer looks down -z from infinity: H is the light's own, not the pixel's.
+    for (detail::PreparedLight& prepared : this->Lights_)
+    {
+      if (!prepared.positional)
+      {
+        const glm::vec3 toLight(prepared.toLight[0], prepared.toLight[1], prepared.toLight[2]);
+        Copy(NormalizedOrZero(toLight + glm::vec3(0.0f, 0.0f, 1.0f)), prepared.halfway);
+        prepared.fixedHalfway = true;
+      }
+    }
+  }
   this->NeedPosition_ = this->NeedPosition_ || this->PerPixelViewer_;
   this->InverseProjection_ = glm::inverse(view.projection);
 }

@@ -16,6 +16,7 @@ struct PreparedLight
 {
   float color[3];
   float toLight[3];  // directional: unit vector towards the light
+  float halfway[3];  // with fixedHalfway: the unit halfway vector, the same at every pixel
   float position[3]; // positional
   float spotAxis[3]; // positional spot: unit axis, from the light outwards
   float attenuation[3];
@@ -23,6 +24,7 @@ struct PreparedLight
   SpecularRow spotRow;
   bool positional;
   bool spot;
+  bool fixedHalfway; // a directional light, a viewer at infinity and the halfway model
 };
 
 /// How the kernel obtains s^n: the table (the product), or pow-based variants kept only to
