@@ -76,14 +76,15 @@ double MaxDifference(Frame& frame, ShadingKernel& kernel, Source a, Source b)
   return worst * 255.0;
 }
 
-void ShadeFrame(benchmark::State& state, Source source)
+void ShadeFrame(benchmark::State& state,
+  Source source,
+  const tableshade::ShadingSettings& settings = tableshade::ShadingSettings{})
 {
   const int lights = static_cast<int>(state.range(0));
   const int threads = static_cast<int>(state.range(1));
   static Frame frame(1920, 1080, tableshade::SpecularTable::DefaultResolution);
   ShadingKernel kernel;
-  kernel.Prepare(
-    frame.buffer, LightsFor(frame.scene, lights), tableshade::ShadingSettings{}, frame.scene.view);
+  kernel.Prepare(frame.buffer, LightsFor(frame.scene, lights), settings, frame.scene.view);
   std::unique_ptr<tableshade::TaskRunner> runner;
   if (threads == 1)
   {
@@ -143,6 +144,33 @@ void LightsAndThreads(benchmark::internal::Benchmark* b)
 BENCHMARK(BM_Table)->Apply(LightsAndThreads);
 BENCHMARK(BM_StdPow)->Apply(LightsAndThreads);
 BENCHMARK(BM_VectorExpLog)->Apply(LightsAndThreads);
+
+// The same frame seen from infinity (VTK's headlight case, LocalViewer off): a directional
+// light's halfway vector is then the same at every pixel. One thread.
+tableshade::ShadingSettings ViewerAtInfinity()
+{
+  tableshade::ShadingSettings settings;
+  settings.localViewer = false;
+  return settings;
+}
+void BM_TableViewerAtInfinity(benchmark::State& state)
+{
+  ShadeFrame(state, Source::Table, ViewerAtInfinity());
+}
+void BM_VectorExpLogViewerAtInfinity(benchmark::State& state)
+{
+  ShadeFrame(state, Source::VectorExpLog, ViewerAtInfinity());
+}
+void LightsOneThread(benchmark::internal::Benchmark* b)
+{
+  for (int lights : { 1, 4, 8 })
+  {
+    b->Args({ lights, 1 });
+  }
+  b->ArgNames({ "lights", "threads" })->Unit(benchmark::kMillisecond)->UseRealTime();
+}
+BENCHMARK(BM_TableViewerAtInfinity)->Apply(LightsOneThread);
+BENCHMARK(BM_VectorExpLogViewerAtInfinity)->Apply(LightsOneThread);
 
 // Scaling: 720p, 1080p, 4K, four lights, one thread.
 void BM_Resolution(benchmark::State& state)
