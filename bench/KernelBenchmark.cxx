@@ -123,6 +123,10 @@ void BM_VectorExpLog(benchmark::State& state)
 {
   ShadeFrame(state, Source::VectorExpLog);
 }
+void BM_CompilerPowf(benchmark::State& state)
+{
+  ShadeFrame(state, Source::CompilerPowf);
+}
 
 void LightsAndThreads(benchmark::internal::Benchmark* b)
 {
@@ -144,6 +148,7 @@ void LightsAndThreads(benchmark::internal::Benchmark* b)
 BENCHMARK(BM_Table)->Apply(LightsAndThreads);
 BENCHMARK(BM_StdPow)->Apply(LightsAndThreads);
 BENCHMARK(BM_VectorExpLog)->Apply(LightsAndThreads);
+BENCHMARK(BM_CompilerPowf)->Apply(LightsAndThreads);
 
 // The same frame seen from infinity (VTK's headlight case, LocalViewer off): a directional
 // light's halfway vector is then the same at every pixel. One thread.
@@ -161,6 +166,10 @@ void BM_VectorExpLogViewerAtInfinity(benchmark::State& state)
 {
   ShadeFrame(state, Source::VectorExpLog, ViewerAtInfinity());
 }
+void BM_CompilerPowfViewerAtInfinity(benchmark::State& state)
+{
+  ShadeFrame(state, Source::CompilerPowf, ViewerAtInfinity());
+}
 void LightsOneThread(benchmark::internal::Benchmark* b)
 {
   for (int lights : { 1, 4, 8 })
@@ -171,6 +180,7 @@ void LightsOneThread(benchmark::internal::Benchmark* b)
 }
 BENCHMARK(BM_TableViewerAtInfinity)->Apply(LightsOneThread);
 BENCHMARK(BM_VectorExpLogViewerAtInfinity)->Apply(LightsOneThread);
+BENCHMARK(BM_CompilerPowfViewerAtInfinity)->Apply(LightsOneThread);
 
 // Scaling: 720p, 1080p, 4K, four lights, one thread.
 void BM_Resolution(benchmark::State& state)

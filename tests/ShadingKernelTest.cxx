@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ShadingKernel.h"
+#include "CompilerPowf.h"
 #include "RandomFrame.h"
 #include "ReferenceShading.h"
 
@@ -241,6 +242,47 @@ TEST(ShadingKernel, RectanglesEqualTheWholeFrameBitForBit)
   }
 }
 
+// The benchmarks' compiler-vectorised powf at each width it is called with, on the widths this
+// CPU can run.
+TEST(ShadingKernel, CompilerPowfAgreesWithStdPowAtEveryWidth)
+{
+  std::vector<std::size_t> widths = { 1, 4 };
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
+  {
+    widths.push_back(8);
+  }
+  if (__builtin_cpu_supports("avx512f"))
+  {
+    widths.push_back(16);
+  }
+#endif
+  std::mt19937 random(5);
+  std::uniform_real_distribution<float> base(1e-3f, 1.0f);
+  std::uniform_real_distribution<float> exponent(0.0f, 128.0f);
+  for (const std::size_t lanes : widths)
+  {
+    for (int trial = 0; trial < 200; ++trial)
+    {
+      float b[16];
+      float e[16];
+      float out[16];
+      for (std::size_t i = 0; i < lanes; ++i)
+      {
+        b[i] = base(random);
+        e[i] = exponent(random);
+      }
+      detail::CompilerPowf(b, e, out, lanes);
+      for (std::size_t i = 0; i < lanes; ++i)
+      {
+        const double expected = std::pow(static_cast<double>(b[i]), static_cast<double>(e[i]));
+        ASSERT_NEAR(out[i], expected, 1e-6 * expected + 1e-30)
+          << lanes << " lanes: " << b[i] << "^" << e[i];
+      }
+    }
+  }
+}
+
 TEST(ShadingKernel, PowBasedSourcesAgreeWithTheTableWithinItsBound)
 {
   std::mt19937 random(11);
@@ -252,8 +294,9 @@ TEST(ShadingKernel, PowBasedSourcesAgreeWithTheTableWithinItsBound)
   const PixelRect all{ 0, 0, frame.Width(), frame.Height() };
   LinearImage table(frame.Width(), frame.Height());
   kernel.ShadeRect(frame, all, ShadingKernel::PowerSource::Table, &table);
-  for (auto source :
-    { ShadingKernel::PowerSource::StdPow, ShadingKernel::PowerSource::VectorExpLog })
+  for (auto source : { ShadingKernel::PowerSource::StdPow,
+         ShadingKernel::PowerSource::VectorExpLog,
+         ShadingKernel::PowerSource::CompilerPowf })
   {
     LinearImage other(frame.Width(), frame.Height());
     kernel.ShadeRect(frame, all, source, &other);
@@ -266,7 +309,8 @@ TEST(ShadingKernel, PowBasedSourcesAgreeWithTheTableWithinItsBound)
       }
     }
     // One light of colour at most 1.5 and specular colours at most 0.8.
-    EXPECT_LE(worst, 1.5 * 0.8 * frame.Table().ErrorBound() + 1e-5);
+    EXPECT_LE(worst, 1.5 * 0.8 * frame.Table().ErrorBound() + 1e-5)
+      << "source " << static_cast<int>(source);
   }
 }
 } // namespace

@@ -1,5 +1,6 @@
 # TableShade::Core: the VTK-free part (table, frame buffer, kernel).
 add_library(TableShadeCore
+  CompilerPowf.cxx
   FrameBuffer.cxx
   GBufferPacking.cxx
   ReferenceShading.cxx
@@ -21,6 +22,11 @@ find_package(hwy REQUIRED)
 target_link_libraries(TableShadeCore PUBLIC glm::glm Threads::Threads PRIVATE hwy::hwy)
 target_compile_options(TableShadeCore PRIVATE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
+
+# The benchmarks' "compiler's vectorised powf": only this file, never the kernel, is built with
+# -ffast-math, the flag that lets GCC call glibc's libmvec for powf.
+set_source_files_properties(CompilerPowf.cxx PROPERTIES
+  COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang>:-ffast-math>")
 
 install(TARGETS TableShadeCore EXPORT TableShadeTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -9,6 +9,7 @@
 #include <hwy/contrib/math/math-inl.h>
 #include <hwy/highway.h>
 
+#include "CompilerPowf.h"
 #include "GBufferPacking.h"
 #include "SpanInputs.h"
 
@@ -232,6 +233,28 @@ struct ExpLogPower
     // 0^n: 0, except 0^0 = 1.
     const VF atZero = hn::IfThenElse(hn::Eq(n, hn::Zero(d)), hn::Set(d, 1.0f), hn::Zero(d));
     return WithEdges(d, s, hn::IfThenElse(positive, power, atZero));
+  }
+};
+
+// powf as the compiler vectorises it (CompilerPowf.h), for measurement only.
+struct CompilerPower
+{
+  const SpanInputs& in;
+
+  HWY_INLINE VF operator()(DF d, VF s, const Rows& rows) const
+  {
+    const VF n = Exponents(d, this->in, rows);
+    // As ExpLogPower does: libmvec's powf takes a slow scalar path for every vector with a
+    // zero base in it, so s <= 0 goes in as 1 and its result is set afterwards.
+    const MF positive = hn::Gt(s, hn::Zero(d));
+    HWY_ALIGN float base[hn::MaxLanes(DF())];
+    HWY_ALIGN float exponent[hn::MaxLanes(DF())];
+    HWY_ALIGN float result[hn::MaxLanes(DF())];
+    hn::Store(hn::IfThenElse(positive, hn::Min(s, hn::Set(d, 1.0f)), hn::Set(d, 1.0f)), d, base);
+    hn::Store(n, d, exponent);
+    CompilerPowf(base, exponent, result, hn::Lanes(d));
+    const VF atZero = hn::IfThenElse(hn::Eq(n, hn::Zero(d)), hn::Set(d, 1.0f), hn::Zero(d));
+    return WithEdges(d, s, hn::IfThenElse(positive, hn::Load(d, result), atZero));
   }
 };
 
@@ -548,6 +571,10 @@ std::size_t ShadeSpanExpLog(const SpanInputs& in, int row, int xBegin, int xEnd)
 {
   return ShadeSpanWith(in, row, xBegin, xEnd, ExpLogPower{ in });
 }
+std::size_t ShadeSpanCompilerPowf(const SpanInputs& in, int row, int xBegin, int xEnd)
+{
+  return ShadeSpanWith(in, row, xBegin, xEnd, CompilerPower{ in });
+}
 
 } // namespace HWY_NAMESPACE
 } // namespace detail
@@ -562,6 +589,7 @@ namespace detail
 HWY_EXPORT(ShadeSpanTable);
 HWY_EXPORT(ShadeSpanStdPow);
 HWY_EXPORT(ShadeSpanExpLog);
+HWY_EXPORT(ShadeSpanCompilerPowf);
 
 std::size_t ShadeSpan(const SpanInputs& inputs, int row, int xBegin, int xEnd, PowerSource power)
 {
@@ -571,6 +599,8 @@ std::size_t ShadeSpan(const SpanInputs& inputs, int row, int xBegin, int xEnd, P
       return HWY_DYNAMIC_DISPATCH(ShadeSpanStdPow)(inputs, row, xBegin, xEnd);
     case PowerSource::VectorExpLog:
       return HWY_DYNAMIC_DISPATCH(ShadeSpanExpLog)(inputs, row, xBegin, xEnd);
+    case PowerSource::CompilerPowf:
+      return HWY_DYNAMIC_DISPATCH(ShadeSpanCompilerPowf)(inputs, row, xBegin, xEnd);
     case PowerSource::Table:
       break;
   }

@@ -48,7 +48,9 @@ public:
   {
     Table,
     StdPow,
-    VectorExpLog
+    VectorExpLog,
+    /// powf as g++ vectorises it with -ffast-math (glibc's libmvec on x86-64).
+    CompilerPowf
   };
 
   void Prepare(FrameBuffer& frame,

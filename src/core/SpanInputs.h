@@ -32,8 +32,9 @@ struct PreparedLight
 enum class PowerSource
 {
   Table,
-  StdPow,      // std::pow per lane
-  VectorExpLog // exp(n log s), vectorised (Highway's contrib math)
+  StdPow,       // std::pow per lane
+  VectorExpLog, // exp(n log s), vectorised (Highway's contrib math)
+  CompilerPowf  // powf as g++ -ffast-math vectorises it (glibc's libmvec)
 };
 
 struct SpanInputs
