@@ -23,7 +23,7 @@ trap 'rm -rf "$work"' EXIT
 
 run() { # mesh size lights model viewer -> "pass native ratio gbuffer readback shade composite"
   local mesh=$1 size=$2 lights=$3 model=$4 viewer=$5
-  xvfb-run -a -s "-screen 0 3840x2160x24" "$tableshade" render "$mesh" --size "$size" \
+  xvfb-run -a -s "-screen 0 3840x2160x24 -noreset" "$tableshade" render "$mesh" --size "$size" \
     --lights "$lights" --model "$model" --viewer "$viewer" --frames "$frames" --compare \
     -o "$work/frame.png" 2>&1 >/dev/null |
     sed -n 's/.*pass median frame \([0-9.]*\) ms, native median frame \([0-9.]*\) ms, median ratio \([0-9.]*\) (G-buffer \([0-9.]*\), read-back \([0-9.]*\), shade \([0-9.]*\), composite \([0-9.]*\);.*/\1 \2 \3 \4 \5 \6 \7/p'

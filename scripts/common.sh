@@ -52,6 +52,10 @@ tableshade_build() {
 }
 
 # Runs a command with an X server: both VTK builds on Debian are X11-only, offscreen too.
+# -noreset: by default Xvfb resets itself whenever its last client disconnects, and a client
+# connecting meanwhile is dropped (VTK then aborts: "bad X server connection"). Test processes
+# come and go, so that happened now and then: three parallel loops of xdpyinfo beside two busy
+# loops failed 68 of 1,200 connections without it, none with it.
 tableshade_with_display() {
-  xvfb-run -a -s "-screen 0 1920x1080x24" "$@"
+  xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" "$@"
 }
