@@ -5,12 +5,23 @@ add_executable(tableshade_core_tests
   AllocationCounter.cxx
   FrameBufferTest.cxx
   GBufferPackingTest.cxx
+  HighwayTarget.cxx
   KernelEdgeCaseTest.cxx
   RandomFrame.cxx
   ShadingKernelTest.cxx
   SpecularTableTest.cxx)
-target_link_libraries(tableshade_core_tests PRIVATE TableShade::Core GTest::gtest_main)
+find_package(hwy REQUIRED)
+target_link_libraries(tableshade_core_tests PRIVATE TableShade::Core hwy::hwy GTest::gtest_main)
 gtest_discover_tests(tableshade_core_tests PROPERTIES LABELS "core")
+# The kernel's tests once more on each narrower x86 target (HighwayTarget.cxx): the dispatch
+# picks the widest one this CPU has, and the others would go untested here. A target the CPU
+# lacks is skipped.
+foreach(target AVX2 SSE4 SSSE3)
+  add_test(NAME kernel_on_${target}
+    COMMAND tableshade_core_tests --gtest_filter=ShadingKernel.*:KernelEdgeCases.*)
+  set_tests_properties(kernel_on_${target} PROPERTIES
+    LABELS "core" ENVIRONMENT "TABLESHADE_TEST_TARGET=${target}")
+endforeach()
 
 # cmake --install, then a separate project finds and links the installed package.
 add_test(NAME install_and_find_package
