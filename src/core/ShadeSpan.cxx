@@ -218,6 +218,18 @@ struct StdPower
   }
 };
 
+// s^n from `positivePower(base, n)`, which is only given bases in (0, 1]: s <= 0 goes in as 1
+// and its result is set afterwards (0^n: 0, except 0^0 = 1). Vectorised pows take a slow path,
+// or need a guard, for a zero base.
+template<typename PositivePower>
+HWY_INLINE VF PowerOfPositiveBase(DF d, VF s, VF n, const PositivePower& positivePower)
+{
+  const MF positive = hn::Gt(s, hn::Zero(d));
+  const VF safe = hn::IfThenElse(positive, hn::Min(s, hn::Set(d, 1.0f)), hn::Set(d, 1.0f));
+  const VF atZero = hn::IfThenElse(hn::Eq(n, hn::Zero(d)), hn::Set(d, 1.0f), hn::Zero(d));
+  return WithEdges(d, s, hn::IfThenElse(positive, positivePower(safe, n), atZero));
+}
+
 // exp(n log s) with Highway's vectorised Exp and Log, for measurement only.
 struct ExpLogPower
 {
@@ -225,36 +237,35 @@ struct ExpLogPower
 
   HWY_INLINE VF operator()(DF d, VF s, const Rows& rows) const
   {
-    const VF n = Exponents(d, this->in, rows);
-    const MF positive = hn::Gt(s, hn::Zero(d));
-    const VF safe = hn::IfThenElse(positive, hn::Min(s, hn::Set(d, 1.0f)), hn::Set(d, 1.0f));
-    const VF exponent = hn::Max(hn::Mul(n, hn::Log(d, safe)), hn::Set(d, -100.0f));
-    const VF power = hn::Exp(d, exponent);
-    // 0^n: 0, except 0^0 = 1.
-    const VF atZero = hn::IfThenElse(hn::Eq(n, hn::Zero(d)), hn::Set(d, 1.0f), hn::Zero(d));
-    return WithEdges(d, s, hn::IfThenElse(positive, power, atZero));
+    return PowerOfPositiveBase(d,
+      s,
+      Exponents(d, this->in, rows),
+      [d](VF base, VF n) HWY_ATTR
+      { return hn::Exp(d, hn::Max(hn::Mul(n, hn::Log(d, base)), hn::Set(d, -100.0f))); });
   }
 };
 
-// powf as the compiler vectorises it (CompilerPowf.h), for measurement only.
+// powf as the compiler vectorises it (CompilerPowf.h), for measurement only. libmvec's powf
+// takes a slow scalar path for every vector with a zero base in it.
 struct CompilerPower
 {
   const SpanInputs& in;
 
   HWY_INLINE VF operator()(DF d, VF s, const Rows& rows) const
   {
-    const VF n = Exponents(d, this->in, rows);
-    // As ExpLogPower does: libmvec's powf takes a slow scalar path for every vector with a
-    // zero base in it, so s <= 0 goes in as 1 and its result is set afterwards.
-    const MF positive = hn::Gt(s, hn::Zero(d));
-    HWY_ALIGN float base[hn::MaxLanes(DF())];
-    HWY_ALIGN float exponent[hn::MaxLanes(DF())];
-    HWY_ALIGN float result[hn::MaxLanes(DF())];
-    hn::Store(hn::IfThenElse(positive, hn::Min(s, hn::Set(d, 1.0f)), hn::Set(d, 1.0f)), d, base);
-    hn::Store(n, d, exponent);
-    CompilerPowf(base, exponent, result, hn::Lanes(d));
-    const VF atZero = hn::IfThenElse(hn::Eq(n, hn::Zero(d)), hn::Set(d, 1.0f), hn::Zero(d));
-    return WithEdges(d, s, hn::IfThenElse(positive, hn::Load(d, result), atZero));
+    return PowerOfPositiveBase(d,
+      s,
+      Exponents(d, this->in, rows),
+      [d](VF base, VF n) HWY_ATTR
+      {
+        HWY_ALIGN float bases[hn::MaxLanes(DF())];
+        HWY_ALIGN float exponents[hn::MaxLanes(DF())];
+        HWY_ALIGN float result[hn::MaxLanes(DF())];
+        hn::Store(base, d, bases);
+        hn::Store(n, d, exponents);
+        CompilerPowf(bases, exponents, result, hn::Lanes(d));
+        return hn::Load(d, result);
+      });
   }
 };
 
