@@ -53,6 +53,7 @@
 #include <cmath>
 #include <cstring>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -294,8 +295,11 @@ void main()
 }
 )";
 
-// Rows of `width` pixels of 4-byte multiples for one transfer between the GPU and CPU memory,
-// through the state: VTK caches these settings and its own transfers trust the cache.
+// Rows of `width` pixels of 4-byte multiples for one transfer between the GPU and CPU memory.
+// VTK caches the alignments and the upload row length, and its own transfers trust the cache:
+// those go through the state. It does not cache the read row length; that one is set directly,
+// sparing the state's per-call check (which, in a VTK built with its OpenGL checks, queries the
+// whole cached state back and allocates).
 class ScopedRowLayout
 {
 public:
@@ -306,18 +310,36 @@ public:
   };
   ScopedRowLayout(vtkOpenGLState* state, Transfer transfer, int width)
     : State(state)
-    , RowLength(transfer == Read ? GL_PACK_ROW_LENGTH : GL_UNPACK_ROW_LENGTH)
+    , Direction(transfer)
   {
-    this->State->vtkglPixelStorei(transfer == Read ? GL_PACK_ALIGNMENT : GL_UNPACK_ALIGNMENT, 4);
-    this->State->vtkglPixelStorei(this->RowLength, width);
+    if (transfer == Read)
+    {
+      this->State->vtkglPixelStorei(GL_PACK_ALIGNMENT, 4);
+      glPixelStorei(GL_PACK_ROW_LENGTH, width);
+    }
+    else
+    {
+      this->State->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+      this->State->vtkglPixelStorei(GL_UNPACK_ROW_LENGTH, width);
+    }
   }
-  ~ScopedRowLayout() { this->State->vtkglPixelStorei(this->RowLength, 0); }
+  ~ScopedRowLayout()
+  {
+    if (this->Direction == Read)
+    {
+      glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+    }
+    else
+    {
+      this->State->vtkglPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    }
+  }
   ScopedRowLayout(const ScopedRowLayout&) = delete;
   ScopedRowLayout& operator=(const ScopedRowLayout&) = delete;
 
 private:
   vtkOpenGLState* State;
-  GLenum RowLength;
+  Transfer Direction;
 };
 
 // What the composite draws into: the framebuffer bound for drawing when the pass starts (the
@@ -889,8 +911,13 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
     vtkOpenGLState::ScopedglEnableDisable savedBlend(state, GL_BLEND);
     state->vtkglDisable(GL_BLEND);
     this->Impl->GBuffer->Bind();
-    this->Impl->GBuffer->ActivateDrawBuffers(TargetCount);
-    this->Impl->GBuffer->StartNonOrtho(width, height);
+    // StartNonOrtho records the targets' size, which a delegate's camera pass reads
+    // (vtkRenderState::GetWindowSize); the viewport and enables it sets are set here anyway.
+    const int* lastSize = this->Impl->GBuffer->GetLastSize();
+    if (lastSize[0] != width || lastSize[1] != height)
+    {
+      this->Impl->GBuffer->StartNonOrtho(width, height);
+    }
     // The window's viewport and scissor are in window coordinates; the G-buffer holds this
     // renderer's viewport alone. Only the covered rectangle is used, but whole-target clears
     // are the fast ones (llvmpipe measured 4K G-buffer stages of 33 ms scissored, 30 ms whole).
@@ -908,6 +935,7 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
     // target needs no clearing.
     if (clearCoverage)
     {
+      this->Impl->GBuffer->ActivateDrawBuffers(TargetCount);
       const GLuint background[4] = { 0, 0, 0, 0 };
       glClearBufferuiv(GL_COLOR, CoverageTarget, background);
     }
@@ -1123,12 +1151,18 @@ void vtkTableShadingPass::Internals::CompositeInto(vtkOpenGLRenderWindow* window
 void vtkTableShadingPass::Internals::CopyInto(vtkOpenGLState* state, int originX, int originY)
 {
   const tableshade::PixelRect& r = this->Covered;
+  const bool withDepth = this->HasOwnDepth();
   // The blit honours the scissor test and the write masks; a scissored blit is no plain copy.
+  // The depth mask matters only when depth is copied.
   vtkOpenGLState::ScopedglEnableDisable savedScissorTest(state, GL_SCISSOR_TEST);
-  vtkOpenGLState::ScopedglDepthMask savedDepthMask(state);
   vtkOpenGLState::ScopedglColorMask savedColorMask(state);
+  std::optional<vtkOpenGLState::ScopedglDepthMask> savedDepthMask;
+  if (withDepth)
+  {
+    savedDepthMask.emplace(state);
+    state->vtkglDepthMask(GL_TRUE);
+  }
   state->vtkglDisable(GL_SCISSOR_TEST);
-  state->vtkglDepthMask(GL_TRUE);
   state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   state->PushReadFramebufferBinding();
   this->CompositeSource->Bind(GL_READ_FRAMEBUFFER);
@@ -1141,7 +1175,7 @@ void vtkTableShadingPass::Internals::CopyInto(vtkOpenGLState* state, int originX
     originY + r.y,
     originX + r.x + r.width,
     originY + r.y + r.height,
-    this->HasOwnDepth() ? GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT : GL_COLOR_BUFFER_BIT,
+    withDepth ? GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT : GL_COLOR_BUFFER_BIT,
     GL_NEAREST);
   state->PopReadFramebufferBinding();
 }
