@@ -218,54 +218,46 @@ struct StdPower
   }
 };
 
-// s^n from `positivePower(base, n)`, which is only given bases in (0, 1]: s <= 0 goes in as 1
-// and its result is set afterwards (0^n: 0, except 0^0 = 1). Vectorised pows take a slow path,
-// or need a guard, for a zero base.
+// s^n of a pow-based source, for measurement only: `PositivePower` gives b^n for b in (0, 1];
+// s <= 0 goes in as 1 and its result is set afterwards (0^n: 0, except 0^0 = 1). Vectorised
+// pows take a slow path, or need a guard, for a zero base.
 template<typename PositivePower>
-HWY_INLINE VF PowerOfPositiveBase(DF d, VF s, VF n, const PositivePower& positivePower)
-{
-  const MF positive = hn::Gt(s, hn::Zero(d));
-  const VF safe = hn::IfThenElse(positive, hn::Min(s, hn::Set(d, 1.0f)), hn::Set(d, 1.0f));
-  const VF atZero = hn::IfThenElse(hn::Eq(n, hn::Zero(d)), hn::Set(d, 1.0f), hn::Zero(d));
-  return WithEdges(d, s, hn::IfThenElse(positive, positivePower(safe, n), atZero));
-}
-
-// exp(n log s) with Highway's vectorised Exp and Log, for measurement only.
-struct ExpLogPower
+struct PowBasedPower
 {
   const SpanInputs& in;
 
   HWY_INLINE VF operator()(DF d, VF s, const Rows& rows) const
   {
-    return PowerOfPositiveBase(d,
-      s,
-      Exponents(d, this->in, rows),
-      [d](VF base, VF n) HWY_ATTR
-      { return hn::Exp(d, hn::Max(hn::Mul(n, hn::Log(d, base)), hn::Set(d, -100.0f))); });
+    const VF n = Exponents(d, this->in, rows);
+    const MF positive = hn::Gt(s, hn::Zero(d));
+    const VF safe = hn::IfThenElse(positive, hn::Min(s, hn::Set(d, 1.0f)), hn::Set(d, 1.0f));
+    const VF atZero = hn::IfThenElse(hn::Eq(n, hn::Zero(d)), hn::Set(d, 1.0f), hn::Zero(d));
+    return WithEdges(d, s, hn::IfThenElse(positive, PositivePower{}(d, safe, n), atZero));
   }
 };
 
-// powf as the compiler vectorises it (CompilerPowf.h), for measurement only. libmvec's powf
-// takes a slow scalar path for every vector with a zero base in it.
-struct CompilerPower
+// exp(n log b) with Highway's vectorised Exp and Log.
+struct ExpLog
 {
-  const SpanInputs& in;
-
-  HWY_INLINE VF operator()(DF d, VF s, const Rows& rows) const
+  HWY_INLINE VF operator()(DF d, VF base, VF n) const
   {
-    return PowerOfPositiveBase(d,
-      s,
-      Exponents(d, this->in, rows),
-      [d](VF base, VF n) HWY_ATTR
-      {
-        HWY_ALIGN float bases[hn::MaxLanes(DF())];
-        HWY_ALIGN float exponents[hn::MaxLanes(DF())];
-        HWY_ALIGN float result[hn::MaxLanes(DF())];
-        hn::Store(base, d, bases);
-        hn::Store(n, d, exponents);
-        CompilerPowf(bases, exponents, result, hn::Lanes(d));
-        return hn::Load(d, result);
-      });
+    return hn::Exp(d, hn::Max(hn::Mul(n, hn::Log(d, base)), hn::Set(d, -100.0f)));
+  }
+};
+
+// powf as the compiler vectorises it (CompilerPowf.h). libmvec's powf takes a slow scalar path
+// for every vector with a zero base in it.
+struct Libmvec
+{
+  HWY_INLINE VF operator()(DF d, VF base, VF n) const
+  {
+    HWY_ALIGN float bases[hn::MaxLanes(DF())];
+    HWY_ALIGN float exponents[hn::MaxLanes(DF())];
+    HWY_ALIGN float result[hn::MaxLanes(DF())];
+    hn::Store(base, d, bases);
+    hn::Store(n, d, exponents);
+    CompilerPowf(bases, exponents, result, hn::Lanes(d));
+    return hn::Load(d, result);
   }
 };
 
@@ -580,11 +572,11 @@ std::size_t ShadeSpanStdPow(const SpanInputs& in, int row, int xBegin, int xEnd)
 }
 std::size_t ShadeSpanExpLog(const SpanInputs& in, int row, int xBegin, int xEnd)
 {
-  return ShadeSpanWith(in, row, xBegin, xEnd, ExpLogPower{ in });
+  return ShadeSpanWith(in, row, xBegin, xEnd, PowBasedPower<ExpLog>{ in });
 }
 std::size_t ShadeSpanCompilerPowf(const SpanInputs& in, int row, int xBegin, int xEnd)
 {
-  return ShadeSpanWith(in, row, xBegin, xEnd, CompilerPower{ in });
+  return ShadeSpanWith(in, row, xBegin, xEnd, PowBasedPower<Libmvec>{ in });
 }
 
 } // namespace HWY_NAMESPACE

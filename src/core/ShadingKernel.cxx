@@ -72,6 +72,9 @@ void ShadingKernel::Prepare(FrameBuffer& frame,
   this->Settings_ = settings;
   this->Lights_.clear();
   this->NeedPosition_ = false;
+  this->PerPixelViewer_ = settings.localViewer && !view.parallel;
+  // The viewer looks down -z from infinity: a directional light's H is its own, not the pixel's.
+  const bool halfwayPerLight = !this->PerPixelViewer_ && settings.model == SpecularModel::Halfway;
   SpecularTable& table = frame.Table();
   for (std::size_t i = 0; i < lightCount; ++i)
   {
@@ -116,22 +119,13 @@ void ShadingKernel::Prepare(FrameBuffer& frame,
         continue;
       }
       Copy(toLight, prepared.toLight);
-    }
-    this->Lights_.push_back(prepared);
-  }
-  this->PerPixelViewer_ = settings.localViewer && !view.parallel;
-  if (!this->PerPixelViewer_ && settings.model == SpecularModel::Halfway)
-  {
-    // The viewer looks down -z from infinity: H is the light's own, not the pixel's.
-    for (detail::PreparedLight& prepared : this->Lights_)
-    {
-      if (!prepared.positional)
+      if (halfwayPerLight)
       {
-        const glm::vec3 toLight(prepared.toLight[0], prepared.toLight[1], prepared.toLight[2]);
         Copy(NormalizedOrZero(toLight + glm::vec3(0.0f, 0.0f, 1.0f)), prepared.halfway);
         prepared.fixedHalfway = true;
       }
     }
+    this->Lights_.push_back(prepared);
   }
   this->NeedPosition_ = this->NeedPosition_ || this->PerPixelViewer_;
   this->InverseProjection_ = glm::inverse(view.projection);
