@@ -123,6 +123,10 @@ void BM_VectorExpLog(benchmark::State& state)
 {
   ShadeFrame(state, Source::VectorExpLog);
 }
+void BM_PolynomialExpLog(benchmark::State& state)
+{
+  ShadeFrame(state, Source::PolynomialExpLog);
+}
 void BM_CompilerPowf(benchmark::State& state)
 {
   ShadeFrame(state, Source::CompilerPowf);
@@ -148,6 +152,7 @@ void LightsAndThreads(benchmark::internal::Benchmark* b)
 BENCHMARK(BM_Table)->Apply(LightsAndThreads);
 BENCHMARK(BM_StdPow)->Apply(LightsAndThreads);
 BENCHMARK(BM_VectorExpLog)->Apply(LightsAndThreads);
+BENCHMARK(BM_PolynomialExpLog)->Apply(LightsAndThreads);
 BENCHMARK(BM_CompilerPowf)->Apply(LightsAndThreads);
 
 // The same frame seen from infinity (VTK's headlight case, LocalViewer off): a directional
@@ -166,6 +171,10 @@ void BM_VectorExpLogViewerAtInfinity(benchmark::State& state)
 {
   ShadeFrame(state, Source::VectorExpLog, ViewerAtInfinity());
 }
+void BM_PolynomialExpLogViewerAtInfinity(benchmark::State& state)
+{
+  ShadeFrame(state, Source::PolynomialExpLog, ViewerAtInfinity());
+}
 void BM_CompilerPowfViewerAtInfinity(benchmark::State& state)
 {
   ShadeFrame(state, Source::CompilerPowf, ViewerAtInfinity());
@@ -180,6 +189,7 @@ void LightsOneThread(benchmark::internal::Benchmark* b)
 }
 BENCHMARK(BM_TableViewerAtInfinity)->Apply(LightsOneThread);
 BENCHMARK(BM_VectorExpLogViewerAtInfinity)->Apply(LightsOneThread);
+BENCHMARK(BM_PolynomialExpLogViewerAtInfinity)->Apply(LightsOneThread);
 BENCHMARK(BM_CompilerPowfViewerAtInfinity)->Apply(LightsOneThread);
 
 // Scaling: 720p, 1080p, 4K, four lights, one thread.

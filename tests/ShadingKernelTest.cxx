@@ -296,6 +296,7 @@ TEST(ShadingKernel, PowBasedSourcesAgreeWithTheTableWithinItsBound)
   kernel.ShadeRect(frame, all, ShadingKernel::PowerSource::Table, &table);
   for (auto source : { ShadingKernel::PowerSource::StdPow,
          ShadingKernel::PowerSource::VectorExpLog,
+         ShadingKernel::PowerSource::PolynomialExpLog,
          ShadingKernel::PowerSource::CompilerPowf })
   {
     LinearImage other(frame.Width(), frame.Height());
@@ -312,6 +313,39 @@ TEST(ShadingKernel, PowBasedSourcesAgreeWithTheTableWithinItsBound)
     EXPECT_LE(worst, 1.5 * 0.8 * frame.Table().ErrorBound() + 1e-5)
       << "source " << static_cast<int>(source);
   }
+}
+
+// The polynomial pow's own bound (ShadeSpan.cxx: 2.44e-4), against std::pow on the frames of
+// several seeds: it must hold where the table's looser bound would hide a mistake.
+TEST(ShadingKernel, PolynomialExpLogStaysWithinItsBoundOfStdPow)
+{
+  constexpr double PolynomialBound = 2.44e-4;
+  double worst = 0.0;
+  for (unsigned seed = 1; seed <= 6; ++seed)
+  {
+    std::mt19937 random(seed);
+    FrameBuffer frame;
+    frame.Resize(96, 64);
+    const test::RandomFrame scene = test::MakeRandomFrame(frame, random, 1);
+    ShadingKernel kernel;
+    kernel.Prepare(frame, scene.lights, scene.settings, scene.view);
+    const PixelRect all{ 0, 0, frame.Width(), frame.Height() };
+    LinearImage exact(frame.Width(), frame.Height());
+    LinearImage polynomial(frame.Width(), frame.Height());
+    kernel.ShadeRect(frame, all, ShadingKernel::PowerSource::StdPow, &exact);
+    kernel.ShadeRect(frame, all, ShadingKernel::PowerSource::PolynomialExpLog, &polynomial);
+    for (std::size_t i = 0; i < frame.PixelCount(); ++i)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        worst =
+          std::max(worst, static_cast<double>(std::abs(polynomial.Data(c)[i] - exact.Data(c)[i])));
+      }
+    }
+  }
+  // One light of colour at most 1.5 and specular colours at most 0.8, as above.
+  EXPECT_LE(worst, 1.5 * 0.8 * PolynomialBound + 2e-6);
+  EXPECT_GT(worst, 0.0) << "the two sources should not be the same computation";
 }
 } // namespace
 

@@ -245,6 +245,50 @@ struct ExpLog
   }
 };
 
+// 2^(n log2 b) with the lowest-degree polynomials that stay within the table's error bound: a
+// pow that computes no more than the table's accuracy needs. log2 of the mantissa, taken in
+// [sqrt(1/2), sqrt(2)) so that b near 1 keeps its relative accuracy, is f P(f) for f = m - 1,
+// P of degree 3 (relative error 3.9e-4); 2^r for r in [-1/2, 1/2] is of degree 3 (9.97e-5).
+// Near-minimax fits at Chebyshev nodes. A relative error eps of the logarithm moves b^n by
+// b^n |n ln b| eps <= eps / e at most, so the error is within 3.9e-4 / e + 9.97e-5 = 2.44e-4
+// (0.062/255), half the table's 0.126/255 at its default resolution.
+struct PolynomialExpLog
+{
+  HWY_INLINE VF operator()(DF d, VF base, VF n) const
+  {
+    const DI di;
+    // Subnormal bases are lifted by 2^64 (and 64 taken off the exponent) to keep their bits'
+    // exponent meaningful.
+    const MF tiny = hn::Lt(base, hn::Set(d, 0x1p-62f));
+    const VF lifted = hn::IfThenElse(tiny, hn::Mul(base, hn::Set(d, 0x1p64f)), base);
+    const VI offset = hn::Sub(hn::BitCast(di, lifted), hn::Set(di, 0x3F3504F3)); // sqrt(1/2)
+    const VI exponent = hn::ShiftRight<23>(offset);
+    const VF f =
+      hn::Sub(hn::BitCast(d, hn::Sub(hn::BitCast(di, lifted), hn::ShiftLeft<23>(exponent))),
+        hn::Set(d, 1.0f));
+    const VF p = hn::MulAdd(
+      hn::MulAdd(hn::MulAdd(hn::Set(d, -3.226235908e-1f), f, hn::Set(d, 5.101832372e-1f)),
+        f,
+        hn::Set(d, -7.246998474e-1f)),
+      f,
+      hn::Set(d, 1.442307054e+0f));
+    const VF wholeExponent = hn::ConvertTo(
+      d, hn::IfThenElse(hn::RebindMask(di, tiny), hn::Sub(exponent, hn::Set(di, 64)), exponent));
+    const VF log2Base = hn::MulAdd(f, p, wholeExponent);
+    // Below 2^-125 the result is zero to the table's accuracy; the clamp keeps 2^k normal.
+    const VF x = hn::Max(hn::Mul(n, log2Base), hn::Set(d, -125.0f));
+    const VF k = hn::Round(x);
+    const VF r = hn::Sub(x, k);
+    const VF q =
+      hn::MulAdd(hn::MulAdd(hn::MulAdd(hn::Set(d, 5.583828295e-2f), r, hn::Set(d, 2.426394785e-1f)),
+                   r,
+                   hn::Set(d, 6.931367339e-1f)),
+        r,
+        hn::Set(d, 9.999245570e-1f));
+    return hn::BitCast(d, hn::Add(hn::BitCast(di, q), hn::ShiftLeft<23>(hn::ConvertTo(di, k))));
+  }
+};
+
 // powf as the compiler vectorises it (CompilerPowf.h). libmvec's powf takes a slow scalar path
 // for every vector with a zero base in it.
 struct Libmvec
@@ -574,6 +618,10 @@ std::size_t ShadeSpanExpLog(const SpanInputs& in, int row, int xBegin, int xEnd)
 {
   return ShadeSpanWith(in, row, xBegin, xEnd, PowBasedPower<ExpLog>{ in });
 }
+std::size_t ShadeSpanPolynomialExpLog(const SpanInputs& in, int row, int xBegin, int xEnd)
+{
+  return ShadeSpanWith(in, row, xBegin, xEnd, PowBasedPower<PolynomialExpLog>{ in });
+}
 std::size_t ShadeSpanCompilerPowf(const SpanInputs& in, int row, int xBegin, int xEnd)
 {
   return ShadeSpanWith(in, row, xBegin, xEnd, PowBasedPower<Libmvec>{ in });
@@ -592,6 +640,7 @@ namespace detail
 HWY_EXPORT(ShadeSpanTable);
 HWY_EXPORT(ShadeSpanStdPow);
 HWY_EXPORT(ShadeSpanExpLog);
+HWY_EXPORT(ShadeSpanPolynomialExpLog);
 HWY_EXPORT(ShadeSpanCompilerPowf);
 
 std::size_t ShadeSpan(const SpanInputs& inputs, int row, int xBegin, int xEnd, PowerSource power)
@@ -602,6 +651,8 @@ std::size_t ShadeSpan(const SpanInputs& inputs, int row, int xBegin, int xEnd, P
       return HWY_DYNAMIC_DISPATCH(ShadeSpanStdPow)(inputs, row, xBegin, xEnd);
     case PowerSource::VectorExpLog:
       return HWY_DYNAMIC_DISPATCH(ShadeSpanExpLog)(inputs, row, xBegin, xEnd);
+    case PowerSource::PolynomialExpLog:
+      return HWY_DYNAMIC_DISPATCH(ShadeSpanPolynomialExpLog)(inputs, row, xBegin, xEnd);
     case PowerSource::CompilerPowf:
       return HWY_DYNAMIC_DISPATCH(ShadeSpanCompilerPowf)(inputs, row, xBegin, xEnd);
     case PowerSource::Table:

@@ -54,6 +54,8 @@ detail::PowerSource ToDetail(ShadingKernel::PowerSource power)
       return detail::PowerSource::StdPow;
     case ShadingKernel::PowerSource::VectorExpLog:
       return detail::PowerSource::VectorExpLog;
+    case ShadingKernel::PowerSource::PolynomialExpLog:
+      return detail::PowerSource::PolynomialExpLog;
     case ShadingKernel::PowerSource::CompilerPowf:
       return detail::PowerSource::CompilerPowf;
     case ShadingKernel::PowerSource::Table:

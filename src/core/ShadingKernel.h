@@ -49,6 +49,8 @@ public:
     Table,
     StdPow,
     VectorExpLog,
+    /// 2^(n log2 s) with the shortest polynomials that keep the table's accuracy.
+    PolynomialExpLog,
     /// powf as g++ vectorises it with -ffast-math (glibc's libmvec on x86-64).
     CompilerPowf
   };

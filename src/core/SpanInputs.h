@@ -32,9 +32,10 @@ struct PreparedLight
 enum class PowerSource
 {
   Table,
-  StdPow,       // std::pow per lane
-  VectorExpLog, // exp(n log s), vectorised (Highway's contrib math)
-  CompilerPowf  // powf as g++ -ffast-math vectorises it (glibc's libmvec)
+  StdPow,           // std::pow per lane
+  VectorExpLog,     // exp(n log s), vectorised (Highway's contrib math)
+  PolynomialExpLog, // 2^(n log2 s), polynomials as short as the table's accuracy allows
+  CompilerPowf      // powf as g++ -ffast-math vectorises it (glibc's libmvec)
 };
 
 struct SpanInputs
