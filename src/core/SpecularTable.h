@@ -22,8 +22,8 @@ using SpecularRow = std::uint16_t;
  * Layout of a row. s in (0, 1) is split exactly, from its float bits, into an octave e and a
  * mantissa x in [1, 2): s = (x / 2) * 2^-k. Then s^n = (x / 2)^n * 2^(-k n). A row stores both
  * factors: `MantissaPairs()` holds (x / 2)^n at Resolution() + 1 uniformly spaced x, as the two
- * ends of each of the Resolution() intervals (interpolated linearly; one 64-bit load fetches
- * both ends, which is what vector look-ups gather), `Octave()` holds 2^(-k n) for every octave
+ * ends of each of the Resolution() intervals (interpolated linearly; both ends share one 32-bit
+ * word, which is what vector look-ups gather), `Octave()` holds 2^(-k n) for every octave
  * a float in [0, 1] can have, subnormals included (s is scaled by 2^64 before splitting, which
  * makes every subnormal a normal float).
  * This keeps the relative spacing of samples constant, which is what both ends of VTK's range
@@ -33,10 +33,12 @@ using SpecularRow = std::uint16_t;
  * Error bound. Linear interpolation of (x/2)^n over the top octave, s in [0.5, 1), with
  * spacing ds = 1 / (2 R) gives |table(s, n) - s^n| <= n (n - 1) / (32 R^2) for n >= 2; lower
  * octaves are scaled by 2^(-k n) and err less; for n < 2 the bound is smaller still. With the
- * default R = 1024 that is 4.9e-4 = 0.124/255 at n = 128, within the required 0.5/255 for every
- * R >= 512 (tests/SpecularTableTest.cxx checks it densely over s and n).
+ * default R = 1024 that is 4.9e-4 = 0.124/255 at n = 128, and the 16-bit samples add 0.002/255
+ * (ErrorBound()): within the required 0.5/255 for every R >= 512 (tests/SpecularTableTest.cxx
+ * checks it densely over s and n).
  *
- * Cost of a row: (2 R + OctaveCount) floats = 4 * (2 R + 191) bytes; 8956 bytes for R = 1024.
+ * Cost of a row: one word per interval and OctaveCount floats, 4 * (R + 191) bytes; 4,860 bytes
+ * for R = 1024.
  *
  * Defined results: s < 0 and NaN give 0; s > 1 gives 1 (s is clamped to 1); n = 0 gives 1 for
  * every s >= 0 (0^0 = 1, as in the limit); n outside [0, 128] is clamped, NaN n is taken as 0.
