@@ -283,35 +283,50 @@ TEST(ShadingKernel, CompilerPowfAgreesWithStdPowAtEveryWidth)
   }
 }
 
-TEST(ShadingKernel, PowBasedSourcesAgreeWithTheTableWithinItsBound)
+// The largest channel difference between two sources' colours before rounding, over a random
+// one-light frame of `seed`.
+double LargestDifference(unsigned seed, ShadingKernel::PowerSource a, ShadingKernel::PowerSource b)
 {
-  std::mt19937 random(11);
+  std::mt19937 random(seed);
   FrameBuffer frame;
-  frame.Resize(64, 48);
+  frame.Resize(96, 64);
   const test::RandomFrame scene = test::MakeRandomFrame(frame, random, 1);
   ShadingKernel kernel;
   kernel.Prepare(frame, scene.lights, scene.settings, scene.view);
   const PixelRect all{ 0, 0, frame.Width(), frame.Height() };
-  LinearImage table(frame.Width(), frame.Height());
-  kernel.ShadeRect(frame, all, ShadingKernel::PowerSource::Table, &table);
+  LinearImage first(frame.Width(), frame.Height());
+  LinearImage second(frame.Width(), frame.Height());
+  kernel.ShadeRect(frame, all, a, &first);
+  kernel.ShadeRect(frame, all, b, &second);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < frame.PixelCount(); ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      worst = std::max(worst, static_cast<double>(std::abs(first.Data(c)[i] - second.Data(c)[i])));
+    }
+  }
+  return worst;
+}
+
+// The random frames' one light has a colour of at most 1.5 and their specular colours are at
+// most 0.8: an s^n error e moves a colour by 1.2 e at most.
+constexpr double ColorScale = 1.5 * 0.8;
+
+TEST(ShadingKernel, PowBasedSourcesAgreeWithTheTableWithinItsBound)
+{
+  const double bound = SpecularTable().ErrorBound();
   for (auto source : { ShadingKernel::PowerSource::StdPow,
          ShadingKernel::PowerSource::VectorExpLog,
          ShadingKernel::PowerSource::PolynomialExpLog,
          ShadingKernel::PowerSource::CompilerPowf })
   {
-    LinearImage other(frame.Width(), frame.Height());
-    kernel.ShadeRect(frame, all, source, &other);
-    double worst = 0.0;
-    for (std::size_t i = 0; i < frame.PixelCount(); ++i)
+    for (unsigned seed : { 11u, 12u })
     {
-      for (int c = 0; c < 3; ++c)
-      {
-        worst = std::max(worst, static_cast<double>(std::abs(other.Data(c)[i] - table.Data(c)[i])));
-      }
+      EXPECT_LE(LargestDifference(seed, ShadingKernel::PowerSource::Table, source),
+        ColorScale * bound + 1e-5)
+        << "source " << static_cast<int>(source) << ", seed " << seed;
     }
-    // One light of colour at most 1.5 and specular colours at most 0.8.
-    EXPECT_LE(worst, 1.5 * 0.8 * frame.Table().ErrorBound() + 1e-5)
-      << "source " << static_cast<int>(source);
   }
 }
 
@@ -323,28 +338,11 @@ TEST(ShadingKernel, PolynomialExpLogStaysWithinItsBoundOfStdPow)
   double worst = 0.0;
   for (unsigned seed = 1; seed <= 6; ++seed)
   {
-    std::mt19937 random(seed);
-    FrameBuffer frame;
-    frame.Resize(96, 64);
-    const test::RandomFrame scene = test::MakeRandomFrame(frame, random, 1);
-    ShadingKernel kernel;
-    kernel.Prepare(frame, scene.lights, scene.settings, scene.view);
-    const PixelRect all{ 0, 0, frame.Width(), frame.Height() };
-    LinearImage exact(frame.Width(), frame.Height());
-    LinearImage polynomial(frame.Width(), frame.Height());
-    kernel.ShadeRect(frame, all, ShadingKernel::PowerSource::StdPow, &exact);
-    kernel.ShadeRect(frame, all, ShadingKernel::PowerSource::PolynomialExpLog, &polynomial);
-    for (std::size_t i = 0; i < frame.PixelCount(); ++i)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        worst =
-          std::max(worst, static_cast<double>(std::abs(polynomial.Data(c)[i] - exact.Data(c)[i])));
-      }
-    }
+    worst = std::max(worst,
+      LargestDifference(
+        seed, ShadingKernel::PowerSource::StdPow, ShadingKernel::PowerSource::PolynomialExpLog));
   }
-  // One light of colour at most 1.5 and specular colours at most 0.8, as above.
-  EXPECT_LE(worst, 1.5 * 0.8 * PolynomialBound + 2e-6);
+  EXPECT_LE(worst, ColorScale * PolynomialBound + 2e-6);
   EXPECT_GT(worst, 0.0) << "the two sources should not be the same computation";
 }
 } // namespace
