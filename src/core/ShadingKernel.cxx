@@ -46,23 +46,6 @@ struct ShadeTask
   std::atomic<std::size_t> covered;
 };
 
-detail::PowerSource ToDetail(ShadingKernel::PowerSource power)
-{
-  switch (power)
-  {
-    case ShadingKernel::PowerSource::StdPow:
-      return detail::PowerSource::StdPow;
-    case ShadingKernel::PowerSource::VectorExpLog:
-      return detail::PowerSource::VectorExpLog;
-    case ShadingKernel::PowerSource::PolynomialExpLog:
-      return detail::PowerSource::PolynomialExpLog;
-    case ShadingKernel::PowerSource::CompilerPowf:
-      return detail::PowerSource::CompilerPowf;
-    case ShadingKernel::PowerSource::Table:
-      break;
-  }
-  return detail::PowerSource::Table;
-}
 } // namespace
 
 void ShadingKernel::Prepare(FrameBuffer& frame,
@@ -182,7 +165,7 @@ std::size_t ShadingKernel::ShadeRect(FrameBuffer& frame,
   std::size_t covered = 0;
   for (int row = clipped.y; row < clipped.y + clipped.height; ++row)
   {
-    covered += detail::ShadeSpan(in, row, clipped.x, clipped.x + clipped.width, ToDetail(power));
+    covered += detail::ShadeSpan(in, row, clipped.x, clipped.x + clipped.width, power);
   }
   return covered;
 }

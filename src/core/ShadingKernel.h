@@ -43,17 +43,9 @@ public:
   static constexpr int RowsPerTask = 16;
 
   /// Where s^n comes from. Only Table is the method; the pow-based sources run the very same
-  /// vectorised kernel and exist so that benchmarks can measure the table against them.
-  enum class PowerSource
-  {
-    Table,
-    StdPow,
-    VectorExpLog,
-    /// 2^(n log2 s) with the shortest polynomials that keep the table's accuracy.
-    PolynomialExpLog,
-    /// powf as g++ vectorises it with -ffast-math (glibc's libmvec on x86-64).
-    CompilerPowf
-  };
+  /// vectorised kernel and exist so that benchmarks can measure the table against them
+  /// (SpanInputs.h lists them).
+  using PowerSource = detail::PowerSource;
 
   void Prepare(FrameBuffer& frame,
     const Light* lights,
