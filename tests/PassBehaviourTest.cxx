@@ -7,6 +7,8 @@
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
+#include <vtkCompositeDataDisplayAttributes.h>
+#include <vtkCompositePolyDataMapper2.h>
 #include <vtkFramebufferPass.h>
 #include <vtkHardwareSelector.h>
 #include <vtkImageActor.h>
@@ -14,6 +16,7 @@
 #include <vtkImageMapper3D.h>
 #include <vtkInformation.h>
 #include <vtkLight.h>
+#include <vtkMultiBlockDataSet.h>
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
 #include <vtkPointData.h>
@@ -172,6 +175,69 @@ TEST(PassBehaviour, ImageActorsInTheOpaqueStepStayAsVtkDrawsThem)
   scene.renderer->ResetCamera();
   ExpectWithinSpec(AgainstNative(w.window, { &scene }));
   EXPECT_GT(scene.pass->GetLastCoveredPixels(), 0);
+}
+
+TEST(PassBehaviour, CompositeBlocksKeepTheirColoursAndOpacities)
+{
+  // ParaView draws through composite mappers, which set each block's colour and opacity
+  // between draws of one shader; a block at opacity 0 stays out of the opaque step.
+  Scene scene;
+  scene.renderer->RemoveAllViewProps();
+  vtkNew<vtkMultiBlockDataSet> blocks;
+  for (int i = 0; i < 3; ++i)
+  {
+    vtkNew<vtkSphereSource> source;
+    source->SetCenter(-0.8 + 0.8 * i, 0.1 * i, 0.0);
+    source->SetRadius(0.45);
+    source->SetThetaResolution(32);
+    source->SetPhiResolution(16);
+    source->Update();
+    blocks->SetBlock(i, source->GetOutput());
+  }
+  vtkNew<vtkCompositePolyDataMapper2> mapper;
+  mapper->SetInputDataObject(blocks);
+  vtkNew<vtkCompositeDataDisplayAttributes> attributes;
+  mapper->SetCompositeDataDisplayAttributes(attributes);
+  const double red[3] = { 0.9, 0.2, 0.1 };
+  const double green[3] = { 0.2, 0.8, 0.3 };
+  mapper->SetBlockColor(1, red); // flat indices: 0 is the multiblock itself
+  mapper->SetBlockColor(2, green);
+  mapper->SetBlockOpacity(3, 0.0);
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetSpecular(0.5);
+  actor->GetProperty()->SetSpecularPower(40.0);
+  scene.renderer->AddActor(actor);
+  Window w(200, 120);
+  w.window->AddRenderer(scene.renderer);
+  scene.renderer->ResetCamera();
+  ExpectWithinSpec(AgainstNative(w.window, { &scene }));
+  const std::vector<unsigned char> image = Grab(w.window);
+  long reddish = 0;
+  long greenish = 0;
+  for (std::size_t i = 0; i + 2 < image.size(); i += 3)
+  {
+    reddish += image[i] > 2 * image[i + 1] + 20 ? 1 : 0;
+    greenish += image[i + 1] > 2 * image[i] + 20 ? 1 : 0;
+  }
+  EXPECT_GT(reddish, 200);
+  EXPECT_GT(greenish, 200);
+}
+
+TEST(PassBehaviour, AnActorForcedOpaqueAtZeroOpacityStaysInvisible)
+{
+  // VTK's alpha test hides it. The pass drops that test for opaque props and keeps it while an
+  // actor is forced opaque: the shader built for the opaque sphere of the first frame must not
+  // be used once it is forced opaque at opacity 0.
+  Scene scene;
+  scene.left->SetPosition(0.6, 0.0, 0.5); // in front of the right sphere
+  Window w(200, 120);
+  w.window->AddRenderer(scene.renderer);
+  scene.renderer->ResetCamera();
+  w.window->Render();
+  scene.left->GetProperty()->SetOpacity(0.0);
+  scene.left->ForceOpaqueOn();
+  ExpectWithinSpec(AgainstNative(w.window, { &scene }));
 }
 
 TEST(PassBehaviour, AgreesWithNativeShadingAfterResizes)

@@ -39,6 +39,7 @@
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
+#include "vtkTimeStamp.h"
 #include "vtkTranslucentPass.h"
 #include "vtkVolumetricPass.h"
 #include "vtk_glew.h"
@@ -141,6 +142,41 @@ const char* const PackUnlit = R"(
     tableCoverage = uvec2(tableDepth(), tableCovered() | (tableA.y << 16u));
   }
 )";
+
+// VTK's fragment shaders end in an alpha test, which discards a fragment whose alpha is not
+// positive. A shader that can discard has its depth tested after it runs, so llvmpipe runs it
+// on hidden fragments too. Where the alpha is the material's opacity uniform alone, the
+// test cannot fire in the opaque step: VTK draws a prop there only when its opacity is 1
+// (composite blocks included), unless the actor is forced opaque. The test is then dropped.
+const char* const AlphaTest = "if (gl_FragData[0].a <= 0.0)\n    {\n    discard;\n    }";
+
+std::size_t Occurrences(const std::string& text, const char* pattern)
+{
+  std::size_t count = 0;
+  for (std::size_t at = text.find(pattern); at != std::string::npos;
+       at = text.find(pattern, at + 1))
+  {
+    ++count;
+  }
+  return count;
+}
+
+void DropAlphaTestOfUniformOpacity(std::string& fragmentShader)
+{
+  // The opacity is the uniform's and is set once; the colour is written once, with that alpha,
+  // and read only by the test (no texture or other step changes it).
+  const bool uniformAlpha =
+    fragmentShader.find("float opacity = opacityUniform;") != std::string::npos &&
+    Occurrences(fragmentShader, "opacity =") == 1 &&
+    Occurrences(fragmentShader, "opacity *=") == 0 &&
+    Occurrences(fragmentShader, "gl_FragData[0]") == 2 &&
+    Occurrences(fragmentShader, ", opacity);") == 1;
+  const std::size_t test = fragmentShader.find(AlphaTest);
+  if (uniformAlpha && test != std::string::npos)
+  {
+    fragmentShader.replace(test, std::strlen(AlphaTest), "// alpha test dropped: opacity is 1");
+  }
+}
 
 // Runs the core kernel's tasks as the application's vtkSMPTools set-up says: its back end and
 // its thread count. VTK 9.2's STDThread back end starts and joins new threads in every For,
@@ -745,6 +781,11 @@ struct vtkTableShadingPass::Internals
   int DepthFormat = vtkTextureObject::Float32;
   // False until the coverage target has been cleared since it was (re)allocated.
   bool CoverageCleared = false;
+  // Whether the shaders built now may drop VTK's alpha test (DropAlphaTestOfUniformOpacity):
+  // only for the pass's own opaque step, while no prop is forced opaque. ShaderStage changes
+  // with it, so that the mappers rebuild their shaders.
+  bool DropAlphaTest = false;
+  vtkTimeStamp ShaderStage;
 };
 
 vtkStandardNewMacro(vtkTableShadingPass);
@@ -898,6 +939,19 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
   else
   {
     clearCoverage = !this->Impl->Frame.NextFrameTag();
+  }
+
+  bool forcedOpaque = false;
+  for (int i = 0; i < s->GetPropArrayCount() && !forcedOpaque; ++i)
+  {
+    vtkActor* actor = vtkActor::SafeDownCast(s->GetPropArray()[i]);
+    forcedOpaque = actor != nullptr && actor->GetForceOpaque();
+  }
+  const bool dropAlphaTest = ownSteps && !forcedOpaque;
+  if (dropAlphaTest != this->Impl->DropAlphaTest)
+  {
+    this->Impl->DropAlphaTest = dropAlphaTest;
+    this->Impl->ShaderStage.Modified();
   }
 
   // 1. The ambient pass and the G-buffer, in one draw of the geometry.
@@ -1248,7 +1302,7 @@ bool vtkTableShadingPass::PostReplaceShaderValues(std::string&,
   std::string&,
   std::string& fragmentShader,
   vtkAbstractMapper* mapper,
-  vtkProp*)
+  vtkProp* prop)
 {
   if (vtkOpenGLPolyDataMapper::SafeDownCast(mapper) == nullptr)
   {
@@ -1280,11 +1334,22 @@ bool vtkTableShadingPass::PostReplaceShaderValues(std::string&,
   {
     vtkShaderProgram::Substitute(fragmentShader, "//VTK::TableShade::Impl", PackUnlit, false);
   }
+  // The prop itself is checked too: a part of an assembly is not in the render state's props.
+  vtkActor* actor = vtkActor::SafeDownCast(prop);
+  if (this->Impl->DropAlphaTest && actor != nullptr && !actor->GetForceOpaque())
+  {
+    DropAlphaTestOfUniformOpacity(fragmentShader);
+  }
   vtkShaderProgram::Substitute(
     fragmentShader, "//VTK::TableShade::Dec", PackingDeclarations, false);
   vtkShaderProgram::Substitute(fragmentShader, "gl_FragData[", "tableVtkColor[", true);
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::System::Dec", PackingExtension, false);
   return true;
+}
+
+vtkMTimeType vtkTableShadingPass::GetShaderStageMTime()
+{
+  return this->Impl->ShaderStage.GetMTime();
 }
 
 bool vtkTableShadingPass::SetShaderParameters(vtkShaderProgram* program,

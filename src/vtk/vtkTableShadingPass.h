@@ -152,6 +152,12 @@ public:
   ///@}
 
   /**
+   * Changes when the shaders the mappers built for the G-buffer must be rebuilt: the pass drops
+   * VTK's alpha test where it cannot fire, and keeps it while a prop is forced opaque.
+   */
+  vtkMTimeType GetShaderStageMTime() override;
+
+  /**
    * Draws, reads back, shades and composites the opaque geometry of `s` (what the internal
    * opaque step calls); `geometry` draws it.
    */
