@@ -30,6 +30,7 @@
 #include "vtkOpenGLState.h"
 #include "vtkOrderIndependentTranslucentPass.h"
 #include "vtkOverlayPass.h"
+#include "vtkPolyData.h"
 #include "vtkProp.h"
 #include "vtkProperty.h"
 #include "vtkRenderPassCollection.h"
@@ -77,6 +78,21 @@ const char* const PackingExtension = R"(//VTK::System::Dec
 #endif
 )";
 
+// A colour packed as GBufferPacking.h holds it; in the fragment stage, and in the vertex stage
+// where the material is uniform (PackMaterialPerVertex).
+const char* const ColourPacking = R"(
+uint tableColor12(float v)
+{
+  return uint(clamp(v, 0.0, 1.0) * 4095.0 + 0.5);
+}
+// r | g << 12 | (b >> 4) << 24, and the low 4 bits of b.
+uvec2 tableTriple(vec3 c)
+{
+  uint b = tableColor12(c.b);
+  return uvec2(tableColor12(c.r) | (tableColor12(c.g) << 12u) | ((b >> 4u) << 24u), b & 15u);
+}
+)";
+
 // Writes the G-buffer in the layout of GBufferPacking.h; the two must agree. VTK's own writes to
 // gl_FragData land in tableVtkColor instead (its code keeps working, e.g. its alpha discard).
 const char* const PackingDeclarations = R"(
@@ -86,19 +102,9 @@ vec4 tableVtkColor[2];
 uniform int tableRowFront;
 uniform int tableRowBack;
 uniform int tableFrameTag;
-uint tableColor12(float v)
-{
-  return uint(clamp(v, 0.0, 1.0) * 4095.0 + 0.5);
-}
 uint tableSnorm16(float v)
 {
   return uint(int(floor(clamp(v, -1.0, 1.0) * 32767.0 + 0.5))) & 0xFFFFu;
-}
-// r | g << 12 | (b >> 4) << 24, and the low 4 bits of b.
-uvec2 tableTriple(vec3 c)
-{
-  uint b = tableColor12(c.b);
-  return uvec2(tableColor12(c.r) | (tableColor12(c.g) << 12u) | ((b >> 4u) << 24u), b & 15u);
 }
 uint tableDepth()
 {
@@ -124,13 +130,39 @@ const char* const PackLit = R"(
     vec3 tableModulation = //VTK::TableShade::Modulation;
     float tableL1 = abs(normalVCVSOutput.x) + abs(normalVCVSOutput.y) + abs(normalVCVSOutput.z);
     bool tableLit = tableL1 > 0.0 && !isinf(tableL1) && !isnan(tableL1);
-    uvec2 tableA = tableTriple(ambientColor * tableModulation);
-    uvec2 tableD = tableTriple(diffuseColor * tableModulation);
-    uvec2 tableS = tableTriple(specularColor * tableModulation);
+    //VTK::TableShade::Material
     uint tableRow = uint(gl_FrontFacing ? tableRowFront : tableRowBack) & 4095u;
     tableSurface = uvec4(tableOctahedral(normalVCVSOutput), tableA.x, tableD.x, tableS.x);
     tableCoverage = uvec2(tableDepth(), tableRow | tableCovered() | (tableLit ? 8192u : 0u) |
       (tableA.y << 16u) | (tableD.y << 20u) | (tableS.y << 24u));
+  }
+)";
+
+const char* const FragmentMaterial = R"(uvec2 tableA = tableTriple(ambientColor * tableModulation);
+    uvec2 tableD = tableTriple(diffuseColor * tableModulation);
+    uvec2 tableS = tableTriple(specularColor * tableModulation);)";
+
+// The same words from the vertex stage, as the uniforms' values are the same for every vertex.
+const char* const VertexMaterial = R"(uvec2 tableA = uvec2(tableMaterial.x, tableMaterial.w & 15u);
+    uvec2 tableD = uvec2(tableMaterial.y, (tableMaterial.w >> 4u) & 15u);
+    uvec2 tableS = uvec2(tableMaterial.z, tableMaterial.w >> 8u);)";
+
+const char* const VertexMaterialDeclarations = R"(
+uniform float ambientIntensity;
+uniform vec3 ambientColorUniform;
+uniform float diffuseIntensity;
+uniform vec3 diffuseColorUniform;
+uniform float specularIntensity;
+uniform vec3 specularColorUniform;
+flat out uvec4 tableMaterial;
+)";
+
+const char* const VertexMaterialImpl = R"(
+  {
+    uvec2 tableA = tableTriple(ambientIntensity * ambientColorUniform);
+    uvec2 tableD = tableTriple(diffuseIntensity * diffuseColorUniform);
+    uvec2 tableS = tableTriple(specularIntensity * specularColorUniform);
+    tableMaterial = uvec4(tableA.x, tableD.x, tableS.x, tableA.y | (tableD.y << 4u) | (tableS.y << 8u));
   }
 )";
 
@@ -176,6 +208,42 @@ void DropAlphaTestOfUniformOpacity(std::string& fragmentShader)
   {
     fragmentShader.replace(test, std::strlen(AlphaTest), "// alpha test dropped: opacity is 1");
   }
+}
+
+// Packing the three colours of a material is most of the G-buffer shader's own work (on
+// llvmpipe, 1080p 50k-point sphere: the draw took 2-3 ms less with the packed words made
+// constants). Where VTK computes them from the material's uniforms alone (no scalars, textures,
+// back-face property or edges), the vertex stage packs them instead and hands them on flat.
+// Returns false, changing nothing, where the shaders do not have that form.
+bool PackMaterialPerVertex(std::string& vertexShader,
+  const std::string& geometryShader,
+  std::string& fragmentShader)
+{
+  const char* const uniformColours[] = {
+    "vec3 ambientColor = ambientIntensity * ambientColorUniform;",
+    "vec3 diffuseColor = diffuseIntensity * diffuseColorUniform;",
+    "vec3 specularColor = specularIntensity * specularColorUniform;"
+  };
+  bool uniform =
+    geometryShader.empty() && vertexShader.find("ambientIntensity") == std::string::npos &&
+    Occurrences(fragmentShader, "Color =") == 3 && Occurrences(fragmentShader, "Color *=") == 0;
+  for (const char* colour : uniformColours)
+  {
+    uniform = uniform && fragmentShader.find(colour) != std::string::npos;
+  }
+  const std::size_t main = vertexShader.find("void main()");
+  const std::size_t body = main == std::string::npos ? main : vertexShader.find('{', main);
+  if (!uniform || body == std::string::npos)
+  {
+    return false;
+  }
+  vertexShader.insert(body + 1, VertexMaterialImpl);
+  vertexShader.insert(main, std::string(VertexMaterialDeclarations) + ColourPacking);
+  vtkShaderProgram::Substitute(fragmentShader,
+    "//VTK::TableShade::Dec",
+    "flat in uvec4 tableMaterial;\n//VTK::TableShade::Dec",
+    false);
+  return true;
 }
 
 // Runs the core kernel's tasks as the application's vtkSMPTools set-up says: its back end and
@@ -1298,13 +1366,14 @@ bool vtkTableShadingPass::PreReplaceShaderValues(std::string&,
   return true;
 }
 
-bool vtkTableShadingPass::PostReplaceShaderValues(std::string&,
-  std::string&,
+bool vtkTableShadingPass::PostReplaceShaderValues(std::string& vertexShader,
+  std::string& geometryShader,
   std::string& fragmentShader,
   vtkAbstractMapper* mapper,
   vtkProp* prop)
 {
-  if (vtkOpenGLPolyDataMapper::SafeDownCast(mapper) == nullptr)
+  vtkOpenGLPolyDataMapper* polyDataMapper = vtkOpenGLPolyDataMapper::SafeDownCast(mapper);
+  if (polyDataMapper == nullptr)
   {
     return true;
   }
@@ -1329,6 +1398,20 @@ bool vtkTableShadingPass::PostReplaceShaderValues(std::string&,
                   : "tcolor.rgb";
     vtkShaderProgram::Substitute(
       fragmentShader, "//VTK::TableShade::Modulation", modulation, false);
+    // The vertex stage runs once a vertex and, in llvmpipe, on one thread; the fragment stage
+    // once a fragment, on all. The material goes where there are fewer: at 1080p a 25k-point
+    // sphere drew faster packing per vertex, a 500k-point one slower (an eighth of the
+    // viewport's pixels, the threshold, lies between them).
+    vtkPolyData* input = polyDataMapper->GetInput();
+    const bool fewVertices =
+      input != nullptr && input->GetNumberOfPoints() * 8 <
+                            static_cast<vtkIdType>(this->Impl->Width) * this->Impl->Height;
+    const bool perVertex = !modulated && fewVertices &&
+                           PackMaterialPerVertex(vertexShader, geometryShader, fragmentShader);
+    vtkShaderProgram::Substitute(fragmentShader,
+      "//VTK::TableShade::Material",
+      perVertex ? VertexMaterial : FragmentMaterial,
+      false);
   }
   else
   {
@@ -1340,8 +1423,10 @@ bool vtkTableShadingPass::PostReplaceShaderValues(std::string&,
   {
     DropAlphaTestOfUniformOpacity(fragmentShader);
   }
-  vtkShaderProgram::Substitute(
-    fragmentShader, "//VTK::TableShade::Dec", PackingDeclarations, false);
+  vtkShaderProgram::Substitute(fragmentShader,
+    "//VTK::TableShade::Dec",
+    std::string(ColourPacking) + PackingDeclarations,
+    false);
   vtkShaderProgram::Substitute(fragmentShader, "gl_FragData[", "tableVtkColor[", true);
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::System::Dec", PackingExtension, false);
   return true;
