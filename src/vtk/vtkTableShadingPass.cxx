@@ -211,7 +211,7 @@ void DropAlphaTestOfUniformOpacity(std::string& fragmentShader)
 }
 
 // Packing the three colours of a material is most of the G-buffer shader's own work (on
-// llvmpipe, 1080p 50k-point sphere: the draw took 2-3 ms less with the packed words made
+// llvmpipe, 1080p 50k-triangle sphere: the draw took about 2 ms less with the packed words made
 // constants). Where VTK computes them from the material's uniforms alone (no scalars, textures,
 // back-face property or edges), the vertex stage packs them instead and hands them on flat.
 // Returns false, changing nothing, where the shaders do not have that form.
