@@ -28,9 +28,9 @@
 #include "vtkOpenGLRenderer.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
+#include "vtkOpenGLVertexBufferObjectGroup.h"
 #include "vtkOrderIndependentTranslucentPass.h"
 #include "vtkOverlayPass.h"
-#include "vtkPolyData.h"
 #include "vtkProp.h"
 #include "vtkProperty.h"
 #include "vtkRenderPassCollection.h"
@@ -224,9 +224,15 @@ bool PackMaterialPerVertex(std::string& vertexShader,
     "vec3 diffuseColor = diffuseIntensity * diffuseColorUniform;",
     "vec3 specularColor = specularIntensity * specularColorUniform;"
   };
-  bool uniform =
-    geometryShader.empty() && vertexShader.find("ambientIntensity") == std::string::npos &&
-    Occurrences(fragmentShader, "Color =") == 3 && Occurrences(fragmentShader, "Color *=") == 0;
+  // A composite mapper's block colour replaces scalar colours by the same products.
+  const char* const blockColour = "if (OverridesColor) {\n"
+                                  "    ambientColor = ambientColorUniform * ambientIntensity;\n"
+                                  "    diffuseColor = diffuseColorUniform * diffuseIntensity; }";
+  const std::size_t assignments = fragmentShader.find(blockColour) != std::string::npos ? 3 + 2 : 3;
+  bool uniform = geometryShader.empty() &&
+                 vertexShader.find("ambientIntensity") == std::string::npos &&
+                 Occurrences(fragmentShader, "Color =") == assignments &&
+                 Occurrences(fragmentShader, "Color *=") == 0;
   for (const char* colour : uniformColours)
   {
     uniform = uniform && fragmentShader.find(colour) != std::string::npos;
@@ -1402,10 +1408,12 @@ bool vtkTableShadingPass::PostReplaceShaderValues(std::string& vertexShader,
     // once a fragment, on all. The material goes where there are fewer: at 1080p a 25k-point
     // sphere drew faster packing per vertex, a 500k-point one slower (an eighth of the
     // viewport's pixels, the threshold, lies between them).
-    vtkPolyData* input = polyDataMapper->GetInput();
+    // The mapper's vertex buffer is built by now; a composite mapper's holds all its blocks.
+    vtkOpenGLVertexBufferObjectGroup* vertices = polyDataMapper->GetVBOs();
+    const int vertexCount = vertices != nullptr ? vertices->GetNumberOfTuples("vertexMC") : 0;
     const bool fewVertices =
-      input != nullptr && input->GetNumberOfPoints() * 8 <
-                            static_cast<vtkIdType>(this->Impl->Width) * this->Impl->Height;
+      vertexCount > 0 && static_cast<vtkIdType>(vertexCount) * 8 <
+                           static_cast<vtkIdType>(this->Impl->Width) * this->Impl->Height;
     const bool perVertex = !modulated && fewVertices &&
                            PackMaterialPerVertex(vertexShader, geometryShader, fragmentShader);
     vtkShaderProgram::Substitute(fragmentShader,
