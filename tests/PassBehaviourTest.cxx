@@ -9,6 +9,7 @@
 #include <vtkCamera.h>
 #include <vtkCompositeDataDisplayAttributes.h>
 #include <vtkCompositePolyDataMapper2.h>
+#include <vtkFloatArray.h>
 #include <vtkFramebufferPass.h>
 #include <vtkHardwareSelector.h>
 #include <vtkImageActor.h>
@@ -16,10 +17,12 @@
 #include <vtkImageMapper3D.h>
 #include <vtkInformation.h>
 #include <vtkLight.h>
+#include <vtkLookupTable.h>
 #include <vtkMultiBlockDataSet.h>
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
 #include <vtkPointData.h>
+#include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkPropPicker.h>
 #include <vtkProperty.h>
@@ -36,6 +39,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -238,6 +242,62 @@ TEST(PassBehaviour, AnActorForcedOpaqueAtZeroOpacityStaysInvisible)
   scene.left->GetProperty()->SetOpacity(0.0);
   scene.left->ForceOpaqueOn();
   ExpectWithinSpec(AgainstNative(w.window, { &scene }));
+}
+
+TEST(PassBehaviour, ScalarColoursWithTransparentValuesStayAsVtkDrawsThem)
+{
+  // Scalar colours carry an alpha of their own. Where VTK leaves such fragments out (or draws
+  // them translucent) the pass must too: a lookup table whose NaN colour is transparent, one
+  // whose above-range colour is, and one whose upper half is; mapped per vertex and through
+  // VTK's colour texture.
+  enum Transparent
+  {
+    NanColour,
+    AboveRange,
+    UpperHalf
+  };
+  for (const Transparent transparent : { NanColour, AboveRange, UpperHalf })
+  {
+    for (const bool colourTexture : { false, true })
+    {
+      Scene scene;
+      vtkNew<vtkSphereSource> source;
+      source->SetThetaResolution(40);
+      source->SetPhiResolution(20);
+      source->Update();
+      vtkNew<vtkPolyData> sphere;
+      sphere->DeepCopy(source->GetOutput());
+      vtkNew<vtkFloatArray> values;
+      values->SetName("values");
+      for (vtkIdType i = 0; i < sphere->GetNumberOfPoints(); ++i)
+      {
+        const float y = static_cast<float>(sphere->GetPoint(i)[1]);
+        const bool high = y > 0.2F;
+        values->InsertNextValue(
+          transparent == NanColour && high ? std::nanf("") : (high ? 2.0F * y : y));
+      }
+      sphere->GetPointData()->SetScalars(values);
+      vtkNew<vtkLookupTable> table;
+      table->SetRange(-0.5, 0.5);
+      table->SetNanColor(1.0, 0.0, 0.0, transparent == NanColour ? 0.0 : 1.0);
+      table->SetAboveRangeColor(1.0, 0.0, 1.0, transparent == AboveRange ? 0.0 : 1.0);
+      table->SetUseAboveRangeColor(transparent == AboveRange);
+      table->SetAlphaRange(1.0, transparent == UpperHalf ? 0.0 : 1.0);
+      table->Build();
+      auto* mapper = vtkPolyDataMapper::SafeDownCast(scene.left->GetMapper());
+      mapper->SetInputData(sphere);
+      mapper->SetLookupTable(table);
+      mapper->SetScalarRange(-0.5, 0.5);
+      mapper->UseLookupTableScalarRangeOn();
+      mapper->ScalarVisibilityOn();
+      mapper->SetInterpolateScalarsBeforeMapping(colourTexture);
+      Window w(200, 120);
+      w.window->AddRenderer(scene.renderer);
+      scene.renderer->ResetCamera();
+      SCOPED_TRACE(std::to_string(transparent) + (colourTexture ? ", colour texture" : ""));
+      ExpectWithinSpec(AgainstNative(w.window, { &scene }));
+    }
+  }
 }
 
 TEST(PassBehaviour, AgreesWithNativeShadingAfterResizes)

@@ -54,6 +54,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <iterator>
 #include <memory>
 #include <optional>
 #include <string>
@@ -177,9 +178,9 @@ const char* const PackUnlit = R"(
 
 // VTK's fragment shaders end in an alpha test, which discards a fragment whose alpha is not
 // positive. A shader that can discard has its depth tested after it runs, so llvmpipe runs it
-// on hidden fragments too. Where the alpha is the material's opacity uniform alone, the
-// test cannot fire in the opaque step: VTK draws a prop there only when its opacity is 1
-// (composite blocks included), unless the actor is forced opaque. The test is then dropped.
+// on hidden fragments too. In the opaque step the test cannot fire: VTK draws a prop there
+// only when its opacity and its colours' alphas are 1 (composite blocks included), unless the
+// actor is forced opaque. The test is then dropped where the alpha is one VTK computes so.
 const char* const AlphaTest = "if (gl_FragData[0].a <= 0.0)\n    {\n    discard;\n    }";
 
 std::size_t Occurrences(const std::string& text, const char* pattern)
@@ -193,18 +194,28 @@ std::size_t Occurrences(const std::string& text, const char* pattern)
   return count;
 }
 
-void DropAlphaTestOfUniformOpacity(std::string& fragmentShader)
+// The opacity as VTK's mapper computes it: the material's alone, or times the alpha of the
+// scalar colours (per vertex, or from its colour texture); a mapper whose colours are not all
+// opaque is drawn in the translucent step
+// (PassBehaviour.ScalarColoursWithTransparentValuesStayAsVtkDrawsThem).
+const char* const OpaqueStepAlphas[] = { "float opacity = opacityUniform;",
+  "float opacity = opacityUniform * vertexColorVSOutput.a;",
+  "float opacity = opacityUniform * texColor.a;" };
+
+void DropAlphaTestOfOpaqueProps(std::string& fragmentShader)
 {
-  // The opacity is the uniform's and is set once; the colour is written once, with that alpha,
-  // and read only by the test (no texture or other step changes it).
-  const bool uniformAlpha =
-    fragmentShader.find("float opacity = opacityUniform;") != std::string::npos &&
-    Occurrences(fragmentShader, "opacity =") == 1 &&
-    Occurrences(fragmentShader, "opacity *=") == 0 &&
-    Occurrences(fragmentShader, "gl_FragData[0]") == 2 &&
-    Occurrences(fragmentShader, ", opacity);") == 1;
+  // The opacity is set once; the colour is written once, with that alpha, and read only by the
+  // test (no texture or other step changes it).
+  const bool opaqueAlpha = std::any_of(std::begin(OpaqueStepAlphas),
+                             std::end(OpaqueStepAlphas),
+                             [&fragmentShader](const char* alpha)
+                             { return fragmentShader.find(alpha) != std::string::npos; }) &&
+                           Occurrences(fragmentShader, "opacity =") == 1 &&
+                           Occurrences(fragmentShader, "opacity *=") == 0 &&
+                           Occurrences(fragmentShader, "gl_FragData[0]") == 2 &&
+                           Occurrences(fragmentShader, ", opacity);") == 1;
   const std::size_t test = fragmentShader.find(AlphaTest);
-  if (uniformAlpha && test != std::string::npos)
+  if (opaqueAlpha && test != std::string::npos)
   {
     fragmentShader.replace(test, std::strlen(AlphaTest), "// alpha test dropped: opacity is 1");
   }
@@ -855,7 +866,7 @@ struct vtkTableShadingPass::Internals
   int DepthFormat = vtkTextureObject::Float32;
   // False until the coverage target has been cleared since it was (re)allocated.
   bool CoverageCleared = false;
-  // Whether the shaders built now may drop VTK's alpha test (DropAlphaTestOfUniformOpacity):
+  // Whether the shaders built now may drop VTK's alpha test (DropAlphaTestOfOpaqueProps):
   // only for the pass's own opaque step, while no prop is forced opaque. ShaderStage changes
   // with it, so that the mappers rebuild their shaders.
   bool DropAlphaTest = false;
@@ -1429,7 +1440,7 @@ bool vtkTableShadingPass::PostReplaceShaderValues(std::string& vertexShader,
   vtkActor* actor = vtkActor::SafeDownCast(prop);
   if (this->Impl->DropAlphaTest && actor != nullptr && !actor->GetForceOpaque())
   {
-    DropAlphaTestOfUniformOpacity(fragmentShader);
+    DropAlphaTestOfOpaqueProps(fragmentShader);
   }
   vtkShaderProgram::Substitute(fragmentShader,
     "//VTK::TableShade::Dec",
