@@ -163,7 +163,8 @@ const char* const VertexMaterialImpl = R"(
     uvec2 tableA = tableTriple(ambientIntensity * ambientColorUniform);
     uvec2 tableD = tableTriple(diffuseIntensity * diffuseColorUniform);
     uvec2 tableS = tableTriple(specularIntensity * specularColorUniform);
-    tableMaterial = uvec4(tableA.x, tableD.x, tableS.x, tableA.y | (tableD.y << 4u) | (tableS.y << 8u));
+    tableMaterial =
+      uvec4(tableA.x, tableD.x, tableS.x, tableA.y | (tableD.y << 4u) | (tableS.y << 8u));
   }
 )";
 
@@ -221,11 +222,12 @@ void DropAlphaTestOfOpaqueProps(std::string& fragmentShader)
   }
 }
 
-// Packing the three colours of a material is most of the G-buffer shader's own work (on
-// llvmpipe, 1080p 50k-triangle sphere: the draw took about 2 ms less with the packed words made
-// constants). Where VTK computes them from the material's uniforms alone (no scalars, textures,
-// back-face property or edges), the vertex stage packs them instead and hands them on flat.
-// Returns false, changing nothing, where the shaders do not have that form.
+// Packing the three colours of a material is the costliest part of the G-buffer shader's own
+// work that could be told apart (llvmpipe, 1080p 50k-triangle sphere: the draw took about 2 ms
+// less with the packed colour words made constants, more than the normal or depth words).
+// Where VTK computes them from the material's uniforms alone (no scalars, textures, back-face
+// property or edges), the vertex stage packs them instead and hands them on flat. Returns
+// false, changing nothing, where the shaders do not have that form.
 bool PackMaterialPerVertex(std::string& vertexShader,
   const std::string& geometryShader,
   std::string& fragmentShader)
@@ -1418,8 +1420,8 @@ bool vtkTableShadingPass::PostReplaceShaderValues(std::string& vertexShader,
     // The vertex stage runs once a vertex and, in llvmpipe, on one thread; the fragment stage
     // once a fragment, on all. The material goes where there are fewer: at 1080p a 25k-point
     // sphere drew faster packing per vertex, a 500k-point one slower (an eighth of the
-    // viewport's pixels, the threshold, lies between them).
-    // The mapper's vertex buffer is built by now; a composite mapper's holds all its blocks.
+    // viewport's pixels, the threshold, lies between them). The mapper's vertex buffer is built
+    // by now; a composite mapper's holds all its blocks.
     vtkOpenGLVertexBufferObjectGroup* vertices = polyDataMapper->GetVBOs();
     const int vertexCount = vertices != nullptr ? vertices->GetNumberOfTuples("vertexMC") : 0;
     const bool fewVertices =
