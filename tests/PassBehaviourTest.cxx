@@ -6,7 +6,9 @@
 #include "vtkTableShadingPass.h"
 
 #include <vtkActor.h>
+#include <vtkAssembly.h>
 #include <vtkCamera.h>
+#include <vtkCellData.h>
 #include <vtkCompositeDataDisplayAttributes.h>
 #include <vtkCompositePolyDataMapper2.h>
 #include <vtkFloatArray.h>
@@ -31,6 +33,7 @@
 #include <vtkRenderer.h>
 #include <vtkSelection.h>
 #include <vtkSelectionNode.h>
+#include <vtkShaderProperty.h>
 #include <vtkSmartPointer.h>
 #include <vtkSphereSource.h>
 #include <vtkTextureObject.h>
@@ -298,6 +301,77 @@ TEST(PassBehaviour, ScalarColoursWithTransparentValuesStayAsVtkDrawsThem)
       ExpectWithinSpec(AgainstNative(w.window, { &scene }));
     }
   }
+}
+
+TEST(PassBehaviour, AnAssemblyPartForcedOpaqueLaterStaysAsVtkDrawsIt)
+{
+  // A part of an assembly is not among the renderer's props, and VTK does not rebuild its
+  // shader when it is forced opaque or its colours turn transparent: half its cells must then
+  // vanish as VTK's alpha test makes them.
+  Scene scene;
+  scene.renderer->RemoveActor(scene.left);
+  vtkNew<vtkSphereSource> source;
+  source->SetThetaResolution(40);
+  source->SetPhiResolution(20);
+  source->Update();
+  vtkNew<vtkPolyData> sphere;
+  sphere->DeepCopy(source->GetOutput());
+  vtkNew<vtkUnsignedCharArray> rgba;
+  rgba->SetNumberOfComponents(4);
+  rgba->SetNumberOfTuples(sphere->GetNumberOfCells());
+  for (vtkIdType c = 0; c < sphere->GetNumberOfCells(); ++c)
+  {
+    rgba->SetTuple4(c, 200, 120, 60, 255);
+  }
+  sphere->GetCellData()->SetScalars(rgba);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(sphere);
+  mapper->SetColorModeToDirectScalars();
+  vtkNew<vtkActor> part;
+  part->SetMapper(mapper);
+  part->SetPosition(0.0, 0.0, 0.6);
+  vtkNew<vtkAssembly> assembly;
+  assembly->AddPart(part);
+  scene.renderer->AddActor(assembly);
+  Window w(200, 120);
+  w.window->AddRenderer(scene.renderer);
+  scene.renderer->ResetCamera();
+  w.window->Render();
+  for (vtkIdType c = 0; c < sphere->GetNumberOfCells(); c += 2)
+  {
+    rgba->SetTuple4(c, 200, 120, 60, 0);
+  }
+  rgba->Modified();
+  part->ForceOpaqueOn();
+  ExpectWithinSpec(AgainstNative(w.window, { &scene }));
+}
+
+TEST(PassBehaviour, ShaderReplacementsOfTheApplicationKeepTheirEffect)
+{
+  // Code added through an actor's shader property may change colours and alpha in any form,
+  // and declare VTK's uniforms in the vertex stage itself: the pass's rewrites stand aside.
+  Scene scene;
+  vtkShaderProperty* colours = scene.left->GetShaderProperty();
+  colours->AddFragmentShaderReplacement("//VTK::Color::Impl",
+    true,
+    "//VTK::Color::Impl\n  diffuseColor += vec3(0.0, 0.4, 0.0);\n  ambientColor.b = 0.3;\n",
+    false);
+  colours->AddVertexShaderReplacement("//VTK::Color::Dec",
+    true,
+    "//VTK::Color::Dec\nuniform vec3 diffuseColorUniform;\nout vec3 appTint;\n",
+    false);
+  colours->AddVertexShaderReplacement(
+    "//VTK::Color::Impl", true, "//VTK::Color::Impl\n  appTint = diffuseColorUniform;\n", false);
+  colours->AddFragmentShaderReplacement(
+    "//VTK::Color::Dec", true, "//VTK::Color::Dec\nin vec3 appTint;\n", false);
+  scene.right->GetShaderProperty()->AddFragmentShaderReplacement("//VTK::Color::Impl",
+    true,
+    "//VTK::Color::Impl\n  if (vertexVC.y > 0.0) opacity=0.0;\n",
+    false);
+  Window w(200, 120);
+  w.window->AddRenderer(scene.renderer);
+  scene.renderer->ResetCamera();
+  ExpectWithinSpec(AgainstNative(w.window, { &scene }));
 }
 
 TEST(PassBehaviour, AgreesWithNativeShadingAfterResizes)

@@ -7,6 +7,7 @@
 #include "TaskRunner.h"
 
 #include "vtkActor.h"
+#include "vtkAssembly.h"
 #include "vtkBoundingBox.h"
 #include "vtkCamera.h"
 #include "vtkCameraPass.h"
@@ -32,12 +33,16 @@
 #include "vtkOrderIndependentTranslucentPass.h"
 #include "vtkOverlayPass.h"
 #include "vtkProp.h"
+#include "vtkProp3DCollection.h"
+#include "vtkPropAssembly.h"
+#include "vtkPropCollection.h"
 #include "vtkProperty.h"
 #include "vtkRenderPassCollection.h"
 #include "vtkRenderState.h"
 #include "vtkSMPTools.h"
 #include "vtkSequencePass.h"
 #include "vtkShaderProgram.h"
+#include "vtkShaderProperty.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
 #include "vtkTimeStamp.h"
@@ -222,6 +227,50 @@ void DropAlphaTestOfOpaqueProps(std::string& fragmentShader)
   }
 }
 
+// Whether `prop` is an actor forced opaque, or holds one among its parts (assemblies nest).
+// Walks the parts' collections as they are: no path objects, nothing allocated.
+bool HoldsForcedOpaqueActor(vtkProp* prop)
+{
+  if (vtkActor* actor = vtkActor::SafeDownCast(prop))
+  {
+    return actor->GetForceOpaque();
+  }
+  vtkCollection* parts = nullptr;
+  if (vtkAssembly* assembly = vtkAssembly::SafeDownCast(prop))
+  {
+    parts = assembly->GetParts();
+  }
+  else if (vtkPropAssembly* propAssembly = vtkPropAssembly::SafeDownCast(prop))
+  {
+    parts = propAssembly->GetParts();
+  }
+  if (parts == nullptr)
+  {
+    return false;
+  }
+  vtkCollectionSimpleIterator it;
+  parts->InitTraversal(it);
+  while (vtkObject* part = parts->GetNextItemAsObject(it))
+  {
+    if (HoldsForcedOpaqueActor(vtkProp::SafeDownCast(part)))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+// The shader rewrites read VTK's own generated code; code an application adds through the
+// prop's shader property (ParaView's Shader Replacements too) can change colours or alpha in
+// ways they cannot see, so they stand aside for it.
+bool HasUserShaderCode(vtkProp* prop)
+{
+  vtkShaderProperty* shaders = prop != nullptr ? prop->GetShaderProperty() : nullptr;
+  return shaders != nullptr &&
+         (shaders->HasVertexShaderCode() || shaders->HasFragmentShaderCode() ||
+           shaders->HasGeometryShaderCode() || shaders->GetNumberOfShaderReplacements() > 0);
+}
+
 // Packing the three colours of a material is the costliest part of the G-buffer shader's own
 // work that could be told apart (llvmpipe, 1080p 50k-triangle sphere: the draw took about 2 ms
 // less with the packed colour words made constants, more than the normal or depth words).
@@ -242,13 +291,24 @@ bool PackMaterialPerVertex(std::string& vertexShader,
                                   "    ambientColor = ambientColorUniform * ambientIntensity;\n"
                                   "    diffuseColor = diffuseColorUniform * diffuseIntensity; }";
   const std::size_t assignments = fragmentShader.find(blockColour) != std::string::npos ? 3 + 2 : 3;
-  bool uniform = geometryShader.empty() &&
-                 vertexShader.find("ambientIntensity") == std::string::npos &&
-                 Occurrences(fragmentShader, "Color =") == assignments &&
-                 Occurrences(fragmentShader, "Color *=") == 0;
+  bool uniform =
+    geometryShader.empty() && Occurrences(fragmentShader, "Color =") == assignments &&
+    Occurrences(fragmentShader, "Color *=") == 0 && Occurrences(fragmentShader, "Color +=") == 0 &&
+    Occurrences(fragmentShader, "Color -=") == 0 && Occurrences(fragmentShader, "Color /=") == 0;
   for (const char* colour : uniformColours)
   {
     uniform = uniform && fragmentShader.find(colour) != std::string::npos;
+  }
+  // The declarations added below must not meet ones of the same names.
+  for (const char* name : { "ambientIntensity",
+         "ambientColorUniform",
+         "diffuseIntensity",
+         "diffuseColorUniform",
+         "specularIntensity",
+         "specularColorUniform",
+         "tableMaterial" })
+  {
+    uniform = uniform && vertexShader.find(name) == std::string::npos;
   }
   const std::size_t main = vertexShader.find("void main()");
   const std::size_t body = main == std::string::npos ? main : vertexShader.find('{', main);
@@ -869,8 +929,8 @@ struct vtkTableShadingPass::Internals
   // False until the coverage target has been cleared since it was (re)allocated.
   bool CoverageCleared = false;
   // Whether the shaders built now may drop VTK's alpha test (DropAlphaTestOfOpaqueProps):
-  // only for the pass's own opaque step, while no prop is forced opaque. ShaderStage changes
-  // with it, so that the mappers rebuild their shaders.
+  // only for the pass's own opaque step, while no actor (assembly parts included) is forced
+  // opaque. ShaderStage changes with it, so that the mappers rebuild their shaders.
   bool DropAlphaTest = false;
   vtkTimeStamp ShaderStage;
 };
@@ -1028,11 +1088,11 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
     clearCoverage = !this->Impl->Frame.NextFrameTag();
   }
 
+  // VTK does not rebuild a shader when ForceOpaque changes: the stage time below makes it.
   bool forcedOpaque = false;
   for (int i = 0; i < s->GetPropArrayCount() && !forcedOpaque; ++i)
   {
-    vtkActor* actor = vtkActor::SafeDownCast(s->GetPropArray()[i]);
-    forcedOpaque = actor != nullptr && actor->GetForceOpaque();
+    forcedOpaque = HoldsForcedOpaqueActor(s->GetPropArray()[i]);
   }
   const bool dropAlphaTest = ownSteps && !forcedOpaque;
   if (dropAlphaTest != this->Impl->DropAlphaTest)
@@ -1396,6 +1456,7 @@ bool vtkTableShadingPass::PostReplaceShaderValues(std::string& vertexShader,
   {
     return true;
   }
+  const bool userCode = HasUserShaderCode(prop);
   // A lit shader has a per-fragment normal and the material's colours; then the mapper's own
   // lighting result is replaced by the ambient term and the G-buffer. An unlit one (lighting
   // off, lines without normals) keeps VTK's colour, with no normal: the CPU adds nothing.
@@ -1427,7 +1488,7 @@ bool vtkTableShadingPass::PostReplaceShaderValues(std::string& vertexShader,
     const bool fewVertices =
       vertexCount > 0 && static_cast<vtkIdType>(vertexCount) * 8 <
                            static_cast<vtkIdType>(this->Impl->Width) * this->Impl->Height;
-    const bool perVertex = !modulated && fewVertices &&
+    const bool perVertex = !modulated && fewVertices && !userCode &&
                            PackMaterialPerVertex(vertexShader, geometryShader, fragmentShader);
     vtkShaderProgram::Substitute(fragmentShader,
       "//VTK::TableShade::Material",
@@ -1438,9 +1499,8 @@ bool vtkTableShadingPass::PostReplaceShaderValues(std::string& vertexShader,
   {
     vtkShaderProgram::Substitute(fragmentShader, "//VTK::TableShade::Impl", PackUnlit, false);
   }
-  // The prop itself is checked too: a part of an assembly is not in the render state's props.
   vtkActor* actor = vtkActor::SafeDownCast(prop);
-  if (this->Impl->DropAlphaTest && actor != nullptr && !actor->GetForceOpaque())
+  if (this->Impl->DropAlphaTest && actor != nullptr && !actor->GetForceOpaque() && !userCode)
   {
     DropAlphaTestOfOpaqueProps(fragmentShader);
   }
