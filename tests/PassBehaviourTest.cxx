@@ -374,6 +374,21 @@ TEST(PassBehaviour, ShaderReplacementsOfTheApplicationKeepTheirEffect)
   ExpectWithinSpec(AgainstNative(w.window, { &scene }));
 }
 
+TEST(PassBehaviour, PhysicallyBasedActorsKeepVtksShading)
+{
+  // VTK's PBR interpolation is not Phong: such an actor keeps VTK's own colour beside the
+  // table-shaded one.
+  Scene scene;
+  scene.left->GetProperty()->SetInterpolationToPBR();
+  scene.left->GetProperty()->SetMetallic(0.3);
+  scene.left->GetProperty()->SetRoughness(0.4);
+  Window w(200, 120);
+  w.window->AddRenderer(scene.renderer);
+  scene.renderer->ResetCamera();
+  ExpectWithinSpec(AgainstNative(w.window, { &scene }));
+  EXPECT_GT(scene.pass->GetLastCoveredPixels(), 0);
+}
+
 TEST(PassBehaviour, AgreesWithNativeShadingAfterResizes)
 {
   Scene scene;

@@ -1459,8 +1459,11 @@ bool vtkTableShadingPass::PostReplaceShaderValues(std::string& vertexShader,
   const bool userCode = HasUserShaderCode(prop);
   // A lit shader has a per-fragment normal and the material's colours; then the mapper's own
   // lighting result is replaced by the ambient term and the G-buffer. An unlit one (lighting
-  // off, lines without normals) keeps VTK's colour, with no normal: the CPU adds nothing.
-  const bool lit = fragmentShader.find("normalVCVSOutput") != std::string::npos &&
+  // off, lines without normals) keeps VTK's colour, with no normal: the CPU adds nothing. So
+  // does VTK's physically based shading, which is not the Phong model the table computes.
+  const bool physicallyBased = fragmentShader.find("metallicUniform") != std::string::npos;
+  const bool lit = !physicallyBased &&
+                   fragmentShader.find("normalVCVSOutput") != std::string::npos &&
                    fragmentShader.find("specularColor") != std::string::npos &&
                    fragmentShader.find("ambientColor") != std::string::npos;
   if (lit)
