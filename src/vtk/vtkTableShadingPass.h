@@ -15,6 +15,9 @@
  * copy of the covered rectangle where the window's framebuffer allows (single-sampled, one
  * RGBA8 colour buffer, a depth cleared this frame), else by a quad writing gl_FragDepth.
  *
+ * Surfaces VTK draws without lighting, and physically based ones (VTK's PBR interpolation is
+ * not the Phong model the table computes), keep VTK's own colour.
+ *
  * The CPU shading runs on vtkSMPTools' threads; with the STDThread back end (which in VTK 9.2
  * starts threads for every vtkSMPTools::For) on a pool of as many threads owned by the pass.
  *
