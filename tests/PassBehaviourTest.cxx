@@ -149,6 +149,15 @@ Agreement AgainstNative(vtkRenderWindow* window, const std::vector<Scene*>& scen
   return Compare(shaded, native, Scene::Background);
 }
 
+// The scene alone in a new window of that size, against VTK's own shading of it.
+Agreement AgainstNativeIn(Scene& scene, int width, int height)
+{
+  Window w(width, height);
+  w.window->AddRenderer(scene.renderer);
+  scene.renderer->ResetCamera();
+  return AgainstNative(w.window, { &scene });
+}
+
 void ExpectWithinSpec(const Agreement& agreement)
 {
   EXPECT_GT(agreement.compared, 100);
@@ -177,10 +186,7 @@ TEST(PassBehaviour, ImageActorsInTheOpaqueStepStayAsVtkDrawsThem)
   slice->SetScale(0.06);
   slice->InterpolateOff();
   scene.renderer->AddActor(slice);
-  Window w(200, 120);
-  w.window->AddRenderer(scene.renderer);
-  scene.renderer->ResetCamera();
-  ExpectWithinSpec(AgainstNative(w.window, { &scene }));
+  ExpectWithinSpec(AgainstNativeIn(scene, 200, 120));
   EXPECT_GT(scene.pass->GetLastCoveredPixels(), 0);
 }
 
@@ -368,10 +374,7 @@ TEST(PassBehaviour, ShaderReplacementsOfTheApplicationKeepTheirEffect)
     true,
     "//VTK::Color::Impl\n  if (vertexVC.y > 0.0) opacity=0.0;\n",
     false);
-  Window w(200, 120);
-  w.window->AddRenderer(scene.renderer);
-  scene.renderer->ResetCamera();
-  ExpectWithinSpec(AgainstNative(w.window, { &scene }));
+  ExpectWithinSpec(AgainstNativeIn(scene, 200, 120));
 }
 
 TEST(PassBehaviour, PhysicallyBasedActorsKeepVtksShading)
@@ -382,10 +385,7 @@ TEST(PassBehaviour, PhysicallyBasedActorsKeepVtksShading)
   scene.left->GetProperty()->SetInterpolationToPBR();
   scene.left->GetProperty()->SetMetallic(0.3);
   scene.left->GetProperty()->SetRoughness(0.4);
-  Window w(200, 120);
-  w.window->AddRenderer(scene.renderer);
-  scene.renderer->ResetCamera();
-  ExpectWithinSpec(AgainstNative(w.window, { &scene }));
+  ExpectWithinSpec(AgainstNativeIn(scene, 200, 120));
   EXPECT_GT(scene.pass->GetLastCoveredPixels(), 0);
 }
 
@@ -586,10 +586,7 @@ TEST(PassBehaviour, DelegateModeShadesWhatTheDelegateDraws)
   Scene scene;
   vtkNew<vtkRenderStepsPass> steps;
   scene.pass->SetDelegatePass(steps);
-  Window w(160, 100);
-  w.window->AddRenderer(scene.renderer);
-  scene.renderer->ResetCamera();
-  ExpectWithinSpec(AgainstNative(w.window, { &scene }));
+  ExpectWithinSpec(AgainstNativeIn(scene, 160, 100));
 }
 
 TEST(PassBehaviour, PickingStillWorks)
