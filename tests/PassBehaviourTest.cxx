@@ -79,6 +79,18 @@ vtkSmartPointer<vtkActor> MakeSphereActor(double x, double r, double g, double b
   return actor;
 }
 
+// A sphere of its own, to which a test can add arrays.
+vtkSmartPointer<vtkPolyData> SphereData()
+{
+  vtkNew<vtkSphereSource> source;
+  source->SetThetaResolution(40);
+  source->SetPhiResolution(20);
+  source->Update();
+  auto sphere = vtkSmartPointer<vtkPolyData>::New();
+  sphere->DeepCopy(source->GetOutput());
+  return sphere;
+}
+
 // A renderer with two spheres and a headlight, shaded in the model VTK's headlight path uses.
 struct Scene
 {
@@ -270,12 +282,7 @@ TEST(PassBehaviour, ScalarColoursWithTransparentValuesStayAsVtkDrawsThem)
     for (const bool colourTexture : { false, true })
     {
       Scene scene;
-      vtkNew<vtkSphereSource> source;
-      source->SetThetaResolution(40);
-      source->SetPhiResolution(20);
-      source->Update();
-      vtkNew<vtkPolyData> sphere;
-      sphere->DeepCopy(source->GetOutput());
+      vtkSmartPointer<vtkPolyData> sphere = SphereData();
       vtkNew<vtkFloatArray> values;
       values->SetName("values");
       for (vtkIdType i = 0; i < sphere->GetNumberOfPoints(); ++i)
@@ -300,11 +307,8 @@ TEST(PassBehaviour, ScalarColoursWithTransparentValuesStayAsVtkDrawsThem)
       mapper->UseLookupTableScalarRangeOn();
       mapper->ScalarVisibilityOn();
       mapper->SetInterpolateScalarsBeforeMapping(colourTexture);
-      Window w(200, 120);
-      w.window->AddRenderer(scene.renderer);
-      scene.renderer->ResetCamera();
       SCOPED_TRACE(std::to_string(transparent) + (colourTexture ? ", colour texture" : ""));
-      ExpectWithinSpec(AgainstNative(w.window, { &scene }));
+      ExpectWithinSpec(AgainstNativeIn(scene, 200, 120));
     }
   }
 }
@@ -316,12 +320,7 @@ TEST(PassBehaviour, AnAssemblyPartForcedOpaqueLaterStaysAsVtkDrawsIt)
   // vanish as VTK's alpha test makes them.
   Scene scene;
   scene.renderer->RemoveActor(scene.left);
-  vtkNew<vtkSphereSource> source;
-  source->SetThetaResolution(40);
-  source->SetPhiResolution(20);
-  source->Update();
-  vtkNew<vtkPolyData> sphere;
-  sphere->DeepCopy(source->GetOutput());
+  vtkSmartPointer<vtkPolyData> sphere = SphereData();
   vtkNew<vtkUnsignedCharArray> rgba;
   rgba->SetNumberOfComponents(4);
   rgba->SetNumberOfTuples(sphere->GetNumberOfCells());
