@@ -291,10 +291,11 @@ bool PackMaterialPerVertex(std::string& vertexShader,
                                   "    ambientColor = ambientColorUniform * ambientIntensity;\n"
                                   "    diffuseColor = diffuseColorUniform * diffuseIntensity; }";
   const std::size_t assignments = fragmentShader.find(blockColour) != std::string::npos ? 3 + 2 : 3;
-  bool uniform =
-    geometryShader.empty() && Occurrences(fragmentShader, "Color =") == assignments &&
-    Occurrences(fragmentShader, "Color *=") == 0 && Occurrences(fragmentShader, "Color +=") == 0 &&
-    Occurrences(fragmentShader, "Color -=") == 0 && Occurrences(fragmentShader, "Color /=") == 0;
+  bool uniform = geometryShader.empty() && Occurrences(fragmentShader, "Color =") == assignments;
+  for (const char* update : { "Color *=", "Color +=", "Color -=", "Color /=" })
+  {
+    uniform = uniform && fragmentShader.find(update) == std::string::npos;
+  }
   for (const char* colour : uniformColours)
   {
     uniform = uniform && fragmentShader.find(colour) != std::string::npos;
@@ -1502,8 +1503,9 @@ bool vtkTableShadingPass::PostReplaceShaderValues(std::string& vertexShader,
   {
     vtkShaderProgram::Substitute(fragmentShader, "//VTK::TableShade::Impl", PackUnlit, false);
   }
-  vtkActor* actor = vtkActor::SafeDownCast(prop);
-  if (this->Impl->DropAlphaTest && actor != nullptr && !actor->GetForceOpaque() && !userCode)
+  // DropAlphaTest is off while any actor of the frame, assembly parts included, is forced
+  // opaque; the opacity argument holds for actors only.
+  if (this->Impl->DropAlphaTest && vtkActor::SafeDownCast(prop) != nullptr && !userCode)
   {
     DropAlphaTestOfOpaqueProps(fragmentShader);
   }
