@@ -9,7 +9,8 @@ add_executable(tableshade_core_tests
   KernelEdgeCaseTest.cxx
   RandomFrame.cxx
   ShadingKernelTest.cxx
-  SpecularTableTest.cxx)
+  SpecularTableTest.cxx
+  TaskRunnerTest.cxx)
 find_package(hwy REQUIRED)
 target_link_libraries(tableshade_core_tests PRIVATE TableShade::Core hwy::hwy GTest::gtest_main)
 gtest_discover_tests(tableshade_core_tests PROPERTIES LABELS "core")

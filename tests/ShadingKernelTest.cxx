@@ -7,8 +7,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <thread>
 #include <vector>
 
 namespace
@@ -101,6 +103,68 @@ TEST(ShadingKernel, ThreadedShadingEqualsSerialBitForBit)
   kernel.Shade(threaded, pool);
   EXPECT_TRUE(
     std::equal(serial.Output(), serial.Output() + serial.PixelCount(), threaded.Output()));
+}
+
+// The read-back's way: the lead copies the inputs in band by band, slowly, into a frame whose
+// words are zero (background) until then; the threads that shade bands as they open must see
+// every row's words, as if the whole frame had been there from the start.
+struct BandCopy
+{
+  const FrameBuffer* from;
+  FrameBuffer* to;
+  RowGate* gate;
+  PixelRect rect;
+
+  static void Lead(void* context, int)
+  {
+    auto* c = static_cast<BandCopy*>(context);
+    const std::size_t width = static_cast<std::size_t>(c->from->Width());
+    for (int y = c->rect.y; y < c->rect.y + c->rect.height; y += 5)
+    {
+      const int end = std::min(y + 5, c->rect.y + c->rect.height);
+      const std::size_t first = y * width;
+      const std::size_t last = end * width;
+      std::copy(c->from->Surface() + FrameBuffer::SurfaceWords * first,
+        c->from->Surface() + FrameBuffer::SurfaceWords * last,
+        c->to->Surface() + FrameBuffer::SurfaceWords * first);
+      std::copy(c->from->Depth() + FrameBuffer::DepthWords * first,
+        c->from->Depth() + FrameBuffer::DepthWords * last,
+        c->to->Depth() + FrameBuffer::DepthWords * first);
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      c->gate->Open(end);
+    }
+  }
+};
+
+TEST(ShadingKernel, ShadingWhileRowsArriveEqualsShadingAfterThem)
+{
+  std::mt19937 random(11);
+  FrameBuffer complete;
+  complete.Resize(83, 150);
+  const test::RandomFrame scene = test::MakeRandomFrame(complete, random, 4);
+  ShadingKernel kernel;
+  kernel.Prepare(complete, scene.lights, scene.settings, scene.view);
+  FrameBuffer arriving = complete; // with the table rows Prepare made
+  SerialRunner one;
+  const PixelRect rect{ 5, 7, 70, 131 };
+  const std::size_t covered = kernel.Shade(complete, one, rect);
+  ThreadPool pool(4);
+  RowGate gate;
+  for (int run = 0; run < 3; ++run)
+  {
+    std::fill_n(arriving.Surface(), FrameBuffer::SurfaceWords * arriving.PixelCount(), 0u);
+    std::fill_n(arriving.Depth(), FrameBuffer::DepthWords * arriving.PixelCount(), 0u);
+    std::fill_n(arriving.Output(), arriving.PixelCount(), 0u);
+    std::fill_n(complete.Output(), complete.PixelCount(), 0u);
+    kernel.Shade(complete, one, rect);
+    gate.Close();
+    BandCopy copy{ &complete, &arriving, &gate, rect };
+    EXPECT_EQ(kernel.ShadeWhile(arriving, pool, rect, gate, &BandCopy::Lead, &copy), covered);
+    EXPECT_TRUE(
+      std::equal(complete.Output(), complete.Output() + complete.PixelCount(), arriving.Output()))
+      << "run " << run;
+  }
+  EXPECT_GT(covered, 1000u);
 }
 
 TEST(ShadingKernel, OutputIsTheLinearColourRoundedToEightBits)

@@ -4,6 +4,7 @@ add_library(TableShadeCore
   FrameBuffer.cxx
   GBufferPacking.cxx
   ReferenceShading.cxx
+  RowGate.cxx
   ShadeSpan.cxx
   ShadingKernel.cxx
   SpecularTable.cxx
@@ -38,6 +39,7 @@ install(FILES
   LinearImage.h
   PixelRect.h
   ReferenceShading.h
+  RowGate.h
   ShadingKernel.h
   ShadingSettings.h
   SpanInputs.h

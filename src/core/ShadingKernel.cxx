@@ -43,7 +43,36 @@ struct ShadeTask
   ShadingKernel::PowerSource power;
   PixelRect rect;
   LinearImage* linear;
+  RowGate* gate;
   std::atomic<std::size_t> covered;
+
+  static void Run(void* context, int index)
+  {
+    auto* t = static_cast<ShadeTask*>(context);
+    PixelRect band = t->rect;
+    band.y += index * ShadingKernel::RowsPerTask;
+    band.height = std::min(ShadingKernel::RowsPerTask, t->rect.y + t->rect.height - band.y);
+    if (t->gate != nullptr)
+    {
+      t->gate->Wait(band.y + band.height);
+    }
+    t->covered += t->kernel->ShadeRect(*t->frame, band, t->power, t->linear);
+  }
+};
+
+// The lead of ShadeWhile, after which no task may wait any longer.
+struct GateLead
+{
+  TaskFunction lead;
+  void* context;
+  RowGate* gate;
+
+  static void Run(void* context, int) noexcept
+  {
+    auto* l = static_cast<GateLead*>(context);
+    l->lead(l->context, 0);
+    l->gate->OpenAll();
+  }
 };
 
 } // namespace
@@ -181,19 +210,24 @@ std::size_t ShadingKernel::Shade(FrameBuffer& frame,
   {
     return 0;
   }
-  ShadeTask task{ this, &frame, power, clipped, linear, { 0 } };
+  ShadeTask task{ this, &frame, power, clipped, linear, nullptr, { 0 } };
   const int taskCount = (clipped.height + RowsPerTask - 1) / RowsPerTask;
-  runner.Run(
-    taskCount,
-    [](void* context, int index)
-    {
-      auto* t = static_cast<ShadeTask*>(context);
-      PixelRect band = t->rect;
-      band.y += index * RowsPerTask;
-      band.height = std::min(RowsPerTask, t->rect.y + t->rect.height - band.y);
-      t->covered += t->kernel->ShadeRect(*t->frame, band, t->power, t->linear);
-    },
-    &task);
+  runner.Run(taskCount, &ShadeTask::Run, &task);
+  return task.covered.load();
+}
+
+std::size_t ShadingKernel::ShadeWhile(FrameBuffer& frame,
+  TaskRunner& runner,
+  const PixelRect& rect,
+  RowGate& gate,
+  TaskFunction lead,
+  void* leadContext) const
+{
+  const PixelRect clipped = rect.ClippedTo(frame.Width(), frame.Height());
+  GateLead gateLead{ lead, leadContext, &gate };
+  ShadeTask task{ this, &frame, PowerSource::Table, clipped, nullptr, &gate, { 0 } };
+  const int taskCount = clipped.Empty() ? 0 : (clipped.height + RowsPerTask - 1) / RowsPerTask;
+  runner.RunWhile(&GateLead::Run, &gateLead, taskCount, &ShadeTask::Run, &task);
   return task.covered.load();
 }
 

@@ -6,6 +6,7 @@
 #include "Light.h"
 #include "LinearImage.h"
 #include "PixelRect.h"
+#include "RowGate.h"
 #include "ShadingSettings.h"
 #include "SpanInputs.h"
 #include "TaskRunner.h"
@@ -73,6 +74,16 @@ public:
     const PixelRect& rect,
     PowerSource power = PowerSource::Table,
     LinearImage* linear = nullptr) const;
+  /// The same with the table, while `lead(leadContext, 0)` runs on the calling thread and
+  /// makes the frame's rows ready, opening `gate` as it goes: each task waits for its own rows,
+  /// so that the runner's other threads shade the bands already there. Once the lead returns
+  /// every row counts as ready. The lead must not throw.
+  std::size_t ShadeWhile(FrameBuffer& frame,
+    TaskRunner& runner,
+    const PixelRect& rect,
+    RowGate& gate,
+    TaskFunction lead,
+    void* leadContext) const;
   /// Shades the whole frame.
   std::size_t Shade(FrameBuffer& frame,
     TaskRunner& runner,

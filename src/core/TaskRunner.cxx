@@ -4,6 +4,16 @@
 namespace tableshade
 {
 
+void TaskRunner::RunWhile(TaskFunction lead,
+  void* leadContext,
+  int count,
+  TaskFunction function,
+  void* context)
+{
+  lead(leadContext, 0);
+  this->Run(count, function, context);
+}
+
 void SerialRunner::Run(int count, TaskFunction function, void* context)
 {
   for (int index = 0; index < count; ++index)
@@ -45,6 +55,29 @@ void ThreadPool::Run(int count, TaskFunction function, void* context)
   {
     return;
   }
+  this->Publish(count, function, context);
+  this->Join();
+}
+
+void ThreadPool::RunWhile(TaskFunction lead,
+  void* leadContext,
+  int count,
+  TaskFunction function,
+  void* context)
+{
+  if (count <= 0 || this->Workers_.empty())
+  {
+    this->TaskRunner::RunWhile(lead, leadContext, count, function, context);
+    return;
+  }
+  this->Publish(count, function, context);
+  lead(leadContext, 0);
+  this->Join();
+}
+
+// Hands the workers a new batch.
+void ThreadPool::Publish(int count, TaskFunction function, void* context)
+{
   {
     std::lock_guard<std::mutex> lock(this->Mutex_);
     this->Function_ = function;
@@ -55,6 +88,11 @@ void ThreadPool::Run(int count, TaskFunction function, void* context)
     ++this->Generation_;
   }
   this->Wake_.notify_all();
+}
+
+// The calling thread works on the batch too, then waits for the tasks that others run.
+void ThreadPool::Join()
+{
   this->Drain();
   std::unique_lock<std::mutex> lock(this->Mutex_);
   this->Done_.wait(lock, [this] { return this->Finished_ == this->Count_; });

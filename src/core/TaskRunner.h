@@ -25,6 +25,14 @@ public:
   virtual ~TaskRunner() = default;
   /// Runs every task once and returns when all have finished.
   virtual void Run(int count, TaskFunction function, void* context) = 0;
+  /// Runs `lead(leadContext, 0)` on the calling thread while threads of the runner's own (if it
+  /// has any) start on the tasks, then runs the tasks left and returns when all have finished.
+  /// Tasks may wait for what the lead does; a runner without threads runs them after it.
+  virtual void RunWhile(TaskFunction lead,
+    void* leadContext,
+    int count,
+    TaskFunction function,
+    void* context);
   virtual int ThreadCount() const = 0;
 };
 
@@ -48,9 +56,16 @@ public:
   ThreadPool& operator=(const ThreadPool&) = delete;
 
   void Run(int count, TaskFunction function, void* context) override;
+  void RunWhile(TaskFunction lead,
+    void* leadContext,
+    int count,
+    TaskFunction function,
+    void* context) override;
   int ThreadCount() const override { return static_cast<int>(this->Workers_.size()) + 1; }
 
 private:
+  void Publish(int count, TaskFunction function, void* context);
+  void Join();
   void WorkerLoop();
   void Drain();
 
