@@ -31,6 +31,7 @@
 #include <vtkRenderStepsPass.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkSMPTools.h>
 #include <vtkSelection.h>
 #include <vtkSelectionNode.h>
 #include <vtkShaderProperty.h>
@@ -633,6 +634,45 @@ TEST(PassBehaviour, RendersAgainAfterReleasingGraphicsResources)
 
 namespace
 {
+// With STDThread on several threads the pass's own threads shade each band of the read-back
+// as it arrives. The frames turn the camera, so that rows still holding the previous frame's
+// words would shade wrongly: every frame must equal the one shaded after the whole read-back.
+TEST(PassBehaviour, ThreadsShadingDuringTheReadBackGiveTheSerialImage)
+{
+  Scene scene;
+  Window w(1280, 960);
+  w.window->AddRenderer(scene.renderer);
+  scene.renderer->ResetCamera();
+  vtkCamera* camera = scene.renderer->GetActiveCamera();
+  vtkNew<vtkCamera> start;
+  start->DeepCopy(camera);
+  const auto frames = [&]
+  {
+    camera->DeepCopy(start);
+    std::vector<std::vector<unsigned char>> images;
+    for (int i = 0; i < 12; ++i)
+    {
+      camera->Azimuth(i % 2 == 0 ? 35.0 : -20.0);
+      camera->Zoom(i % 2 == 0 ? 1.3 : 0.8);
+      w.window->Render();
+      images.push_back(Grab(w.window));
+    }
+    return images;
+  };
+  const std::string backend = vtkSMPTools::GetBackend();
+  vtkSMPTools::SetBackend("Sequential");
+  const auto serial = frames();
+  vtkSMPTools::SetBackend("STDThread");
+  vtkSMPTools::Initialize(4);
+  const auto threaded = frames();
+  vtkSMPTools::SetBackend(backend.c_str());
+  for (std::size_t i = 0; i < serial.size(); ++i)
+  {
+    const Agreement agreement = Compare(serial[i], threaded[i], nullptr);
+    EXPECT_EQ(agreement.maxDifference, 0) << "frame " << i;
+  }
+}
+
 // VTK allocates during any frame, and its render-pass hooks (vtkOpenGLRenderPass::PreRender and
 // PostRender rebuild each prop's pass key) more so. What the pass must not do is allocate for
 // its own buffers in steady state: the count per frame is the same over frames and the same

@@ -76,6 +76,11 @@ enum Attachment : unsigned int
   TargetCount
 };
 
+// How many bands the G-buffer is read back in at most, each shaded while the next is read.
+// On llvmpipe's 1080p bunny one band left 0.8 ms of shading after the read, 8 bands 0.6 ms and
+// 16 or more 0.3-0.4 ms; every band costs four more GL calls.
+constexpr int ReadBands = 16;
+
 // GLSL 1.50 has integer outputs but no layout locations, and VTK binds only its own vec4
 // outputs; GLSL ES 3.00 and GLSL 3.30 have the locations built in.
 const char* const PackingExtension = R"(//VTK::System::Dec
@@ -336,17 +341,11 @@ class SMPTaskRunner final : public tableshade::TaskRunner
 public:
   void Run(int count, tableshade::TaskFunction function, void* context) override
   {
-    const int threads = vtkSMPTools::GetEstimatedNumberOfThreads();
-    if (threads > 1 && std::strcmp(vtkSMPTools::GetBackend(), "STDThread") == 0)
+    if (this->UsePool())
     {
-      if (!this->Pool || this->Pool->ThreadCount() != threads)
-      {
-        this->Pool.reset(new tableshade::ThreadPool(threads));
-      }
       this->Pool->Run(count, function, context);
       return;
     }
-    this->Pool.reset();
     vtkSMPTools::For(0,
       count,
       1,
@@ -358,9 +357,41 @@ public:
         }
       });
   }
+  // Only threads of the pass's own can start while the calling thread leads: vtkSMPTools::For
+  // returns when its tasks are done.
+  void RunWhile(tableshade::TaskFunction lead,
+    void* leadContext,
+    int count,
+    tableshade::TaskFunction function,
+    void* context) override
+  {
+    if (this->UsePool())
+    {
+      this->Pool->RunWhile(lead, leadContext, count, function, context);
+      return;
+    }
+    lead(leadContext, 0);
+    this->Run(count, function, context);
+  }
   int ThreadCount() const override { return vtkSMPTools::GetEstimatedNumberOfThreads(); }
 
 private:
+  // Whether the tasks run on the pool, which is (re)made here to the set-up's thread count.
+  bool UsePool()
+  {
+    const int threads = vtkSMPTools::GetEstimatedNumberOfThreads();
+    if (threads > 1 && std::strcmp(vtkSMPTools::GetBackend(), "STDThread") == 0)
+    {
+      if (!this->Pool || this->Pool->ThreadCount() != threads)
+      {
+        this->Pool.reset(new tableshade::ThreadPool(threads));
+      }
+      return true;
+    }
+    this->Pool.reset();
+    return false;
+  }
+
   std::unique_ptr<tableshade::ThreadPool> Pool;
 };
 
@@ -762,6 +793,10 @@ struct vtkTableShadingPass::Internals
   tableshade::ShadingKernel Kernel;
   std::vector<tableshade::Light> Lights;
   SMPTaskRunner Runner;
+  // The G-buffer's rows read back so far this frame, and what ReadTargets needs to read them.
+  tableshade::RowGate Gate;
+  vtkOpenGLState* ReadState = nullptr;
+  std::chrono::steady_clock::time_point ReadDone;
 
   vtkSmartPointer<vtkOpenGLFramebufferObject> GBuffer;
   vtkSmartPointer<vtkTextureObject> Targets[TargetCount];
@@ -915,7 +950,7 @@ struct vtkTableShadingPass::Internals
     this->Frame.Resize(width, height);
   }
 
-  void ReadTargets(vtkOpenGLState* state);
+  static void ReadTargets(void* context, int);
   void CollectLights(vtkRenderer* renderer, vtkCamera* camera);
   void ReadWindowColor(vtkOpenGLState* state, const WindowTarget& target, int originX, int originY);
   void CompositeInto(vtkOpenGLRenderWindow* window, bool copy, int originX, int originY);
@@ -1102,13 +1137,36 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
     this->Impl->ShaderStage.Modified();
   }
 
-  // 1. The ambient pass and the G-buffer, in one draw of the geometry.
+  // The window's rectangle. A delegate clears the G-buffer, not the window: the background is
+  // drawn here, before the G-buffer, whose draw touches no window colour, so that the window's
+  // colour is there to be read before the shading starts.
+  vtkOpenGLState::ScopedglViewport savedViewport(state);
+  vtkOpenGLState::ScopedglScissor savedScissor(state);
+  vtkOpenGLState::ScopedglEnableDisable savedScissorTest(state, GL_SCISSOR_TEST);
+  state->vtkglViewport(x, y, width, height);
+  state->vtkglScissor(x, y, width, height);
+  state->vtkglEnable(GL_SCISSOR_TEST);
+  if (!ownSteps && window->GetErase() && renderer->GetErase())
+  {
+    renderer->Clear();
+  }
+  // The copy composite writes the whole rectangle's colour: the window's own pixels where
+  // nothing is covered (read back first). A shared depth already holds the surfaces' depth;
+  // otherwise the G-buffer's is copied too, which holds 1.0 where nothing is covered, as the
+  // window does once vtkOpenGLRenderer::Clear() has cleared it (unless the depth is preserved).
+  // PrepareTargets gave the G-buffer's depth the target's format.
+  const bool copy =
+    !covered.Empty() &&
+    (sharedDepth != nullptr || (target.Copyable() && window->GetErase() && renderer->GetErase() &&
+                                 !renderer->GetPreserveDepthBuffer()));
   const Clock::time_point start = Clock::now();
+
+  // 1. The ambient pass and the G-buffer, in one draw of the geometry.
   state->PushFramebufferBindings();
   {
-    vtkOpenGLState::ScopedglViewport savedViewport(state);
-    vtkOpenGLState::ScopedglScissor savedScissor(state);
-    vtkOpenGLState::ScopedglEnableDisable savedScissorTest(state, GL_SCISSOR_TEST);
+    vtkOpenGLState::ScopedglViewport savedWindowViewport(state);
+    vtkOpenGLState::ScopedglScissor savedWindowScissor(state);
+    vtkOpenGLState::ScopedglEnableDisable savedWindowScissorTest(state, GL_SCISSOR_TEST);
     // The G-buffer holds data, not colours to blend.
     vtkOpenGLState::ScopedglEnableDisable savedBlend(state, GL_BLEND);
     state->vtkglDisable(GL_BLEND);
@@ -1156,57 +1214,44 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
     glFinish();
     this->CheckGLError("drawing the G-buffer");
     const Clock::time_point drawn = Clock::now();
+    if (copy)
+    {
+      this->Impl->ReadWindowColor(state, target, x, y);
+    }
+    const Clock::time_point windowRead = Clock::now();
 
-    // 2. Read-back into the CPU frame buffer.
-    this->Impl->ReadTargets(state);
+    // 2. and 3. Read-back into the CPU frame buffer, band by band, and diffuse and
+    // table-driven specular for every light on the CPU: the runner's other threads shade each
+    // band while this one reads the next.
+    this->Impl->CollectLights(renderer, camera);
+    tableshade::ShadingSettings settings;
+    settings.model = this->SpecularModel == REFLECTION ? tableshade::SpecularModel::Reflection
+                                                       : tableshade::SpecularModel::Halfway;
+    settings.localViewer = this->LocalViewer;
+    tableshade::ViewProjection view;
+    view.projection = glm::transpose(ToGlm(viewToDisplay));
+    view.parallel = camera->GetParallelProjection() != 0;
+    this->Impl->Kernel.Prepare(this->Impl->Frame, this->Impl->Lights, settings, view);
+    const Clock::time_point prepared = Clock::now();
+    this->Impl->ReadState = state;
+    this->Impl->Gate.Close();
+    this->LastCoveredPixels =
+      static_cast<vtkIdType>(this->Impl->Kernel.ShadeWhile(this->Impl->Frame,
+        this->Impl->Runner,
+        covered,
+        this->Impl->Gate,
+        &Internals::ReadTargets,
+        this->Impl.get()));
     this->CheckGLError("reading the G-buffer back");
-    const Clock::time_point read = Clock::now();
+    const Clock::time_point shaded = Clock::now();
     this->StageTimes[0] = Milliseconds(start, drawn);
-    this->StageTimes[1] = Milliseconds(drawn, read);
+    this->StageTimes[1] =
+      Milliseconds(drawn, windowRead) + Milliseconds(prepared, this->Impl->ReadDone);
+    this->StageTimes[2] =
+      Milliseconds(windowRead, prepared) + Milliseconds(this->Impl->ReadDone, shaded);
   }
   state->PopFramebufferBindings();
-
-  vtkOpenGLState::ScopedglViewport savedViewport(state);
-  vtkOpenGLState::ScopedglScissor savedScissor(state);
-  vtkOpenGLState::ScopedglEnableDisable savedScissorTest(state, GL_SCISSOR_TEST);
-  state->vtkglViewport(x, y, width, height);
-  state->vtkglScissor(x, y, width, height);
-  state->vtkglEnable(GL_SCISSOR_TEST);
-  if (!ownSteps && window->GetErase() && renderer->GetErase())
-  {
-    // The delegate cleared the G-buffer, not the window: the background is drawn here.
-    renderer->Clear();
-  }
-  // The copy composite writes the whole rectangle's colour: the window's own pixels where
-  // nothing is covered (read back first). A shared depth already holds the surfaces' depth;
-  // otherwise the G-buffer's is copied too, which holds 1.0 where nothing is covered, as the
-  // window does once vtkOpenGLRenderer::Clear() has cleared it (unless the depth is preserved).
-  // PrepareTargets gave the G-buffer's depth the target's format.
-  const bool copy =
-    !covered.Empty() &&
-    (sharedDepth != nullptr || (target.Copyable() && window->GetErase() && renderer->GetErase() &&
-                                 !renderer->GetPreserveDepthBuffer()));
-  if (copy)
-  {
-    const Clock::time_point readStart = Clock::now();
-    this->Impl->ReadWindowColor(state, target, x, y);
-    this->StageTimes[1] += Milliseconds(readStart, Clock::now());
-  }
-
-  // 3. Diffuse and table-driven specular for every light, on the CPU.
-  const Clock::time_point shadeStart = Clock::now();
-  this->Impl->CollectLights(renderer, camera);
-  tableshade::ShadingSettings settings;
-  settings.model = this->SpecularModel == REFLECTION ? tableshade::SpecularModel::Reflection
-                                                     : tableshade::SpecularModel::Halfway;
-  settings.localViewer = this->LocalViewer;
-  tableshade::ViewProjection view;
-  view.projection = glm::transpose(ToGlm(viewToDisplay));
-  view.parallel = camera->GetParallelProjection() != 0;
-  this->Impl->Kernel.Prepare(this->Impl->Frame, this->Impl->Lights, settings, view);
-  this->LastCoveredPixels = static_cast<vtkIdType>(
-    this->Impl->Kernel.Shade(this->Impl->Frame, this->Impl->Runner, covered));
-  const Clock::time_point shaded = Clock::now();
+  const Clock::time_point compositeStart = Clock::now();
 
   // 4. Composite colour and depth into the window.
   if (!covered.Empty())
@@ -1215,37 +1260,50 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
     this->Impl->CompositeInto(window, copy, x, y);
   }
   this->CheckGLError("compositing");
-  const Clock::time_point composited = Clock::now();
-  this->StageTimes[2] = Milliseconds(shadeStart, shaded);
-  this->StageTimes[3] = Milliseconds(shaded, composited);
+  this->StageTimes[3] = Milliseconds(compositeStart, Clock::now());
 }
 
-// Both targets, covered rectangle only, straight into the frame buffer's packed storage.
-void vtkTableShadingPass::Internals::ReadTargets(vtkOpenGLState* state)
+// Both targets, covered rectangle only, straight into the frame buffer's packed storage, in
+// bands of whole kernel tasks, each opened to the shading threads as it arrives.
+void vtkTableShadingPass::Internals::ReadTargets(void* context, int)
 {
-  const tableshade::PixelRect& r = this->Covered;
-  if (r.Empty())
+  auto* self = static_cast<Internals*>(context);
+  const tableshade::PixelRect& r = self->Covered;
+  if (!r.Empty())
   {
-    return;
+    const ScopedRowLayout layout(self->ReadState, ScopedRowLayout::Read, self->Width);
+    // Within the bands the read buffer changes by glReadBuffer itself and ends as this call
+    // set it, so VTK's record of it (the state's and the framebuffer's) stays true without a
+    // state call per band: VTK builds that check the state after every call (Debian's do)
+    // allocate in each.
+    self->GBuffer->ActivateReadBuffer(SurfaceTarget);
+    constexpr int Task = tableshade::ShadingKernel::RowsPerTask;
+    const int tasks = (r.height + Task - 1) / Task;
+    const int bandRows = Task * ((tasks + ReadBands - 1) / ReadBands);
+    for (int y = r.y; y < r.y + r.height; y += bandRows)
+    {
+      const int rows = std::min(bandRows, r.y + r.height - y);
+      const std::size_t first = static_cast<std::size_t>(y) * self->Width + r.x;
+      glReadBuffer(GL_COLOR_ATTACHMENT0 + CoverageTarget);
+      glReadPixels(r.x,
+        y,
+        r.width,
+        rows,
+        GL_RG_INTEGER,
+        GL_UNSIGNED_INT,
+        self->Frame.Depth() + tableshade::FrameBuffer::DepthWords * first);
+      glReadBuffer(GL_COLOR_ATTACHMENT0 + SurfaceTarget);
+      glReadPixels(r.x,
+        y,
+        r.width,
+        rows,
+        GL_RGBA_INTEGER,
+        GL_UNSIGNED_INT,
+        self->Frame.Surface() + tableshade::FrameBuffer::SurfaceWords * first);
+      self->Gate.Open(y + rows);
+    }
   }
-  const std::size_t first = static_cast<std::size_t>(r.y) * this->Width + r.x;
-  const ScopedRowLayout layout(state, ScopedRowLayout::Read, this->Width);
-  this->GBuffer->ActivateReadBuffer(CoverageTarget);
-  glReadPixels(r.x,
-    r.y,
-    r.width,
-    r.height,
-    GL_RG_INTEGER,
-    GL_UNSIGNED_INT,
-    this->Frame.Depth() + tableshade::FrameBuffer::DepthWords * first);
-  this->GBuffer->ActivateReadBuffer(SurfaceTarget);
-  glReadPixels(r.x,
-    r.y,
-    r.width,
-    r.height,
-    GL_RGBA_INTEGER,
-    GL_UNSIGNED_INT,
-    this->Frame.Surface() + tableshade::FrameBuffer::SurfaceWords * first);
+  self->ReadDone = std::chrono::steady_clock::now();
 }
 
 // The renderer's lights in view coordinates, as vtkOpenGLRenderer hands them to its shaders.

@@ -111,7 +111,10 @@ public:
   ///@{
   /**
    * Milliseconds the last frame spent in each stage: drawing the G-buffer, reading it back,
-   * shading on the CPU, and compositing into the window. -1 before the first frame.
+   * shading on the CPU, and compositing into the window. -1 before the first frame. Where
+   * vtkSMPTools runs STDThread on several threads, the other threads shade each band of the
+   * read-back as it arrives: the read-back time then includes that shading, and the shade time
+   * is what is left after the last band.
    */
   double GetLastGBufferTime() const { return this->StageTimes[0]; }
   double GetLastReadBackTime() const { return this->StageTimes[1]; }
