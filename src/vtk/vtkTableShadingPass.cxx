@@ -668,17 +668,14 @@ WindowTarget QueryDrawFramebuffer()
   return target;
 }
 
-// The depth texture of the framebuffer object the composite draws into, when the G-buffer can be
-// drawn against it in place of its own: VTK's object (the window's render framebuffer or an
-// enclosing pass's), bound for drawing, single-sampled, its colour copyable, exactly the size of
-// the G-buffer and holding it at its origin. Null otherwise.
-vtkTextureObject* ShareableDepth(const vtkRenderState* s,
+// VTK's framebuffer object that the composite draws into (the window's render framebuffer or an
+// enclosing pass's), when it is bound for drawing, its colour copyable, and it holds the G-buffer
+// at its origin. Null otherwise.
+vtkOpenGLFramebufferObject* VtkTarget(const vtkRenderState* s,
   vtkOpenGLRenderWindow* window,
   const WindowTarget& target,
   int x,
-  int y,
-  int width,
-  int height)
+  int y)
 {
   vtkOpenGLFramebufferObject* framebuffer =
     s->GetFrameBuffer() != nullptr ? vtkOpenGLFramebufferObject::SafeDownCast(s->GetFrameBuffer())
@@ -688,14 +685,40 @@ vtkTextureObject* ShareableDepth(const vtkRenderState* s,
   {
     return nullptr;
   }
-  vtkTextureObject* depth = framebuffer->GetDepthAttachmentAsTextureObject();
-  if (depth == nullptr || depth->GetTarget() != GL_TEXTURE_2D || depth->GetSamples() != 0 ||
-      depth->GetWidth() != static_cast<unsigned int>(width) ||
-      depth->GetHeight() != static_cast<unsigned int>(height))
+  return framebuffer;
+}
+
+// A single-sampled 2D texture exactly the size of the G-buffer.
+bool MatchesGBuffer(vtkTextureObject* texture, int width, int height)
+{
+  return texture != nullptr && texture->GetTarget() == GL_TEXTURE_2D &&
+         texture->GetSamples() == 0 && texture->GetWidth() == static_cast<unsigned int>(width) &&
+         texture->GetHeight() == static_cast<unsigned int>(height);
+}
+
+// The depth texture of VtkTarget, when the G-buffer can be drawn against it in place of its own.
+vtkTextureObject* ShareableDepth(vtkOpenGLFramebufferObject* framebuffer, int width, int height)
+{
+  vtkTextureObject* depth =
+    framebuffer != nullptr ? framebuffer->GetDepthAttachmentAsTextureObject() : nullptr;
+  return MatchesGBuffer(depth, width, height) ? depth : nullptr;
+}
+
+// The colour texture that VtkTarget draws into, when the shaded colour can be uploaded into it
+// in place of a blit.
+vtkTextureObject* UploadableColor(vtkOpenGLFramebufferObject* framebuffer,
+  const WindowTarget& target,
+  int width,
+  int height)
+{
+  if (framebuffer == nullptr || target.colorBuffer < GL_COLOR_ATTACHMENT0 ||
+      target.colorBuffer >= GL_COLOR_ATTACHMENT0 + 16)
   {
     return nullptr;
   }
-  return depth;
+  vtkTextureObject* color =
+    framebuffer->GetColorAttachmentAsTextureObject(target.colorBuffer - GL_COLOR_ATTACHMENT0);
+  return MatchesGBuffer(color, width, height) ? color : nullptr;
 }
 } // namespace
 
@@ -797,6 +820,8 @@ struct vtkTableShadingPass::Internals
   tableshade::RowGate Gate;
   vtkOpenGLState* ReadState = nullptr;
   std::chrono::steady_clock::time_point ReadDone;
+  // This frame's: the colour texture of the target whose depth the G-buffer shares, or null.
+  vtkTextureObject* TargetColor = nullptr;
 
   vtkSmartPointer<vtkOpenGLFramebufferObject> GBuffer;
   vtkSmartPointer<vtkTextureObject> Targets[TargetCount];
@@ -1089,8 +1114,12 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
   const WindowTarget target = QueryDrawFramebuffer();
   // With its own render steps the pass draws the opaque geometry where VTK would, after the
   // camera pass has cleared (or, as asked, kept) the target's depth: the G-buffer can use it.
-  vtkTextureObject* sharedDepth =
-    ownSteps ? ShareableDepth(s, window, target, x, y, width, height) : nullptr;
+  vtkOpenGLFramebufferObject* vtkTarget = VtkTarget(s, window, target, x, y);
+  vtkTextureObject* sharedDepth = ownSteps ? ShareableDepth(vtkTarget, width, height) : nullptr;
+  // The G-buffer drawn into the target's depth leaves the composite only colour to write:
+  // straight into the target's colour texture where it has one.
+  this->Impl->TargetColor =
+    sharedDepth != nullptr ? UploadableColor(vtkTarget, target, width, height) : nullptr;
   this->Impl->PrepareTargets(
     window, width, height, sharedDepth == nullptr && target.Copyable() ? target.depthFormat : -1);
   this->Impl->AttachDepth(sharedDepth != nullptr ? sharedDepth : this->Impl->Depth.Get());
@@ -1385,7 +1414,11 @@ void vtkTableShadingPass::Internals::CompositeInto(vtkOpenGLRenderWindow* window
 {
   const tableshade::PixelRect& r = this->Covered;
   vtkOpenGLState* state = window->GetState();
-  this->Shaded->Bind();
+  // The upload writes every channel of the rectangle, whatever the scissor and the masks, as
+  // the copy's blit does with them set so.
+  const bool direct = copy && this->TargetColor != nullptr && !this->HasOwnDepth();
+  vtkTextureObject* destination = direct ? this->TargetColor : this->Shaded.Get();
+  destination->Bind();
   {
     const ScopedRowLayout layout(state, ScopedRowLayout::Upload, this->Width);
     glTexSubImage2D(GL_TEXTURE_2D,
@@ -1398,7 +1431,12 @@ void vtkTableShadingPass::Internals::CompositeInto(vtkOpenGLRenderWindow* window
       GL_UNSIGNED_INT_8_8_8_8_REV,
       this->Frame.Output() + static_cast<std::size_t>(r.y) * this->Width + r.x);
   }
-  if (copy)
+  if (direct)
+  {
+    // The target is drawn into next; it stays bound to no texture unit.
+    glBindTexture(GL_TEXTURE_2D, 0);
+  }
+  else if (copy)
   {
     this->CopyInto(state, originX, originY);
   }
