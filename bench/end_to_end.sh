@@ -73,8 +73,8 @@ set offsets 0, 0, graph 0.1, 0
 set ylabel "milliseconds per frame (median)"
 set key top left
 set datafile separator "\t"
-plot "$out/stages.tsv" using 5:xtic(1) title "G-buffer draw", '' using 6 title "read-back", \
-     '' using 7 title "CPU shade", '' using 8 title "composite", \
+plot "$out/stages.tsv" using 5:xtic(1) title "G-buffer draw", '' using 6 title "read-back (shading alongside)", \
+     '' using 7 title "CPU shade (after the read-back)", '' using 8 title "composite", \
      '' using 0:2 with linespoints lw 2 pt 5 title "the pass (whole frame)", \
      '' using 0:3 with linespoints lw 2 pt 7 title "VTK's own shading (whole frame)"
 PLOT
