@@ -22,6 +22,7 @@
 #include <vtkLookupTable.h>
 #include <vtkMultiBlockDataSet.h>
 #include <vtkNew.h>
+#include <vtkOpenGLRenderWindow.h>
 #include <vtkPNGWriter.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -387,6 +388,19 @@ TEST(PassBehaviour, PhysicallyBasedActorsKeepVtksShading)
   scene.left->GetProperty()->SetRoughness(0.4);
   ExpectWithinSpec(AgainstNativeIn(scene, 200, 120));
   EXPECT_GT(scene.pass->GetLastCoveredPixels(), 0);
+}
+
+// A window in the sRGB colour space: the composite's colours (uploaded straight into VTK's
+// colour texture there) must come out as VTK's own do.
+TEST(PassBehaviour, AnSrgbWindowStaysAsVtkDrawsIt)
+{
+  Scene scene;
+  Window w(300, 200);
+  w.window->SetUseSRGBColorSpace(true);
+  w.window->AddRenderer(scene.renderer);
+  scene.renderer->ResetCamera();
+  ExpectWithinSpec(AgainstNative(w.window, { &scene }));
+  EXPECT_TRUE(vtkOpenGLRenderWindow::SafeDownCast(w.window)->GetUsingSRGBColorSpace());
 }
 
 TEST(PassBehaviour, AgreesWithNativeShadingAfterResizes)
