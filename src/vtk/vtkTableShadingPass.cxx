@@ -82,10 +82,16 @@ enum Attachment : unsigned int
 constexpr int ReadBands = 16;
 
 // GLSL 1.50 has integer outputs but no layout locations, and VTK binds only its own vec4
-// outputs; GLSL ES 3.00 and GLSL 3.30 have the locations built in.
+// outputs; GLSL ES 3.00 and GLSL 3.30 have the locations built in. In GLSL ES 3.00 a fragment
+// shader's integers are mediump unless declared otherwise (VTK declares only floats and
+// samplers), too few bits for the packed 32-bit words; highp is required of every ES 3.0
+// fragment stage.
 const char* const PackingExtension = R"(//VTK::System::Dec
 #if __VERSION__ < 330 && !defined(GL_ES)
 #extension GL_ARB_explicit_attrib_location : require
+#endif
+#ifdef GL_ES
+precision highp int;
 #endif
 )";
 
