@@ -114,14 +114,16 @@ struct BandCopy
   FrameBuffer* to;
   RowGate* gate;
   PixelRect rect;
+  bool opens; // false: the tasks wait for the end of the lead
 
   static void Lead(void* context, int)
   {
     auto* c = static_cast<BandCopy*>(context);
     const std::size_t width = static_cast<std::size_t>(c->from->Width());
-    for (int y = c->rect.y; y < c->rect.y + c->rect.height; y += 5)
+    const int last = c->rect.y + c->rect.height;
+    for (int y = c->rect.y; y < last; y += 5)
     {
-      const int end = std::min(y + 5, c->rect.y + c->rect.height);
+      const int end = std::min(y + 5, last);
       const std::size_t first = y * width;
       const std::size_t last = end * width;
       std::copy(c->from->Surface() + FrameBuffer::SurfaceWords * first,
@@ -131,7 +133,10 @@ struct BandCopy
         c->from->Depth() + FrameBuffer::DepthWords * last,
         c->to->Depth() + FrameBuffer::DepthWords * first);
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
-      c->gate->Open(end);
+      if (c->opens)
+      {
+        c->gate->Open(end);
+      }
     }
   }
 };
@@ -146,25 +151,28 @@ TEST(ShadingKernel, ShadingWhileRowsArriveEqualsShadingAfterThem)
   kernel.Prepare(complete, scene.lights, scene.settings, scene.view);
   FrameBuffer arriving = complete; // with the table rows Prepare made
   SerialRunner one;
-  const PixelRect rect{ 5, 7, 70, 131 };
-  const std::size_t covered = kernel.Shade(complete, one, rect);
   ThreadPool pool(4);
   RowGate gate;
+  // Inside the frame; at its right edge, where a row's last vector reads into the next row;
+  // and with a lead that opens nothing itself.
+  const PixelRect rects[] = { { 5, 7, 70, 131 }, { 40, 3, 43, 140 }, { 5, 7, 70, 131 } };
   for (int run = 0; run < 3; ++run)
   {
+    const PixelRect& rect = rects[run];
+    const std::size_t covered = kernel.Shade(complete, one, rect);
+    EXPECT_GT(covered, 1000u);
     std::fill_n(arriving.Surface(), FrameBuffer::SurfaceWords * arriving.PixelCount(), 0u);
     std::fill_n(arriving.Depth(), FrameBuffer::DepthWords * arriving.PixelCount(), 0u);
     std::fill_n(arriving.Output(), arriving.PixelCount(), 0u);
     std::fill_n(complete.Output(), complete.PixelCount(), 0u);
     kernel.Shade(complete, one, rect);
     gate.Close();
-    BandCopy copy{ &complete, &arriving, &gate, rect };
+    BandCopy copy{ &complete, &arriving, &gate, rect, run != 2 };
     EXPECT_EQ(kernel.ShadeWhile(arriving, pool, rect, gate, &BandCopy::Lead, &copy), covered);
     EXPECT_TRUE(
       std::equal(complete.Output(), complete.Output() + complete.PixelCount(), arriving.Output()))
       << "run " << run;
   }
-  EXPECT_GT(covered, 1000u);
 }
 
 TEST(ShadingKernel, OutputIsTheLinearColourRoundedToEightBits)

@@ -54,7 +54,15 @@ struct ShadeTask
     band.height = std::min(ShadingKernel::RowsPerTask, t->rect.y + t->rect.height - band.y);
     if (t->gate != nullptr)
     {
-      t->gate->Wait(band.y + band.height);
+      // A row that ends at the frame's right edge ends in a whole vector that reads on into the
+      // next row's first pixels (its extra lanes are dropped): that row must not be being
+      // written either.
+      int end = band.y + band.height;
+      if (t->rect.x + t->rect.width == t->frame->Width() && end < t->frame->Height())
+      {
+        ++end;
+      }
+      t->gate->Wait(end);
     }
     t->covered += t->kernel->ShadeRect(*t->frame, band, t->power, t->linear);
   }

@@ -27,7 +27,8 @@ public:
   virtual void Run(int count, TaskFunction function, void* context) = 0;
   /// Runs `lead(leadContext, 0)` on the calling thread while threads of the runner's own (if it
   /// has any) start on the tasks, then runs the tasks left and returns when all have finished.
-  /// Tasks may wait for what the lead does; a runner without threads runs them after it.
+  /// Tasks may wait for what the lead does; a runner without threads runs them after it. The
+  /// lead must not throw, nor run tasks on this runner.
   virtual void RunWhile(TaskFunction lead,
     void* leadContext,
     int count,
