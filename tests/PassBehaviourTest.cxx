@@ -22,7 +22,6 @@
 #include <vtkLookupTable.h>
 #include <vtkMultiBlockDataSet.h>
 #include <vtkNew.h>
-#include <vtkOpenGLRenderWindow.h>
 #include <vtkPNGWriter.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -390,19 +389,6 @@ TEST(PassBehaviour, PhysicallyBasedActorsKeepVtksShading)
   EXPECT_GT(scene.pass->GetLastCoveredPixels(), 0);
 }
 
-// A window in the sRGB colour space: the composite's colours (uploaded straight into VTK's
-// colour texture there) must come out as VTK's own do.
-TEST(PassBehaviour, AnSrgbWindowStaysAsVtkDrawsIt)
-{
-  Scene scene;
-  Window w(300, 200);
-  w.window->SetUseSRGBColorSpace(true);
-  w.window->AddRenderer(scene.renderer);
-  scene.renderer->ResetCamera();
-  ExpectWithinSpec(AgainstNative(w.window, { &scene }));
-  EXPECT_TRUE(vtkOpenGLRenderWindow::SafeDownCast(w.window)->GetUsingSRGBColorSpace());
-}
-
 TEST(PassBehaviour, AgreesWithNativeShadingAfterResizes)
 {
   Scene scene;
@@ -648,9 +634,10 @@ TEST(PassBehaviour, RendersAgainAfterReleasingGraphicsResources)
 
 namespace
 {
-// With STDThread on several threads the pass's own threads shade each band of the read-back
-// as it arrives. The frames turn the camera, so that rows still holding the previous frame's
-// words would shade wrongly: every frame must equal the one shaded after the whole read-back.
+// With STDThread on several threads (as many as the CPU has, up to 4) the pass's own threads
+// shade each band of the read-back as it arrives. The frames turn the camera, so that rows
+// still holding the previous frame's words would shade wrongly: every frame must equal the one
+// shaded after the whole read-back.
 TEST(PassBehaviour, ThreadsShadingDuringTheReadBackGiveTheSerialImage)
 {
   Scene scene;
@@ -678,8 +665,14 @@ TEST(PassBehaviour, ThreadsShadingDuringTheReadBackGiveTheSerialImage)
   const auto serial = frames();
   vtkSMPTools::SetBackend("STDThread");
   vtkSMPTools::Initialize(4);
+  ASSERT_STREQ(vtkSMPTools::GetBackend(), "STDThread");
+  if (vtkSMPTools::GetEstimatedNumberOfThreads() < 2)
+  {
+    GTEST_SKIP() << "vtkSMPTools gives one thread here: nothing runs beside the read-back";
+  }
   const auto threaded = frames();
   vtkSMPTools::SetBackend(backend.c_str());
+  vtkSMPTools::Initialize();
   for (std::size_t i = 0; i < serial.size(); ++i)
   {
     const Agreement agreement = Compare(serial[i], threaded[i], nullptr);

@@ -711,7 +711,8 @@ vtkTextureObject* ShareableDepth(vtkOpenGLFramebufferObject* framebuffer, int wi
 }
 
 // The colour texture that VtkTarget draws into, when the shaded colour can be uploaded into it
-// in place of a blit.
+// in place of a blit: linear, since an upload stores the bytes as they are where drawing (and
+// the blit) would encode them for an sRGB texture.
 vtkTextureObject* UploadableColor(vtkOpenGLFramebufferObject* framebuffer,
   const WindowTarget& target,
   int width,
@@ -719,6 +720,13 @@ vtkTextureObject* UploadableColor(vtkOpenGLFramebufferObject* framebuffer,
 {
   if (framebuffer == nullptr || target.colorBuffer < GL_COLOR_ATTACHMENT0 ||
       target.colorBuffer >= GL_COLOR_ATTACHMENT0 + 16)
+  {
+    return nullptr;
+  }
+  GLint encoding = GL_NONE;
+  glGetFramebufferAttachmentParameteriv(
+    GL_DRAW_FRAMEBUFFER, target.colorBuffer, GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING, &encoding);
+  if (encoding != GL_LINEAR)
   {
     return nullptr;
   }
@@ -1424,7 +1432,8 @@ void vtkTableShadingPass::Internals::CompositeInto(vtkOpenGLRenderWindow* window
   // the copy's blit does with them set so.
   const bool direct = copy && this->TargetColor != nullptr && !this->HasOwnDepth();
   vtkTextureObject* destination = direct ? this->TargetColor : this->Shaded.Get();
-  destination->Bind();
+  // On a texture unit of its own: the active one may hold a texture VTK still counts on.
+  destination->Activate();
   {
     const ScopedRowLayout layout(state, ScopedRowLayout::Upload, this->Width);
     glTexSubImage2D(GL_TEXTURE_2D,
@@ -1437,16 +1446,12 @@ void vtkTableShadingPass::Internals::CompositeInto(vtkOpenGLRenderWindow* window
       GL_UNSIGNED_INT_8_8_8_8_REV,
       this->Frame.Output() + static_cast<std::size_t>(r.y) * this->Width + r.x);
   }
-  if (direct)
-  {
-    // The target is drawn into next; it stays bound to no texture unit.
-    glBindTexture(GL_TEXTURE_2D, 0);
-  }
-  else if (copy)
+  destination->Deactivate();
+  if (copy && !direct)
   {
     this->CopyInto(state, originX, originY);
   }
-  else
+  else if (!copy)
   {
     this->DrawInto(window);
   }
