@@ -159,13 +159,12 @@ TEST(ShadingKernel, ShadingWhileRowsArriveEqualsShadingAfterThem)
   for (int run = 0; run < 3; ++run)
   {
     const PixelRect& rect = rects[run];
+    std::fill_n(complete.Output(), complete.PixelCount(), 0u);
     const std::size_t covered = kernel.Shade(complete, one, rect);
     EXPECT_GT(covered, 1000u);
     std::fill_n(arriving.Surface(), FrameBuffer::SurfaceWords * arriving.PixelCount(), 0u);
     std::fill_n(arriving.Depth(), FrameBuffer::DepthWords * arriving.PixelCount(), 0u);
     std::fill_n(arriving.Output(), arriving.PixelCount(), 0u);
-    std::fill_n(complete.Output(), complete.PixelCount(), 0u);
-    kernel.Shade(complete, one, rect);
     gate.Close();
     BandCopy copy{ &complete, &arriving, &gate, rect, run != 2 };
     EXPECT_EQ(kernel.ShadeWhile(arriving, pool, rect, gate, &BandCopy::Lead, &copy), covered);

@@ -77,8 +77,8 @@ enum Attachment : unsigned int
 };
 
 // How many bands the G-buffer is read back in at most, each shaded while the next is read.
-// On llvmpipe's 1080p bunny one band left 0.8 ms of shading after the read, 8 bands 0.6 ms and
-// 16 or more 0.3-0.4 ms; every band costs four more GL calls.
+// llvmpipe's 1080p bunny, read-back plus shade: one band 2.5-3.8 ms, 8 bands 2.0-2.7 ms, 16
+// about 0.1 ms less than 8 and more no better (bench/RESULTS.md); a band costs four GL calls.
 constexpr int ReadBands = 16;
 
 // GLSL 1.50 has integer outputs but no layout locations, and VTK binds only its own vec4
@@ -1428,9 +1428,9 @@ void vtkTableShadingPass::Internals::CompositeInto(vtkOpenGLRenderWindow* window
 {
   const tableshade::PixelRect& r = this->Covered;
   vtkOpenGLState* state = window->GetState();
-  // The upload writes every channel of the rectangle, whatever the scissor and the masks, as
-  // the copy's blit does with them set so.
-  const bool direct = copy && this->TargetColor != nullptr && !this->HasOwnDepth();
+  // Only with the target's own depth is there a TargetColor. The upload writes every channel of
+  // the rectangle, whatever the scissor and the masks, as the copy's blit does with them set so.
+  const bool direct = copy && this->TargetColor != nullptr;
   vtkTextureObject* destination = direct ? this->TargetColor : this->Shaded.Get();
   // On a texture unit of its own: the active one may hold a texture VTK still counts on.
   destination->Activate();
