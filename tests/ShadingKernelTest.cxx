@@ -165,7 +165,6 @@ TEST(ShadingKernel, ShadingWhileRowsArriveEqualsShadingAfterThem)
     std::fill_n(arriving.Surface(), FrameBuffer::SurfaceWords * arriving.PixelCount(), 0u);
     std::fill_n(arriving.Depth(), FrameBuffer::DepthWords * arriving.PixelCount(), 0u);
     std::fill_n(arriving.Output(), arriving.PixelCount(), 0u);
-    gate.Close();
     BandCopy copy{ &complete, &arriving, &gate, rect, run != 2 };
     EXPECT_EQ(kernel.ShadeWhile(arriving, pool, rect, gate, &BandCopy::Lead, &copy), covered);
     EXPECT_TRUE(

@@ -232,6 +232,7 @@ std::size_t ShadingKernel::ShadeWhile(FrameBuffer& frame,
   void* leadContext) const
 {
   const PixelRect clipped = rect.ClippedTo(frame.Width(), frame.Height());
+  gate.Close();
   GateLead gateLead{ lead, leadContext, &gate };
   ShadeTask task{ this, &frame, PowerSource::Table, clipped, nullptr, &gate, { 0 } };
   const int taskCount = clipped.Empty() ? 0 : (clipped.height + RowsPerTask - 1) / RowsPerTask;

@@ -830,9 +830,8 @@ struct vtkTableShadingPass::Internals
   tableshade::ShadingKernel Kernel;
   std::vector<tableshade::Light> Lights;
   SMPTaskRunner Runner;
-  // The G-buffer's rows read back so far this frame, and what ReadTargets needs to read them.
+  // The G-buffer's rows read back so far this frame, and when ReadTargets read the last.
   tableshade::RowGate Gate;
-  vtkOpenGLState* ReadState = nullptr;
   std::chrono::steady_clock::time_point ReadDone;
   // This frame's: the colour texture of the target whose depth the G-buffer shares, or null.
   vtkTextureObject* TargetColor = nullptr;
@@ -1276,8 +1275,6 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
     view.parallel = camera->GetParallelProjection() != 0;
     this->Impl->Kernel.Prepare(this->Impl->Frame, this->Impl->Lights, settings, view);
     const Clock::time_point prepared = Clock::now();
-    this->Impl->ReadState = state;
-    this->Impl->Gate.Close();
     this->LastCoveredPixels =
       static_cast<vtkIdType>(this->Impl->Kernel.ShadeWhile(this->Impl->Frame,
         this->Impl->Runner,
@@ -1314,7 +1311,8 @@ void vtkTableShadingPass::Internals::ReadTargets(void* context, int)
   const tableshade::PixelRect& r = self->Covered;
   if (!r.Empty())
   {
-    const ScopedRowLayout layout(self->ReadState, ScopedRowLayout::Read, self->Width);
+    const ScopedRowLayout layout(
+      self->GBuffer->GetContext()->GetState(), ScopedRowLayout::Read, self->Width);
     // Within the bands the read buffer changes by glReadBuffer itself and ends as this call
     // set it, so VTK's record of it (the state's and the framebuffer's) stays true without a
     // state call per band: VTK builds that check the state after every call (Debian's do)
@@ -1447,13 +1445,13 @@ void vtkTableShadingPass::Internals::CompositeInto(vtkOpenGLRenderWindow* window
       this->Frame.Output() + static_cast<std::size_t>(r.y) * this->Width + r.x);
   }
   destination->Deactivate();
-  if (copy && !direct)
-  {
-    this->CopyInto(state, originX, originY);
-  }
-  else if (!copy)
+  if (!copy)
   {
     this->DrawInto(window);
+  }
+  else if (!direct)
+  {
+    this->CopyInto(state, originX, originY);
   }
 }
 

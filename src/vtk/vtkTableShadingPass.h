@@ -13,13 +13,16 @@
  * tableshade::SpecularTable indexed by s and n. The result is composited back into the render
  * window, colour and depth, so that what VTK draws afterwards is depth-tested against it: as a
  * copy of the covered rectangle where the window's framebuffer allows (single-sampled, one
- * RGBA8 colour buffer, a depth cleared this frame), else by a quad writing gl_FragDepth.
+ * RGBA8 colour buffer, a depth cleared this frame; an upload straight into VTK's colour texture
+ * where the G-buffer was drawn against that framebuffer's own depth), else by a quad writing
+ * gl_FragDepth.
  *
  * Surfaces VTK draws without lighting, and physically based ones (VTK's PBR interpolation is
  * not the Phong model the table computes), keep VTK's own colour.
  *
  * The CPU shading runs on vtkSMPTools' threads; with the STDThread back end (which in VTK 9.2
- * starts threads for every vtkSMPTools::For) on a pool of as many threads owned by the pass.
+ * starts threads for every vtkSMPTools::For) on a pool of as many threads owned by the pass,
+ * which shade each band of the read-back while the next is read.
  *
  * Usage in a VTK application:
  * @code
