@@ -44,7 +44,7 @@ endif()
 
 if(TARGET TableShadeRendering)
   add_executable(tableshade_pass_tests AllocationCounter.cxx PassBehaviourTest.cxx PassGBufferTest.cxx
-    PassRobustnessTest.cxx WindowImage.cxx)
+    PassRobustnessTest.cxx VtkStateCheck.cxx WindowImage.cxx)
   target_link_libraries(tableshade_pass_tests PRIVATE TableShade::Rendering VTK::FiltersSources
     VTK::RenderingOpenGL2 GTest::gtest_main)
   vtk_module_autoinit(TARGETS tableshade_pass_tests MODULES VTK::RenderingOpenGL2)
