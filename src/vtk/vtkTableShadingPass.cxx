@@ -576,6 +576,68 @@ struct WindowTarget
   bool Copyable() const { return this->rgba8 && this->depthFormat >= 0; }
 };
 
+// The window's colour under the covered rectangle, read band by band beside the G-buffer's for
+// the copy composite, which writes the uncovered pixels back unchanged. The window's framebuffer
+// is bound for each band by glBindFramebuffer itself and the one bound before it again after,
+// and its read buffer is given back at the end, so that VTK's record of both stays true without
+// a state call per band.
+class WindowColorBands
+{
+public:
+  // Reads nothing unless `enabled`. The pack row layout is the caller's.
+  WindowColorBands(bool enabled, const WindowTarget& window, int originX, int originY)
+    : Enabled(enabled)
+    , Window(window.framebuffer)
+    , OriginX(originX)
+    , OriginY(originY)
+  {
+    if (this->Enabled)
+    {
+      glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &this->Bound);
+      glBindFramebuffer(GL_READ_FRAMEBUFFER, this->Window);
+      glGetIntegerv(GL_READ_BUFFER, &this->WindowReadBuffer);
+      glReadBuffer(window.colorBuffer);
+      glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(this->Bound));
+    }
+  }
+  ~WindowColorBands()
+  {
+    if (this->Enabled)
+    {
+      glBindFramebuffer(GL_READ_FRAMEBUFFER, this->Window);
+      glReadBuffer(static_cast<GLenum>(this->WindowReadBuffer));
+      glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(this->Bound));
+    }
+  }
+  WindowColorBands(const WindowColorBands&) = delete;
+  WindowColorBands& operator=(const WindowColorBands&) = delete;
+
+  // The band's RGBA8 pixels, red in the least significant byte, as the output holds them.
+  void Read(int x, int y, int width, int height, std::uint32_t* output) const
+  {
+    if (this->Enabled)
+    {
+      glBindFramebuffer(GL_READ_FRAMEBUFFER, this->Window);
+      glReadPixels(this->OriginX + x,
+        this->OriginY + y,
+        width,
+        height,
+        GL_RGBA,
+        GL_UNSIGNED_INT_8_8_8_8_REV,
+        output);
+      glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(this->Bound));
+    }
+  }
+
+private:
+  bool Enabled;
+  GLuint Window;
+  int OriginX;
+  int OriginY;
+  GLint Bound = 0;
+  GLint WindowReadBuffer = GL_NONE;
+};
+
 // The vtkTextureObject depth format equal to the attachment's, -1 for depth with stencil
 // (which a depth-only target cannot match) or none.
 int DepthFormatOf(GLenum attachment)
@@ -833,6 +895,10 @@ struct vtkTableShadingPass::Internals
   // The G-buffer's rows read back so far this frame, and when ReadTargets read the last.
   tableshade::RowGate Gate;
   std::chrono::steady_clock::time_point ReadDone;
+  // This frame's: whether ReadTargets reads the window's colour too, from where.
+  bool ReadWindowColor = false;
+  WindowTarget Window;
+  int WindowOrigin[2] = { 0, 0 };
   // This frame's: the colour texture of the target whose depth the G-buffer shares, or null.
   vtkTextureObject* TargetColor = nullptr;
 
@@ -990,7 +1056,6 @@ struct vtkTableShadingPass::Internals
 
   static void ReadTargets(void* context, int);
   void CollectLights(vtkRenderer* renderer, vtkCamera* camera);
-  void ReadWindowColor(vtkOpenGLState* state, const WindowTarget& target, int originX, int originY);
   void CompositeInto(vtkOpenGLRenderWindow* window, bool copy, int originX, int originY);
   void CopyInto(vtkOpenGLState* state, int originX, int originY);
   void DrawInto(vtkOpenGLRenderWindow* window);
@@ -1193,8 +1258,8 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
     renderer->Clear();
   }
   // The copy composite writes the whole rectangle's colour: the window's own pixels where
-  // nothing is covered (read back first). A shared depth already holds the surfaces' depth;
-  // otherwise the G-buffer's is copied too, which holds 1.0 where nothing is covered, as the
+  // nothing is covered (read back with the G-buffer). A shared depth already holds the surfaces'
+  // depth; otherwise the G-buffer's is copied too, which holds 1.0 where nothing is covered, as the
   // window does once vtkOpenGLRenderer::Clear() has cleared it (unless the depth is preserved).
   // PrepareTargets gave the G-buffer's depth the target's format.
   const bool copy =
@@ -1256,11 +1321,10 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
     glFinish();
     this->CheckGLError("drawing the G-buffer");
     const Clock::time_point drawn = Clock::now();
-    if (copy)
-    {
-      this->Impl->ReadWindowColor(state, target, x, y);
-    }
-    const Clock::time_point windowRead = Clock::now();
+    this->Impl->ReadWindowColor = copy;
+    this->Impl->Window = target;
+    this->Impl->WindowOrigin[0] = x;
+    this->Impl->WindowOrigin[1] = y;
 
     // 2. and 3. Read-back into the CPU frame buffer, band by band, and diffuse and
     // table-driven specular for every light on the CPU: the runner's other threads shade each
@@ -1285,10 +1349,9 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
     this->CheckGLError("reading the G-buffer back");
     const Clock::time_point shaded = Clock::now();
     this->StageTimes[0] = Milliseconds(start, drawn);
-    this->StageTimes[1] =
-      Milliseconds(drawn, windowRead) + Milliseconds(prepared, this->Impl->ReadDone);
+    this->StageTimes[1] = Milliseconds(prepared, this->Impl->ReadDone);
     this->StageTimes[2] =
-      Milliseconds(windowRead, prepared) + Milliseconds(this->Impl->ReadDone, shaded);
+      Milliseconds(drawn, prepared) + Milliseconds(this->Impl->ReadDone, shaded);
   }
   state->PopFramebufferBindings();
   const Clock::time_point compositeStart = Clock::now();
@@ -1304,7 +1367,8 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
 }
 
 // Both targets, covered rectangle only, straight into the frame buffer's packed storage, in
-// bands of whole kernel tasks, each opened to the shading threads as it arrives.
+// bands of whole kernel tasks, each opened to the shading threads as it arrives; with each band
+// the window's own colour under it, where the composite needs it, into the output.
 void vtkTableShadingPass::Internals::ReadTargets(void* context, int)
 {
   auto* self = static_cast<Internals*>(context);
@@ -1318,6 +1382,8 @@ void vtkTableShadingPass::Internals::ReadTargets(void* context, int)
     // state call per band: VTK builds that check the state after every call (Debian's do)
     // allocate in each.
     self->GBuffer->ActivateReadBuffer(SurfaceTarget);
+    const WindowColorBands windowColor(
+      self->ReadWindowColor, self->Window, self->WindowOrigin[0], self->WindowOrigin[1]);
     constexpr int Task = tableshade::ShadingKernel::RowsPerTask;
     const int tasks = (r.height + Task - 1) / Task;
     const int bandRows = Task * ((tasks + ReadBands - 1) / ReadBands);
@@ -1325,6 +1391,7 @@ void vtkTableShadingPass::Internals::ReadTargets(void* context, int)
     {
       const int rows = std::min(bandRows, r.y + r.height - y);
       const std::size_t first = static_cast<std::size_t>(y) * self->Width + r.x;
+      windowColor.Read(r.x, y, r.width, rows, self->Frame.Output() + first);
       glReadBuffer(GL_COLOR_ATTACHMENT0 + CoverageTarget);
       glReadPixels(r.x,
         y,
@@ -1385,34 +1452,6 @@ void vtkTableShadingPass::Internals::CollectLights(vtkRenderer* renderer, vtkCam
     }
     this->Lights.push_back(shading);
   }
-}
-
-// The window's pixels of the covered rectangle into the output: the kernel leaves the
-// uncovered ones as they are, and the copy composite writes them back unchanged.
-void vtkTableShadingPass::Internals::ReadWindowColor(vtkOpenGLState* state,
-  const WindowTarget& target,
-  int originX,
-  int originY)
-{
-  const tableshade::PixelRect& r = this->Covered;
-  state->PushReadFramebufferBinding();
-  state->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer);
-  // The read buffer belongs to that framebuffer object: it is given back afterwards.
-  GLint readBuffer = GL_NONE;
-  glGetIntegerv(GL_READ_BUFFER, &readBuffer);
-  state->vtkglReadBuffer(target.colorBuffer);
-  {
-    const ScopedRowLayout layout(state, ScopedRowLayout::Read, this->Width);
-    glReadPixels(originX + r.x,
-      originY + r.y,
-      r.width,
-      r.height,
-      GL_RGBA,
-      GL_UNSIGNED_INT_8_8_8_8_REV,
-      this->Frame.Output() + static_cast<std::size_t>(r.y) * this->Width + r.x);
-  }
-  state->vtkglReadBuffer(static_cast<unsigned int>(readBuffer));
-  state->PopReadFramebufferBinding();
 }
 
 // The output's rectangle is uploaded; then either copied, with the G-buffer's own depth unless
