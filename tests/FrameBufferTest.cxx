@@ -13,13 +13,13 @@ TEST(FrameBuffer, ResizingToTheSameSizeAllocatesNothing)
   FrameBuffer frame;
   frame.Resize(640, 480);
   EXPECT_EQ(frame.AllocationCount(), 1u);
-  const std::uint32_t* depth = frame.Depth();
+  const std::uint32_t* flags = frame.Flags();
   for (int i = 0; i < 10; ++i)
   {
     frame.Resize(640, 480);
   }
   EXPECT_EQ(frame.AllocationCount(), 1u);
-  EXPECT_EQ(frame.Depth(), depth);
+  EXPECT_EQ(frame.Flags(), flags);
 }
 
 TEST(FrameBuffer, ResizingReallocatesOnce)

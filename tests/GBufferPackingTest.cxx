@@ -16,9 +16,10 @@ using namespace tableshade::packing;
 GBufferPixel RoundTrip(const GBufferPixel& pixel)
 {
   std::uint32_t surface[4];
-  std::uint32_t depth[2];
-  PackPixel(pixel, 7, surface, depth);
-  return UnpackPixel(surface, depth, 7);
+  std::uint32_t flags = 0;
+  std::uint32_t depth = 0;
+  PackPixel(pixel, 7, surface, flags, depth);
+  return UnpackPixel(surface, flags, depth, 7);
 }
 
 TEST(GBufferPacking, EveryFieldRoundTripsWithinItsQuantisation)
@@ -55,16 +56,16 @@ TEST(GBufferPacking, OnlyTheFramesOwnTagCountsAsCovered)
   GBufferPixel pixel;
   pixel.covered = true;
   std::uint32_t surface[4];
-  std::uint32_t depth[2];
-  PackPixel(pixel, 3, surface, depth);
-  EXPECT_TRUE(UnpackPixel(surface, depth, 3).covered);
+  std::uint32_t flags = 0;
+  std::uint32_t depth = 0;
+  PackPixel(pixel, 3, surface, flags, depth);
+  EXPECT_TRUE(UnpackPixel(surface, flags, depth, 3).covered);
   for (std::uint32_t other = 0; other <= MaximumFrameTag; ++other)
   {
-    EXPECT_EQ(UnpackPixel(surface, depth, other).covered, other == 3) << other;
+    EXPECT_EQ(UnpackPixel(surface, flags, depth, other).covered, other == 3) << other;
   }
   // A cleared word (tag 0) is no frame's, not even one whose tag is 0.
-  const std::uint32_t cleared[2] = { 0, 0 };
-  EXPECT_FALSE(UnpackPixel(surface, cleared, 0).covered);
+  EXPECT_FALSE(UnpackPixel(surface, 0u, depth, 0).covered);
 }
 
 TEST(GBufferPacking, OutOfRangeValuesAreClamped)

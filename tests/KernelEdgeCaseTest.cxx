@@ -314,15 +314,13 @@ TEST(KernelEdgeCases, ArbitraryBitPatternsGiveFiniteOutputInTheUnitInterval)
     {
       p.frame.Surface()[w] = anyWord();
     }
-    for (std::size_t w = 0; w < FrameBuffer::DepthWords; ++w)
-    {
-      p.frame.Depth()[w] = anyWord();
-    }
+    p.frame.Flags()[0] = anyWord();
+    p.frame.Depth()[0] = anyWord();
     if (trial % 4 != 0)
     {
       // Mostly this frame's tag, so that the arbitrary words are shaded, not skipped.
       const std::uint32_t tag = p.frame.FrameTag() << packing::FrameTagShift;
-      p.frame.Depth()[1] = (p.frame.Depth()[1] & ((1u << packing::FrameTagShift) - 1u)) | tag;
+      p.frame.Flags()[0] = (p.frame.Flags()[0] & ((1u << packing::FrameTagShift) - 1u)) | tag;
     }
     Light light;
     light.positional = trial % 2 == 0;

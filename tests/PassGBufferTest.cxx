@@ -68,8 +68,19 @@ struct SphereScene
 TEST(PassGBuffer, CapturesAmbientNormalsMaterialAndDepth)
 {
   SphereScene scene;
+  // Only positional lights need the surfaces' depth: VTK's headlight alone leaves the depth
+  // words as they were (zero, in a new frame buffer).
   scene.window->Render();
   const tableshade::FrameBuffer& frame = scene.pass->GetFrameBuffer();
+  ASSERT_GT(scene.pass->GetLastCoveredPixels(), 0);
+  EXPECT_EQ(std::count(frame.Depth(), frame.Depth() + frame.PixelCount(), 0u),
+    static_cast<long>(frame.PixelCount()));
+  vtkNew<vtkLight> positional;
+  positional->SetPositional(true);
+  positional->SetConeAngle(180.0);
+  positional->SetPosition(0.0, 0.0, 4.0);
+  scene.renderer->AddLight(positional);
+  scene.window->Render();
   ASSERT_EQ(frame.Width(), 96);
   ASSERT_EQ(frame.Height(), 96);
   const int* region = scene.pass->GetLastShadedRegion();

@@ -4,6 +4,7 @@
 #include "RandomFrame.h"
 #include "ReferenceShading.h"
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -129,9 +130,8 @@ struct BandCopy
       std::copy(c->from->Surface() + FrameBuffer::SurfaceWords * first,
         c->from->Surface() + FrameBuffer::SurfaceWords * last,
         c->to->Surface() + FrameBuffer::SurfaceWords * first);
-      std::copy(c->from->Depth() + FrameBuffer::DepthWords * first,
-        c->from->Depth() + FrameBuffer::DepthWords * last,
-        c->to->Depth() + FrameBuffer::DepthWords * first);
+      std::copy(c->from->Flags() + first, c->from->Flags() + last, c->to->Flags() + first);
+      std::copy(c->from->Depth() + first, c->from->Depth() + last, c->to->Depth() + first);
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
       if (c->opens)
       {
@@ -163,7 +163,8 @@ TEST(ShadingKernel, ShadingWhileRowsArriveEqualsShadingAfterThem)
     const std::size_t covered = kernel.Shade(complete, one, rect);
     EXPECT_GT(covered, 1000u);
     std::fill_n(arriving.Surface(), FrameBuffer::SurfaceWords * arriving.PixelCount(), 0u);
-    std::fill_n(arriving.Depth(), FrameBuffer::DepthWords * arriving.PixelCount(), 0u);
+    std::fill_n(arriving.Flags(), arriving.PixelCount(), 0u);
+    std::fill_n(arriving.Depth(), arriving.PixelCount(), 0u);
     std::fill_n(arriving.Output(), arriving.PixelCount(), 0u);
     BandCopy copy{ &complete, &arriving, &gate, rect, run != 2 };
     EXPECT_EQ(kernel.ShadeWhile(arriving, pool, rect, gate, &BandCopy::Lead, &copy), covered);
@@ -269,6 +270,61 @@ TEST(ShadingKernel, PreparingAgainBuildsNoRow)
     kernel.Prepare(frame, scene.lights, scene.settings, scene.view);
   }
   EXPECT_EQ(frame.Table().RowCount(), rows);
+}
+
+// The pass reads the depth words back only when ReadsDepth() says the shading uses them.
+TEST(ShadingKernel, DepthWordsMatterExactlyWhenItSaysItReadsThem)
+{
+  std::mt19937 random(13);
+  FrameBuffer frame;
+  frame.Resize(97, 61);
+  test::RandomFrame scene = test::MakeRandomFrame(frame, random, 4);
+  // A perspective camera: a parallel one has its viewer at infinity.
+  scene.view.parallel = false;
+  scene.view.projection = glm::perspective(glm::radians(40.0f), 97.0f / 61.0f, 0.5f, 40.0f);
+  const auto changedPixels = [&frame](const ShadingKernel& kernel)
+  {
+    std::fill_n(frame.Output(), frame.PixelCount(), 0u);
+    kernel.ShadeRect(frame, { 0, 0, frame.Width(), frame.Height() });
+    const std::vector<std::uint32_t> before(frame.Output(), frame.Output() + frame.PixelCount());
+    std::vector<std::uint32_t> depth(frame.Depth(), frame.Depth() + frame.PixelCount());
+    for (std::size_t i = 0; i < frame.PixelCount(); ++i)
+    {
+      frame.Depth()[i] = depth[i] ^ 0x40000000u; // another depth, never the same
+    }
+    kernel.ShadeRect(frame, { 0, 0, frame.Width(), frame.Height() });
+    std::copy(depth.begin(), depth.end(), frame.Depth());
+    long changed = 0;
+    for (std::size_t i = 0; i < frame.PixelCount(); ++i)
+    {
+      changed += frame.Output()[i] != before[i] ? 1 : 0;
+    }
+    return changed;
+  };
+  // Directional lights: nothing depends on the depth, with a viewer at infinity or a local one
+  // (whose direction is that of the pixel's ray).
+  std::vector<Light> directional;
+  for (Light light : scene.lights)
+  {
+    light.positional = false;
+    directional.push_back(light);
+  }
+  ShadingKernel kernel;
+  for (const bool local : { false, true })
+  {
+    scene.settings.localViewer = local;
+    kernel.Prepare(frame, directional, scene.settings, scene.view);
+    EXPECT_FALSE(kernel.ReadsDepth()) << local;
+    EXPECT_EQ(changedPixels(kernel), 0) << local;
+  }
+  // One positional light needs every lit pixel's position.
+  std::vector<Light> positional = directional;
+  positional.back().positional = true;
+  positional.back().position = { 0.0f, 0.0f, 1.0f };
+  positional.back().coneAngle = 180.0f;
+  kernel.Prepare(frame, positional, scene.settings, scene.view);
+  EXPECT_TRUE(kernel.ReadsDepth());
+  EXPECT_GT(changedPixels(kernel), static_cast<long>(frame.PixelCount() / 4));
 }
 
 } // namespace

@@ -29,7 +29,8 @@ void FrameBuffer::Resize(int width, int height)
   const std::size_t pixels = this->PixelCount() + PaddingPixels;
   // Assigning fresh vectors (rather than resize) returns memory when shrinking.
   this->Surface_ = std::vector<std::uint32_t>(pixels * SurfaceWords);
-  this->Depth_ = std::vector<std::uint32_t>(pixels * DepthWords);
+  this->Flags_ = std::vector<std::uint32_t>(pixels);
+  this->Depth_ = std::vector<std::uint32_t>(pixels);
   this->Output_ = std::vector<std::uint32_t>(pixels);
   ++this->AllocationCount_;
 }
@@ -37,9 +38,8 @@ void FrameBuffer::Resize(int width, int height)
 GBufferPixel FrameBuffer::Pixel(int x, int y) const
 {
   const std::size_t i = this->Index(x, y);
-  return packing::UnpackPixel(this->Surface_.data() + SurfaceWords * i,
-    this->Depth_.data() + DepthWords * i,
-    this->FrameTag_);
+  return packing::UnpackPixel(
+    this->Surface_.data() + SurfaceWords * i, this->Flags_[i], this->Depth_[i], this->FrameTag_);
 }
 
 void FrameBuffer::SetPixel(int x, int y, const GBufferPixel& pixel)
@@ -48,12 +48,13 @@ void FrameBuffer::SetPixel(int x, int y, const GBufferPixel& pixel)
   packing::PackPixel(pixel,
     this->FrameTag_,
     this->Surface_.data() + SurfaceWords * i,
-    this->Depth_.data() + DepthWords * i);
+    this->Flags_[i],
+    this->Depth_[i]);
 }
 
 void FrameBuffer::ClearInputs()
 {
-  std::fill(this->Depth_.begin(), this->Depth_.end(), 0u);
+  std::fill(this->Flags_.begin(), this->Flags_.end(), 0u);
   this->FrameTag_ = 1;
 }
 

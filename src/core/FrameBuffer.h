@@ -25,9 +25,8 @@ class FrameBuffer
 {
 public:
   static constexpr std::size_t SurfaceWords = 4;
-  static constexpr std::size_t DepthWords = 2;
-  static constexpr std::size_t BytesPerPixel =
-    (SurfaceWords + DepthWords + 1) * sizeof(std::uint32_t);
+  /// Surface, flags, depth and output words.
+  static constexpr std::size_t BytesPerPixel = (SurfaceWords + 3) * sizeof(std::uint32_t);
 
   explicit FrameBuffer(int tableResolution = SpecularTable::DefaultResolution);
 
@@ -45,7 +44,11 @@ public:
   /// SurfaceWords per pixel: the RGBA32UI target of the G-buffer.
   std::uint32_t* Surface() { return this->Surface_.data(); }
   const std::uint32_t* Surface() const { return this->Surface_.data(); }
-  /// DepthWords per pixel: the RG32UI target of the G-buffer.
+  /// One word per pixel: the flags target of the G-buffer (R32UI).
+  std::uint32_t* Flags() { return this->Flags_.data(); }
+  const std::uint32_t* Flags() const { return this->Flags_.data(); }
+  /// One word per pixel: the depth target of the G-buffer (R32UI). Only read where the
+  /// shading needs positions (ShadingKernel::ReadsDepth()); may be stale otherwise.
   std::uint32_t* Depth() { return this->Depth_.data(); }
   const std::uint32_t* Depth() const { return this->Depth_.data(); }
   /// One RGBA8 colour per pixel, red in the least significant byte (GL_UNSIGNED_INT_8_8_8_8_REV).
@@ -57,13 +60,13 @@ public:
   /// The tag of the frame the G-buffer words belong to (GBufferPacking.h): pixels whose tag
   /// differs are background. 1 after construction and ClearInputs().
   std::uint32_t FrameTag() const { return this->FrameTag_; }
-  /// Moves to the next frame's tag; when the tags have run out, clears the depth words and
+  /// Moves to the next frame's tag; when the tags have run out, clears the flags words and
   /// starts over at 1 instead, and returns false (a GPU target must then be cleared too).
   bool NextFrameTag();
 
   GBufferPixel Pixel(int x, int y) const;
   void SetPixel(int x, int y, const GBufferPixel& pixel);
-  /// Every pixel background (depth words zeroed, tag 1).
+  /// Every pixel background (flags words zeroed, tag 1).
   void ClearInputs();
 
   SpecularTable& Table() { return this->Table_; }
@@ -83,6 +86,7 @@ private:
   std::uint64_t AllocationCount_ = 0;
   std::uint32_t FrameTag_ = 1;
   std::vector<std::uint32_t> Surface_;
+  std::vector<std::uint32_t> Flags_;
   std::vector<std::uint32_t> Depth_;
   std::vector<std::uint32_t> Output_;
   SpecularTable Table_;

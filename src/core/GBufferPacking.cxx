@@ -26,11 +26,12 @@ glm::vec3 UnpackTriple(std::uint32_t word, std::uint32_t blueLow)
 void PackPixel(const GBufferPixel& pixel,
   std::uint32_t frameTag,
   std::uint32_t surface[4],
-  std::uint32_t depth[2])
+  std::uint32_t& flags,
+  std::uint32_t& depth)
 {
   const glm::vec2 octahedral = OctahedralEncode(pixel.normal);
   surface[0] = QuantizeSnorm(octahedral.x) | QuantizeSnorm(octahedral.y) << 16;
-  std::uint32_t flags = 0;
+  flags = 0;
   const glm::vec3* colors[3] = { &pixel.ambient, &pixel.diffuse, &pixel.specular };
   for (int c = 0; c < 3; ++c)
   {
@@ -39,25 +40,24 @@ void PackPixel(const GBufferPixel& pixel,
     flags |= blueLow << BlueLowShift[c];
   }
   const float z = std::isnan(pixel.depth) ? 1.0f : std::clamp(pixel.depth, 0.0f, 1.0f);
-  depth[0] = static_cast<std::uint32_t>(z * DepthScale);
+  depth = static_cast<std::uint32_t>(z * DepthScale);
   const bool hasRow = pixel.row >= 0 && pixel.row < MaximumRows;
   flags |= hasRow ? static_cast<std::uint32_t>(pixel.row + 1) : 0u;
   flags |= pixel.covered ? (frameTag & MaximumFrameTag) << FrameTagShift : 0u;
   // Without a direction to shade with, a surface is taken as unlit (the G-buffer shader agrees).
   const float l1 = std::abs(pixel.normal.x) + std::abs(pixel.normal.y) + std::abs(pixel.normal.z);
   flags |= pixel.lit && l1 > 0.0f && std::isfinite(l1) ? LitBit : 0u;
-  depth[1] = flags;
 }
 
 GBufferPixel UnpackPixel(const std::uint32_t surface[4],
-  const std::uint32_t depth[2],
+  std::uint32_t flags,
+  std::uint32_t depth,
   std::uint32_t frameTag)
 {
   GBufferPixel pixel;
-  const std::uint32_t flags = depth[1];
   pixel.covered = frameTag != 0 && (flags >> FrameTagShift) == frameTag;
   pixel.lit = (flags & LitBit) != 0;
-  pixel.depth = static_cast<float>(depth[0]) * (1.0f / DepthScale);
+  pixel.depth = static_cast<float>(depth) * (1.0f / DepthScale);
   pixel.normal =
     OctahedralDecode(glm::vec2(SnormValue(surface[0] & 0xFFFFu), SnormValue(surface[0] >> 16)));
   glm::vec3* colors[3] = { &pixel.ambient, &pixel.diffuse, &pixel.specular };

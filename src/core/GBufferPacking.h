@@ -34,24 +34,28 @@ struct GBufferPixel
 };
 
 /**
- * How a G-buffer pixel travels from the GPU and sits in the CPU frame buffer: 24 bytes in two
- * integer texels, an RGBA32UI "surface" texel and an RG32UI "depth" texel.
+ * How a G-buffer pixel travels from the GPU and sits in the CPU frame buffer: 24 bytes in three
+ * integer texels, an RGBA32UI "surface" texel and two R32UI texels, "flags" and "depth".
  *
  *   surface.x  octahedral normal: x, y as 16-bit signed normalised values
  *   surface.y  ambient   r | g << 12 | (b >> 4) << 24        (12-bit colours)
  *   surface.z  diffuse   r | g << 12 | (b >> 4) << 24
  *   surface.w  specular  r | g << 12 | (b >> 4) << 24
- *   depth.x    window depth as an unsigned fraction of DepthScale
- *   depth.y    row field (12 bits: table row + 1, 0 = no specular) | LitBit
+ *   flags      row field (12 bits: table row + 1, 0 = no specular) | LitBit
  *              | the low 4 bits of the three blues at BlueLowShift[0..2]
  *              | the frame tag (4 bits at FrameTagShift)
+ *   depth      window depth as an unsigned fraction of DepthScale
+ *
+ * The depth is a texel of its own because only positional lights and a local viewer need it:
+ * a frame lit otherwise (VTK's headlight) need not read it back.
  *
  * A normal of zero or non-finite length marks the surface unlit. 12-bit colours are within 0.5/4095
  * = 0.03/255 of their value; the octahedral normal is within about 6e-5 radians. A pixel is
  * covered when its frame tag is the frame's: tags 1 to MaximumFrameTag are used in turn and the
- * depth target is cleared to zero (tag 0, never a frame's) only when they run out, so that 14
- * frames in 15 need no clear; the surface texel of an uncovered pixel is never read. The GLSL
- * writing this is in vtkTableShadingPass.cxx; the two must agree (PassGBuffer tests compare them).
+ * flags target is cleared to zero (tag 0, never a frame's) only when they run out, so that 14
+ * frames in 15 need no clear; the surface and depth texels of an uncovered pixel are never read.
+ * The GLSL writing this is in vtkTableShadingPass.cxx; the two must agree (PassGBuffer tests
+ * compare them).
  */
 namespace packing
 {
@@ -116,15 +120,17 @@ inline glm::vec3 OctahedralDecode(const glm::vec2& p)
 }
 
 /// Writes `pixel` as the GPU would in the frame tagged `frameTag` (1 .. MaximumFrameTag):
-/// 4 surface words and 2 depth words.
+/// 4 surface words, the flags word and the depth word.
 void PackPixel(const GBufferPixel& pixel,
   std::uint32_t frameTag,
   std::uint32_t surface[4],
-  std::uint32_t depth[2]);
+  std::uint32_t& flags,
+  std::uint32_t& depth);
 /// The pixel the words describe (quantised as they travelled), as the frame tagged `frameTag`
 /// sees it: covered only when written in that frame.
 GBufferPixel UnpackPixel(const std::uint32_t surface[4],
-  const std::uint32_t depth[2],
+  std::uint32_t flags,
+  std::uint32_t depth,
   std::uint32_t frameTag);
 } // namespace packing
 

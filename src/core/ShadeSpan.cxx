@@ -452,8 +452,7 @@ std::size_t ShadeSpanWith(const SpanInputs& in, int row, int xBegin, int xEnd, c
   {
     const std::size_t i = rowStart + static_cast<std::size_t>(x0);
     const std::size_t count = std::min(lanes, static_cast<std::size_t>(xEnd - x0));
-    hn::Vec<DU> depthWord, flags;
-    hn::LoadInterleaved2(du, in.depth + 2 * i, depthWord, flags);
+    const hn::Vec<DU> flags = hn::LoadU(du, in.flags + i);
     const MF covered = hn::RebindMask(
       d, hn::Eq(hn::ShiftRight<packing::FrameTagShift>(flags), hn::Set(du, in.frameTag)));
     if (hn::AllFalse(d, covered))
@@ -485,7 +484,13 @@ std::size_t ShadeSpanWith(const SpanInputs& in, int row, int xBegin, int xEnd, c
     {
       const VF x = hn::Add(hn::Set(d, static_cast<float>(x0)), hn::Iota(d, 0.0f));
       const VF ndcX = hn::MulAdd(hn::Add(x, half), xScale, hn::Neg(one));
-      const VF ndcZ = hn::MulAdd(WindowDepth(d, depthWord), hn::Set(d, 2.0f), hn::Neg(one));
+      // Without positional lights only the direction to the viewer is needed, the same for every
+      // point of the pixel's ray (the eye is the projection's centre): the ray's point at the
+      // middle depth, ndc z = 0, serves, and the depth words are not read.
+      const VF ndcZ =
+        in.needDepth
+          ? hn::MulAdd(WindowDepth(d, hn::LoadU(du, in.depth + i)), hn::Set(d, 2.0f), hn::Neg(one))
+          : zero;
       const auto transformed = [&](int r)
       {
         return hn::MulAdd(hn::Set(d, m[r]),

@@ -93,7 +93,7 @@ void ShadingKernel::Prepare(FrameBuffer& frame,
 {
   this->Settings_ = settings;
   this->Lights_.clear();
-  this->NeedPosition_ = false;
+  this->NeedDepth_ = false;
   this->PerPixelViewer_ = settings.localViewer && !view.parallel;
   // The viewer looks down -z from infinity: a directional light's H is its own, not the pixel's.
   const bool halfwayPerLight = !this->PerPixelViewer_ && settings.model == SpecularModel::Halfway;
@@ -131,7 +131,7 @@ void ShadingKernel::Prepare(FrameBuffer& frame,
         prepared.coneCosine = std::cos(glm::radians(std::max(light.coneAngle, 0.0f)));
         prepared.spotRow = table.RowFor(light.spotExponent);
       }
-      this->NeedPosition_ = true;
+      this->NeedDepth_ = true;
     }
     else
     {
@@ -149,7 +149,7 @@ void ShadingKernel::Prepare(FrameBuffer& frame,
     }
     this->Lights_.push_back(prepared);
   }
-  this->NeedPosition_ = this->NeedPosition_ || this->PerPixelViewer_;
+  this->NeedPosition_ = this->NeedDepth_ || this->PerPixelViewer_;
   this->InverseProjection_ = glm::inverse(view.projection);
 }
 
@@ -166,6 +166,7 @@ std::size_t ShadingKernel::ShadeRect(FrameBuffer& frame,
   const SpecularTable& table = frame.Table();
   detail::SpanInputs in{};
   in.surface = frame.Surface();
+  in.flags = frame.Flags();
   in.depth = frame.Depth();
   in.out = frame.Output();
   in.frameTag = frame.FrameTag();
@@ -190,6 +191,7 @@ std::size_t ShadingKernel::ShadeRect(FrameBuffer& frame,
   in.lights = this->Lights_.data();
   in.lightCount = static_cast<int>(this->Lights_.size());
   in.needPosition = this->NeedPosition_;
+  in.needDepth = this->NeedDepth_;
   in.perPixelViewer = this->PerPixelViewer_;
   in.model = this->Settings_.model;
   for (int column = 0; column < 4; ++column)

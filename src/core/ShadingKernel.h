@@ -94,6 +94,10 @@ public:
     return this->Shade(frame, runner, { 0, 0, frame.Width(), frame.Height() }, power, linear);
   }
 
+  /// Whether the prepared frame's shading reads the depth words: only positional lights need
+  /// the surfaces' positions (a local viewer needs only each pixel's ray). Otherwise the depth
+  /// words need not be filled.
+  bool ReadsDepth() const { return this->NeedDepth_; }
   /// Lights that survived preparation (switched-off and degenerate lights are dropped).
   std::size_t ActiveLightCount() const { return this->Lights_.size(); }
 
@@ -102,6 +106,7 @@ private:
   ShadingSettings Settings_;
   glm::mat4 InverseProjection_{ 1.0f };
   bool NeedPosition_ = false;
+  bool NeedDepth_ = false;
   bool PerPixelViewer_ = false;
 };
 

@@ -42,7 +42,8 @@ struct SpanInputs
 {
   // The frame buffer as GBufferPacking.h lays it out.
   const std::uint32_t* surface; // SurfaceWords per pixel
-  const std::uint32_t* depth;   // DepthWords per pixel
+  const std::uint32_t* flags;   // one word per pixel
+  const std::uint32_t* depth;   // one word per pixel, read only when needDepth
   std::uint32_t* out;           // RGBA8 per pixel
   float* linear[3];             // when not null: the colours before rounding (measurement only)
   std::uint32_t frameTag;       // covered pixels carry it (never 0)
@@ -58,7 +59,8 @@ struct SpanInputs
   std::uint32_t rowCount;
   const PreparedLight* lights;
   int lightCount;
-  bool needPosition;
+  bool needPosition; // a point on each pixel's ray (a local viewer) or the surface's own
+  bool needDepth;    // the surface's own point (positional lights), from its depth
   bool perPixelViewer;
   SpecularModel model;
   float inverseProjection[16]; // column-major

@@ -72,7 +72,8 @@ namespace
 enum Attachment : unsigned int
 {
   SurfaceTarget = 0, // RGBA32UI
-  CoverageTarget,    // RG32UI: depth, row and flags
+  FlagsTarget,       // R32UI: row, flags and frame tag, which mark the covered pixels
+  DepthWordTarget,   // R32UI: depth, read back only where the shading needs positions
   TargetCount
 };
 
@@ -114,7 +115,8 @@ uvec2 tableTriple(vec3 c)
 // gl_FragData land in tableVtkColor instead (its code keeps working, e.g. its alpha discard).
 const char* const PackingDeclarations = R"(
 layout(location = 0) out uvec4 tableSurface;
-layout(location = 1) out uvec2 tableCoverage;
+layout(location = 1) out uint tableFlags;
+layout(location = 2) out uint tableDepthWord;
 vec4 tableVtkColor[2];
 uniform int tableRowFront;
 uniform int tableRowBack;
@@ -150,8 +152,9 @@ const char* const PackLit = R"(
     //VTK::TableShade::Material
     uint tableRow = uint(gl_FrontFacing ? tableRowFront : tableRowBack) & 4095u;
     tableSurface = uvec4(tableOctahedral(normalVCVSOutput), tableA.x, tableD.x, tableS.x);
-    tableCoverage = uvec2(tableDepth(), tableRow | tableCovered() | (tableLit ? 8192u : 0u) |
-      (tableA.y << 16u) | (tableD.y << 20u) | (tableS.y << 24u));
+    tableFlags = tableRow | tableCovered() | (tableLit ? 8192u : 0u) | (tableA.y << 16u) |
+      (tableD.y << 20u) | (tableS.y << 24u);
+    tableDepthWord = tableDepth();
   }
 )";
 
@@ -189,7 +192,8 @@ const char* const PackUnlit = R"(
   {
     uvec2 tableA = tableTriple(tableVtkColor[0].rgb);
     tableSurface = uvec4(0u, tableA.x, 0u, 0u);
-    tableCoverage = uvec2(tableDepth(), tableCovered() | (tableA.y << 16u));
+    tableFlags = tableCovered() | (tableA.y << 16u);
+    tableDepthWord = tableDepth();
   }
 )";
 
@@ -937,8 +941,9 @@ struct vtkTableShadingPass::Internals
   {
     delete this->Quad;
     this->Quad = nullptr;
-    static_assert(TargetCount == 2, "every G-buffer target is released below");
-    for (auto* texture : { &this->Targets[0], &this->Targets[1], &this->Depth, &this->Shaded })
+    static_assert(TargetCount == 3, "every G-buffer target is released below");
+    for (auto* texture :
+      { &this->Targets[0], &this->Targets[1], &this->Targets[2], &this->Depth, &this->Shaded })
     {
       if (*texture)
       {
@@ -956,7 +961,7 @@ struct vtkTableShadingPass::Internals
     }
     this->Width = 0;
     this->Height = 0;
-    this->CoverageCleared = false;
+    this->FlagsCleared = false;
   }
 
   // The G-buffer draws against `depth`: its own target, or the one of the framebuffer it is
@@ -991,9 +996,10 @@ struct vtkTableShadingPass::Internals
     const bool resized = width != this->Width || height != this->Height;
     if (!this->GBuffer)
     {
-      const int components[TargetCount] = { 4, 2 };
-      const unsigned int formats[TargetCount][2] = { { GL_RGBA32UI, GL_RGBA_INTEGER },
-        { GL_RG32UI, GL_RG_INTEGER } };
+      const int components[TargetCount] = { 4, 1, 1 };
+      const unsigned int formats[TargetCount][2] = {
+        { GL_RGBA32UI, GL_RGBA_INTEGER }, { GL_R32UI, GL_RED_INTEGER }, { GL_R32UI, GL_RED_INTEGER }
+      };
       for (unsigned int i = 0; i < TargetCount; ++i)
       {
         this->Targets[i] = this->MakeTexture(window);
@@ -1047,7 +1053,7 @@ struct vtkTableShadingPass::Internals
     }
     if (resized)
     {
-      this->CoverageCleared = false;
+      this->FlagsCleared = false;
     }
     this->Width = width;
     this->Height = height;
@@ -1065,8 +1071,8 @@ struct vtkTableShadingPass::Internals
   tableshade::PixelRect Covered;
   // The depth target's vtkTextureObject format.
   int DepthFormat = vtkTextureObject::Float32;
-  // False until the coverage target has been cleared since it was (re)allocated.
-  bool CoverageCleared = false;
+  // False until the flags target has been cleared since it was (re)allocated.
+  bool FlagsCleared = false;
   // Whether the shaders built now may drop VTK's alpha test (DropAlphaTestOfOpaqueProps):
   // only for the pass's own opaque step, while no actor (assembly parts included) is forced
   // opaque. ShaderStage changes with it, so that the mappers rebuild their shaders.
@@ -1218,17 +1224,17 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
   this->LastShadedRegion[2] = covered.width;
   this->LastShadedRegion[3] = covered.height;
 
-  // This frame's coverage tag (GBufferPacking.h): the coverage target is cleared only when the
+  // This frame's tag (GBufferPacking.h): the flags target is cleared only when the
   // targets are new or the tags have run out (NextFrameTag() then clears the CPU words itself).
-  bool clearCoverage = true;
-  if (!this->Impl->CoverageCleared)
+  bool clearFlags = true;
+  if (!this->Impl->FlagsCleared)
   {
     this->Impl->Frame.ClearInputs();
-    this->Impl->CoverageCleared = true;
+    this->Impl->FlagsCleared = true;
   }
   else
   {
-    clearCoverage = !this->Impl->Frame.NextFrameTag();
+    clearFlags = !this->Impl->Frame.NextFrameTag();
   }
 
   // VTK does not rebuild a shader when ForceOpaque changes: the stage time below makes it.
@@ -1298,16 +1304,16 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
       state->vtkglDepthMask(GL_TRUE);
       state->vtkglClear(GL_DEPTH_BUFFER_BIT);
     }
-    // Words of earlier frames' tags mark the background, zero words (tag 0) too; the surface
-    // target needs no clearing.
-    if (clearCoverage)
+    // Flags of earlier frames' tags mark the background, zero words (tag 0) too; the surface
+    // and depth-word targets need no clearing.
+    if (clearFlags)
     {
       this->Impl->GBuffer->ActivateDrawBuffers(TargetCount);
       const GLuint background[4] = { 0, 0, 0, 0 };
-      glClearBufferuiv(GL_COLOR, CoverageTarget, background);
+      glClearBufferuiv(GL_COLOR, FlagsTarget, background);
     }
     // Until a polygonal mapper draws (SetShaderParameters), only the surface target is a draw
-    // buffer: a delegate's glClear, undefined on integer targets, cannot touch the coverage.
+    // buffer: a delegate's glClear, undefined on integer targets, cannot touch the other targets.
     this->Impl->GBuffer->ActivateDrawBuffers(1);
     // A state naming the G-buffer, so that a delegate's camera pass draws into its origin.
     vtkRenderState gbufferState(renderer);
@@ -1366,9 +1372,10 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
   this->StageTimes[3] = Milliseconds(compositeStart, Clock::now());
 }
 
-// Both targets, covered rectangle only, straight into the frame buffer's packed storage, in
-// bands of whole kernel tasks, each opened to the shading threads as it arrives; with each band
-// the window's own colour under it, where the composite needs it, into the output.
+// The G-buffer's targets (the depth words only when the shading reads them), covered rectangle
+// only, straight into the frame buffer's packed storage, in bands of whole kernel tasks, each
+// opened to the shading threads as it arrives; with each band the window's own colour under it,
+// where the composite needs it, into the output.
 void vtkTableShadingPass::Internals::ReadTargets(void* context, int)
 {
   auto* self = static_cast<Internals*>(context);
@@ -1384,6 +1391,7 @@ void vtkTableShadingPass::Internals::ReadTargets(void* context, int)
     self->GBuffer->ActivateReadBuffer(SurfaceTarget);
     const WindowColorBands windowColor(
       self->ReadWindowColor, self->Window, self->WindowOrigin[0], self->WindowOrigin[1]);
+    const bool readDepth = self->Kernel.ReadsDepth();
     constexpr int Task = tableshade::ShadingKernel::RowsPerTask;
     const int tasks = (r.height + Task - 1) / Task;
     const int bandRows = Task * ((tasks + ReadBands - 1) / ReadBands);
@@ -1392,14 +1400,15 @@ void vtkTableShadingPass::Internals::ReadTargets(void* context, int)
       const int rows = std::min(bandRows, r.y + r.height - y);
       const std::size_t first = static_cast<std::size_t>(y) * self->Width + r.x;
       windowColor.Read(r.x, y, r.width, rows, self->Frame.Output() + first);
-      glReadBuffer(GL_COLOR_ATTACHMENT0 + CoverageTarget);
-      glReadPixels(r.x,
-        y,
-        r.width,
-        rows,
-        GL_RG_INTEGER,
-        GL_UNSIGNED_INT,
-        self->Frame.Depth() + tableshade::FrameBuffer::DepthWords * first);
+      glReadBuffer(GL_COLOR_ATTACHMENT0 + FlagsTarget);
+      glReadPixels(
+        r.x, y, r.width, rows, GL_RED_INTEGER, GL_UNSIGNED_INT, self->Frame.Flags() + first);
+      if (readDepth)
+      {
+        glReadBuffer(GL_COLOR_ATTACHMENT0 + DepthWordTarget);
+        glReadPixels(
+          r.x, y, r.width, rows, GL_RED_INTEGER, GL_UNSIGNED_INT, self->Frame.Depth() + first);
+      }
       glReadBuffer(GL_COLOR_ATTACHMENT0 + SurfaceTarget);
       glReadPixels(r.x,
         y,

@@ -63,15 +63,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     {
       frame.Surface()[tableshade::FrameBuffer::SurfaceWords * i + w] = in.NextWord();
     }
-    for (std::size_t w = 0; w < tableshade::FrameBuffer::DepthWords; ++w)
-    {
-      frame.Depth()[tableshade::FrameBuffer::DepthWords * i + w] = in.NextWord();
-    }
+    frame.Flags()[i] = in.NextWord();
+    frame.Depth()[i] = in.NextWord();
     if (i % 2 == 1)
     {
       // Half the pixels carry the frame's tag, so that their arbitrary words are shaded.
       constexpr int shift = tableshade::packing::FrameTagShift;
-      std::uint32_t& flags = frame.Depth()[tableshade::FrameBuffer::DepthWords * i + 1];
+      std::uint32_t& flags = frame.Flags()[i];
       flags = (flags & ((1u << shift) - 1u)) | frame.FrameTag() << shift;
     }
   }
