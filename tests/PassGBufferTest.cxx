@@ -83,6 +83,8 @@ TEST(PassGBuffer, CapturesAmbientNormalsMaterialAndDepth)
   scene.window->Render();
   ASSERT_EQ(frame.Width(), 96);
   ASSERT_EQ(frame.Height(), 96);
+  std::vector<float> windowDepth(96 * 96);
+  scene.window->GetZbufferData(0, 0, 95, 95, windowDepth.data());
   const int* region = scene.pass->GetLastShadedRegion();
   long covered = 0;
   for (int y = region[1]; y < region[1] + region[3]; ++y)
@@ -96,7 +98,9 @@ TEST(PassGBuffer, CapturesAmbientNormalsMaterialAndDepth)
       }
       ++covered;
       ASSERT_TRUE(pixel.lit) << "pixel " << x << "," << y;
-      ASSERT_GT(pixel.depth, 0.0f);
+      // The window's depth buffer holds the same depth, in 24 bits.
+      ASSERT_NEAR(pixel.depth, windowDepth[static_cast<std::size_t>(y) * 96 + x], 1.0e-6f)
+        << "pixel " << x << "," << y;
       ASSERT_LT(pixel.depth, 1.0f);
       // Octahedral normals are not unit length; the kernel divides by |N|.
       const glm::vec3 n = pixel.normal;
@@ -221,7 +225,7 @@ TEST(PassGBuffer, WindowDepthIsVtksWhetherSharedCopiedOrDrawn)
 
 TEST(PassGBuffer, PixelsOfEarlierFramesNeverCountAsCovered)
 {
-  // The coverage target is cleared only when its 15 frame tags run out: a sphere moving across
+  // The flags target is cleared only when its 15 frame tags run out: a sphere moving across
   // the window for 40 frames (two wraps) must cover exactly the pixels VTK's own render covers,
   // frame by frame, never a pixel left from an earlier frame.
   SphereScene scene(120);

@@ -317,6 +317,12 @@ TEST(ShadingKernel, DepthWordsMatterExactlyWhenItSaysItReadsThem)
     EXPECT_FALSE(kernel.ReadsDepth()) << local;
     EXPECT_EQ(changedPixels(kernel), 0) << local;
   }
+  // ... and the local viewer's direction from the ray is the one the depth gives.
+  test::RandomFrame directionalScene = scene;
+  directionalScene.lights = directional;
+  Comparison local;
+  Compare(frame, directionalScene, local);
+  EXPECT_GT(local.compared, static_cast<long>(frame.PixelCount() / 2));
   // One positional light needs every lit pixel's position.
   std::vector<Light> positional = directional;
   positional.back().positional = true;
@@ -325,6 +331,32 @@ TEST(ShadingKernel, DepthWordsMatterExactlyWhenItSaysItReadsThem)
   kernel.Prepare(frame, positional, scene.settings, scene.view);
   EXPECT_TRUE(kernel.ReadsDepth());
   EXPECT_GT(changedPixels(kernel), static_cast<long>(frame.PixelCount() / 4));
+}
+
+// A sheared projection, as VTK's stereo makes (x += s (z + D) about the focal distance D), puts
+// the projection's centre off the eye: a local viewer then needs each surface's own point.
+TEST(ShadingKernel, ALocalViewerOffTheProjectionCentreReadsTheDepth)
+{
+  std::mt19937 random(17);
+  FrameBuffer frame;
+  frame.Resize(73, 59);
+  test::RandomFrame scene = test::MakeRandomFrame(frame, random, 3);
+  for (Light& light : scene.lights)
+  {
+    light.positional = false;
+  }
+  scene.settings.localViewer = true;
+  scene.view.parallel = false;
+  glm::mat4 shear(1.0f);
+  shear[2][0] = 0.05f;
+  shear[3][0] = 0.05f * 10.0f;
+  scene.view.projection = glm::perspective(glm::radians(40.0f), 73.0f / 59.0f, 0.5f, 40.0f) * shear;
+  ShadingKernel kernel;
+  kernel.Prepare(frame, scene.lights, scene.settings, scene.view);
+  EXPECT_TRUE(kernel.ReadsDepth());
+  Comparison result;
+  Compare(frame, scene, result);
+  EXPECT_GT(result.compared, static_cast<long>(frame.PixelCount() / 2));
 }
 
 } // namespace

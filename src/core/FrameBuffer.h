@@ -47,8 +47,8 @@ public:
   /// One word per pixel: the flags target of the G-buffer (R32UI).
   std::uint32_t* Flags() { return this->Flags_.data(); }
   const std::uint32_t* Flags() const { return this->Flags_.data(); }
-  /// One word per pixel: the depth target of the G-buffer (R32UI). Only read where the
-  /// shading needs positions (ShadingKernel::ReadsDepth()); may be stale otherwise.
+  /// One word per pixel: the depth target of the G-buffer (R32UI). The pass reads it back only
+  /// when the shading reads it (ShadingKernel::ReadsDepth(): positional lights); stale otherwise.
   std::uint32_t* Depth() { return this->Depth_.data(); }
   const std::uint32_t* Depth() const { return this->Depth_.data(); }
   /// One RGBA8 colour per pixel, red in the least significant byte (GL_UNSIGNED_INT_8_8_8_8_REV).

@@ -46,8 +46,9 @@ struct GBufferPixel
  *              | the frame tag (4 bits at FrameTagShift)
  *   depth      window depth as an unsigned fraction of DepthScale
  *
- * The depth is a texel of its own because only positional lights and a local viewer need it:
- * a frame lit otherwise (VTK's headlight) need not read it back.
+ * The depth is a texel of its own because only positional lights (and a local viewer under a
+ * sheared projection) need it: frames lit otherwise (VTK's headlight and light kit) need not
+ * read it back (ShadingKernel::ReadsDepth()).
  *
  * A normal of zero or non-finite length marks the surface unlit. 12-bit colours are within 0.5/4095
  * = 0.03/255 of their value; the octahedral normal is within about 6e-5 radians. A pixel is

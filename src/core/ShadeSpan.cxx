@@ -484,9 +484,9 @@ std::size_t ShadeSpanWith(const SpanInputs& in, int row, int xBegin, int xEnd, c
     {
       const VF x = hn::Add(hn::Set(d, static_cast<float>(x0)), hn::Iota(d, 0.0f));
       const VF ndcX = hn::MulAdd(hn::Add(x, half), xScale, hn::Neg(one));
-      // Without positional lights only the direction to the viewer is needed, the same for every
-      // point of the pixel's ray (the eye is the projection's centre): the ray's point at the
-      // middle depth, ndc z = 0, serves, and the depth words are not read.
+      // Without positional lights, and with the eye at the projection's centre, only the
+      // direction to the viewer is needed, the same for every point of the pixel's ray: the
+      // ray's point at ndc z = 0 serves, and the depth words are not read (ReadsDepth()).
       const VF ndcZ =
         in.needDepth
           ? hn::MulAdd(WindowDepth(d, hn::LoadU(du, in.depth + i)), hn::Set(d, 2.0f), hn::Neg(one))

@@ -83,6 +83,17 @@ struct GateLead
   }
 };
 
+// A local viewer looks from the view-space origin. When every pixel's ray passes through it (the
+// projection's centre, P^-1 (0, 0, 1, 0), is the origin: any frustum, symmetric or not), any
+// point of the ray gives the direction to the viewer and the depth is not needed. Sheared
+// projections move the centre off the eye (VTK's stereo shear, ViewShear, a camera's
+// UserTransform), and each surface's own point is needed.
+bool EyeIsProjectionCentre(const glm::mat4& inverseProjection)
+{
+  const glm::vec4 centre = inverseProjection[2];
+  const float offset = std::abs(centre.x) + std::abs(centre.y) + std::abs(centre.z);
+  return offset <= 1.0e-6f * std::abs(centre.w);
+}
 } // namespace
 
 void ShadingKernel::Prepare(FrameBuffer& frame,
@@ -149,8 +160,10 @@ void ShadingKernel::Prepare(FrameBuffer& frame,
     }
     this->Lights_.push_back(prepared);
   }
-  this->NeedPosition_ = this->NeedDepth_ || this->PerPixelViewer_;
   this->InverseProjection_ = glm::inverse(view.projection);
+  this->NeedDepth_ =
+    this->NeedDepth_ || (this->PerPixelViewer_ && !EyeIsProjectionCentre(this->InverseProjection_));
+  this->NeedPosition_ = this->NeedDepth_ || this->PerPixelViewer_;
 }
 
 std::size_t ShadingKernel::ShadeRect(FrameBuffer& frame,

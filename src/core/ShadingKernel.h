@@ -94,9 +94,10 @@ public:
     return this->Shade(frame, runner, { 0, 0, frame.Width(), frame.Height() }, power, linear);
   }
 
-  /// Whether the prepared frame's shading reads the depth words: only positional lights need
-  /// the surfaces' positions (a local viewer needs only each pixel's ray). Otherwise the depth
-  /// words need not be filled.
+  /// Whether the prepared frame's shading reads the depth words: positional lights need the
+  /// surfaces' positions, and so does a local viewer off the projection's centre (a sheared
+  /// projection, as VTK's stereo makes); a local viewer at the centre needs only each pixel's
+  /// ray. Otherwise the depth words need not be filled.
   bool ReadsDepth() const { return this->NeedDepth_; }
   /// Lights that survived preparation (switched-off and degenerate lights are dropped).
   std::size_t ActiveLightCount() const { return this->Lights_.size(); }

@@ -73,13 +73,14 @@ enum Attachment : unsigned int
 {
   SurfaceTarget = 0, // RGBA32UI
   FlagsTarget,       // R32UI: row, flags and frame tag, which mark the covered pixels
-  DepthWordTarget,   // R32UI: depth, read back only where the shading needs positions
+  DepthWordTarget,   // R32UI: depth, read back only when the shading reads it (ReadsDepth)
   TargetCount
 };
 
 // How many bands the G-buffer is read back in at most, each shaded while the next is read.
 // llvmpipe's 1080p bunny, read-back plus shade: one band 2.5-3.8 ms, 8 bands 2.0-2.7 ms, 16
-// about 0.1 ms less than 8 and more no better (bench/RESULTS.md); a band costs four GL calls.
+// about 0.1 ms less than 8 and more no better (bench/RESULTS.md); a band costs 4 to 9 GL calls
+// (the window's colour and the depth are read only when needed).
 constexpr int ReadBands = 16;
 
 // GLSL 1.50 has integer outputs but no layout locations, and VTK binds only its own vec4

@@ -174,7 +174,8 @@ public:
 
   /**
    * The CPU frame buffer of the last frame (the G-buffer as read back, and the shaded output).
-   * Only the pixels of GetLastShadedRegion() belong to the last frame.
+   * Only the pixels of GetLastShadedRegion() belong to the last frame, and their depth only
+   * when the shading needed it (positional lights; tableshade::ShadingKernel::ReadsDepth()).
    */
   const tableshade::FrameBuffer& GetFrameBuffer() const;
 
