@@ -3,6 +3,7 @@ include(GoogleTest)
 
 add_executable(tableshade_core_tests
   AllocationCounter.cxx
+  CoveredColumnsTest.cxx
   FrameBufferTest.cxx
   GBufferPackingTest.cxx
   HighwayTarget.cxx
@@ -19,7 +20,7 @@ gtest_discover_tests(tableshade_core_tests PROPERTIES LABELS "core")
 # lacks is skipped.
 foreach(target AVX2 SSE4 SSSE3)
   add_test(NAME kernel_on_${target}
-    COMMAND tableshade_core_tests --gtest_filter=ShadingKernel.*:KernelEdgeCases.*)
+    COMMAND tableshade_core_tests --gtest_filter=ShadingKernel.*:KernelEdgeCases.*:CoveredColumns.*)
   set_tests_properties(kernel_on_${target} PROPERTIES
     LABELS "core" ENVIRONMENT "TABLESHADE_TEST_TARGET=${target}")
 endforeach()

@@ -1,6 +1,7 @@
 # TableShade::Core: the VTK-free part (table, frame buffer, kernel).
 add_library(TableShadeCore
   CompilerPowf.cxx
+  CoveredColumns.cxx
   FrameBuffer.cxx
   GBufferPacking.cxx
   ReferenceShading.cxx
@@ -33,6 +34,7 @@ install(TARGETS TableShadeCore EXPORT TableShadeTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES
+  CoveredColumns.h
   FrameBuffer.h
   GBufferPacking.h
   Light.h

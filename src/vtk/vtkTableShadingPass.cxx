@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTableShadingPass.h"
 
+#include "CoveredColumns.h"
 #include "FrameBuffer.h"
 #include "GBufferPacking.h"
 #include "ShadingKernel.h"
@@ -1404,20 +1405,28 @@ void vtkTableShadingPass::Internals::ReadTargets(void* context, int)
       glReadBuffer(GL_COLOR_ATTACHMENT0 + FlagsTarget);
       glReadPixels(
         r.x, y, r.width, rows, GL_RED_INTEGER, GL_UNSIGNED_INT, self->Frame.Flags() + first);
-      if (readDepth)
+      // The other words are read only between the band's outermost covered columns, which its
+      // flags show: the kernel uses no other pixel's.
+      const tableshade::PixelRect c =
+        tableshade::CoveredColumns(self->Frame, { r.x, y, r.width, rows });
+      const std::size_t start = static_cast<std::size_t>(y) * self->Width + c.x;
+      if (readDepth && !c.Empty())
       {
         glReadBuffer(GL_COLOR_ATTACHMENT0 + DepthWordTarget);
         glReadPixels(
-          r.x, y, r.width, rows, GL_RED_INTEGER, GL_UNSIGNED_INT, self->Frame.Depth() + first);
+          c.x, y, c.width, rows, GL_RED_INTEGER, GL_UNSIGNED_INT, self->Frame.Depth() + start);
       }
       glReadBuffer(GL_COLOR_ATTACHMENT0 + SurfaceTarget);
-      glReadPixels(r.x,
-        y,
-        r.width,
-        rows,
-        GL_RGBA_INTEGER,
-        GL_UNSIGNED_INT,
-        self->Frame.Surface() + tableshade::FrameBuffer::SurfaceWords * first);
+      if (!c.Empty())
+      {
+        glReadPixels(c.x,
+          y,
+          c.width,
+          rows,
+          GL_RGBA_INTEGER,
+          GL_UNSIGNED_INT,
+          self->Frame.Surface() + tableshade::FrameBuffer::SurfaceWords * start);
+      }
       self->Gate.Open(y + rows);
     }
   }
