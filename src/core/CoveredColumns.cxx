@@ -41,7 +41,7 @@ int FirstCovered(const std::uint32_t* row, int from, int to, std::uint32_t tag)
   {
     const auto covered =
       hn::Eq(hn::ShiftRight<packing::FrameTagShift>(hn::LoadU(d, row + x)), wanted);
-    const intptr_t at = hn::FindFirstTrue(d, covered);
+    const std::intptr_t at = hn::FindFirstTrue(d, covered);
     if (at >= 0)
     {
       return x + static_cast<int>(at);
@@ -68,7 +68,7 @@ int LastCovered(const std::uint32_t* row, int from, int to, std::uint32_t tag)
   {
     const auto reversed = hn::Reverse(d, hn::LoadU(d, row + end - lanes));
     const auto covered = hn::Eq(hn::ShiftRight<packing::FrameTagShift>(reversed), wanted);
-    const intptr_t at = hn::FindFirstTrue(d, covered);
+    const std::intptr_t at = hn::FindFirstTrue(d, covered);
     if (at >= 0)
     {
       return end - 1 - static_cast<int>(at);
@@ -99,7 +99,7 @@ void CoveredSpan(const std::uint32_t* flags,
   {
     const std::uint32_t* row = flags + static_cast<std::size_t>(y) * width;
     *first = FirstCovered(row, rect.x, *first, tag);
-    const int from = *last + 1 > *first ? *last + 1 : *first;
+    const int from = std::max(*last + 1, *first);
     const int found = LastCovered(row, from, x1, tag);
     if (found >= from)
     {
