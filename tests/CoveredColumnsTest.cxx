@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <random>
 
 namespace
@@ -56,13 +57,20 @@ TEST(CoveredColumns, AgreeWithEveryPixelOnRandomFramesAndRectangles)
     {
       frame.NextFrameTag();
     }
-    // Sparse coverage, some of it of other frames' tags (stale), which does not count.
-    const double share = std::uniform_real_distribution<double>(0.0, 0.05)(random);
+    // Sparse coverage (none in one trial in five); the other pixels carry other frames' tags
+    // (stale words), which do not count.
+    const double share =
+      trial % 5 == 0 ? 0.0 : std::uniform_real_distribution<double>(0.0, 0.05)(random);
     std::bernoulli_distribution covered(share);
-    std::uniform_int_distribution<std::uint32_t> tag(0, packing::MaximumFrameTag);
+    std::uniform_int_distribution<std::uint32_t> tag(0, packing::MaximumFrameTag - 1);
     for (std::size_t i = 0; i < frame.PixelCount(); ++i)
     {
-      const std::uint32_t t = covered(random) ? frame.FrameTag() : tag(random);
+      std::uint32_t t = frame.FrameTag();
+      if (!covered(random))
+      {
+        t = tag(random);
+        t = t >= frame.FrameTag() ? t + 1 : t; // any tag but this frame's
+      }
       frame.Flags()[i] = t << packing::FrameTagShift | (random() & 0x0FFFFFFFu);
     }
     const int x = std::uniform_int_distribution<int>(-3, width)(random);
@@ -73,6 +81,36 @@ TEST(CoveredColumns, AgreeWithEveryPixelOnRandomFramesAndRectangles)
       std::uniform_int_distribution<int>(0, height + 4)(random) };
     ExpectSame(CoveredColumns(frame, rect), Expected(frame, rect), rect);
   }
+}
+
+// One or two covered pixels at every column of rows of every width up to a few vectors, so
+// that each lands in a vector and in the scalar remainder on every SIMD target.
+TEST(CoveredColumns, FindEveryColumnWhateverTheVectorBoundaries)
+{
+  for (int width = 1; width <= 2 * 16 + 3; ++width)
+  {
+    FrameBuffer frame;
+    frame.Resize(width, 3);
+    const std::uint32_t covered = frame.FrameTag() << packing::FrameTagShift;
+    for (int x = 0; x < width; ++x)
+    {
+      std::fill_n(frame.Flags(), frame.PixelCount(), 0u);
+      frame.Flags()[2 * static_cast<std::size_t>(width) + x] = covered; // the last row
+      const PixelRect one = CoveredColumns(frame, { 0, 0, width, 3 });
+      EXPECT_EQ(one.x, x) << width;
+      EXPECT_EQ(one.width, 1) << width;
+      for (int other = 0; other < width; ++other)
+      {
+        frame.Flags()[static_cast<std::size_t>(other)] = covered; // the first row
+        const PixelRect two = CoveredColumns(frame, { 0, 0, width, 3 });
+        EXPECT_EQ(two.x, std::min(x, other)) << width << " " << x << " " << other;
+        EXPECT_EQ(two.width, std::abs(x - other) + 1) << width << " " << x << " " << other;
+        frame.Flags()[static_cast<std::size_t>(other)] = 0u;
+      }
+    }
+  }
+  FrameBuffer none;
+  EXPECT_TRUE(CoveredColumns(none, { 0, 0, 10, 10 }).Empty());
 }
 
 TEST(CoveredColumns, FindTheOuterColumnsOfEveryRow)

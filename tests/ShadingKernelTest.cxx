@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ShadingKernel.h"
 #include "CompilerPowf.h"
+#include "CoveredColumns.h"
 #include "RandomFrame.h"
 #include "ReferenceShading.h"
 
@@ -116,6 +117,9 @@ struct BandCopy
   RowGate* gate;
   PixelRect rect;
   bool opens; // false: the tasks wait for the end of the lead
+  // As the pass reads back: the surface and depth words only between the band's covered
+  // columns, once its flags are in.
+  bool coveredColumnsOnly = false;
 
   static void Lead(void* context, int)
   {
@@ -127,11 +131,19 @@ struct BandCopy
       const int end = std::min(y + 5, last);
       const std::size_t first = y * width;
       const std::size_t last = end * width;
-      std::copy(c->from->Surface() + FrameBuffer::SurfaceWords * first,
-        c->from->Surface() + FrameBuffer::SurfaceWords * last,
-        c->to->Surface() + FrameBuffer::SurfaceWords * first);
       std::copy(c->from->Flags() + first, c->from->Flags() + last, c->to->Flags() + first);
-      std::copy(c->from->Depth() + first, c->from->Depth() + last, c->to->Depth() + first);
+      const PixelRect columns = c->coveredColumnsOnly
+                                  ? CoveredColumns(*c->to, { c->rect.x, y, c->rect.width, end - y })
+                                  : PixelRect{ 0, y, c->from->Width(), end - y };
+      for (int row = y; row < end && !columns.Empty(); ++row)
+      {
+        const std::size_t begin = static_cast<std::size_t>(row) * width + columns.x;
+        const std::size_t stop = begin + static_cast<std::size_t>(columns.width);
+        std::copy(c->from->Surface() + FrameBuffer::SurfaceWords * begin,
+          c->from->Surface() + FrameBuffer::SurfaceWords * stop,
+          c->to->Surface() + FrameBuffer::SurfaceWords * begin);
+        std::copy(c->from->Depth() + begin, c->from->Depth() + stop, c->to->Depth() + begin);
+      }
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
       if (c->opens)
       {
@@ -171,6 +183,51 @@ TEST(ShadingKernel, ShadingWhileRowsArriveEqualsShadingAfterThem)
     EXPECT_TRUE(
       std::equal(complete.Output(), complete.Output() + complete.PixelCount(), arriving.Output()))
       << "run " << run;
+  }
+}
+
+// The pass reads a band's surface and depth words only between its covered columns
+// (CoveredColumns): every other word may be anything, and the image is the same.
+TEST(ShadingKernel, OnlyTheCoveredColumnsWordsMatter)
+{
+  std::mt19937 random(23);
+  FrameBuffer complete;
+  complete.Resize(83, 150);
+  test::RandomFrame scene = test::MakeRandomFrame(complete, random, 4);
+  // One blob, as a mesh covers the screen: background outside an ellipse touching the right
+  // edge, so that the bands' covered columns are narrower than the rectangle and change.
+  for (int y = 0; y < complete.Height(); ++y)
+  {
+    for (int x = 0; x < complete.Width(); ++x)
+    {
+      const double u = (x - 60.0) / 23.0;
+      const double v = (y - 75.0) / 60.0;
+      if (u * u + v * v > 1.0)
+      {
+        complete.Flags()[static_cast<std::size_t>(y) * complete.Width() + x] = 0u;
+      }
+    }
+  }
+  ShadingKernel kernel;
+  kernel.Prepare(complete, scene.lights, scene.settings, scene.view);
+  FrameBuffer arriving = complete;
+  ThreadPool pool(4);
+  RowGate gate;
+  for (const PixelRect& rect : { PixelRect{ 5, 7, 78, 131 }, PixelRect{ 36, 0, 47, 150 } })
+  {
+    std::fill_n(complete.Output(), complete.PixelCount(), 0u);
+    SerialRunner one;
+    const std::size_t covered = kernel.Shade(complete, one, rect);
+    EXPECT_GT(covered, 1000u);
+    std::fill_n(arriving.Surface(), FrameBuffer::SurfaceWords * arriving.PixelCount(), ~0u);
+    std::fill_n(arriving.Flags(), arriving.PixelCount(), 0u);
+    std::fill_n(arriving.Depth(), arriving.PixelCount(), ~0u);
+    std::fill_n(arriving.Output(), arriving.PixelCount(), 0u);
+    BandCopy copy{ &complete, &arriving, &gate, rect, true, true };
+    EXPECT_EQ(kernel.ShadeWhile(arriving, pool, rect, gate, &BandCopy::Lead, &copy), covered);
+    EXPECT_TRUE(
+      std::equal(complete.Output(), complete.Output() + complete.PixelCount(), arriving.Output()))
+      << rect.x << "," << rect.y;
   }
 }
 

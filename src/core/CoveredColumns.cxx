@@ -23,6 +23,8 @@ namespace HWY_NAMESPACE
 {
 namespace hn = hwy::HWY_NAMESPACE;
 
+namespace
+{
 using DU = hn::ScalableTag<std::uint32_t>;
 
 bool Covered(std::uint32_t flags, std::uint32_t tag)
@@ -83,6 +85,8 @@ int LastCovered(const std::uint32_t* row, int from, int to, std::uint32_t tag)
   }
   return from - 1;
 }
+
+} // namespace
 
 // Columns [first, last] of rect's rows; each row is scanned only outside the span so far.
 void CoveredSpan(const std::uint32_t* flags,

@@ -1374,9 +1374,10 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
   this->StageTimes[3] = Milliseconds(compositeStart, Clock::now());
 }
 
-// The G-buffer's targets (the depth words only when the shading reads them), covered rectangle
-// only, straight into the frame buffer's packed storage, in bands of whole kernel tasks, each
-// opened to the shading threads as it arrives; with each band the window's own colour under it,
+// The G-buffer's targets, covered rectangle only, straight into the frame buffer's packed
+// storage, in bands of whole kernel tasks, each opened to the shading threads as it arrives: the
+// flags of the whole band, then the surface words (and the depth words, when the shading reads
+// them) between the band's covered columns; with each band the window's own colour under it,
 // where the composite needs it, into the output.
 void vtkTableShadingPass::Internals::ReadTargets(void* context, int)
 {

@@ -174,8 +174,10 @@ public:
 
   /**
    * The CPU frame buffer of the last frame (the G-buffer as read back, and the shaded output).
-   * Only the pixels of GetLastShadedRegion() belong to the last frame, and their depth only
-   * when the shading needed it (positional lights; tableshade::ShadingKernel::ReadsDepth()).
+   * Only the flags of GetLastShadedRegion() belong to the last frame; the surface words only
+   * between the covered columns of each band of it (tableshade::CoveredColumns), which hold
+   * every covered pixel, and the depth words there only when the shading needed them
+   * (positional lights; tableshade::ShadingKernel::ReadsDepth()).
    */
   const tableshade::FrameBuffer& GetFrameBuffer() const;
 
