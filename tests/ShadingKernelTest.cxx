@@ -153,6 +153,33 @@ struct BandCopy
   }
 };
 
+// Shades `rect` of `complete` serially, then of `arriving` while BandCopy brings the words in
+// (every word it does not copy holds `stale`), and expects the same image and count.
+void ExpectShadingWhileArrivingEqualsSerial(const ShadingKernel& kernel,
+  FrameBuffer& complete,
+  FrameBuffer& arriving,
+  const PixelRect& rect,
+  bool opens,
+  bool coveredColumnsOnly,
+  std::uint32_t stale)
+{
+  SerialRunner one;
+  ThreadPool pool(4);
+  RowGate gate;
+  std::fill_n(complete.Output(), complete.PixelCount(), 0u);
+  const std::size_t covered = kernel.Shade(complete, one, rect);
+  EXPECT_GT(covered, 1000u);
+  std::fill_n(arriving.Surface(), FrameBuffer::SurfaceWords * arriving.PixelCount(), stale);
+  std::fill_n(arriving.Flags(), arriving.PixelCount(), 0u);
+  std::fill_n(arriving.Depth(), arriving.PixelCount(), stale);
+  std::fill_n(arriving.Output(), arriving.PixelCount(), 0u);
+  BandCopy copy{ &complete, &arriving, &gate, rect, opens, coveredColumnsOnly };
+  EXPECT_EQ(kernel.ShadeWhile(arriving, pool, rect, gate, &BandCopy::Lead, &copy), covered);
+  EXPECT_TRUE(
+    std::equal(complete.Output(), complete.Output() + complete.PixelCount(), arriving.Output()))
+    << rect.x << "," << rect.y << (opens ? "" : " (a lead that opens nothing)");
+}
+
 TEST(ShadingKernel, ShadingWhileRowsArriveEqualsShadingAfterThem)
 {
   std::mt19937 random(11);
@@ -162,28 +189,14 @@ TEST(ShadingKernel, ShadingWhileRowsArriveEqualsShadingAfterThem)
   ShadingKernel kernel;
   kernel.Prepare(complete, scene.lights, scene.settings, scene.view);
   FrameBuffer arriving = complete; // with the table rows Prepare made
-  SerialRunner one;
-  ThreadPool pool(4);
-  RowGate gate;
   // Inside the frame; at its right edge, where a row's last vector reads into the next row;
   // and with a lead that opens nothing itself.
-  const PixelRect rects[] = { { 5, 7, 70, 131 }, { 40, 3, 43, 140 }, { 5, 7, 70, 131 } };
-  for (int run = 0; run < 3; ++run)
-  {
-    const PixelRect& rect = rects[run];
-    std::fill_n(complete.Output(), complete.PixelCount(), 0u);
-    const std::size_t covered = kernel.Shade(complete, one, rect);
-    EXPECT_GT(covered, 1000u);
-    std::fill_n(arriving.Surface(), FrameBuffer::SurfaceWords * arriving.PixelCount(), 0u);
-    std::fill_n(arriving.Flags(), arriving.PixelCount(), 0u);
-    std::fill_n(arriving.Depth(), arriving.PixelCount(), 0u);
-    std::fill_n(arriving.Output(), arriving.PixelCount(), 0u);
-    BandCopy copy{ &complete, &arriving, &gate, rect, run != 2 };
-    EXPECT_EQ(kernel.ShadeWhile(arriving, pool, rect, gate, &BandCopy::Lead, &copy), covered);
-    EXPECT_TRUE(
-      std::equal(complete.Output(), complete.Output() + complete.PixelCount(), arriving.Output()))
-      << "run " << run;
-  }
+  ExpectShadingWhileArrivingEqualsSerial(
+    kernel, complete, arriving, { 5, 7, 70, 131 }, true, false, 0u);
+  ExpectShadingWhileArrivingEqualsSerial(
+    kernel, complete, arriving, { 40, 3, 43, 140 }, true, false, 0u);
+  ExpectShadingWhileArrivingEqualsSerial(
+    kernel, complete, arriving, { 5, 7, 70, 131 }, false, false, 0u);
 }
 
 // The pass reads a band's surface and depth words only between its covered columns
@@ -211,24 +224,10 @@ TEST(ShadingKernel, OnlyTheCoveredColumnsWordsMatter)
   ShadingKernel kernel;
   kernel.Prepare(complete, scene.lights, scene.settings, scene.view);
   FrameBuffer arriving = complete;
-  ThreadPool pool(4);
-  RowGate gate;
-  for (const PixelRect& rect : { PixelRect{ 5, 7, 78, 131 }, PixelRect{ 36, 0, 47, 150 } })
-  {
-    std::fill_n(complete.Output(), complete.PixelCount(), 0u);
-    SerialRunner one;
-    const std::size_t covered = kernel.Shade(complete, one, rect);
-    EXPECT_GT(covered, 1000u);
-    std::fill_n(arriving.Surface(), FrameBuffer::SurfaceWords * arriving.PixelCount(), ~0u);
-    std::fill_n(arriving.Flags(), arriving.PixelCount(), 0u);
-    std::fill_n(arriving.Depth(), arriving.PixelCount(), ~0u);
-    std::fill_n(arriving.Output(), arriving.PixelCount(), 0u);
-    BandCopy copy{ &complete, &arriving, &gate, rect, true, true };
-    EXPECT_EQ(kernel.ShadeWhile(arriving, pool, rect, gate, &BandCopy::Lead, &copy), covered);
-    EXPECT_TRUE(
-      std::equal(complete.Output(), complete.Output() + complete.PixelCount(), arriving.Output()))
-      << rect.x << "," << rect.y;
-  }
+  ExpectShadingWhileArrivingEqualsSerial(
+    kernel, complete, arriving, { 5, 7, 78, 131 }, true, true, ~0u);
+  ExpectShadingWhileArrivingEqualsSerial(
+    kernel, complete, arriving, { 36, 0, 47, 150 }, true, true, ~0u);
 }
 
 TEST(ShadingKernel, OutputIsTheLinearColourRoundedToEightBits)
