@@ -16,9 +16,9 @@ find_package(hwy REQUIRED)
 target_link_libraries(tableshade_core_tests PRIVATE TableShade::Core hwy::hwy GTest::gtest_main)
 gtest_discover_tests(tableshade_core_tests PROPERTIES LABELS "core")
 # The kernel's tests once more on each narrower x86 target (HighwayTarget.cxx): the dispatch
-# picks the widest one this CPU has, and the others would go untested here. A target the CPU
-# lacks is skipped.
-foreach(target AVX2 SSE4 SSSE3)
+# picks the widest one this CPU has, and the others would go untested here. SCALAR is what an
+# x86-64 without SSSE3 runs. A target the CPU or the build lacks is skipped.
+foreach(target AVX2 SSE4 SSSE3 SCALAR)
   add_test(NAME kernel_on_${target}
     COMMAND tableshade_core_tests --gtest_filter=ShadingKernel.*:KernelEdgeCases.*:CoveredColumns.*)
   set_tests_properties(kernel_on_${target} PROPERTIES

@@ -72,9 +72,15 @@ HWY_INLINE VF Saturate(DF d, VF x)
 // square root and a division. Callers mask x <= 0 and non-finite x.
 HWY_INLINE VF ReciprocalSqrt(DF d, VF x)
 {
+#if HWY_TARGET == HWY_SCALAR || HWY_TARGET == HWY_EMU128
+  // These targets' approximation is a bit trick within 2e-3, which one Newton step leaves at
+  // 5e-6 (the kernel's edge-case tests fail on it); without vector units a division is cheap.
+  return hn::Div(hn::Set(d, 1.0f), hn::Sqrt(x));
+#else
   const VF y = hn::ApproximateReciprocalSqrt(x);
   const VF halfXYY = hn::Mul(hn::Mul(hn::Set(d, 0.5f), x), hn::Mul(y, y));
   return hn::Mul(y, hn::Sub(hn::Set(d, 1.5f), halfXYY));
+#endif
 }
 
 // v / |v| where |v| is positive and finite, else `fallback`.
