@@ -618,19 +618,20 @@ public:
   WindowColorBands(const WindowColorBands&) = delete;
   WindowColorBands& operator=(const WindowColorBands&) = delete;
 
-  // The band's RGBA8 pixels, red in the least significant byte, as the output holds them.
-  void Read(int x, int y, int width, int height, std::uint32_t* output) const
+  // The band's RGBA8 pixels to `output`'s pixel at (band.x, band.y), red in the least
+  // significant byte, as the output holds them.
+  void Read(const tableshade::PixelRect& band, std::uint32_t* output, int rowLength) const
   {
     if (this->Enabled)
     {
       glBindFramebuffer(GL_READ_FRAMEBUFFER, this->Window);
-      glReadPixels(this->OriginX + x,
-        this->OriginY + y,
-        width,
-        height,
+      glReadPixels(this->OriginX + band.x,
+        this->OriginY + band.y,
+        band.width,
+        band.height,
         GL_RGBA,
         GL_UNSIGNED_INT_8_8_8_8_REV,
-        output);
+        output + static_cast<std::size_t>(band.y) * rowLength + band.x);
       glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(this->Bound));
     }
   }
@@ -1398,36 +1399,40 @@ void vtkTableShadingPass::Internals::ReadTargets(void* context, int)
     constexpr int Task = tableshade::ShadingKernel::RowsPerTask;
     const int tasks = (r.height + Task - 1) / Task;
     const int bandRows = Task * ((tasks + ReadBands - 1) / ReadBands);
+    // An integer target's pixels of `part` into `plane`, `words` a pixel; it stays the read
+    // buffer.
+    const auto readTarget = [self](unsigned int target,
+                              const tableshade::PixelRect& part,
+                              GLenum format,
+                              std::size_t words,
+                              std::uint32_t* plane)
+    {
+      glReadBuffer(GL_COLOR_ATTACHMENT0 + target);
+      if (!part.Empty())
+      {
+        const std::size_t first = static_cast<std::size_t>(part.y) * self->Width + part.x;
+        glReadPixels(
+          part.x, part.y, part.width, part.height, format, GL_UNSIGNED_INT, plane + words * first);
+      }
+    };
     for (int y = r.y; y < r.y + r.height; y += bandRows)
     {
       const int rows = std::min(bandRows, r.y + r.height - y);
-      const std::size_t first = static_cast<std::size_t>(y) * self->Width + r.x;
-      windowColor.Read(r.x, y, r.width, rows, self->Frame.Output() + first);
-      glReadBuffer(GL_COLOR_ATTACHMENT0 + FlagsTarget);
-      glReadPixels(
-        r.x, y, r.width, rows, GL_RED_INTEGER, GL_UNSIGNED_INT, self->Frame.Flags() + first);
+      const tableshade::PixelRect band{ r.x, y, r.width, rows };
+      windowColor.Read(band, self->Frame.Output(), self->Width);
+      readTarget(FlagsTarget, band, GL_RED_INTEGER, 1, self->Frame.Flags());
       // The other words are read only between the band's outermost covered columns, which its
       // flags show: the kernel uses no other pixel's.
-      const tableshade::PixelRect c =
-        tableshade::CoveredColumns(self->Frame, { r.x, y, r.width, rows });
-      const std::size_t start = static_cast<std::size_t>(y) * self->Width + c.x;
-      if (readDepth && !c.Empty())
+      const tableshade::PixelRect columns = tableshade::CoveredColumns(self->Frame, band);
+      if (readDepth)
       {
-        glReadBuffer(GL_COLOR_ATTACHMENT0 + DepthWordTarget);
-        glReadPixels(
-          c.x, y, c.width, rows, GL_RED_INTEGER, GL_UNSIGNED_INT, self->Frame.Depth() + start);
+        readTarget(DepthWordTarget, columns, GL_RED_INTEGER, 1, self->Frame.Depth());
       }
-      glReadBuffer(GL_COLOR_ATTACHMENT0 + SurfaceTarget);
-      if (!c.Empty())
-      {
-        glReadPixels(c.x,
-          y,
-          c.width,
-          rows,
-          GL_RGBA_INTEGER,
-          GL_UNSIGNED_INT,
-          self->Frame.Surface() + tableshade::FrameBuffer::SurfaceWords * start);
-      }
+      readTarget(SurfaceTarget,
+        columns,
+        GL_RGBA_INTEGER,
+        tableshade::FrameBuffer::SurfaceWords,
+        self->Frame.Surface());
       self->Gate.Open(y + rows);
     }
   }
