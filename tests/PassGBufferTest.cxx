@@ -75,6 +75,9 @@ TEST(PassGBuffer, CapturesAmbientNormalsMaterialAndDepth)
   ASSERT_GT(scene.pass->GetLastCoveredPixels(), 0);
   EXPECT_EQ(std::count(frame.Depth(), frame.Depth() + frame.PixelCount(), 0u),
     static_cast<long>(frame.PixelCount()));
+  // Closer: the depth words of the next frame cannot be left from this one.
+  scene.renderer->GetActiveCamera()->Dolly(1.2);
+  scene.renderer->ResetCameraClippingRange();
   vtkNew<vtkLight> positional;
   positional->SetPositional(true);
   positional->SetConeAngle(180.0);

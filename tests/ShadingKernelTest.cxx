@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <thread>
 #include <vector>
 
@@ -413,6 +414,59 @@ TEST(ShadingKernel, ALocalViewerOffTheProjectionCentreReadsTheDepth)
   Comparison result;
   Compare(frame, scene, result);
   EXPECT_GT(result.compared, static_cast<long>(frame.PixelCount() / 2));
+}
+
+// The pass decides before its draw whether to draw the depth words, from which lights are
+// positional, before their positions are final: Prepare() must never read them when that said
+// no, and reads them exactly when it says so for the lights it keeps.
+TEST(ShadingKernel, ReadsDepthIsKnownBeforeTheLightsPositions)
+{
+  std::mt19937 random(19);
+  FrameBuffer frame;
+  frame.Resize(8, 8);
+  test::RandomFrame scene = test::MakeRandomFrame(frame, random, 2);
+  glm::mat4 shear(1.0f);
+  shear[2][0] = 0.05f;
+  shear[3][0] = 0.05f * 10.0f;
+  const glm::mat4 perspective = glm::perspective(glm::radians(40.0f), 1.0f, 0.5f, 40.0f);
+  Light kept = scene.lights.front();
+  kept.positional = true;
+  kept.position = { 0.0f, 1.0f, 2.0f };
+  Light dropped = kept;
+  dropped.position.x = std::numeric_limits<float>::quiet_NaN();
+  std::vector<Light> directional = scene.lights;
+  for (Light& light : directional)
+  {
+    light.positional = false;
+  }
+  int readsDepth = 0;
+  ShadingKernel kernel;
+  for (const glm::mat4& projection : { perspective, perspective * shear })
+  {
+    for (const bool parallel : { false, true })
+    {
+      for (const bool local : { false, true })
+      {
+        scene.settings.localViewer = local;
+        scene.view.projection = projection;
+        scene.view.parallel = parallel;
+        const bool withoutPositional = ShadingKernel::ReadsDepth(false, scene.settings, scene.view);
+        EXPECT_TRUE(ShadingKernel::ReadsDepth(true, scene.settings, scene.view));
+        kernel.Prepare(frame, directional, scene.settings, scene.view);
+        EXPECT_EQ(kernel.ReadsDepth(), withoutPositional) << parallel << local;
+        std::vector<Light> lights = directional;
+        lights.push_back(dropped);
+        kernel.Prepare(frame, lights, scene.settings, scene.view);
+        EXPECT_EQ(kernel.ReadsDepth(), withoutPositional) << parallel << local;
+        lights.push_back(kept);
+        kernel.Prepare(frame, lights, scene.settings, scene.view);
+        EXPECT_TRUE(kernel.ReadsDepth()) << parallel << local;
+        readsDepth += withoutPositional ? 1 : 0;
+      }
+    }
+  }
+  // Only the sheared perspective with a local viewer reads the depth for directional lights.
+  EXPECT_EQ(readsDepth, 1);
 }
 
 } // namespace

@@ -104,7 +104,7 @@ void ShadingKernel::Prepare(FrameBuffer& frame,
 {
   this->Settings_ = settings;
   this->Lights_.clear();
-  this->NeedDepth_ = false;
+  bool positionalLights = false;
   this->PerPixelViewer_ = settings.localViewer && !view.parallel;
   // The viewer looks down -z from infinity: a directional light's H is its own, not the pixel's.
   const bool halfwayPerLight = !this->PerPixelViewer_ && settings.model == SpecularModel::Halfway;
@@ -142,7 +142,7 @@ void ShadingKernel::Prepare(FrameBuffer& frame,
         prepared.coneCosine = std::cos(glm::radians(std::max(light.coneAngle, 0.0f)));
         prepared.spotRow = table.RowFor(light.spotExponent);
       }
-      this->NeedDepth_ = true;
+      positionalLights = true;
     }
     else
     {
@@ -161,9 +161,17 @@ void ShadingKernel::Prepare(FrameBuffer& frame,
     this->Lights_.push_back(prepared);
   }
   this->InverseProjection_ = glm::inverse(view.projection);
-  this->NeedDepth_ =
-    this->NeedDepth_ || (this->PerPixelViewer_ && !EyeIsProjectionCentre(this->InverseProjection_));
+  this->NeedDepth_ = ReadsDepth(positionalLights, settings, view);
   this->NeedPosition_ = this->NeedDepth_ || this->PerPixelViewer_;
+}
+
+bool ShadingKernel::ReadsDepth(bool positionalLights,
+  const ShadingSettings& settings,
+  const ViewProjection& view)
+{
+  const bool perPixelViewer = settings.localViewer && !view.parallel;
+  return positionalLights ||
+         (perPixelViewer && !EyeIsProjectionCentre(glm::inverse(view.projection)));
 }
 
 std::size_t ShadingKernel::ShadeRect(FrameBuffer& frame,

@@ -99,6 +99,12 @@ public:
   /// projection, as VTK's stereo makes); a local viewer at the centre needs only each pixel's
   /// ray. Otherwise the depth words need not be filled.
   bool ReadsDepth() const { return this->NeedDepth_; }
+  /// What ReadsDepth() will say once a frame with these settings and view is prepared, given
+  /// whether any of its lights is positional: known before the lights' positions are, e.g. to
+  /// leave the depth words undrawn. Lights that Prepare() drops can only make it read less.
+  static bool ReadsDepth(bool positionalLights,
+    const ShadingSettings& settings,
+    const ViewProjection& view);
   /// Lights that survived preparation (switched-off and degenerate lights are dropped).
   std::size_t ActiveLightCount() const { return this->Lights_.size(); }
 

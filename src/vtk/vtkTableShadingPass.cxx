@@ -280,6 +280,37 @@ bool HoldsForcedOpaqueActor(vtkProp* prop)
 // The shader rewrites read VTK's own generated code; code an application adds through the
 // prop's shader property (ParaView's Shader Replacements too) can change colours or alpha in
 // ways they cannot see, so they stand aside for it.
+// The G-buffer's first `count` targets as the draw buffers, GL_NONE for the others. Draw buffers
+// are the bound framebuffer's own state, which VTK's cache does not follow across bindings
+// (measured: vtkOpenGLFramebufferObject::ActivateDrawBuffers(1) after 3 targets left all 3 on),
+// so GL is told every time; the cache is given the same list, for VTK's own later calls.
+void DrawIntoTargets(vtkOpenGLState* state, unsigned int count)
+{
+  unsigned int buffers[TargetCount];
+  for (unsigned int i = 0; i < TargetCount; ++i)
+  {
+    buffers[i] = i < count ? GL_COLOR_ATTACHMENT0 + i : GL_NONE;
+  }
+  state->vtkglDrawBuffers(TargetCount, buffers);
+  glDrawBuffers(TargetCount, buffers);
+}
+
+// Whether a light that CollectLights takes is positional.
+bool AnyPositionalLight(vtkRenderer* renderer)
+{
+  vtkLightCollection* lights = renderer->GetLights();
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  while (vtkLight* light = lights->GetNextLight(it))
+  {
+    if (light->GetSwitch() && light->GetIntensity() > 0.0 && light->GetPositional())
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 bool HasUserShaderCode(vtkProp* prop)
 {
   vtkShaderProperty* shaders = prop != nullptr ? prop->GetShaderProperty() : nullptr;
@@ -1076,6 +1107,9 @@ struct vtkTableShadingPass::Internals
   int DepthFormat = vtkTextureObject::Float32;
   // False until the flags target has been cleared since it was (re)allocated.
   bool FlagsCleared = false;
+  // This frame's: whether the G-buffer draw writes the depth-word target. Whenever the kernel
+  // reads the depth words (ShadingKernel::ReadsDepth), it does.
+  bool DrawsDepthWords = true;
   // Whether the shaders built now may drop VTK's alpha test (DropAlphaTestOfOpaqueProps):
   // only for the pass's own opaque step, while no actor (assembly parts included) is forced
   // opaque. ShaderStage changes with it, so that the mappers rebuild their shaders.
@@ -1275,6 +1309,18 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
     !covered.Empty() &&
     (sharedDepth != nullptr || (target.Copyable() && window->GetErase() && renderer->GetErase() &&
                                  !renderer->GetPreserveDepthBuffer()));
+  tableshade::ShadingSettings settings;
+  settings.model = this->SpecularModel == REFLECTION ? tableshade::SpecularModel::Reflection
+                                                     : tableshade::SpecularModel::Halfway;
+  settings.localViewer = this->LocalViewer;
+  tableshade::ViewProjection view;
+  view.projection = glm::transpose(ToGlm(viewToDisplay));
+  view.parallel = camera->GetParallelProjection() != 0;
+  // The depth words are drawn only for a frame whose shading reads them: decided before the
+  // draw, in which a delegate's lights pass may still move the lights, by the one thing about
+  // them that cannot change there, which are positional.
+  this->Impl->DrawsDepthWords =
+    tableshade::ShadingKernel::ReadsDepth(AnyPositionalLight(renderer), settings, view);
   const Clock::time_point start = Clock::now();
 
   // 1. The ambient pass and the G-buffer, in one draw of the geometry.
@@ -1311,13 +1357,13 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
     // and depth-word targets need no clearing.
     if (clearFlags)
     {
-      this->Impl->GBuffer->ActivateDrawBuffers(TargetCount);
+      DrawIntoTargets(state, TargetCount);
       const GLuint background[4] = { 0, 0, 0, 0 };
       glClearBufferuiv(GL_COLOR, FlagsTarget, background);
     }
     // Until a polygonal mapper draws (SetShaderParameters), only the surface target is a draw
     // buffer: a delegate's glClear, undefined on integer targets, cannot touch the other targets.
-    this->Impl->GBuffer->ActivateDrawBuffers(1);
+    DrawIntoTargets(state, 1);
     // A state naming the G-buffer, so that a delegate's camera pass draws into its origin.
     vtkRenderState gbufferState(renderer);
     gbufferState.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
@@ -1339,13 +1385,6 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
     // table-driven specular for every light on the CPU: the runner's other threads shade each
     // band while this one reads the next.
     this->Impl->CollectLights(renderer, camera);
-    tableshade::ShadingSettings settings;
-    settings.model = this->SpecularModel == REFLECTION ? tableshade::SpecularModel::Reflection
-                                                       : tableshade::SpecularModel::Halfway;
-    settings.localViewer = this->LocalViewer;
-    tableshade::ViewProjection view;
-    view.projection = glm::transpose(ToGlm(viewToDisplay));
-    view.parallel = camera->GetParallelProjection() != 0;
     this->Impl->Kernel.Prepare(this->Impl->Frame, this->Impl->Lights, settings, view);
     const Clock::time_point prepared = Clock::now();
     this->LastCoveredPixels =
@@ -1703,7 +1742,8 @@ bool vtkTableShadingPass::SetShaderParameters(vtkShaderProgram* program,
   }
   const bool polyData = vtkOpenGLPolyDataMapper::SafeDownCast(mapper) != nullptr;
   // Other mappers (volumes, images) only know one colour output.
-  this->Impl->GBuffer->ActivateDrawBuffers(polyData ? static_cast<unsigned int>(TargetCount) : 1u);
+  const unsigned int targets = this->Impl->DrawsDepthWords ? TargetCount : DepthWordTarget;
+  DrawIntoTargets(this->Impl->GBuffer->GetContext()->GetState(), polyData ? targets : 1u);
   if (polyData && program != nullptr && program->IsUniformUsed("tableRowFront"))
   {
     // The table row of the material's specular power (and of the back faces' own property).
