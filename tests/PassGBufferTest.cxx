@@ -6,6 +6,7 @@
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
+#include <vtkCommand.h>
 #include <vtkLight.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
@@ -16,6 +17,7 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
+#include <vtk_glew.h>
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -126,6 +128,106 @@ TEST(PassGBuffer, CapturesAmbientNormalsMaterialAndDepth)
   ASSERT_TRUE(InRegion(region, 48, 48));
   const glm::vec3 middle = frame.Pixel(48, 48).normal;
   EXPECT_GT(middle.z / glm::length(middle), 0.99f);
+}
+
+// Reads the G-buffer's third draw buffer (the depth words') as a mapper draws: its
+// UpdateShaderEvent follows the pass's SetShaderParameters, just before the draw call. It can
+// also switch a light on there, as an application's observer might.
+class DrawBufferProbe : public vtkCommand
+{
+public:
+  static DrawBufferProbe* New() { return new DrawBufferProbe; }
+  void Execute(vtkObject*, unsigned long, void*) override
+  {
+    GLint buffer = -1;
+    glGetIntegerv(GL_DRAW_BUFFER2, &buffer);
+    this->DepthWordsBuffer = buffer;
+    ++this->Draws;
+    if (this->SwitchOn != nullptr)
+    {
+      this->SwitchOn->SwitchOn();
+    }
+  }
+  GLint DepthWordsBuffer = -1;
+  int Draws = 0;
+  vtkLight* SwitchOn = nullptr;
+};
+
+// Every covered pixel's depth word against the window's depth buffer, the same depth in 24 bits.
+void ExpectDepthWordsOfTheWindow(SphereScene& scene, const char* what)
+{
+  const int size = scene.window->GetSize()[0];
+  std::vector<float> windowDepth(static_cast<std::size_t>(size) * size);
+  scene.window->GetZbufferData(0, 0, size - 1, size - 1, windowDepth.data());
+  const tableshade::FrameBuffer& frame = scene.pass->GetFrameBuffer();
+  long covered = 0;
+  for (int y = 0; y < size; ++y)
+  {
+    for (int x = 0; x < size; ++x)
+    {
+      const GBufferPixel pixel = frame.Pixel(x, y);
+      if (pixel.covered)
+      {
+        ++covered;
+        ASSERT_NEAR(pixel.depth, windowDepth[static_cast<std::size_t>(y) * size + x], 1.0e-6f)
+          << what << ", pixel " << x << "," << y;
+      }
+    }
+  }
+  EXPECT_GT(covered, size * size / 5) << what;
+}
+
+// Only frames whose shading reads the depth words draw them, through the pass's own render
+// steps and through a delegate's, and a frame after one that drew them leaves them out again.
+TEST(PassGBuffer, DrawsTheDepthWordsOnlyForFramesThatReadThem)
+{
+  SphereScene scene;
+  vtkNew<DrawBufferProbe> probe;
+  scene.mapper->AddObserver(vtkCommand::UpdateShaderEvent, probe);
+  vtkNew<vtkLight> positional;
+  positional->SetPositional(true);
+  positional->SetConeAngle(180.0);
+  positional->SetPosition(0.0, 0.0, 4.0);
+  vtkNew<vtkRenderStepsPass> steps;
+  for (vtkRenderPass* delegate :
+    { static_cast<vtkRenderPass*>(nullptr), static_cast<vtkRenderPass*>(steps.Get()) })
+  {
+    scene.pass->SetDelegatePass(delegate);
+    const char* what = delegate == nullptr ? "own steps" : "delegate";
+    scene.window->Render(); // VTK's headlight alone
+    ASSERT_GT(probe->Draws, 0) << what;
+    EXPECT_EQ(probe->DepthWordsBuffer, GL_NONE) << what;
+    scene.renderer->AddLight(positional);
+    scene.window->Render();
+    EXPECT_EQ(probe->DepthWordsBuffer, GL_COLOR_ATTACHMENT2) << what;
+    ExpectDepthWordsOfTheWindow(scene, what);
+    scene.renderer->RemoveLight(positional);
+    scene.window->Render();
+    EXPECT_EQ(probe->DepthWordsBuffer, GL_NONE) << what;
+  }
+}
+
+// A positional light that is off when the frame starts and switched on while the G-buffer is
+// drawn is shaded with this frame's depth: the draw counts every positional light.
+TEST(PassGBuffer, ALightSwitchedOnDuringTheDrawHasItsDepth)
+{
+  SphereScene scene;
+  scene.window->Render();
+  scene.renderer->GetActiveCamera()->Dolly(1.2);
+  scene.renderer->ResetCameraClippingRange();
+  vtkNew<vtkLight> positional;
+  positional->SetPositional(true);
+  positional->SetConeAngle(180.0);
+  positional->SetPosition(0.0, 0.0, 4.0);
+  positional->SwitchOff();
+  scene.renderer->AddLight(positional);
+  vtkNew<DrawBufferProbe> probe;
+  probe->SwitchOn = positional;
+  scene.mapper->AddObserver(vtkCommand::UpdateShaderEvent, probe);
+  scene.window->Render();
+  ASSERT_TRUE(positional->GetSwitch());
+  EXPECT_EQ(probe->DepthWordsBuffer, GL_COLOR_ATTACHMENT2);
+  ExpectDepthWordsOfTheWindow(scene, "switched on in the draw");
 }
 
 TEST(PassGBuffer, ShadedRegionHoldsEveryPixelVtkCovers)

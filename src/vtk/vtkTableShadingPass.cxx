@@ -277,9 +277,6 @@ bool HoldsForcedOpaqueActor(vtkProp* prop)
   return false;
 }
 
-// The shader rewrites read VTK's own generated code; code an application adds through the
-// prop's shader property (ParaView's Shader Replacements too) can change colours or alpha in
-// ways they cannot see, so they stand aside for it.
 // The G-buffer's first `count` targets as the draw buffers, GL_NONE for the others. Draw buffers
 // are the bound framebuffer's own state, which VTK's cache does not follow across bindings
 // (measured: vtkOpenGLFramebufferObject::ActivateDrawBuffers(1) after 3 targets left all 3 on),
@@ -295,7 +292,18 @@ void DrawIntoTargets(vtkOpenGLState* state, unsigned int count)
   glDrawBuffers(TargetCount, buffers);
 }
 
-// Whether a light that CollectLights takes is positional.
+// Whether `framebuffer` is the draw framebuffer now: a delegate may draw some props into a
+// framebuffer of its own, whose draw buffers are not the pass's to set.
+bool IsDrawFramebuffer(vtkOpenGLState* state, vtkOpenGLFramebufferObject* framebuffer)
+{
+  unsigned int binding = 0;
+  unsigned int buffer = 0;
+  state->GetCurrentDrawFramebufferState(binding, buffer);
+  return binding == framebuffer->GetFBOIndex();
+}
+
+// Whether the renderer holds a positional light, switched on or not: code run during the draw
+// (an observer, a delegate's lights pass) may switch a light on, and CollectLights then takes it.
 bool AnyPositionalLight(vtkRenderer* renderer)
 {
   vtkLightCollection* lights = renderer->GetLights();
@@ -303,7 +311,7 @@ bool AnyPositionalLight(vtkRenderer* renderer)
   lights->InitTraversal(it);
   while (vtkLight* light = lights->GetNextLight(it))
   {
-    if (light->GetSwitch() && light->GetIntensity() > 0.0 && light->GetPositional())
+    if (light->GetPositional())
     {
       return true;
     }
@@ -311,6 +319,9 @@ bool AnyPositionalLight(vtkRenderer* renderer)
   return false;
 }
 
+// The shader rewrites read VTK's own generated code; code an application adds through the
+// prop's shader property (ParaView's Shader Replacements too) can change colours or alpha in
+// ways they cannot see, so they stand aside for it.
 bool HasUserShaderCode(vtkProp* prop)
 {
   vtkShaderProperty* shaders = prop != nullptr ? prop->GetShaderProperty() : nullptr;
@@ -1317,8 +1328,8 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
   view.projection = glm::transpose(ToGlm(viewToDisplay));
   view.parallel = camera->GetParallelProjection() != 0;
   // The depth words are drawn only for a frame whose shading reads them: decided before the
-  // draw, in which a delegate's lights pass may still move the lights, by the one thing about
-  // them that cannot change there, which are positional.
+  // draw, in which a delegate's lights pass may still move the lights (and an observer switch
+  // one on), by which lights are positional.
   this->Impl->DrawsDepthWords =
     tableshade::ShadingKernel::ReadsDepth(AnyPositionalLight(renderer), settings, view);
   const Clock::time_point start = Clock::now();
@@ -1386,6 +1397,11 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
     // band while this one reads the next.
     this->Impl->CollectLights(renderer, camera);
     this->Impl->Kernel.Prepare(this->Impl->Frame, this->Impl->Lights, settings, view);
+    if (this->Impl->Kernel.ReadsDepth() && !this->Impl->DrawsDepthWords)
+    {
+      vtkWarningMacro("A light became positional while the G-buffer was drawn: this frame "
+                      "shades it with the depth words of an earlier frame, the next with its own.");
+    }
     const Clock::time_point prepared = Clock::now();
     this->LastCoveredPixels =
       static_cast<vtkIdType>(this->Impl->Kernel.ShadeWhile(this->Impl->Frame,
@@ -1741,9 +1757,13 @@ bool vtkTableShadingPass::SetShaderParameters(vtkShaderProgram* program,
     return true;
   }
   const bool polyData = vtkOpenGLPolyDataMapper::SafeDownCast(mapper) != nullptr;
-  // Other mappers (volumes, images) only know one colour output.
-  const unsigned int targets = this->Impl->DrawsDepthWords ? TargetCount : DepthWordTarget;
-  DrawIntoTargets(this->Impl->GBuffer->GetContext()->GetState(), polyData ? targets : 1u);
+  vtkOpenGLState* state = this->Impl->GBuffer->GetContext()->GetState();
+  if (IsDrawFramebuffer(state, this->Impl->GBuffer))
+  {
+    const unsigned int targets = this->Impl->DrawsDepthWords ? TargetCount : DepthWordTarget;
+    // Other mappers (volumes, images) only know one colour output.
+    DrawIntoTargets(state, polyData ? targets : 1u);
+  }
   if (polyData && program != nullptr && program->IsUniformUsed("tableRowFront"))
   {
     // The table row of the material's specular power (and of the back faces' own property).
