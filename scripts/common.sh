@@ -16,7 +16,7 @@ TABLESHADE_PACKAGES=(
   qtbase5-dev qttools5-dev libqt5svg5-dev libqt5opengl5-dev
   libhdf5-dev libutfcpp-dev libdouble-conversion-dev libgl2ps-dev libglew-dev libnetcdf-dev
   libtheora-dev libgdal-dev liblz4-dev libtiff-dev libopenmpi-dev openmpi-bin libavcodec-dev
-  libavformat-dev libswscale-dev libavutil-dev libgl-dev libx11-dev libeigen3-dev
+  libavformat-dev libswscale-dev libavutil-dev libgl-dev libopengl-dev libx11-dev libeigen3-dev
   libglm-dev libhwy-dev libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev gnuplot-nox bc
   xvfb xauth libgl1-mesa-dri imagemagick
