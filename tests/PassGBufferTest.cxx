@@ -16,6 +16,7 @@
 #include <vtkRenderStepsPass.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
 #include <vtkSphereSource.h>
 #include <vtk_glew.h>
 
@@ -34,6 +35,16 @@ using tableshade::GBufferPixel;
 bool InRegion(const int region[4], int x, int y)
 {
   return x >= region[0] && y >= region[1] && x < region[0] + region[2] && y < region[1] + region[3];
+}
+
+// A positional light without a cone, in front of the sphere: its shading needs every pixel's depth.
+vtkSmartPointer<vtkLight> PointLightInFront()
+{
+  auto light = vtkSmartPointer<vtkLight>::New();
+  light->SetPositional(true);
+  light->SetConeAngle(180.0);
+  light->SetPosition(0.0, 0.0, 4.0);
+  return light;
 }
 
 struct SphereScene
@@ -80,10 +91,7 @@ TEST(PassGBuffer, CapturesAmbientNormalsMaterialAndDepth)
   // Closer: the depth words of the next frame cannot be left from this one.
   scene.renderer->GetActiveCamera()->Dolly(1.2);
   scene.renderer->ResetCameraClippingRange();
-  vtkNew<vtkLight> positional;
-  positional->SetPositional(true);
-  positional->SetConeAngle(180.0);
-  positional->SetPosition(0.0, 0.0, 4.0);
+  const vtkSmartPointer<vtkLight> positional = PointLightInFront();
   scene.renderer->AddLight(positional);
   scene.window->Render();
   ASSERT_EQ(frame.Width(), 96);
@@ -184,10 +192,7 @@ TEST(PassGBuffer, DrawsTheDepthWordsOnlyForFramesThatReadThem)
   SphereScene scene;
   vtkNew<DrawBufferProbe> probe;
   scene.mapper->AddObserver(vtkCommand::UpdateShaderEvent, probe);
-  vtkNew<vtkLight> positional;
-  positional->SetPositional(true);
-  positional->SetConeAngle(180.0);
-  positional->SetPosition(0.0, 0.0, 4.0);
+  const vtkSmartPointer<vtkLight> positional = PointLightInFront();
   vtkNew<vtkRenderStepsPass> steps;
   for (vtkRenderPass* delegate :
     { static_cast<vtkRenderPass*>(nullptr), static_cast<vtkRenderPass*>(steps.Get()) })
@@ -215,10 +220,7 @@ TEST(PassGBuffer, ALightSwitchedOnDuringTheDrawHasItsDepth)
   scene.window->Render();
   scene.renderer->GetActiveCamera()->Dolly(1.2);
   scene.renderer->ResetCameraClippingRange();
-  vtkNew<vtkLight> positional;
-  positional->SetPositional(true);
-  positional->SetConeAngle(180.0);
-  positional->SetPosition(0.0, 0.0, 4.0);
+  const vtkSmartPointer<vtkLight> positional = PointLightInFront();
   positional->SwitchOff();
   scene.renderer->AddLight(positional);
   vtkNew<DrawBufferProbe> probe;
