@@ -76,9 +76,8 @@ public:
     LinearImage* linear = nullptr) const;
   /// The same with the table, while `lead(leadContext, 0)` runs on the calling thread and
   /// makes the frame's rows ready, opening `gate` (closed here first) as it goes: each task
-  /// waits for its own rows,
-  /// so that the runner's other threads shade the bands already there. Once the lead returns
-  /// every row counts as ready. The lead must not throw.
+  /// waits for its own rows, so that the runner's other threads shade the bands already there.
+  /// Once the lead returns every row counts as ready. The lead must not throw.
   std::size_t ShadeWhile(FrameBuffer& frame,
     TaskRunner& runner,
     const PixelRect& rect,
