@@ -1,6 +1,7 @@
 # TableShade::Rendering: the render pass, for any VTK application.
 include(GenerateExportHeader)
-add_library(TableShadeRendering vtkTableShadingPass.cxx)
+include(${CMAKE_CURRENT_SOURCE_DIR}/Sources.cmake)
+add_library(TableShadeRendering ${TABLESHADE_RENDERING_SOURCES})
 add_library(TableShade::Rendering ALIAS TableShadeRendering)
 set_target_properties(TableShadeRendering PROPERTIES
   EXPORT_NAME Rendering

@@ -2,21 +2,24 @@
 #include "vtkTableShadingPass.h"
 
 #include "CoveredColumns.h"
+#include "DrawTarget.h"
 #include "FrameBuffer.h"
-#include "GBufferPacking.h"
+#include "GBufferShaders.h"
+#include "GlmConversions.h"
+#include "PixelRowLayout.h"
+#include "ProjectedBounds.h"
+#include "SMPTaskRunner.h"
 #include "ShadingKernel.h"
-#include "TaskRunner.h"
+#include "WindowColorBands.h"
 
 #include "vtkActor.h"
 #include "vtkAssembly.h"
-#include "vtkBoundingBox.h"
 #include "vtkCamera.h"
 #include "vtkCameraPass.h"
 #include "vtkDualDepthPeelingPass.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkLightsPass.h"
-#include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpaquePass.h"
@@ -40,7 +43,6 @@
 #include "vtkProperty.h"
 #include "vtkRenderPassCollection.h"
 #include "vtkRenderState.h"
-#include "vtkSMPTools.h"
 #include "vtkSequencePass.h"
 #include "vtkShaderProgram.h"
 #include "vtkShaderProperty.h"
@@ -51,198 +53,43 @@
 #include "vtkVolumetricPass.h"
 #include "vtk_glew.h"
 
-#include <glm/common.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/matrix.hpp>
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
-#include <cstring>
-#include <iterator>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+using tableshade::rendering::DepthWordTarget;
+using tableshade::rendering::FlagsTarget;
+using tableshade::rendering::GBufferShaderOptions;
+using tableshade::rendering::MarkGBufferSites;
+using tableshade::rendering::ProjectedBounds;
+using tableshade::rendering::QueryDrawFramebuffer;
+using tableshade::rendering::ScopedRowLayout;
+using tableshade::rendering::ShareableDepth;
+using tableshade::rendering::SMPTaskRunner;
+using tableshade::rendering::SurfaceTarget;
+using tableshade::rendering::TargetCount;
+using tableshade::rendering::ToGlm;
+using tableshade::rendering::ToVec3;
+using tableshade::rendering::UploadableColor;
+using tableshade::rendering::VtkTarget;
+using tableshade::rendering::WindowColorBands;
+using tableshade::rendering::WindowTarget;
+using tableshade::rendering::WriteGBuffer;
+
 namespace
 {
-// G-buffer colour attachments, in the order the fragment shader writes them: the integer
-// texels of GBufferPacking.h, which the read-back copies into the FrameBuffer as they are.
-enum Attachment : unsigned int
-{
-  SurfaceTarget = 0, // RGBA32UI
-  FlagsTarget,       // R32UI: row, flags and frame tag, which mark the covered pixels
-  DepthWordTarget,   // R32UI: depth, read back only when the shading reads it (ReadsDepth)
-  TargetCount
-};
-
 // How many bands the G-buffer is read back in at most, each shaded while the next is read.
 // llvmpipe's 1080p bunny, read-back plus shade: one band 2.5-3.8 ms, 8 bands 2.0-2.7 ms, 16
 // about 0.1 ms less than 8 and more no better (bench/RESULTS.md); a band costs 4 to 9 GL calls
 // (the window's colour and the depth are read only when needed).
 constexpr int ReadBands = 16;
-
-// GLSL 1.50 has integer outputs but no layout locations, and VTK binds only its own vec4
-// outputs; GLSL ES 3.00 and GLSL 3.30 have the locations built in. In GLSL ES 3.00 a fragment
-// shader's integers are mediump unless declared otherwise (VTK declares only floats and
-// samplers), too few bits for the packed 32-bit words; highp is required of every ES 3.0
-// fragment stage.
-const char* const PackingExtension = R"(//VTK::System::Dec
-#if __VERSION__ < 330 && !defined(GL_ES)
-#extension GL_ARB_explicit_attrib_location : require
-#endif
-#ifdef GL_ES
-precision highp int;
-#endif
-)";
-
-// A colour packed as GBufferPacking.h holds it; in the fragment stage, and in the vertex stage
-// where the material is uniform (PackMaterialPerVertex).
-const char* const ColourPacking = R"(
-uint tableColor12(float v)
-{
-  return uint(clamp(v, 0.0, 1.0) * 4095.0 + 0.5);
-}
-// r | g << 12 | (b >> 4) << 24, and the low 4 bits of b.
-uvec2 tableTriple(vec3 c)
-{
-  uint b = tableColor12(c.b);
-  return uvec2(tableColor12(c.r) | (tableColor12(c.g) << 12u) | ((b >> 4u) << 24u), b & 15u);
-}
-)";
-
-// Writes the G-buffer in the layout of GBufferPacking.h; the two must agree. VTK's own writes to
-// gl_FragData land in tableVtkColor instead (its code keeps working, e.g. its alpha discard).
-const char* const PackingDeclarations = R"(
-layout(location = 0) out uvec4 tableSurface;
-layout(location = 1) out uint tableFlags;
-layout(location = 2) out uint tableDepthWord;
-vec4 tableVtkColor[2];
-uniform int tableRowFront;
-uniform int tableRowBack;
-uniform int tableFrameTag;
-uint tableSnorm16(float v)
-{
-  return uint(int(floor(clamp(v, -1.0, 1.0) * 32767.0 + 0.5))) & 0xFFFFu;
-}
-uint tableDepth()
-{
-  return uint(clamp(gl_FragCoord.z, 0.0, 1.0) * 4294967040.0);
-}
-uint tableCovered()
-{
-  return uint(tableFrameTag) << 28u;
-}
-uint tableOctahedral(vec3 n)
-{
-  vec2 p = n.xy / max(abs(n.x) + abs(n.y) + abs(n.z), 1e-30);
-  if (n.z < 0.0)
-  {
-    p = (1.0 - abs(p.yx)) * vec2(p.x >= 0.0 ? 1.0 : -1.0, p.y >= 0.0 ? 1.0 : -1.0);
-  }
-  return tableSnorm16(p.x) | (tableSnorm16(p.y) << 16u);
-}
-)";
-
-const char* const PackLit = R"(
-  {
-    vec3 tableModulation = //VTK::TableShade::Modulation;
-    float tableL1 = abs(normalVCVSOutput.x) + abs(normalVCVSOutput.y) + abs(normalVCVSOutput.z);
-    bool tableLit = tableL1 > 0.0 && !isinf(tableL1) && !isnan(tableL1);
-    //VTK::TableShade::Material
-    uint tableRow = uint(gl_FrontFacing ? tableRowFront : tableRowBack) & 4095u;
-    tableSurface = uvec4(tableOctahedral(normalVCVSOutput), tableA.x, tableD.x, tableS.x);
-    tableFlags = tableRow | tableCovered() | (tableLit ? 8192u : 0u) | (tableA.y << 16u) |
-      (tableD.y << 20u) | (tableS.y << 24u);
-    tableDepthWord = tableDepth();
-  }
-)";
-
-const char* const FragmentMaterial = R"(uvec2 tableA = tableTriple(ambientColor * tableModulation);
-    uvec2 tableD = tableTriple(diffuseColor * tableModulation);
-    uvec2 tableS = tableTriple(specularColor * tableModulation);)";
-
-// The same words from the vertex stage, as the uniforms' values are the same for every vertex.
-const char* const VertexMaterial = R"(uvec2 tableA = uvec2(tableMaterial.x, tableMaterial.w & 15u);
-    uvec2 tableD = uvec2(tableMaterial.y, (tableMaterial.w >> 4u) & 15u);
-    uvec2 tableS = uvec2(tableMaterial.z, tableMaterial.w >> 8u);)";
-
-const char* const VertexMaterialDeclarations = R"(
-uniform float ambientIntensity;
-uniform vec3 ambientColorUniform;
-uniform float diffuseIntensity;
-uniform vec3 diffuseColorUniform;
-uniform float specularIntensity;
-uniform vec3 specularColorUniform;
-flat out uvec4 tableMaterial;
-)";
-
-const char* const VertexMaterialImpl = R"(
-  {
-    uvec2 tableA = tableTriple(ambientIntensity * ambientColorUniform);
-    uvec2 tableD = tableTriple(diffuseIntensity * diffuseColorUniform);
-    uvec2 tableS = tableTriple(specularIntensity * specularColorUniform);
-    tableMaterial =
-      uvec4(tableA.x, tableD.x, tableS.x, tableA.y | (tableD.y << 4u) | (tableS.y << 8u));
-  }
-)";
-
-// Unlit fragments keep VTK's colour as their "ambient", without a normal or a material.
-const char* const PackUnlit = R"(
-  {
-    uvec2 tableA = tableTriple(tableVtkColor[0].rgb);
-    tableSurface = uvec4(0u, tableA.x, 0u, 0u);
-    tableFlags = tableCovered() | (tableA.y << 16u);
-    tableDepthWord = tableDepth();
-  }
-)";
-
-// VTK's fragment shaders end in an alpha test, which discards a fragment whose alpha is not
-// positive. A shader that can discard has its depth tested after it runs, so llvmpipe runs it
-// on hidden fragments too. In the opaque step the test cannot fire: VTK draws a prop there
-// only when its opacity and its colours' alphas are 1 (composite blocks included), unless the
-// actor is forced opaque. The test is then dropped where the alpha is one VTK computes so.
-const char* const AlphaTest = "if (gl_FragData[0].a <= 0.0)\n    {\n    discard;\n    }";
-
-std::size_t Occurrences(const std::string& text, const char* pattern)
-{
-  std::size_t count = 0;
-  for (std::size_t at = text.find(pattern); at != std::string::npos;
-       at = text.find(pattern, at + 1))
-  {
-    ++count;
-  }
-  return count;
-}
-
-// The opacity as VTK's mapper computes it: the material's alone, or times the alpha of the
-// scalar colours (per vertex, or from its colour texture); a mapper whose colours are not all
-// opaque is drawn in the translucent step
-// (PassBehaviour.ScalarColoursWithTransparentValuesStayAsVtkDrawsThem).
-const char* const OpaqueStepAlphas[] = { "float opacity = opacityUniform;",
-  "float opacity = opacityUniform * vertexColorVSOutput.a;",
-  "float opacity = opacityUniform * texColor.a;" };
-
-void DropAlphaTestOfOpaqueProps(std::string& fragmentShader)
-{
-  // The opacity is set once; the colour is written once, with that alpha, and read only by the
-  // test (no texture or other step changes it).
-  const bool opaqueAlpha = std::any_of(std::begin(OpaqueStepAlphas),
-                             std::end(OpaqueStepAlphas),
-                             [&fragmentShader](const char* alpha)
-                             { return fragmentShader.find(alpha) != std::string::npos; }) &&
-                           Occurrences(fragmentShader, "opacity =") == 1 &&
-                           Occurrences(fragmentShader, "opacity *=") == 0 &&
-                           Occurrences(fragmentShader, "gl_FragData[0]") == 2 &&
-                           Occurrences(fragmentShader, ", opacity);") == 1;
-  const std::size_t test = fragmentShader.find(AlphaTest);
-  if (opaqueAlpha && test != std::string::npos)
-  {
-    fragmentShader.replace(test, std::strlen(AlphaTest), "// alpha test dropped: opacity is 1");
-  }
-}
 
 // Whether `prop` is an actor forced opaque, or holds one among its parts (assemblies nest).
 // Walks the parts' collections as they are: no path objects, nothing allocated.
@@ -330,220 +177,10 @@ bool HasUserShaderCode(vtkProp* prop)
            shaders->HasGeometryShaderCode() || shaders->GetNumberOfShaderReplacements() > 0);
 }
 
-// Packing the three colours of a material is the costliest part of the G-buffer shader's own
-// work that could be told apart (llvmpipe, 1080p 50k-triangle sphere: the draw took about 2 ms
-// less with the packed colour words made constants, more than the normal or depth words).
-// Where VTK computes them from the material's uniforms alone (no scalars, textures, back-face
-// property or edges), the vertex stage packs them instead and hands them on flat. Returns
-// false, changing nothing, where the shaders do not have that form.
-bool PackMaterialPerVertex(std::string& vertexShader,
-  const std::string& geometryShader,
-  std::string& fragmentShader)
-{
-  const char* const uniformColours[] = {
-    "vec3 ambientColor = ambientIntensity * ambientColorUniform;",
-    "vec3 diffuseColor = diffuseIntensity * diffuseColorUniform;",
-    "vec3 specularColor = specularIntensity * specularColorUniform;"
-  };
-  // A composite mapper's block colour replaces scalar colours by the same products.
-  const char* const blockColour = "if (OverridesColor) {\n"
-                                  "    ambientColor = ambientColorUniform * ambientIntensity;\n"
-                                  "    diffuseColor = diffuseColorUniform * diffuseIntensity; }";
-  const std::size_t assignments = fragmentShader.find(blockColour) != std::string::npos ? 3 + 2 : 3;
-  bool uniform = geometryShader.empty() && Occurrences(fragmentShader, "Color =") == assignments;
-  for (const char* update : { "Color *=", "Color +=", "Color -=", "Color /=" })
-  {
-    uniform = uniform && fragmentShader.find(update) == std::string::npos;
-  }
-  for (const char* colour : uniformColours)
-  {
-    uniform = uniform && fragmentShader.find(colour) != std::string::npos;
-  }
-  // The declarations added below must not meet ones of the same names.
-  for (const char* name : { "ambientIntensity",
-         "ambientColorUniform",
-         "diffuseIntensity",
-         "diffuseColorUniform",
-         "specularIntensity",
-         "specularColorUniform",
-         "tableMaterial" })
-  {
-    uniform = uniform && vertexShader.find(name) == std::string::npos;
-  }
-  const std::size_t main = vertexShader.find("void main()");
-  const std::size_t body = main == std::string::npos ? main : vertexShader.find('{', main);
-  if (!uniform || body == std::string::npos)
-  {
-    return false;
-  }
-  vertexShader.insert(body + 1, VertexMaterialImpl);
-  vertexShader.insert(main, std::string(VertexMaterialDeclarations) + ColourPacking);
-  vtkShaderProgram::Substitute(fragmentShader,
-    "//VTK::TableShade::Dec",
-    "flat in uvec4 tableMaterial;\n//VTK::TableShade::Dec",
-    false);
-  return true;
-}
-
-// Runs the core kernel's tasks as the application's vtkSMPTools set-up says: its back end and
-// its thread count. VTK 9.2's STDThread back end starts and joins new threads in every For,
-// which cost as much as the shading itself (a 1080p frame's shade stage: 3.2 ms through it,
-// 1.6 ms on threads that stay); with that back end the tasks run on a pool of the same
-// number of threads that lives as long as the pass. Other back ends keep threads of their own.
-class SMPTaskRunner final : public tableshade::TaskRunner
-{
-public:
-  void Run(int count, tableshade::TaskFunction function, void* context) override
-  {
-    if (this->UsePool())
-    {
-      this->Pool->Run(count, function, context);
-      return;
-    }
-    vtkSMPTools::For(0,
-      count,
-      1,
-      [function, context](vtkIdType begin, vtkIdType end)
-      {
-        for (vtkIdType i = begin; i < end; ++i)
-        {
-          function(context, static_cast<int>(i));
-        }
-      });
-  }
-  // Only threads of the pass's own can start while the calling thread leads: vtkSMPTools::For
-  // returns when its tasks are done.
-  void RunWhile(tableshade::TaskFunction lead,
-    void* leadContext,
-    int count,
-    tableshade::TaskFunction function,
-    void* context) override
-  {
-    if (this->UsePool())
-    {
-      this->Pool->RunWhile(lead, leadContext, count, function, context);
-      return;
-    }
-    lead(leadContext, 0);
-    this->Run(count, function, context);
-  }
-  int ThreadCount() const override { return vtkSMPTools::GetEstimatedNumberOfThreads(); }
-
-private:
-  // Whether the tasks run on the pool, which is (re)made here to the set-up's thread count.
-  bool UsePool()
-  {
-    const int threads = vtkSMPTools::GetEstimatedNumberOfThreads();
-    if (threads > 1 && std::strcmp(vtkSMPTools::GetBackend(), "STDThread") == 0)
-    {
-      if (!this->Pool || this->Pool->ThreadCount() != threads)
-      {
-        this->Pool.reset(new tableshade::ThreadPool(threads));
-      }
-      return true;
-    }
-    this->Pool.reset();
-    return false;
-  }
-
-  std::unique_ptr<tableshade::ThreadPool> Pool;
-};
-
-// A row index no table reaches: the kernel adds no specular term there.
-constexpr tableshade::SpecularRow NoSpecularRow = 0xFFFF;
-
 double Milliseconds(std::chrono::steady_clock::time_point from,
   std::chrono::steady_clock::time_point to)
 {
   return std::chrono::duration<double, std::milli>(to - from).count();
-}
-
-// The matrix VTK stores row-major, in glm's column-major form (the same matrix).
-glm::mat4 ToGlm(vtkMatrix4x4* m)
-{
-  glm::mat4 result(1.0f);
-  for (int row = 0; row < 4; ++row)
-  {
-    for (int column = 0; column < 4; ++column)
-    {
-      result[column][row] = static_cast<float>(m->GetElement(row, column));
-    }
-  }
-  return result;
-}
-
-glm::vec3 ToVec3(const double v[3])
-{
-  return { static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]) };
-}
-
-// The pixels of a width x height viewport that the props can cover: their bounding boxes
-// projected by the matrix the mappers use, widened by the widest line or point. The whole
-// viewport when a prop has no bounds or a box reaches behind the eye.
-tableshade::PixelRect ProjectedBounds(const vtkRenderState* s,
-  const glm::mat4& worldToClip,
-  int width,
-  int height)
-{
-  const tableshade::PixelRect whole{ 0, 0, width, height };
-  vtkBoundingBox box;
-  double widest = 1.0;
-  for (int i = 0; i < s->GetPropArrayCount(); ++i)
-  {
-    vtkProp* prop = s->GetPropArray()[i];
-    if (prop == nullptr || !prop->GetVisibility())
-    {
-      continue;
-    }
-    const double* bounds = prop->GetBounds();
-    if (bounds == nullptr)
-    {
-      return whole;
-    }
-    if (!vtkMath::AreBoundsInitialized(bounds))
-    {
-      continue; // nothing to draw (empty data)
-    }
-    if (!std::isfinite(bounds[0] + bounds[1] + bounds[2] + bounds[3] + bounds[4] + bounds[5]))
-    {
-      return whole; // infinite coordinates: what they draw is not bounded
-    }
-    box.AddBounds(bounds);
-    if (vtkActor* actor = vtkActor::SafeDownCast(prop))
-    {
-      vtkProperty* property = actor->GetProperty();
-      widest = std::max({ widest,
-        static_cast<double>(property->GetLineWidth()),
-        static_cast<double>(property->GetPointSize()) });
-    }
-  }
-  if (!box.IsValid())
-  {
-    return {};
-  }
-  glm::vec2 low(2.0f);
-  glm::vec2 high(-2.0f);
-  for (int corner = 0; corner < 8; ++corner)
-  {
-    double point[3];
-    box.GetCorner(corner, point);
-    const glm::vec4 clip = worldToClip * glm::vec4(ToVec3(point), 1.0f);
-    if (!(clip.w > 1e-6f * (std::abs(clip.x) + std::abs(clip.y) + std::abs(clip.z))))
-    {
-      return whole; // at or behind the eye: the projection is unbounded
-    }
-    const glm::vec2 ndc = glm::clamp(glm::vec2(clip) / clip.w, glm::vec2(-2.0f), glm::vec2(2.0f));
-    low = glm::min(low, ndc);
-    high = glm::max(high, ndc);
-  }
-  // Rasterisation rounds to pixel centres, wide lines and points reach half their width out.
-  const int margin = 2 + static_cast<int>(std::ceil(widest / 2.0));
-  const auto pixel = [](float ndc, int size) { return (ndc + 1.0f) * 0.5f * size; };
-  const int x0 = static_cast<int>(std::floor(pixel(low.x, width))) - margin;
-  const int y0 = static_cast<int>(std::floor(pixel(low.y, height))) - margin;
-  const int x1 = static_cast<int>(std::ceil(pixel(high.x, width))) + margin;
-  const int y1 = static_cast<int>(std::ceil(pixel(high.y, height))) + margin;
-  return tableshade::PixelRect{ x0, y0, x1 - x0, y1 - y0 }.ClippedTo(width, height);
 }
 
 const char* const CompositeShader = R"(
@@ -564,287 +201,6 @@ void main()
 }
 )";
 
-// Rows of `width` pixels of 4-byte multiples for one transfer between the GPU and CPU memory.
-// VTK caches the alignments and the upload row length, and its own transfers trust the cache:
-// those go through the state. It does not cache the read row length; that one is set directly,
-// sparing the state's per-call check (which, in a VTK built with its OpenGL checks, queries the
-// whole cached state back and allocates).
-class ScopedRowLayout
-{
-public:
-  enum Transfer
-  {
-    Read,
-    Upload
-  };
-  ScopedRowLayout(vtkOpenGLState* state, Transfer transfer, int width)
-    : State(state)
-    , Direction(transfer)
-  {
-    if (transfer == Read)
-    {
-      this->State->vtkglPixelStorei(GL_PACK_ALIGNMENT, 4);
-      glPixelStorei(GL_PACK_ROW_LENGTH, width);
-    }
-    else
-    {
-      this->State->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-      this->State->vtkglPixelStorei(GL_UNPACK_ROW_LENGTH, width);
-    }
-  }
-  ~ScopedRowLayout()
-  {
-    if (this->Direction == Read)
-    {
-      glPixelStorei(GL_PACK_ROW_LENGTH, 0);
-    }
-    else
-    {
-      this->State->vtkglPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
-    }
-  }
-  ScopedRowLayout(const ScopedRowLayout&) = delete;
-  ScopedRowLayout& operator=(const ScopedRowLayout&) = delete;
-
-private:
-  vtkOpenGLState* State;
-  Transfer Direction;
-};
-
-// What the composite draws into: the framebuffer bound for drawing when the pass starts (the
-// window's, or a delegating pass's). The copy composite needs its depth in a format a depth
-// target can take, and one RGBA8 colour buffer that reads back as the output's words.
-struct WindowTarget
-{
-  unsigned int framebuffer = 0;
-  unsigned int colorBuffer = GL_NONE;
-  int depthFormat = -1; // a vtkTextureObject depth format, -1 for none usable
-  bool rgba8 = false;
-
-  bool Copyable() const { return this->rgba8 && this->depthFormat >= 0; }
-};
-
-// The window's colour under the covered rectangle, read band by band beside the G-buffer's for
-// the copy composite, which writes the uncovered pixels back unchanged. The window's framebuffer
-// is bound for each band by glBindFramebuffer itself and the one bound before it again after,
-// and its read buffer is given back at the end, so that VTK's record of both stays true without
-// a state call per band.
-class WindowColorBands
-{
-public:
-  // Reads nothing unless `enabled`. The pack row layout is the caller's.
-  WindowColorBands(bool enabled, const WindowTarget& window, int originX, int originY)
-    : Enabled(enabled)
-    , Window(window.framebuffer)
-    , OriginX(originX)
-    , OriginY(originY)
-  {
-    if (this->Enabled)
-    {
-      glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &this->Bound);
-      glBindFramebuffer(GL_READ_FRAMEBUFFER, this->Window);
-      glGetIntegerv(GL_READ_BUFFER, &this->WindowReadBuffer);
-      glReadBuffer(window.colorBuffer);
-      glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(this->Bound));
-    }
-  }
-  ~WindowColorBands()
-  {
-    if (this->Enabled)
-    {
-      glBindFramebuffer(GL_READ_FRAMEBUFFER, this->Window);
-      glReadBuffer(static_cast<GLenum>(this->WindowReadBuffer));
-      glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(this->Bound));
-    }
-  }
-  WindowColorBands(const WindowColorBands&) = delete;
-  WindowColorBands& operator=(const WindowColorBands&) = delete;
-
-  // The band's RGBA8 pixels to `output`'s pixel at (band.x, band.y), red in the least
-  // significant byte, as the output holds them.
-  void Read(const tableshade::PixelRect& band, std::uint32_t* output, int rowLength) const
-  {
-    if (this->Enabled)
-    {
-      glBindFramebuffer(GL_READ_FRAMEBUFFER, this->Window);
-      glReadPixels(this->OriginX + band.x,
-        this->OriginY + band.y,
-        band.width,
-        band.height,
-        GL_RGBA,
-        GL_UNSIGNED_INT_8_8_8_8_REV,
-        output + static_cast<std::size_t>(band.y) * rowLength + band.x);
-      glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(this->Bound));
-    }
-  }
-
-private:
-  bool Enabled;
-  GLuint Window;
-  int OriginX;
-  int OriginY;
-  GLint Bound = 0;
-  GLint WindowReadBuffer = GL_NONE;
-};
-
-// The vtkTextureObject depth format equal to the attachment's, -1 for depth with stencil
-// (which a depth-only target cannot match) or none.
-int DepthFormatOf(GLenum attachment)
-{
-  GLint objectType = GL_NONE;
-  glGetFramebufferAttachmentParameteriv(
-    GL_DRAW_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &objectType);
-  if (objectType == GL_NONE)
-  {
-    return -1;
-  }
-  GLint depthBits = 0;
-  GLint stencilBits = 0;
-  GLint componentType = GL_NONE;
-  glGetFramebufferAttachmentParameteriv(
-    GL_DRAW_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &depthBits);
-  glGetFramebufferAttachmentParameteriv(
-    GL_DRAW_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, &stencilBits);
-  glGetFramebufferAttachmentParameteriv(
-    GL_DRAW_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, &componentType);
-  if (stencilBits != 0)
-  {
-    return -1;
-  }
-  if (componentType == GL_FLOAT && depthBits == 32)
-  {
-    return vtkTextureObject::Float32;
-  }
-  if (componentType == GL_UNSIGNED_NORMALIZED)
-  {
-    switch (depthBits)
-    {
-      case 16:
-        return vtkTextureObject::Fixed16;
-      case 24:
-        return vtkTextureObject::Fixed24;
-      case 32:
-        return vtkTextureObject::Fixed32;
-      default:
-        break;
-    }
-  }
-  return -1;
-}
-
-bool IsRgba8(GLenum attachment)
-{
-  GLint objectType = GL_NONE;
-  glGetFramebufferAttachmentParameteriv(
-    GL_DRAW_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &objectType);
-  if (objectType == GL_NONE)
-  {
-    return false;
-  }
-  GLint componentType = GL_NONE;
-  glGetFramebufferAttachmentParameteriv(
-    GL_DRAW_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, &componentType);
-  const GLenum sizes[4] = { GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE,
-    GL_FRAMEBUFFER_ATTACHMENT_GREEN_SIZE,
-    GL_FRAMEBUFFER_ATTACHMENT_BLUE_SIZE,
-    GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE };
-  for (const GLenum size : sizes)
-  {
-    GLint bits = 0;
-    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, attachment, size, &bits);
-    if (bits != 8)
-    {
-      return false;
-    }
-  }
-  return componentType == GL_UNSIGNED_NORMALIZED;
-}
-
-// A handful of state queries, no synchronisation with the driver.
-WindowTarget QueryDrawFramebuffer()
-{
-  WindowTarget target;
-  GLint framebuffer = 0;
-  GLint samples = 0;
-  GLint second = GL_NONE;
-  GLint first = GL_NONE;
-  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer);
-  glGetIntegerv(GL_SAMPLES, &samples);
-  glGetIntegerv(GL_DRAW_BUFFER0, &first);
-  glGetIntegerv(GL_DRAW_BUFFER1, &second);
-  // VTK draws into framebuffer objects of its own; the default framebuffer, and multisampled
-  // ones (a single-sampled source cannot be blitted into them), get the drawn composite.
-  if (framebuffer == 0 || samples != 0)
-  {
-    return target;
-  }
-  target.framebuffer = static_cast<unsigned int>(framebuffer);
-  target.depthFormat = DepthFormatOf(GL_DEPTH_ATTACHMENT);
-  target.colorBuffer = static_cast<unsigned int>(first);
-  target.rgba8 = first != GL_NONE && second == GL_NONE && IsRgba8(static_cast<GLenum>(first));
-  return target;
-}
-
-// VTK's framebuffer object that the composite draws into (the window's render framebuffer or an
-// enclosing pass's), when it is bound for drawing, its colour copyable, and it holds the G-buffer
-// at its origin. Null otherwise.
-vtkOpenGLFramebufferObject* VtkTarget(const vtkRenderState* s,
-  vtkOpenGLRenderWindow* window,
-  const WindowTarget& target,
-  int x,
-  int y)
-{
-  vtkOpenGLFramebufferObject* framebuffer =
-    s->GetFrameBuffer() != nullptr ? vtkOpenGLFramebufferObject::SafeDownCast(s->GetFrameBuffer())
-                                   : window->GetRenderFramebuffer();
-  if (framebuffer == nullptr || target.framebuffer == 0 || !target.rgba8 || x != 0 || y != 0 ||
-      framebuffer->GetFBOIndex() != target.framebuffer)
-  {
-    return nullptr;
-  }
-  return framebuffer;
-}
-
-// A single-sampled 2D texture exactly the size of the G-buffer.
-bool MatchesGBuffer(vtkTextureObject* texture, int width, int height)
-{
-  return texture != nullptr && texture->GetTarget() == GL_TEXTURE_2D &&
-         texture->GetSamples() == 0 && texture->GetWidth() == static_cast<unsigned int>(width) &&
-         texture->GetHeight() == static_cast<unsigned int>(height);
-}
-
-// The depth texture of VtkTarget, when the G-buffer can be drawn against it in place of its own.
-vtkTextureObject* ShareableDepth(vtkOpenGLFramebufferObject* framebuffer, int width, int height)
-{
-  vtkTextureObject* depth =
-    framebuffer != nullptr ? framebuffer->GetDepthAttachmentAsTextureObject() : nullptr;
-  return MatchesGBuffer(depth, width, height) ? depth : nullptr;
-}
-
-// The colour texture that VtkTarget draws into, when the shaded colour can be uploaded into it
-// in place of a blit: linear, since an upload stores the bytes as they are where drawing (and
-// the blit) would encode them for an sRGB texture.
-vtkTextureObject* UploadableColor(vtkOpenGLFramebufferObject* framebuffer,
-  const WindowTarget& target,
-  int width,
-  int height)
-{
-  if (framebuffer == nullptr || target.colorBuffer < GL_COLOR_ATTACHMENT0 ||
-      target.colorBuffer >= GL_COLOR_ATTACHMENT0 + 16)
-  {
-    return nullptr;
-  }
-  GLint encoding = GL_NONE;
-  glGetFramebufferAttachmentParameteriv(
-    GL_DRAW_FRAMEBUFFER, target.colorBuffer, GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING, &encoding);
-  if (encoding != GL_LINEAR)
-  {
-    return nullptr;
-  }
-  vtkTextureObject* color =
-    framebuffer->GetColorAttachmentAsTextureObject(target.colorBuffer - GL_COLOR_ATTACHMENT0);
-  return MatchesGBuffer(color, width, height) ? color : nullptr;
-}
 } // namespace
 
 // The opaque step of the pass's own render-steps chain: hands the opaque geometry to the pass
@@ -1659,13 +1015,7 @@ bool vtkTableShadingPass::PreReplaceShaderValues(std::string&,
 {
   if (vtkOpenGLPolyDataMapper::SafeDownCast(mapper) != nullptr)
   {
-    // After the texture step, so that nothing modulates the packed values afterwards.
-    vtkShaderProgram::Substitute(fragmentShader,
-      "//VTK::TCoord::Impl",
-      "//VTK::TCoord::Impl\n  //VTK::TableShade::Impl\n",
-      false);
-    vtkShaderProgram::Substitute(
-      fragmentShader, "//VTK::Light::Dec", "//VTK::Light::Dec\n//VTK::TableShade::Dec\n", false);
+    MarkGBufferSites(fragmentShader);
   }
   return true;
 }
@@ -1681,64 +1031,22 @@ bool vtkTableShadingPass::PostReplaceShaderValues(std::string& vertexShader,
   {
     return true;
   }
-  const bool userCode = HasUserShaderCode(prop);
-  // A lit shader has a per-fragment normal and the material's colours; then the mapper's own
-  // lighting result is replaced by the ambient term and the G-buffer. An unlit one (lighting
-  // off, lines without normals) keeps VTK's colour, with no normal: the CPU adds nothing. So
-  // does VTK's physically based shading, which is not the Phong model the table computes.
-  const bool physicallyBased = fragmentShader.find("metallicUniform") != std::string::npos;
-  const bool lit = !physicallyBased &&
-                   fragmentShader.find("normalVCVSOutput") != std::string::npos &&
-                   fragmentShader.find("specularColor") != std::string::npos &&
-                   fragmentShader.find("ambientColor") != std::string::npos;
-  if (lit)
-  {
-    vtkShaderProgram::Substitute(fragmentShader, "//VTK::TableShade::Impl", PackLit, false);
-    // A texture that VTK multiplies onto the lit colour (vtkOpenGLPolyDataMapper's TCoord::Impl,
-    // e.g. vtkImageActor's slice) multiplies every term here, ambient to specular: the same sum.
-    const bool modulated =
-      fragmentShader.find("gl_FragData[0] * tcolor") != std::string::npos ||
-      fragmentShader.find("clamp(gl_FragData[0],0.0,1.0) * tcolor") != std::string::npos;
-    const bool frontOnly = fragmentShader.find("showTexturesOnBackface") != std::string::npos;
-    const char* modulation =
-      !modulated  ? "vec3(1.0)"
-      : frontOnly ? "(gl_FrontFacing || showTexturesOnBackface) ? tcolor.rgb : vec3(1.0)"
-                  : "tcolor.rgb";
-    vtkShaderProgram::Substitute(
-      fragmentShader, "//VTK::TableShade::Modulation", modulation, false);
-    // The vertex stage runs once a vertex and, in llvmpipe, on one thread; the fragment stage
-    // once a fragment, on all. The material goes where there are fewer: at 1080p a 25k-point
-    // sphere drew faster packing per vertex, a 500k-point one slower (an eighth of the
-    // viewport's pixels, the threshold, lies between them). The mapper's vertex buffer is built
-    // by now; a composite mapper's holds all its blocks.
-    vtkOpenGLVertexBufferObjectGroup* vertices = polyDataMapper->GetVBOs();
-    const int vertexCount = vertices != nullptr ? vertices->GetNumberOfTuples("vertexMC") : 0;
-    const bool fewVertices =
-      vertexCount > 0 && static_cast<vtkIdType>(vertexCount) * 8 <
-                           static_cast<vtkIdType>(this->Impl->Width) * this->Impl->Height;
-    const bool perVertex = !modulated && fewVertices && !userCode &&
-                           PackMaterialPerVertex(vertexShader, geometryShader, fragmentShader);
-    vtkShaderProgram::Substitute(fragmentShader,
-      "//VTK::TableShade::Material",
-      perVertex ? VertexMaterial : FragmentMaterial,
-      false);
-  }
-  else
-  {
-    vtkShaderProgram::Substitute(fragmentShader, "//VTK::TableShade::Impl", PackUnlit, false);
-  }
+  GBufferShaderOptions options;
+  options.userCode = HasUserShaderCode(prop);
+  // The vertex stage runs once a vertex and, in llvmpipe, on one thread; the fragment stage
+  // once a fragment, on all. The material goes where there are fewer: at 1080p a 25k-point
+  // sphere drew faster packing per vertex, a 500k-point one slower (an eighth of the
+  // viewport's pixels, the threshold, lies between them). The mapper's vertex buffer is built
+  // by now; a composite mapper's holds all its blocks.
+  vtkOpenGLVertexBufferObjectGroup* vertices = polyDataMapper->GetVBOs();
+  const int vertexCount = vertices != nullptr ? vertices->GetNumberOfTuples("vertexMC") : 0;
+  options.fewVertices =
+    vertexCount > 0 && static_cast<vtkIdType>(vertexCount) * 8 <
+                         static_cast<vtkIdType>(this->Impl->Width) * this->Impl->Height;
   // DropAlphaTest is off while any actor of the frame, assembly parts included, is forced
   // opaque; the opacity argument holds for actors only.
-  if (this->Impl->DropAlphaTest && vtkActor::SafeDownCast(prop) != nullptr && !userCode)
-  {
-    DropAlphaTestOfOpaqueProps(fragmentShader);
-  }
-  vtkShaderProgram::Substitute(fragmentShader,
-    "//VTK::TableShade::Dec",
-    std::string(ColourPacking) + PackingDeclarations,
-    false);
-  vtkShaderProgram::Substitute(fragmentShader, "gl_FragData[", "tableVtkColor[", true);
-  vtkShaderProgram::Substitute(fragmentShader, "//VTK::System::Dec", PackingExtension, false);
+  options.dropAlphaTest = this->Impl->DropAlphaTest && vtkActor::SafeDownCast(prop) != nullptr;
+  WriteGBuffer(vertexShader, geometryShader, fragmentShader, options);
   return true;
 }
 

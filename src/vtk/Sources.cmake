@@ -1,0 +1,10 @@
+# The rendering module's sources, relative to this folder: the project and the sanitizer long
+# run (tests/longrun) build the same list.
+set(TABLESHADE_RENDERING_SOURCES
+  vtkTableShadingPass.cxx
+  DrawTarget.cxx
+  GBufferShaders.cxx
+  PixelRowLayout.cxx
+  ProjectedBounds.cxx
+  SMPTaskRunner.cxx
+  WindowColorBands.cxx)
