@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -507,6 +508,60 @@ TEST(ShadingKernel, RectanglesEqualTheWholeFrameBitForBit)
           << "width " << width << " pixel " << x << "," << y;
       }
     }
+  }
+}
+
+TEST(ShadingKernel, UncoveredPixelsTakeTheBackgroundWordOnlyWhileOneIsSet)
+{
+  // Odd widths and an odd column split, as above: partial vectors at both ends of a span.
+  constexpr std::uint32_t Before = 0x12345678u;
+  constexpr std::uint32_t Background = 0x80402010u;
+  for (const int width : { 1, 3, 17, 61 })
+  {
+    std::mt19937 random(100 + width);
+    FrameBuffer reference;
+    reference.Resize(width, 13);
+    const test::RandomFrame scene = test::MakeRandomFrame(reference, random, 2);
+    // A whole row uncovered: vectors with no covered lane at all, at every width.
+    for (int x = 0; x < width; ++x)
+    {
+      reference.SetPixel(x, 4, GBufferPixel{});
+    }
+    FrameBuffer filled = reference;
+    ShadingKernel kernel;
+    kernel.Prepare(reference, scene.lights, scene.settings, scene.view);
+    kernel.ShadeRect(reference, { 0, 0, width, reference.Height() });
+    const int split = width / 3;
+    const PixelRect rect{ split, 2, width - split, 9 };
+    FrameBuffer kept = filled;
+    std::fill(filled.Output(), filled.Output() + filled.PixelCount(), Before);
+    std::fill(kept.Output(), kept.Output() + kept.PixelCount(), Before);
+    kernel.SetBackground(Background);
+    kernel.Prepare(filled, scene.lights, scene.settings, scene.view);
+    kernel.ShadeRect(filled, rect);
+    kernel.SetBackground(std::nullopt);
+    kernel.Prepare(kept, scene.lights, scene.settings, scene.view);
+    kernel.ShadeRect(kept, rect);
+    std::size_t backgroundPixels = 0;
+    for (int y = 0; y < reference.Height(); ++y)
+    {
+      for (int x = 0; x < width; ++x)
+      {
+        const std::size_t i = static_cast<std::size_t>(y) * width + x;
+        const bool inside = x >= split && y >= rect.y && y < rect.y + rect.height;
+        const bool covered = reference.Pixel(x, y).covered;
+        backgroundPixels += inside && !covered ? 1 : 0;
+        const std::uint32_t shaded = reference.Output()[i];
+        ASSERT_EQ(filled.Output()[i],
+          !inside   ? Before
+          : covered ? shaded
+                    : Background)
+          << "width " << width << " pixel " << x << "," << y;
+        ASSERT_EQ(kept.Output()[i], inside && covered ? shaded : Before)
+          << "width " << width << " pixel " << x << "," << y;
+      }
+    }
+    EXPECT_GE(backgroundPixels, static_cast<std::size_t>(width - split)) << "width " << width;
   }
 }
 

@@ -53,7 +53,8 @@ public:
   const std::uint32_t* Depth() const { return this->Depth_.data(); }
   /// One RGBA8 colour per pixel, red in the least significant byte (GL_UNSIGNED_INT_8_8_8_8_REV).
   /// The kernel writes the covered pixels, opaque; the others keep what the caller put there
-  /// (the pass: the window's background). Zero after (re)allocation.
+  /// (the pass: the window's colour) or take the kernel's background word
+  /// (ShadingKernel::SetBackground). Zero after (re)allocation.
   std::uint32_t* Output() { return this->Output_.data(); }
   const std::uint32_t* Output() const { return this->Output_.data(); }
 

@@ -429,7 +429,19 @@ HWY_INLINE void StoreResult(const SpanInputs& in,
   MF covered)
 {
   const DF d;
-  StoreCovered(ToRgba8(d, color), covered, count, in.out + i);
+  const DU du;
+  const hn::Vec<DU> rgba = ToRgba8(d, color);
+  if (in.fillBackground)
+  {
+    // Every lane is written: no masked store, no read of what the output held.
+    const auto background = hn::Set(du, in.background);
+    StoreFirst(
+      du, hn::IfThenElse(hn::RebindMask(du, covered), rgba, background), count, in.out + i);
+  }
+  else
+  {
+    StoreCovered(rgba, covered, count, in.out + i);
+  }
   StoreLinear(in, i, count, color, covered);
 }
 
@@ -464,6 +476,10 @@ std::size_t ShadeSpanWith(const SpanInputs& in, int row, int xBegin, int xEnd, c
     if (hn::AllFalse(d, covered))
     {
       const VF nothing[3] = { zero, zero, zero };
+      if (in.fillBackground)
+      {
+        StoreFirst(du, hn::Set(du, in.background), count, in.out + i);
+      }
       StoreLinear(in, i, count, nothing, covered);
       continue;
     }

@@ -191,6 +191,8 @@ std::size_t ShadingKernel::ShadeRect(FrameBuffer& frame,
   in.depth = frame.Depth();
   in.out = frame.Output();
   in.frameTag = frame.FrameTag();
+  in.fillBackground = this->Background_.has_value();
+  in.background = this->Background_.value_or(0u);
   const bool linearFits =
     linear != nullptr && linear->Width() == frame.Width() && linear->Height() == frame.Height();
   for (int c = 0; c < 3; ++c)

@@ -14,6 +14,8 @@
 #include <glm/mat4x4.hpp>
 
 #include <cstddef>
+#include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace tableshade
@@ -30,8 +32,9 @@ namespace tableshade
  * use VTK's attenuation 1 / (a0 + a1 d + a2 d^2) (non-positive denominators switch the light
  * off, the factor is capped at AttenuationLimit) and its spot cone, whose falloff coneDot^e is a
  * table look-up too. Whatever the inputs, the output is finite and in [0, 1]: a zero-length or
- * non-finite normal shades as ambient only. Pixels no surface covers get 0 (alpha 0 included);
- * surfaces drawn without lighting keep their ambient colour.
+ * non-finite normal shades as ambient only. Pixels no surface covers keep the output's value
+ * or take a background word (SetBackground), and their linear colours are 0; surfaces drawn
+ * without lighting keep their ambient colour.
  *
  * Prepare() once per frame (it resolves table rows, which may build one when a new exponent
  * appears), then Shade() or ShadeRect(), which only read the kernel and may run concurrently.
@@ -61,9 +64,16 @@ public:
     this->Prepare(frame, lights.data(), lights.size(), settings, view);
   }
 
+  /// What the uncovered pixels of a shaded rectangle become in the output: left as they are
+  /// (no value, the default: e.g. the window's colour read into them), or this RGBA8 word, for
+  /// a background known to be one colour. Kept until set again.
+  void SetBackground(std::optional<std::uint32_t> rgba8) { this->Background_ = rgba8; }
+  std::optional<std::uint32_t> GetBackground() const { return this->Background_; }
+
   /// Shades the covered pixels of `rect` (clipped to the frame) into the frame's output, where
-  /// the uncovered ones keep their value; with `linear` (sized like the frame), also writes the
-  /// colours before rounding there, 0 where uncovered. Returns how many pixels are covered.
+  /// the uncovered ones keep their value or take the background word (SetBackground); with
+  /// `linear` (sized like the frame), also writes the colours before rounding there, 0 where
+  /// uncovered. Returns how many pixels are covered.
   std::size_t ShadeRect(FrameBuffer& frame,
     const PixelRect& rect,
     PowerSource power = PowerSource::Table,
@@ -111,6 +121,7 @@ private:
   std::vector<detail::PreparedLight> Lights_;
   ShadingSettings Settings_;
   glm::mat4 InverseProjection_{ 1.0f };
+  std::optional<std::uint32_t> Background_;
   bool NeedPosition_ = false;
   bool NeedDepth_ = false;
   bool PerPixelViewer_ = false;

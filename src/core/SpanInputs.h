@@ -47,6 +47,8 @@ struct SpanInputs
   std::uint32_t* out;           // RGBA8 per pixel
   float* linear[3];             // when not null: the colours before rounding (measurement only)
   std::uint32_t frameTag;       // covered pixels carry it (never 0)
+  bool fillBackground;          // uncovered pixels: `background` written, or left as they are
+  std::uint32_t background;
   int width;
   int height;
   // The table: every row's interpolation pairs and octave factors, contiguous.
