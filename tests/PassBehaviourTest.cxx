@@ -37,12 +37,14 @@
 #include <vtkShaderProperty.h>
 #include <vtkSmartPointer.h>
 #include <vtkSphereSource.h>
+#include <vtkTexture.h>
 #include <vtkTextureObject.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -529,6 +531,143 @@ TEST(PassBehaviour, GradientBackgroundStaysExactlyAsVtkDrawsIt)
     }
   }
   EXPECT_GT(background, 4000);
+  ExpectWithinSpec(Compare(shaded, native, nullptr));
+}
+
+// The window's RGBA, alpha included, as VTK reads it back.
+std::vector<unsigned char> GrabRGBA(vtkRenderWindow* window)
+{
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->ReadFrontBufferOff();
+  grab->SetInputBufferTypeToRGBA();
+  grab->ShouldRerenderOff();
+  grab->Update();
+  auto* pixels =
+    vtkUnsignedCharArray::SafeDownCast(grab->GetOutput()->GetPointData()->GetScalars());
+  return { pixels->GetPointer(0), pixels->GetPointer(0) + pixels->GetNumberOfValues() };
+}
+
+// Every pixel no surface covers (depth 1, read while the pass's frame is the last) is the same
+// in both RGB(A) images, `channels` a pixel; returns how many there are inside `region`.
+long ExpectSameWhereUncovered(vtkRenderWindow* window,
+  const std::vector<unsigned char>& shaded,
+  const std::vector<unsigned char>& native,
+  int channels,
+  const int region[4])
+{
+  const int* size = window->GetSize();
+  std::vector<float> depth(static_cast<std::size_t>(size[0]) * size[1]);
+  window->GetZbufferData(0, 0, size[0] - 1, size[1] - 1, depth.data());
+  long inside = 0;
+  for (std::size_t i = 0; i < depth.size(); ++i)
+  {
+    if (depth[i] != 1.0f)
+    {
+      continue;
+    }
+    const int x = static_cast<int>(i % size[0]);
+    const int y = static_cast<int>(i / size[0]);
+    inside +=
+      x >= region[0] && x < region[0] + region[2] && y >= region[1] && y < region[1] + region[3]
+        ? 1
+        : 0;
+    for (int c = 0; c < channels; ++c)
+    {
+      EXPECT_EQ(shaded[channels * i + c], native[channels * i + c])
+        << "pixel " << x << "," << y << " channel " << c;
+      if (shaded[channels * i + c] != native[channels * i + c])
+      {
+        return inside;
+      }
+    }
+  }
+  return inside;
+}
+
+TEST(PassBehaviour, UncoveredPixelsAmongTheSurfacesKeepTheClearColourExactly)
+{
+  // Between and around the two spheres, inside the rectangle the composite writes, the window
+  // must hold its clear colour bit for bit, alpha too: colours that are no multiples of 1/255,
+  // and a translucent background alpha.
+  Scene scene;
+  scene.renderer->SetBackground(0.3, 0.55, 0.8);
+  scene.renderer->SetBackgroundAlpha(0.5);
+  Window w(160, 100);
+  w.window->SetAlphaBitPlanes(1);
+  w.window->AddRenderer(scene.renderer);
+  scene.renderer->ResetCamera();
+  w.window->Render();
+  const std::vector<unsigned char> shaded = GrabRGBA(w.window);
+  int region[4];
+  std::copy_n(scene.pass->GetLastShadedRegion(), 4, region);
+  scene.renderer->SetPass(nullptr);
+  w.window->Render();
+  const std::vector<unsigned char> native = GrabRGBA(w.window);
+  scene.renderer->SetPass(scene.pass);
+  w.window->Render();
+  EXPECT_GT(ExpectSameWhereUncovered(w.window, shaded, native, 4, region), 1000);
+}
+
+TEST(PassBehaviour, WithoutEraseThePreviousFrameStaysAroundTheSurfaces)
+{
+  // A renderer that does not erase draws over its previous frame: where the right sphere was and
+  // no longer is, inside the rectangle the composite writes, that frame's pixels must stay.
+  const auto twoFrames = [](bool withPass)
+  {
+    Scene scene;
+    if (!withPass)
+    {
+      scene.renderer->SetPass(nullptr);
+    }
+    Window w(160, 100);
+    w.window->AddRenderer(scene.renderer);
+    scene.renderer->ResetCamera();
+    w.window->Render();
+    scene.renderer->EraseOff();
+    scene.right->SetPosition(0.35, 0.0, 0.0);
+    w.window->Render();
+    return Grab(w.window);
+  };
+  const std::vector<unsigned char> shaded = twoFrames(true);
+  const std::vector<unsigned char> native = twoFrames(false);
+  ExpectWithinSpec(Compare(shaded, native, nullptr));
+}
+
+TEST(PassBehaviour, TexturedBackgroundStaysExactlyAsVtkDrawsIt)
+{
+  // As with the gradient: no single colour stands for a textured background.
+  Scene scene;
+  vtkNew<vtkImageData> checker;
+  checker->SetDimensions(8, 8, 1);
+  checker->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  for (int y = 0; y < 8; ++y)
+  {
+    for (int x = 0; x < 8; ++x)
+    {
+      auto* texel = static_cast<unsigned char*>(checker->GetScalarPointer(x, y, 0));
+      texel[0] = static_cast<unsigned char>(32 * x);
+      texel[1] = static_cast<unsigned char>(32 * y);
+      texel[2] = (x + y) % 2 == 0 ? 200 : 40;
+    }
+  }
+  vtkNew<vtkTexture> texture;
+  texture->SetInputData(checker);
+  scene.renderer->TexturedBackgroundOn();
+  scene.renderer->SetBackgroundTexture(texture);
+  Window w(160, 100);
+  w.window->AddRenderer(scene.renderer);
+  scene.renderer->ResetCamera();
+  w.window->Render();
+  const std::vector<unsigned char> shaded = Grab(w.window);
+  int region[4];
+  std::copy_n(scene.pass->GetLastShadedRegion(), 4, region);
+  scene.renderer->SetPass(nullptr);
+  w.window->Render();
+  const std::vector<unsigned char> native = Grab(w.window);
+  scene.renderer->SetPass(scene.pass);
+  w.window->Render();
+  EXPECT_GT(ExpectSameWhereUncovered(w.window, shaded, native, 3, region), 1000);
   ExpectWithinSpec(Compare(shaded, native, nullptr));
 }
 

@@ -55,4 +55,17 @@ void WindowColorBands::Read(const tableshade::PixelRect& band,
   }
 }
 
+std::uint32_t WindowColorBands::ReadPixel(int x, int y) const
+{
+  std::uint32_t word = 0;
+  if (this->Enabled)
+  {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, this->Window);
+    glReadPixels(
+      this->OriginX + x, this->OriginY + y, 1, 1, GL_RGBA, GL_UNSIGNED_INT_8_8_8_8_REV, &word);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(this->Bound));
+  }
+  return word;
+}
+
 } // namespace tableshade::rendering

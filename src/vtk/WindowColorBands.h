@@ -28,6 +28,8 @@ public:
   /// The band's RGBA8 pixels to `output`'s pixel at (band.x, band.y), red in the least
   /// significant byte, as the output holds them.
   void Read(const tableshade::PixelRect& band, std::uint32_t* output, int rowLength) const;
+  /// One pixel's RGBA8 word, as Read() stores it; 0 unless enabled.
+  std::uint32_t ReadPixel(int x, int y) const;
 
 private:
   bool Enabled;

@@ -59,6 +59,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstring>
 #include <memory>
 #include <optional>
 #include <string>
@@ -175,6 +176,48 @@ bool HasUserShaderCode(vtkProp* prop)
   return shaders != nullptr &&
          (shaders->HasVertexShaderCode() || shaders->HasFragmentShaderCode() ||
            shaders->HasGeometryShaderCode() || shaders->GetNumberOfShaderReplacements() > 0);
+}
+
+// Whether the renderer's clear, which the opaque step draws over, left one solid colour in its
+// viewport: vtkOpenGLRenderer's own Clear() (a subclass may draw a background of its own)
+// erasing the colour (both erase flags on, the renderer not transparent), with neither a
+// gradient nor a textured background. Both the pass's own camera pass and, with a delegate,
+// the pass itself clear before the G-buffer is drawn.
+bool ClearsToOneColour(vtkRenderer* renderer, vtkRenderWindow* window)
+{
+  return std::strcmp(renderer->GetClassName(), "vtkOpenGLRenderer") == 0 && window->GetErase() &&
+         renderer->GetErase() && !renderer->Transparent() && !renderer->GetGradientBackground() &&
+         !renderer->GetTexturedBackground();
+}
+
+// The colour of the target under the covered rectangle, when it is one solid colour: read, as
+// the driver converted the clear colour, from a pixel of the viewport beside the rectangle (no
+// opaque prop reaches outside it, and nothing else has been drawn there yet). None when the
+// rectangle fills the viewport.
+std::optional<std::uint32_t> ClearColourBeside(const tableshade::PixelRect& covered,
+  const WindowTarget& target,
+  int originX,
+  int originY,
+  int width,
+  int height)
+{
+  int x = covered.x - 1;
+  int y = covered.y;
+  if (covered.x == 0)
+  {
+    x = covered.x + covered.width;
+  }
+  if (x >= width)
+  {
+    x = covered.x;
+    y = covered.y > 0 ? covered.y - 1 : covered.y + covered.height;
+  }
+  if (y >= height)
+  {
+    return std::nullopt;
+  }
+  const WindowColorBands window(true, target, originX, originY);
+  return window.ReadPixel(x, y);
 }
 
 double Milliseconds(std::chrono::steady_clock::time_point from,
@@ -743,7 +786,16 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
     glFinish();
     this->CheckGLError("drawing the G-buffer");
     const Clock::time_point drawn = Clock::now();
-    this->Impl->ReadWindowColor = copy;
+    // The copy composite writes the uncovered pixels of the rectangle too. They keep the
+    // window's colour, read under every band, unless the kernel can fill them with the one
+    // colour the clear left there. Only for the direct upload, whose target is linear RGBA8
+    // (UploadableColor): the pixel read back is then the very word the upload writes.
+    const std::optional<std::uint32_t> background =
+      copy && this->Impl->TargetColor != nullptr && ClearsToOneColour(renderer, window)
+        ? ClearColourBeside(covered, target, x, y, width, height)
+        : std::nullopt;
+    this->Impl->Kernel.SetBackground(background);
+    this->Impl->ReadWindowColor = copy && !background;
     this->Impl->Window = target;
     this->Impl->WindowOrigin[0] = x;
     this->Impl->WindowOrigin[1] = y;
