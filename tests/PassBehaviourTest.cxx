@@ -589,24 +589,58 @@ TEST(PassBehaviour, UncoveredPixelsAmongTheSurfacesKeepTheClearColourExactly)
 {
   // Between and around the two spheres, inside the rectangle the composite writes, the window
   // must hold its clear colour bit for bit, alpha too: colours that are no multiples of 1/255,
-  // and a translucent background alpha.
-  Scene scene;
-  scene.renderer->SetBackground(0.3, 0.55, 0.8);
-  scene.renderer->SetBackgroundAlpha(0.5);
-  Window w(160, 100);
-  w.window->SetAlphaBitPlanes(1);
-  w.window->AddRenderer(scene.renderer);
-  scene.renderer->ResetCamera();
-  w.window->Render();
-  const std::vector<unsigned char> shaded = GrabRGBA(w.window);
-  int region[4];
-  std::copy_n(scene.pass->GetLastShadedRegion(), 4, region);
-  scene.renderer->SetPass(nullptr);
-  w.window->Render();
-  const std::vector<unsigned char> native = GrabRGBA(w.window);
-  scene.renderer->SetPass(scene.pass);
-  w.window->Render();
-  EXPECT_GT(ExpectSameWhereUncovered(w.window, shaded, native, 4, region), 1000);
+  // a translucent background alpha, and framings where the rectangle reaches the viewport's
+  // corner, spans its width, and fills it.
+  for (const double zoom : { 1.0, 1.3, 1.9, 4.0 })
+  {
+    Scene scene;
+    scene.renderer->SetBackground(0.3, 0.55, 0.8);
+    scene.renderer->SetBackgroundAlpha(0.5);
+    Window w(160, 100);
+    w.window->SetAlphaBitPlanes(1);
+    w.window->AddRenderer(scene.renderer);
+    scene.renderer->ResetCamera();
+    vtkCamera* camera = scene.renderer->GetActiveCamera();
+    if (zoom == 1.3)
+    {
+      // The left sphere cut by the viewport's left and bottom edges.
+      double position[3];
+      double focalPoint[3];
+      camera->GetPosition(position);
+      camera->GetFocalPoint(focalPoint);
+      for (double* point : { position, focalPoint })
+      {
+        point[0] += 0.9;
+        point[1] += 0.5;
+      }
+      camera->SetPosition(position);
+      camera->SetFocalPoint(focalPoint);
+    }
+    camera->Zoom(zoom);
+    scene.renderer->ResetCameraClippingRange();
+    w.window->Render();
+    const std::vector<unsigned char> shaded = GrabRGBA(w.window);
+    int region[4];
+    std::copy_n(scene.pass->GetLastShadedRegion(), 4, region);
+    scene.renderer->SetPass(nullptr);
+    w.window->Render();
+    const std::vector<unsigned char> native = GrabRGBA(w.window);
+    scene.renderer->SetPass(scene.pass);
+    w.window->Render();
+    SCOPED_TRACE("zoom " + std::to_string(zoom) + ", shaded region " + std::to_string(region[0]) +
+                 "," + std::to_string(region[1]) + " " + std::to_string(region[2]) + "x" +
+                 std::to_string(region[3]));
+    EXPECT_GT(ExpectSameWhereUncovered(w.window, shaded, native, 4, region), 200);
+    if (zoom == 4.0)
+    {
+      EXPECT_EQ(region[2] * region[3], 160 * 100);
+    }
+    if (zoom == 1.3)
+    {
+      EXPECT_EQ(region[0], 0);
+      EXPECT_EQ(region[1], 0);
+    }
+  }
 }
 
 TEST(PassBehaviour, WithoutEraseThePreviousFrameStaysAroundTheSurfaces)

@@ -68,7 +68,6 @@ public:
   /// (no value, the default: e.g. the window's colour read into them), or this RGBA8 word, for
   /// a background known to be one colour. Kept until set again.
   void SetBackground(std::optional<std::uint32_t> rgba8) { this->Background_ = rgba8; }
-  std::optional<std::uint32_t> GetBackground() const { return this->Background_; }
 
   /// Shades the covered pixels of `rect` (clipped to the frame) into the frame's output, where
   /// the uncovered ones keep their value or take the background word (SetBackground); with

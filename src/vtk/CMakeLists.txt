@@ -3,10 +3,14 @@ include(GenerateExportHeader)
 include(${CMAKE_CURRENT_SOURCE_DIR}/Sources.cmake)
 add_library(TableShadeRendering ${TABLESHADE_RENDERING_SOURCES})
 add_library(TableShade::Rendering ALIAS TableShadeRendering)
+# Only what the export macro marks (vtkTableShadingPass) leaves the library: its internal parts
+# (tableshade::rendering) are not part of its interface.
 set_target_properties(TableShadeRendering PROPERTIES
   EXPORT_NAME Rendering
   OUTPUT_NAME tableshade-rendering
-  POSITION_INDEPENDENT_CODE ON)
+  POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
 generate_export_header(TableShadeRendering
   BASE_NAME VTKTABLESHADERENDERING
   EXPORT_FILE_NAME vtkTableShadeRenderingModule.h)

@@ -181,8 +181,8 @@ bool HasUserShaderCode(vtkProp* prop)
 // Whether the renderer's clear, which the opaque step draws over, left one solid colour in its
 // viewport: vtkOpenGLRenderer's own Clear() (a subclass may draw a background of its own)
 // erasing the colour (both erase flags on, the renderer not transparent), with neither a
-// gradient nor a textured background. Both the pass's own camera pass and, with a delegate,
-// the pass itself clear before the G-buffer is drawn.
+// gradient nor a textured background. The pass's own camera pass clears so before its opaque
+// step (only then can the G-buffer share the target's depth and upload into its colour).
 bool ClearsToOneColour(vtkRenderer* renderer, vtkRenderWindow* window)
 {
   return std::strcmp(renderer->GetClassName(), "vtkOpenGLRenderer") == 0 && window->GetErase() &&
@@ -190,34 +190,13 @@ bool ClearsToOneColour(vtkRenderer* renderer, vtkRenderWindow* window)
          !renderer->GetTexturedBackground();
 }
 
-// The colour of the target under the covered rectangle, when it is one solid colour: read, as
-// the driver converted the clear colour, from a pixel of the viewport beside the rectangle (no
-// opaque prop reaches outside it, and nothing else has been drawn there yet). None when the
-// rectangle fills the viewport.
-std::optional<std::uint32_t> ClearColourBeside(const tableshade::PixelRect& covered,
-  const WindowTarget& target,
-  int originX,
-  int originY,
-  int width,
-  int height)
+// The clear colour as the driver stored it in the target: its pixel at the viewport's origin.
+// Nothing is drawn into the target's colour between the clear and the composite (the G-buffer
+// has targets of its own), so every pixel of the viewport holds it.
+std::uint32_t StoredClearColour(const WindowTarget& target, int originX, int originY)
 {
-  int x = covered.x - 1;
-  int y = covered.y;
-  if (covered.x == 0)
-  {
-    x = covered.x + covered.width;
-  }
-  if (x >= width)
-  {
-    x = covered.x;
-    y = covered.y > 0 ? covered.y - 1 : covered.y + covered.height;
-  }
-  if (y >= height)
-  {
-    return std::nullopt;
-  }
   const WindowColorBands window(true, target, originX, originY);
-  return window.ReadPixel(x, y);
+  return window.ReadPixel(0, 0);
 }
 
 double Milliseconds(std::chrono::steady_clock::time_point from,
@@ -792,7 +771,7 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
     // (UploadableColor): the pixel read back is then the very word the upload writes.
     const std::optional<std::uint32_t> background =
       copy && this->Impl->TargetColor != nullptr && ClearsToOneColour(renderer, window)
-        ? ClearColourBeside(covered, target, x, y, width, height)
+        ? std::optional<std::uint32_t>(StoredClearColour(target, x, y))
         : std::nullopt;
     this->Impl->Kernel.SetBackground(background);
     this->Impl->ReadWindowColor = copy && !background;
