@@ -534,18 +534,28 @@ TEST(PassBehaviour, GradientBackgroundStaysExactlyAsVtkDrawsIt)
   ExpectWithinSpec(Compare(shaded, native, nullptr));
 }
 
-// The window's RGBA, alpha included, as VTK reads it back.
-std::vector<unsigned char> GrabRGBA(vtkRenderWindow* window)
+// The scene in `window` with its pass, then with VTK's own shading, as RGB or RGBA bytes, and
+// the pass's shaded region; the pass's frame is drawn again last, so that the window's depth
+// afterwards is the pass's.
+struct PassAndNative
 {
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->ReadFrontBufferOff();
-  grab->SetInputBufferTypeToRGBA();
-  grab->ShouldRerenderOff();
-  grab->Update();
-  auto* pixels =
-    vtkUnsignedCharArray::SafeDownCast(grab->GetOutput()->GetPointData()->GetScalars());
-  return { pixels->GetPointer(0), pixels->GetPointer(0) + pixels->GetNumberOfValues() };
+  std::vector<unsigned char> shaded;
+  std::vector<unsigned char> native;
+  int region[4] = { 0, 0, 0, 0 };
+};
+PassAndNative RenderPassAndNative(Scene& scene, vtkRenderWindow* window, bool alpha)
+{
+  const auto grab = alpha ? &tableshade::test::GrabRGBA : &tableshade::test::GrabRGB;
+  PassAndNative images;
+  window->Render();
+  images.shaded = grab(window);
+  std::copy_n(scene.pass->GetLastShadedRegion(), 4, images.region);
+  scene.renderer->SetPass(nullptr);
+  window->Render();
+  images.native = grab(window);
+  scene.renderer->SetPass(scene.pass);
+  window->Render();
+  return images;
 }
 
 // Every pixel no surface covers (depth 1, read while the pass's frame is the last) is the same
@@ -618,19 +628,12 @@ TEST(PassBehaviour, UncoveredPixelsAmongTheSurfacesKeepTheClearColourExactly)
     }
     camera->Zoom(zoom);
     scene.renderer->ResetCameraClippingRange();
-    w.window->Render();
-    const std::vector<unsigned char> shaded = GrabRGBA(w.window);
-    int region[4];
-    std::copy_n(scene.pass->GetLastShadedRegion(), 4, region);
-    scene.renderer->SetPass(nullptr);
-    w.window->Render();
-    const std::vector<unsigned char> native = GrabRGBA(w.window);
-    scene.renderer->SetPass(scene.pass);
-    w.window->Render();
+    const PassAndNative images = RenderPassAndNative(scene, w.window, true);
+    const int* region = images.region;
     SCOPED_TRACE("zoom " + std::to_string(zoom) + ", shaded region " + std::to_string(region[0]) +
                  "," + std::to_string(region[1]) + " " + std::to_string(region[2]) + "x" +
                  std::to_string(region[3]));
-    EXPECT_GT(ExpectSameWhereUncovered(w.window, shaded, native, 4, region), 200);
+    EXPECT_GT(ExpectSameWhereUncovered(w.window, images.shaded, images.native, 4, region), 200);
     if (zoom == 4.0)
     {
       EXPECT_EQ(region[2] * region[3], 160 * 100);
@@ -692,17 +695,10 @@ TEST(PassBehaviour, TexturedBackgroundStaysExactlyAsVtkDrawsIt)
   Window w(160, 100);
   w.window->AddRenderer(scene.renderer);
   scene.renderer->ResetCamera();
-  w.window->Render();
-  const std::vector<unsigned char> shaded = Grab(w.window);
-  int region[4];
-  std::copy_n(scene.pass->GetLastShadedRegion(), 4, region);
-  scene.renderer->SetPass(nullptr);
-  w.window->Render();
-  const std::vector<unsigned char> native = Grab(w.window);
-  scene.renderer->SetPass(scene.pass);
-  w.window->Render();
-  EXPECT_GT(ExpectSameWhereUncovered(w.window, shaded, native, 3, region), 1000);
-  ExpectWithinSpec(Compare(shaded, native, nullptr));
+  const PassAndNative images = RenderPassAndNative(scene, w.window, false);
+  EXPECT_GT(
+    ExpectSameWhereUncovered(w.window, images.shaded, images.native, 3, images.region), 1000);
+  ExpectWithinSpec(Compare(images.shaded, images.native, nullptr));
 }
 
 TEST(PassBehaviour, FollowsTheDepthFormatOfTheFramebufferItDrawsInto)

@@ -14,17 +14,37 @@
 namespace tableshade::test
 {
 
-std::vector<unsigned char> GrabRGB(vtkRenderWindow* window)
+namespace
+{
+std::vector<unsigned char> Grab(vtkRenderWindow* window, bool alpha)
 {
   vtkNew<vtkWindowToImageFilter> grab;
   grab->SetInput(window);
   grab->ReadFrontBufferOff();
-  grab->SetInputBufferTypeToRGB();
+  if (alpha)
+  {
+    grab->SetInputBufferTypeToRGBA();
+  }
+  else
+  {
+    grab->SetInputBufferTypeToRGB();
+  }
   grab->ShouldRerenderOff();
   grab->Update();
   auto* pixels =
     vtkUnsignedCharArray::SafeDownCast(grab->GetOutput()->GetPointData()->GetScalars());
   return { pixels->GetPointer(0), pixels->GetPointer(0) + pixels->GetNumberOfValues() };
+}
+} // namespace
+
+std::vector<unsigned char> GrabRGB(vtkRenderWindow* window)
+{
+  return Grab(window, false);
+}
+
+std::vector<unsigned char> GrabRGBA(vtkRenderWindow* window)
+{
+  return Grab(window, true);
 }
 
 Agreement CompareImages(const std::vector<unsigned char>& a,

@@ -12,6 +12,8 @@ namespace tableshade::test
 
 /// The window's last rendered frame as RGB bytes, bottom row first.
 std::vector<unsigned char> GrabRGB(vtkRenderWindow* window);
+/// The same as RGBA bytes, alpha included.
+std::vector<unsigned char> GrabRGBA(vtkRenderWindow* window);
 
 struct Agreement
 {
