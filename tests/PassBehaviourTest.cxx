@@ -701,6 +701,36 @@ TEST(PassBehaviour, TexturedBackgroundStaysExactlyAsVtkDrawsIt)
   ExpectWithinSpec(Compare(images.shaded, images.native, nullptr));
 }
 
+TEST(PassBehaviour, StereoEyesAsVtksOwnRenderStepsDrawThem)
+{
+  // VTK 9.2 separates the eyes in vtkOpenGLCamera::Render, which only its pass-less path runs:
+  // under any render pass (vtkRenderStepsPass included) both eyes are drawn from the camera's
+  // centre. The pass draws them as VTK's own render steps do, whichever eye or eyes a stereo
+  // type draws.
+  for (const int type : { VTK_STEREO_LEFT, VTK_STEREO_RIGHT, VTK_STEREO_ANAGLYPH })
+  {
+    std::vector<unsigned char> images[2];
+    for (const bool withPass : { true, false })
+    {
+      Scene scene;
+      vtkNew<vtkRenderStepsPass> steps;
+      if (!withPass)
+      {
+        scene.renderer->SetPass(steps);
+      }
+      Window w(200, 100);
+      w.window->AddRenderer(scene.renderer);
+      w.window->SetStereoType(type);
+      w.window->StereoRenderOn();
+      scene.renderer->ResetCamera();
+      w.window->Render();
+      images[withPass ? 0 : 1] = Grab(w.window);
+    }
+    SCOPED_TRACE("stereo type " + std::to_string(type));
+    ExpectWithinSpec(Compare(images[0], images[1], Scene::Background));
+  }
+}
+
 TEST(PassBehaviour, FollowsTheDepthFormatOfTheFramebufferItDrawsInto)
 {
   // First frames into the window (32-bit depth here), then inside a vtkFramebufferPass whose
