@@ -35,6 +35,7 @@
 #include <vtkSelection.h>
 #include <vtkSelectionNode.h>
 #include <vtkShaderProperty.h>
+#include <vtkSkybox.h>
 #include <vtkSmartPointer.h>
 #include <vtkSphereSource.h>
 #include <vtkTexture.h>
@@ -644,6 +645,40 @@ TEST(PassBehaviour, UncoveredPixelsAmongTheSurfacesKeepTheClearColourExactly)
       EXPECT_EQ(region[1], 0);
     }
   }
+}
+
+TEST(PassBehaviour, ASkyboxStaysBehindTheSurfacesAsVtkDrawsIt)
+{
+  // vtkSkybox draws through an actor and mapper of its own, out of the render pass's reach: the
+  // pass draws it into the window as VTK does, behind the G-buffer's surfaces.
+  Scene scene;
+  vtkNew<vtkImageData> checker;
+  checker->SetDimensions(8, 8, 1);
+  checker->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  for (int y = 0; y < 8; ++y)
+  {
+    for (int x = 0; x < 8; ++x)
+    {
+      auto* texel = static_cast<unsigned char*>(checker->GetScalarPointer(x, y, 0));
+      texel[0] = static_cast<unsigned char>(32 * x);
+      texel[1] = static_cast<unsigned char>(32 * y);
+      texel[2] = (x + y) % 2 == 0 ? 200 : 40;
+    }
+  }
+  vtkNew<vtkTexture> texture;
+  texture->SetInputData(checker);
+  vtkNew<vtkSkybox> sky;
+  sky->SetProjectionToSphere();
+  sky->SetTexture(texture);
+  scene.renderer->AddActor(sky);
+  Window w(160, 100);
+  w.window->AddRenderer(scene.renderer);
+  scene.renderer->ResetCamera();
+  const PassAndNative images = RenderPassAndNative(scene, w.window, false);
+  // The whole window, the sky included, within SPEC's tolerance of VTK's image.
+  ExpectWithinSpec(Compare(images.shaded, images.native, nullptr));
+  EXPECT_GT(scene.pass->GetLastCoveredPixels(), 1000);
+  EXPECT_EQ(scene.pass->GetNumberOfRenderedProps(), 3); // the skybox and the two spheres
 }
 
 TEST(PassBehaviour, WithoutEraseThePreviousFrameStaysAroundTheSurfaces)

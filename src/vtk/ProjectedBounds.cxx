@@ -8,7 +8,6 @@
 #include "vtkMath.h"
 #include "vtkProp.h"
 #include "vtkProperty.h"
-#include "vtkRenderState.h"
 
 #include <glm/common.hpp>
 
@@ -18,7 +17,8 @@
 namespace tableshade::rendering
 {
 
-tableshade::PixelRect ProjectedBounds(const vtkRenderState* s,
+tableshade::PixelRect ProjectedBounds(vtkProp* const* props,
+  int propCount,
   const glm::mat4& worldToClip,
   int width,
   int height)
@@ -26,9 +26,9 @@ tableshade::PixelRect ProjectedBounds(const vtkRenderState* s,
   const tableshade::PixelRect whole{ 0, 0, width, height };
   vtkBoundingBox box;
   double widest = 1.0;
-  for (int i = 0; i < s->GetPropArrayCount(); ++i)
+  for (int i = 0; i < propCount; ++i)
   {
-    vtkProp* prop = s->GetPropArray()[i];
+    vtkProp* prop = props[i];
     if (prop == nullptr || !prop->GetVisibility())
     {
       continue;

@@ -7,7 +7,7 @@
 
 #include <glm/mat4x4.hpp>
 
-class vtkRenderState;
+class vtkProp;
 
 namespace tableshade::rendering
 {
@@ -15,7 +15,8 @@ namespace tableshade::rendering
 /// The pixels of a width x height viewport that the props can cover: their bounding boxes
 /// projected by the matrix the mappers use, widened by the widest line or point. The whole
 /// viewport when a prop has no bounds or a box reaches behind the eye.
-tableshade::PixelRect ProjectedBounds(const vtkRenderState* s,
+tableshade::PixelRect ProjectedBounds(vtkProp* const* props,
+  int propCount,
   const glm::mat4& worldToClip,
   int width,
   int height);

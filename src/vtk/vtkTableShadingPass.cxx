@@ -46,6 +46,7 @@
 #include "vtkSequencePass.h"
 #include "vtkShaderProgram.h"
 #include "vtkShaderProperty.h"
+#include "vtkSkybox.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
 #include "vtkTimeStamp.h"
@@ -241,12 +242,12 @@ public:
     if (s->GetRenderer()->GetSelector() != nullptr || this->Owner == nullptr)
     {
       this->Geometry->Render(s);
+      this->NumberOfRenderedProps = this->Geometry->GetNumberOfRenderedProps();
     }
     else
     {
-      this->Owner->RenderTableShaded(s, this->Geometry);
+      this->NumberOfRenderedProps = this->Owner->RenderTableShaded(s, this->Geometry);
     }
-    this->NumberOfRenderedProps = this->Geometry->GetNumberOfRenderedProps();
   }
   void ReleaseGraphicsResources(vtkWindow* w) override
   {
@@ -318,6 +319,8 @@ struct vtkTableShadingPass::Internals
   tableshade::FrameBuffer Frame;
   tableshade::ShadingKernel Kernel;
   std::vector<tableshade::Light> Lights;
+  // This frame's props that the G-buffer draws: the render state's, skyboxes left out.
+  std::vector<vtkProp*> GBufferProps;
   SMPTaskRunner Runner;
   // The G-buffer's rows read back so far this frame, and when ReadTargets read the last.
   tableshade::RowGate Gate;
@@ -579,12 +582,12 @@ void vtkTableShadingPass::Render(const vtkRenderState* s)
   }
   else
   {
-    this->RenderTableShaded(s, this->DelegatePass);
+    this->NumberOfRenderedProps = this->RenderTableShaded(s, this->DelegatePass);
   }
   vtkOpenGLCheckErrorMacro("failed after Render");
 }
 
-void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPass* geometry)
+int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPass* geometry)
 {
   using Clock = std::chrono::steady_clock;
   vtkOpenGLRenderer* renderer = vtkOpenGLRenderer::SafeDownCast(s->GetRenderer());
@@ -593,7 +596,7 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
   if (window == nullptr)
   {
     vtkErrorMacro("vtkTableShadingPass needs a vtkOpenGLRenderer in a vtkOpenGLRenderWindow.");
-    return;
+    return 0;
   }
   int width = 0;
   int height = 0;
@@ -616,7 +619,7 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
   {
     this->LastCoveredPixels = 0;
     std::fill_n(this->LastShadedRegion, 4, 0);
-    return;
+    return 0;
   }
   const bool ownSteps = geometry != this->DelegatePass;
   this->Impl->Frame.SetTableResolution(this->TableResolution);
@@ -643,7 +646,27 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
   vtkOpenGLCamera::SafeDownCast(camera)->GetKeyMatrices(
     renderer, worldToView, normalMatrix, viewToDisplay, worldToDisplay);
   // The key matrices (the very ones the mappers use) are stored transposed for OpenGL.
-  this->Impl->Covered = ProjectedBounds(s, glm::transpose(ToGlm(worldToDisplay)), width, height);
+  // A skybox draws through an actor and mapper of its own, which a render pass's shader hooks do
+  // not reach: in the G-buffer it would write VTK's colour into the integer surface target and
+  // no flags. It is drawn into the target as VTK draws it, below (the background of the G-buffer's
+  // surfaces), and left out of the G-buffer.
+  int rendered = 0;
+  std::vector<vtkProp*>& gbufferProps = this->Impl->GBufferProps;
+  gbufferProps.clear();
+  bool skybox = false;
+  for (int i = 0; i < s->GetPropArrayCount(); ++i)
+  {
+    vtkProp* prop = s->GetPropArray()[i];
+    const bool isSkybox = vtkSkybox::SafeDownCast(prop) != nullptr;
+    skybox = skybox || isSkybox;
+    if (!isSkybox)
+    {
+      gbufferProps.push_back(prop);
+    }
+  }
+  const int gbufferPropCount = static_cast<int>(gbufferProps.size());
+  this->Impl->Covered = ProjectedBounds(
+    gbufferProps.data(), gbufferPropCount, glm::transpose(ToGlm(worldToDisplay)), width, height);
   const tableshade::PixelRect& covered = this->Impl->Covered;
   this->LastShadedRegion[0] = covered.x;
   this->LastShadedRegion[1] = covered.y;
@@ -688,6 +711,19 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
   if (!ownSteps && window->GetErase() && renderer->GetErase())
   {
     renderer->Clear();
+  }
+  if (skybox)
+  {
+    for (int i = 0; i < s->GetPropArrayCount(); ++i)
+    {
+      vtkProp* prop = s->GetPropArray()[i];
+      if (vtkSkybox::SafeDownCast(prop) != nullptr)
+      {
+        rendered += s->GetRequiredKeys() == nullptr
+                      ? prop->RenderOpaqueGeometry(renderer)
+                      : prop->RenderFilteredOpaqueGeometry(renderer, s->GetRequiredKeys());
+      }
+    }
   }
   // The copy composite writes the whole rectangle's colour: the window's own pixels where
   // nothing is covered (read back with the G-buffer). A shared depth already holds the surfaces'
@@ -755,12 +791,12 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
     DrawIntoTargets(state, 1);
     // A state naming the G-buffer, so that a delegate's camera pass draws into its origin.
     vtkRenderState gbufferState(renderer);
-    gbufferState.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
+    gbufferState.SetPropArrayAndCount(gbufferProps.data(), gbufferPropCount);
     gbufferState.SetRequiredKeys(s->GetRequiredKeys());
     gbufferState.SetFrameBuffer(this->Impl->GBuffer);
     this->PreRender(&gbufferState);
     geometry->Render(&gbufferState);
-    this->NumberOfRenderedProps += geometry->GetNumberOfRenderedProps();
+    rendered += geometry->GetNumberOfRenderedProps();
     this->PostRender(&gbufferState);
     glFinish();
     this->CheckGLError("drawing the G-buffer");
@@ -770,7 +806,7 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
     // colour the clear left there. Only for the direct upload, whose target is linear RGBA8
     // (UploadableColor): the pixel read back is then the very word the upload writes.
     const std::optional<std::uint32_t> background =
-      copy && this->Impl->TargetColor != nullptr && ClearsToOneColour(renderer, window)
+      copy && this->Impl->TargetColor != nullptr && !skybox && ClearsToOneColour(renderer, window)
         ? std::optional<std::uint32_t>(StoredClearColour(target, x, y))
         : std::nullopt;
     this->Impl->Kernel.SetBackground(background);
@@ -815,6 +851,7 @@ void vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPa
   }
   this->CheckGLError("compositing");
   this->StageTimes[3] = Milliseconds(compositeStart, Clock::now());
+  return rendered;
 }
 
 // The G-buffer's targets, covered rectangle only, straight into the frame buffer's packed

@@ -168,9 +168,9 @@ public:
 
   /**
    * Draws, reads back, shades and composites the opaque geometry of `s` (what the internal
-   * opaque step calls); `geometry` draws it.
+   * opaque step calls); `geometry` draws it. Returns how many props were drawn.
    */
-  void RenderTableShaded(const vtkRenderState* s, vtkRenderPass* geometry);
+  int RenderTableShaded(const vtkRenderState* s, vtkRenderPass* geometry);
 
   /**
    * The CPU frame buffer of the last frame (the G-buffer as read back, and the shaded output).
