@@ -596,6 +596,27 @@ long ExpectSameWhereUncovered(vtkRenderWindow* window,
   return inside;
 }
 
+// An 8 x 8 texture of varied colours, for backgrounds no single colour stands for.
+vtkSmartPointer<vtkTexture> CheckerTexture()
+{
+  vtkNew<vtkImageData> checker;
+  checker->SetDimensions(8, 8, 1);
+  checker->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  for (int y = 0; y < 8; ++y)
+  {
+    for (int x = 0; x < 8; ++x)
+    {
+      auto* texel = static_cast<unsigned char*>(checker->GetScalarPointer(x, y, 0));
+      texel[0] = static_cast<unsigned char>(32 * x);
+      texel[1] = static_cast<unsigned char>(32 * y);
+      texel[2] = (x + y) % 2 == 0 ? 200 : 40;
+    }
+  }
+  auto texture = vtkSmartPointer<vtkTexture>::New();
+  texture->SetInputData(checker);
+  return texture;
+}
+
 TEST(PassBehaviour, UncoveredPixelsAmongTheSurfacesKeepTheClearColourExactly)
 {
   // Between and around the two spheres, inside the rectangle the composite writes, the window
@@ -652,21 +673,7 @@ TEST(PassBehaviour, ASkyboxStaysBehindTheSurfacesAsVtkDrawsIt)
   // vtkSkybox draws through an actor and mapper of its own, out of the render pass's reach: the
   // pass draws it into the window as VTK does, behind the G-buffer's surfaces.
   Scene scene;
-  vtkNew<vtkImageData> checker;
-  checker->SetDimensions(8, 8, 1);
-  checker->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
-  for (int y = 0; y < 8; ++y)
-  {
-    for (int x = 0; x < 8; ++x)
-    {
-      auto* texel = static_cast<unsigned char*>(checker->GetScalarPointer(x, y, 0));
-      texel[0] = static_cast<unsigned char>(32 * x);
-      texel[1] = static_cast<unsigned char>(32 * y);
-      texel[2] = (x + y) % 2 == 0 ? 200 : 40;
-    }
-  }
-  vtkNew<vtkTexture> texture;
-  texture->SetInputData(checker);
+  vtkSmartPointer<vtkTexture> texture = CheckerTexture();
   vtkNew<vtkSkybox> sky;
   sky->SetProjectionToSphere();
   sky->SetTexture(texture);
@@ -710,21 +717,7 @@ TEST(PassBehaviour, TexturedBackgroundStaysExactlyAsVtkDrawsIt)
 {
   // As with the gradient: no single colour stands for a textured background.
   Scene scene;
-  vtkNew<vtkImageData> checker;
-  checker->SetDimensions(8, 8, 1);
-  checker->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
-  for (int y = 0; y < 8; ++y)
-  {
-    for (int x = 0; x < 8; ++x)
-    {
-      auto* texel = static_cast<unsigned char*>(checker->GetScalarPointer(x, y, 0));
-      texel[0] = static_cast<unsigned char>(32 * x);
-      texel[1] = static_cast<unsigned char>(32 * y);
-      texel[2] = (x + y) % 2 == 0 ? 200 : 40;
-    }
-  }
-  vtkNew<vtkTexture> texture;
-  texture->SetInputData(checker);
+  vtkSmartPointer<vtkTexture> texture = CheckerTexture();
   scene.renderer->TexturedBackgroundOn();
   scene.renderer->SetBackgroundTexture(texture);
   Window w(160, 100);
