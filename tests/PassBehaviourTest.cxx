@@ -688,6 +688,45 @@ TEST(PassBehaviour, ASkyboxStaysBehindTheSurfacesAsVtkDrawsIt)
   EXPECT_EQ(scene.pass->GetNumberOfRenderedProps(), 3); // the skybox and the two spheres
 }
 
+TEST(PassBehaviour, AFloorSkyboxHidesWhatLiesBelowItAsVtkDrawsIt)
+{
+  // A floor through the spheres' centres, seen from above: the floor's depth hides their lower
+  // halves. Whether the G-buffer shares the window's depth (its own steps in the whole window)
+  // or has its own (a delegate; a viewport smaller than the window).
+  enum Setting
+  {
+    SharedDepth,
+    Delegate,
+    SmallerViewport
+  };
+  for (const Setting setting : { SharedDepth, Delegate, SmallerViewport })
+  {
+    Scene scene;
+    vtkNew<vtkRenderStepsPass> steps;
+    if (setting == Delegate)
+    {
+      scene.pass->SetDelegatePass(steps);
+    }
+    vtkNew<vtkSkybox> sky;
+    sky->SetProjection(vtkSkybox::Floor);
+    sky->SetFloorPlane(0.0, 1.0, 0.0, 0.0);
+    sky->SetTexture(CheckerTexture());
+    scene.renderer->AddActor(sky);
+    if (setting == SmallerViewport)
+    {
+      scene.renderer->SetViewport(0.5, 0.0, 1.0, 1.0);
+    }
+    Window w(setting == SmallerViewport ? 320 : 160, 100);
+    w.window->AddRenderer(scene.renderer);
+    scene.renderer->ResetCamera();
+    scene.renderer->GetActiveCamera()->Elevation(25.0);
+    scene.renderer->ResetCameraClippingRange();
+    const PassAndNative images = RenderPassAndNative(scene, w.window, false);
+    SCOPED_TRACE("setting " + std::to_string(setting));
+    ExpectWithinSpec(Compare(images.shaded, images.native, nullptr));
+  }
+}
+
 TEST(PassBehaviour, WithoutEraseThePreviousFrameStaysAroundTheSurfaces)
 {
   // A renderer that does not erase draws over its previous frame: where the right sphere was and

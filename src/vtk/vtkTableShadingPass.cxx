@@ -200,6 +200,19 @@ std::uint32_t StoredClearColour(const WindowTarget& target, int originX, int ori
   return window.ReadPixel(0, 0);
 }
 
+// Draws `props` into the bound framebuffer as vtkOpaquePass would; returns how many drew.
+int DrawAsVtkDoes(const std::vector<vtkProp*>& props, const vtkRenderState* s)
+{
+  int rendered = 0;
+  for (vtkProp* prop : props)
+  {
+    rendered += s->GetRequiredKeys() == nullptr
+                  ? prop->RenderOpaqueGeometry(s->GetRenderer())
+                  : prop->RenderFilteredOpaqueGeometry(s->GetRenderer(), s->GetRequiredKeys());
+  }
+  return rendered;
+}
+
 double Milliseconds(std::chrono::steady_clock::time_point from,
   std::chrono::steady_clock::time_point to)
 {
@@ -319,8 +332,10 @@ struct vtkTableShadingPass::Internals
   tableshade::FrameBuffer Frame;
   tableshade::ShadingKernel Kernel;
   std::vector<tableshade::Light> Lights;
-  // This frame's props that the G-buffer draws: the render state's, skyboxes left out.
+  // This frame's props that the G-buffer draws (the render state's, skyboxes left out), and its
+  // skyboxes.
   std::vector<vtkProp*> GBufferProps;
+  std::vector<vtkProp*> Skyboxes;
   SMPTaskRunner Runner;
   // The G-buffer's rows read back so far this frame, and when ReadTargets read the last.
   tableshade::RowGate Gate;
@@ -645,26 +660,21 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
   vtkMatrix4x4* worldToDisplay = nullptr;
   vtkOpenGLCamera::SafeDownCast(camera)->GetKeyMatrices(
     renderer, worldToView, normalMatrix, viewToDisplay, worldToDisplay);
-  // The key matrices (the very ones the mappers use) are stored transposed for OpenGL.
   // A skybox draws through an actor and mapper of its own, which a render pass's shader hooks do
   // not reach: in the G-buffer it would write VTK's colour into the integer surface target and
-  // no flags. It is drawn into the target as VTK draws it, below (the background of the G-buffer's
-  // surfaces), and left out of the G-buffer.
+  // no flags. It is left out of the G-buffer and drawn into the target as VTK draws it, below.
   int rendered = 0;
   std::vector<vtkProp*>& gbufferProps = this->Impl->GBufferProps;
+  std::vector<vtkProp*>& skyboxes = this->Impl->Skyboxes;
   gbufferProps.clear();
-  bool skybox = false;
+  skyboxes.clear();
   for (int i = 0; i < s->GetPropArrayCount(); ++i)
   {
     vtkProp* prop = s->GetPropArray()[i];
-    const bool isSkybox = vtkSkybox::SafeDownCast(prop) != nullptr;
-    skybox = skybox || isSkybox;
-    if (!isSkybox)
-    {
-      gbufferProps.push_back(prop);
-    }
+    (vtkSkybox::SafeDownCast(prop) != nullptr ? skyboxes : gbufferProps).push_back(prop);
   }
   const int gbufferPropCount = static_cast<int>(gbufferProps.size());
+  // The key matrices (the very ones the mappers use) are stored transposed for OpenGL.
   this->Impl->Covered = ProjectedBounds(
     gbufferProps.data(), gbufferPropCount, glm::transpose(ToGlm(worldToDisplay)), width, height);
   const tableshade::PixelRect& covered = this->Impl->Covered;
@@ -712,18 +722,15 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
   {
     renderer->Clear();
   }
-  if (skybox)
+  // A floor skybox writes the depth of its floor, which must hide the surfaces below it. Where the
+  // G-buffer draws against the target's depth, the skyboxes go first and the surfaces are
+  // depth-tested against them; otherwise they go after the composite, depth-tested against the
+  // surfaces' depth it writes (a sphere or cube sky lies at the far plane and shows only where
+  // nothing is covered).
+  const bool skyboxesFirst = sharedDepth != nullptr;
+  if (skyboxesFirst)
   {
-    for (int i = 0; i < s->GetPropArrayCount(); ++i)
-    {
-      vtkProp* prop = s->GetPropArray()[i];
-      if (vtkSkybox::SafeDownCast(prop) != nullptr)
-      {
-        rendered += s->GetRequiredKeys() == nullptr
-                      ? prop->RenderOpaqueGeometry(renderer)
-                      : prop->RenderFilteredOpaqueGeometry(renderer, s->GetRequiredKeys());
-      }
-    }
+    rendered += DrawAsVtkDoes(skyboxes, s);
   }
   // The copy composite writes the whole rectangle's colour: the window's own pixels where
   // nothing is covered (read back with the G-buffer). A shared depth already holds the surfaces'
@@ -806,7 +813,8 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
     // colour the clear left there. Only for the direct upload, whose target is linear RGBA8
     // (UploadableColor): the pixel read back is then the very word the upload writes.
     const std::optional<std::uint32_t> background =
-      copy && this->Impl->TargetColor != nullptr && !skybox && ClearsToOneColour(renderer, window)
+      copy && this->Impl->TargetColor != nullptr && skyboxes.empty() &&
+          ClearsToOneColour(renderer, window)
         ? std::optional<std::uint32_t>(StoredClearColour(target, x, y))
         : std::nullopt;
     this->Impl->Kernel.SetBackground(background);
@@ -851,6 +859,11 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
   }
   this->CheckGLError("compositing");
   this->StageTimes[3] = Milliseconds(compositeStart, Clock::now());
+  if (!skyboxesFirst && !skyboxes.empty())
+  {
+    state->vtkglScissor(x, y, width, height);
+    rendered += DrawAsVtkDoes(skyboxes, s);
+  }
   return rendered;
 }
 
