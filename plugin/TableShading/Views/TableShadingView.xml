@@ -43,13 +43,24 @@
       <IntVectorProperty name="TableResolution"
                          label="Table Resolution"
                          command="SetTableResolution"
+                         information_property="TableResolutionInfo"
                          number_of_elements="1"
                          default_values="1024">
         <IntRangeDomain name="range" min="16" max="65536" />
         <Documentation>
-          Intervals per table row (rounded up to a power of two). The largest error of the
-          table is 128 * 127 / (32 R^2): 0.12/255 at the default 1024.
+          Intervals per row of the table's octave form (rounded up to a power of two), whose
+          largest error is 128 * 127 / (32 R^2): 0.12/255 at the default 1024. That form serves
+          specular powers between 0 and 1, and CPUs without AVX2. Powers of 0 and from 1 up take
+          the table's compact form on AVX2 and AVX-512, 16 cubic pieces within 0.05/255 at
+          every resolution.
         </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="TableResolutionInfo"
+                         command="GetTableResolution"
+                         information_only="1"
+                         number_of_elements="1"
+                         default_values="1024">
+        <SimpleIntInformationHelper />
       </IntVectorProperty>
       <IntVectorProperty name="LocalViewer"
                          label="Local Viewer"
