@@ -115,6 +115,11 @@ void BM_Table(benchmark::State& state)
 {
   ShadeFrame(state, Source::Table);
 }
+void BM_OctaveTable(benchmark::State& state)
+{
+  ShadeFrame(state, Source::OctaveTable);
+}
+
 void BM_StdPow(benchmark::State& state)
 {
   ShadeFrame(state, Source::StdPow);
@@ -150,6 +155,7 @@ void LightsAndThreads(benchmark::internal::Benchmark* b)
   b->ArgNames({ "lights", "threads" })->Unit(benchmark::kMillisecond)->UseRealTime();
 }
 BENCHMARK(BM_Table)->Apply(LightsAndThreads);
+BENCHMARK(BM_OctaveTable)->Apply(LightsAndThreads);
 BENCHMARK(BM_StdPow)->Apply(LightsAndThreads);
 BENCHMARK(BM_VectorExpLog)->Apply(LightsAndThreads);
 BENCHMARK(BM_PolynomialExpLog)->Apply(LightsAndThreads);

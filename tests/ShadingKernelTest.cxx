@@ -653,6 +653,22 @@ TEST(ShadingKernel, PowBasedSourcesAgreeWithTheTableWithinItsBound)
   }
 }
 
+// Vectors of one row take the compact form (on targets of 8 lanes or more), the others the
+// octave form: the two must agree within their bounds, which a random frame's many materials
+// put side by side.
+TEST(ShadingKernel, CompactAndOctaveFormsAgreeWithinTheirBounds)
+{
+  const SpecularTable table;
+  const double bound = table.OctaveErrorBound() + SpecularTable::CompactErrorBound;
+  for (unsigned seed : { 11u, 12u, 13u })
+  {
+    EXPECT_LE(LargestDifference(
+                seed, ShadingKernel::PowerSource::Table, ShadingKernel::PowerSource::OctaveTable),
+      ColorScale * bound + 1e-5)
+      << "seed " << seed;
+  }
+}
+
 // The polynomial pow's own bound (ShadeSpan.cxx: 2.44e-4), against std::pow on the frames of
 // several seeds: it must hold where the table's looser bound would hide a mistake.
 TEST(ShadingKernel, PolynomialExpLogStaysWithinItsBoundOfStdPow)

@@ -38,16 +38,42 @@ std::vector<float> DenseS()
   return s;
 }
 
-double WorstError(SpecularTable& table, float n, const std::vector<float>& samples)
+enum class Form
+{
+  Lookup, // the compact form where the row has one
+  Octave
+};
+
+double WorstError(SpecularTable& table,
+  float n,
+  const std::vector<float>& samples,
+  Form form = Form::Lookup)
 {
   const auto row = table.RowFor(n);
   double worst = 0.0;
   for (float s : samples)
   {
     const double exact = std::pow(static_cast<double>(s), static_cast<double>(n));
-    worst = std::max(worst, std::abs(static_cast<double>(table.Lookup(s, row)) - exact));
+    const float value = form == Form::Lookup ? table.Lookup(s, row) : table.OctaveLookup(s, row);
+    worst = std::max(worst, std::abs(static_cast<double>(value) - exact));
   }
   return worst;
+}
+
+// Where the compact form cuts s^n off, s0 and the floats next to it: its largest error.
+std::vector<float> AroundCutoff(const SpecularTable& table, tableshade::SpecularRow row)
+{
+  std::vector<float> s;
+  float below = table.CompactRows()[row].start;
+  float above = below;
+  for (int i = 0; i < 64; ++i)
+  {
+    s.push_back(below);
+    s.push_back(above);
+    below = std::nextafter(below, 0.0f);
+    above = std::nextafter(above, 1.0f);
+  }
+  return s;
 }
 
 TEST(SpecularTable, ErrorWithinHalfAnEightBitStepForEveryExponent)
@@ -64,25 +90,78 @@ TEST(SpecularTable, ErrorWithinHalfAnEightBitStepForEveryExponent)
   double worstOverall = 0.0;
   for (float n : exponents)
   {
-    const double worst = WorstError(table, n, samples);
-    worstOverall = std::max(worstOverall, worst);
-    EXPECT_LE(worst, Required) << "n = " << n;
-    EXPECT_LE(worst, table.ErrorBound()) << "n = " << n;
+    for (Form form : { Form::Lookup, Form::Octave })
+    {
+      const double worst = WorstError(table, n, samples, form);
+      worstOverall = std::max(worstOverall, worst);
+      EXPECT_LE(worst, Required) << "n = " << n;
+      EXPECT_LE(worst, table.ErrorBound()) << "n = " << n;
+    }
   }
   for (float n : { 1.0f, 40.0f, 128.0f })
   {
-    const double worst = WorstError(table, n, samples);
-    std::printf("resolution %d: worst |table - s^n| at n = %g: %.4f/255 (%.3g)\n",
+    std::printf("resolution %d: worst |table - s^n| at n = %g: %.4f/255 compact, %.4f/255 octave\n",
       table.Resolution(),
       n,
-      worst * 255.0,
-      worst);
+      WorstError(table, n, samples, Form::Lookup) * 255.0,
+      WorstError(table, n, samples, Form::Octave) * 255.0);
   }
   std::printf("resolution %d: worst over all n: %.4f/255, bound %.4f/255, %zu bytes per row\n",
     table.Resolution(),
     worstOverall * 255.0,
     table.ErrorBound() * 255.0,
     table.BytesPerRow());
+}
+
+// Every exponent from 1 to 128 and 0 has a compact form, within its own bound; the finest grid
+// is near n = 1, where the cubics follow s^n's curvature near s = 0 least well.
+TEST(SpecularTable, CompactFormWithinItsBoundForEveryExponentItServes)
+{
+  SpecularTable table;
+  std::vector<float> samples = DenseS();
+  std::vector<float> exponents = { 0.0f, 1.0f, 128.0f };
+  for (float n = 1.0f; n < 2.0f; n += 1.0f / 64.0f)
+  {
+    exponents.push_back(n);
+  }
+  for (float n = 2.0f; n < 128.0f; n += 0.375f)
+  {
+    exponents.push_back(n);
+  }
+  double worstOverall = 0.0;
+  for (float n : exponents)
+  {
+    const auto row = table.RowFor(n);
+    ASSERT_TRUE(table.HasCompactForm(row)) << "n = " << n;
+    std::vector<float> near = samples;
+    const std::vector<float> cutoff = AroundCutoff(table, row);
+    near.insert(near.end(), cutoff.begin(), cutoff.end());
+    const double worst = WorstError(table, n, near);
+    worstOverall = std::max(worstOverall, worst);
+    EXPECT_LE(worst, SpecularTable::CompactErrorBound) << "n = " << n;
+  }
+  std::printf("compact form: worst over %zu exponents %.4f/255, bound %.4f/255\n",
+    exponents.size(),
+    worstOverall * 255.0,
+    SpecularTable::CompactErrorBound * 255.0);
+  // The cut-off is where the error peaks: a bound much above it would hide a poor fit.
+  EXPECT_GE(worstOverall, 0.9 * SpecularTable::CompactCutoff);
+}
+
+TEST(SpecularTable, ExponentsBelowOneKeepTheOctaveFormOnly)
+{
+  SpecularTable table;
+  for (float n : { 0.001f, 0.5f, 0.999f })
+  {
+    const auto row = table.RowFor(n);
+    EXPECT_FALSE(table.HasCompactForm(row)) << n;
+    for (float s : { 0.0f, 1e-30f, 0.001f, 0.3f, 0.99f, 1.0f })
+    {
+      EXPECT_EQ(table.Lookup(s, row), table.OctaveLookup(s, row)) << n << " " << s;
+    }
+  }
+  EXPECT_TRUE(table.HasCompactForm(table.RowFor(0.0f)));
+  EXPECT_TRUE(table.HasCompactForm(table.RowFor(1.0f)));
 }
 
 TEST(SpecularTable, StatedBoundHoldsAtEveryResolution)
@@ -93,36 +172,50 @@ TEST(SpecularTable, StatedBoundHoldsAtEveryResolution)
     SpecularTable table(resolution);
     for (float n : { 0.5f, 3.0f, 40.0f, 128.0f })
     {
+      EXPECT_LE(WorstError(table, n, samples, Form::Octave), table.OctaveErrorBound())
+        << "resolution " << resolution << ", n = " << n;
       EXPECT_LE(WorstError(table, n, samples), table.ErrorBound())
         << "resolution " << resolution << ", n = " << n;
     }
   }
   EXPECT_LE(SpecularTable(512).ErrorBound(), Required);
   EXPECT_GT(SpecularTable(256).ErrorBound(), Required);
+  EXPECT_EQ(SpecularTable(4096).ErrorBound(), SpecularTable::CompactErrorBound);
 }
 
-TEST(SpecularTable, DefinedResultsAtTheEdges)
+TEST(SpecularTable, DefinedResultsAtTheEdgesInBothForms)
 {
   SpecularTable table;
   const auto row40 = table.RowFor(40.0f);
   const auto row0 = table.RowFor(0.0f);
+  const auto rowHalf = table.RowFor(0.5f);
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const float inf = std::numeric_limits<float>::infinity();
-  EXPECT_EQ(table.Lookup(-0.5f, row40), 0.0f);
-  EXPECT_EQ(table.Lookup(-inf, row40), 0.0f);
-  EXPECT_EQ(table.Lookup(nan, row40), 0.0f);
-  EXPECT_EQ(table.Lookup(nan, row0), 0.0f);
-  EXPECT_EQ(table.Lookup(-0.5f, row0), 0.0f);
-  EXPECT_EQ(table.Lookup(1.5f, row40), 1.0f);
-  EXPECT_EQ(table.Lookup(inf, row40), 1.0f);
-  EXPECT_EQ(table.Lookup(1.0f, row40), 1.0f);
-  EXPECT_EQ(table.Lookup(0.0f, row40), 0.0f);
-  // Negative zero is zero (found by the kernel fuzzer: its sign bit once indexed octave 256).
-  EXPECT_EQ(table.Lookup(-0.0f, row40), 0.0f);
-  EXPECT_EQ(table.Lookup(-0.0f, row0), 1.0f);
-  for (float s : { 0.0f, 1e-40f, 1e-20f, 0.3f, 0.999f, 1.0f })
+  for (Form form : { Form::Lookup, Form::Octave })
   {
-    EXPECT_EQ(table.Lookup(s, row0), 1.0f) << s;
+    const auto value = [&](float s, tableshade::SpecularRow row)
+    { return form == Form::Lookup ? table.Lookup(s, row) : table.OctaveLookup(s, row); };
+    SCOPED_TRACE(form == Form::Lookup ? "compact form" : "octave form");
+    for (auto row : { row40, row0, rowHalf })
+    {
+      EXPECT_EQ(value(-0.5f, row), 0.0f);
+      EXPECT_EQ(value(-inf, row), 0.0f);
+      EXPECT_EQ(value(nan, row), 0.0f);
+    }
+    for (auto row : { row40, rowHalf })
+    {
+      EXPECT_EQ(value(1.5f, row), 1.0f);
+      EXPECT_EQ(value(inf, row), 1.0f);
+      EXPECT_EQ(value(1.0f, row), 1.0f);
+      EXPECT_EQ(value(0.0f, row), 0.0f);
+      // Negative zero is zero (found by the kernel fuzzer: its sign bit once indexed octave 256).
+      EXPECT_EQ(value(-0.0f, row), 0.0f);
+    }
+    EXPECT_EQ(value(-0.0f, row0), 1.0f);
+    for (float s : { 0.0f, 1e-40f, 1e-20f, 0.3f, 0.999f, 1.0f, inf })
+    {
+      EXPECT_EQ(value(s, row0), 1.0f) << s;
+    }
   }
 }
 
@@ -153,7 +246,7 @@ TEST(SpecularTable, ResolutionIsClampedToPowersOfTwo)
   EXPECT_EQ(SpecularTable(1).Resolution(), SpecularTable::MinimumResolution);
   EXPECT_EQ(SpecularTable(-5).Resolution(), SpecularTable::MinimumResolution);
   EXPECT_EQ(SpecularTable(1 << 30).Resolution(), SpecularTable::MaximumResolution);
-  EXPECT_EQ(SpecularTable().BytesPerRow(), 4u * (1024 + 191));
+  EXPECT_EQ(SpecularTable().BytesPerRow(), 4u * (1024 + 191 + 66));
 }
 
 } // namespace

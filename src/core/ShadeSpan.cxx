@@ -107,12 +107,13 @@ HWY_INLINE VF WithEdges(DF d, VF s, VF inside)
 struct Rows
 {
   VI lanes;
+  hn::Mask<DI> needed;  // the lanes whose look-up is kept
   std::int32_t uniform; // -1 when the lanes' rows differ
 };
 
 HWY_INLINE Rows SameRow(DI di, std::int32_t row)
 {
-  return { hn::Set(di, row), row };
+  return { hn::Set(di, row), hn::FirstN(di, hn::Lanes(di)), row };
 }
 
 // The rows of the lanes that need one; the others take theirs, so that a vector with one
@@ -130,16 +131,105 @@ HWY_INLINE Rows RowsOf(DI di, VI row, hn::Mask<DI> needed)
   {
     return SameRow(di, largest);
   }
-  return { row, -1 };
+  return { row, needed, -1 };
 }
 
-// s^n from the SpecularTable: split s into octave and mantissa by its float bits, interpolate
-// the mantissa factor, multiply by the octave factor (see SpecularTable.h).
+// Vectors of 8 lanes or more hold a compact row's pieces in registers (SpecularTable.h).
+constexpr bool PiecesInRegisters = hn::MaxLanes(DF()) >= 8;
+static_assert(SpecularTable::CompactIntervals == 16, "the permutes below look up 16 pieces");
+
+// One coefficient of the 16 pieces at `pieces`, for each lane's piece: one permute of one
+// register with 16 lanes, two and a blend with 8. `piece` is in [0, 16).
+HWY_INLINE VF PieceCoefficient(DF d, const float* pieces, VI piece)
+{
+  const DI di;
+  if constexpr (hn::MaxLanes(DF()) >= 16)
+  {
+    return hn::TableLookupLanes(hn::LoadU(d, pieces), hn::IndicesFromVec(d, piece));
+  }
+  else
+  {
+    const auto within = hn::IndicesFromVec(d, hn::And(piece, hn::Set(di, 7)));
+    return hn::IfThenElse(hn::RebindMask(d, hn::Lt(piece, hn::Set(di, 8))),
+      hn::TableLookupLanes(hn::LoadU(d, pieces), within),
+      hn::TableLookupLanes(hn::LoadU(d, pieces + 8), within));
+  }
+}
+
+// s^n from the SpecularTable. A vector of one row with a compact form evaluates that form's
+// cubic pieces, looked up by permutes. Otherwise: split s into octave and mantissa by its float
+// bits, interpolate the mantissa factor, multiply by the octave factor (see SpecularTable.h).
+// `UseCompact` false measures the octave form alone.
+template<bool UseCompact>
 struct TablePower
 {
   const SpanInputs& in;
 
   HWY_INLINE VF operator()(DF d, VF s, const Rows& rows) const
+  {
+    if constexpr (UseCompact && PiecesInRegisters)
+    {
+      if (rows.uniform >= 0)
+      {
+        const SpecularTable::CompactRow& compact = this->in.compactRows[rows.uniform];
+        if (!std::isnan(compact.start))
+        {
+          return this->Compact(d, s, compact, rows.uniform);
+        }
+        return this->Octave(d, s, rows);
+      }
+      return this->EachRowCompact(d, s, rows);
+    }
+    return this->Octave(d, s, rows);
+  }
+
+  // A vector of several rows, as at the border of two materials, takes each row's compact form
+  // in turn, so that a pixel's s^n does not depend on its neighbours' materials. Where one of
+  // the rows has no compact form, the whole vector takes the octave form.
+  HWY_INLINE VF EachRowCompact(DF d, VF s, const Rows& rows) const
+  {
+    const DI di;
+    VF result = hn::Zero(d);
+    auto remaining = rows.needed;
+    while (!hn::AllFalse(di, remaining))
+    {
+      const std::int32_t row =
+        hn::GetLane(hn::MaxOfLanes(di, hn::IfThenElse(remaining, rows.lanes, hn::Set(di, -1))));
+      const SpecularTable::CompactRow& compact = this->in.compactRows[row];
+      if (std::isnan(compact.start))
+      {
+        return this->Octave(d, s, rows);
+      }
+      const auto lanes = hn::And(remaining, hn::Eq(rows.lanes, hn::Set(di, row)));
+      result = hn::IfThenElse(hn::RebindMask(d, lanes), this->Compact(d, s, compact, row), result);
+      remaining = hn::AndNot(lanes, remaining);
+    }
+    return result;
+  }
+
+  HWY_INLINE VF Compact(DF d, VF s, const SpecularTable::CompactRow& compact, int row) const
+  {
+    const DI di;
+    constexpr int Pieces = SpecularTable::CompactIntervals;
+    const float* coefficients = this->in.compactCoefficients +
+                                static_cast<std::size_t>(row) * SpecularTable::CompactFloatsPerRow;
+    // x = (1 - s) scale, in [0, 16) for s in [s0, 1]. s >= 1 gives x = 0, where piece 0 is
+    // exactly 1. The lanes below s0 are replaced; for them (NaN too becomes 0 with x86's max)
+    // the clamp only keeps the piece in range.
+    const VF scale = hn::Set(d, compact.scale);
+    const VF x =
+      hn::Min(hn::Max(hn::NegMulAdd(s, scale, scale), hn::Zero(d)), hn::Set(d, 0x1.fffffep3f));
+    const VI piece = hn::ConvertTo(di, x);
+    const VF t = hn::Sub(x, hn::ConvertTo(d, piece));
+    VF value = PieceCoefficient(d, coefficients + SpecularTable::CompactDegree * Pieces, piece);
+    for (int k = SpecularTable::CompactDegree - 1; k >= 0; --k)
+    {
+      value = hn::MulAdd(value, t, PieceCoefficient(d, coefficients + k * Pieces, piece));
+    }
+    return hn::IfThenElseZero(hn::Ge(s, hn::Set(d, compact.start)), value);
+  }
+
+  HWY_INLINE VF Octave(DF d, VF s, const Rows& rows) const
   {
     const DI di;
     const DU du;
@@ -635,7 +725,11 @@ std::size_t ShadeSpanWith(const SpanInputs& in, int row, int xBegin, int xEnd, c
 
 std::size_t ShadeSpanTable(const SpanInputs& in, int row, int xBegin, int xEnd)
 {
-  return ShadeSpanWith(in, row, xBegin, xEnd, TablePower{ in });
+  return ShadeSpanWith(in, row, xBegin, xEnd, TablePower<true>{ in });
+}
+std::size_t ShadeSpanOctaveTable(const SpanInputs& in, int row, int xBegin, int xEnd)
+{
+  return ShadeSpanWith(in, row, xBegin, xEnd, TablePower<false>{ in });
 }
 std::size_t ShadeSpanStdPow(const SpanInputs& in, int row, int xBegin, int xEnd)
 {
@@ -665,6 +759,7 @@ namespace tableshade
 namespace detail
 {
 HWY_EXPORT(ShadeSpanTable);
+HWY_EXPORT(ShadeSpanOctaveTable);
 HWY_EXPORT(ShadeSpanStdPow);
 HWY_EXPORT(ShadeSpanExpLog);
 HWY_EXPORT(ShadeSpanPolynomialExpLog);
@@ -674,6 +769,8 @@ std::size_t ShadeSpan(const SpanInputs& inputs, int row, int xBegin, int xEnd, P
 {
   switch (power)
   {
+    case PowerSource::OctaveTable:
+      return HWY_DYNAMIC_DISPATCH(ShadeSpanOctaveTable)(inputs, row, xBegin, xEnd);
     case PowerSource::StdPow:
       return HWY_DYNAMIC_DISPATCH(ShadeSpanStdPow)(inputs, row, xBegin, xEnd);
     case PowerSource::VectorExpLog:

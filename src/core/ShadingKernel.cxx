@@ -207,6 +207,8 @@ std::size_t ShadingKernel::ShadeRect(FrameBuffer& frame,
     in.mantissaPairs = table.MantissaPairs(0);
     in.octave = table.Octave(0);
     in.exponents = table.Exponents();
+    in.compactRows = table.CompactRows();
+    in.compactCoefficients = table.CompactCoefficients();
   }
   in.intervals = static_cast<std::uint32_t>(table.Resolution());
   in.mantissaShift = table.MantissaShift();

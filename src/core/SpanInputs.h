@@ -32,6 +32,7 @@ struct PreparedLight
 enum class PowerSource
 {
   Table,
+  OctaveTable,      // the table's octave form only, as vectors of several rows read it
   StdPow,           // std::pow per lane
   VectorExpLog,     // exp(n log s), vectorised (Highway's contrib math)
   PolynomialExpLog, // 2^(n log2 s), polynomials as short as the table's accuracy allows
@@ -59,6 +60,8 @@ struct SpanInputs
   int mantissaShift;
   float weightScale; // 2^-mantissaShift: the remainder bits as an interpolation weight
   std::uint32_t rowCount;
+  const SpecularTable::CompactRow* compactRows; // every row's compact form
+  const float* compactCoefficients;
   const PreparedLight* lights;
   int lightCount;
   bool needPosition; // a point on each pixel's ray (a local viewer) or the surface's own

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 namespace tableshade
 {
@@ -23,6 +24,10 @@ int RoundUpToPowerOfTwo(int value)
   }
   return power;
 }
+
+// The compact form's pieces are read at x = (1 - s) * scale below this, so that x = 16 at
+// s = s0 stays in the last piece.
+constexpr float LastCompactX = 0x1.fffffep3f;
 
 int Log2(int powerOfTwo)
 {
@@ -45,7 +50,7 @@ SpecularTable::SpecularTable(int resolution)
 std::size_t SpecularTable::BytesPerRow() const
 {
   return sizeof(std::uint32_t) * static_cast<std::size_t>(this->Resolution_) +
-         sizeof(float) * OctaveCount;
+         sizeof(float) * (OctaveCount + CompactFloatsPerRow) + sizeof(CompactRow);
 }
 
 float SpecularTable::CanonicalExponent(float n)
@@ -88,6 +93,9 @@ SpecularRow SpecularTable::RowFor(float n)
   this->Octaves_.resize((row + 1) * OctaveCount);
   this->BuildRow(
     canonical, this->Pairs_.data() + row * intervals, this->Octaves_.data() + row * OctaveCount);
+  this->CompactCoefficients_.resize((row + 1) * CompactFloatsPerRow);
+  this->CompactRows_.push_back(
+    BuildCompactRow(canonical, this->CompactCoefficients_.data() + row * CompactFloatsPerRow));
   return static_cast<SpecularRow>(row);
 }
 
@@ -96,6 +104,8 @@ void SpecularTable::Clear()
   this->Exponents_.clear();
   this->Octaves_.clear();
   this->Pairs_.clear();
+  this->CompactRows_.clear();
+  this->CompactCoefficients_.clear();
 }
 
 void SpecularTable::BuildRow(float n, std::uint32_t* pairs, float* octave) const
@@ -123,6 +133,67 @@ void SpecularTable::BuildRow(float n, std::uint32_t* pairs, float* octave) const
   }
 }
 
+SpecularTable::CompactRow SpecularTable::BuildCompactRow(float n, float* coefficients)
+{
+  std::fill_n(coefficients, CompactFloatsPerRow, 0.0f);
+  if (n == 0.0f)
+  {
+    std::fill_n(coefficients, CompactIntervals, 1.0f);
+    return { 0.0f, static_cast<float>(CompactIntervals) };
+  }
+  if (n < 1.0f)
+  {
+    return { std::numeric_limits<float>::quiet_NaN(), 0.0f };
+  }
+  const double exponent = n;
+  const auto start = static_cast<float>(std::pow(CompactCutoff, 1.0 / exponent));
+  const auto scale = static_cast<float>(CompactIntervals / (1.0 - static_cast<double>(start)));
+  constexpr int Nodes = CompactDegree + 1;
+  const double pi = std::acos(-1.0);
+  for (int piece = 0; piece < CompactIntervals; ++piece)
+  {
+    // Interpolation at the Chebyshev nodes t of [0, 1], in Newton's form...
+    double t[Nodes];
+    double divided[Nodes];
+    for (int k = 0; k < Nodes; ++k)
+    {
+      t[k] = 0.5 - 0.5 * std::cos((2 * k + 1) * pi / (2 * Nodes));
+      const double base = 1.0 - (piece + t[k]) / static_cast<double>(scale);
+      divided[k] = std::pow(std::max(base, 0.0), exponent);
+    }
+    for (int order = 1; order < Nodes; ++order)
+    {
+      for (int k = Nodes - 1; k >= order; --k)
+      {
+        divided[k] = (divided[k] - divided[k - 1]) / (t[k] - t[k - order]);
+      }
+    }
+    // ... then expanded into powers of t, which the look-up evaluates with Horner's rule.
+    double power[Nodes] = { divided[Nodes - 1] };
+    for (int k = Nodes - 2; k >= 0; --k)
+    {
+      for (int j = Nodes - 1; j > 0; --j)
+      {
+        power[j] = power[j - 1] - t[k] * power[j];
+      }
+      power[0] = divided[k] - t[k] * power[0];
+    }
+    for (int k = 0; k < Nodes; ++k)
+    {
+      coefficients[k * CompactIntervals + piece] = static_cast<float>(power[k]);
+    }
+  }
+  // s = 1 exactly at x = 0, where the interpolation is off by about 1e-7: the vector look-up
+  // takes every s >= 1 to x = 0 and relies on this 1.
+  coefficients[0] = 1.0f;
+  return { start, scale };
+}
+
+bool SpecularTable::HasCompactForm(SpecularRow row) const
+{
+  return !std::isnan(this->CompactRows_[row].start);
+}
+
 const std::uint32_t* SpecularTable::MantissaPairs(SpecularRow row) const
 {
   return this->Pairs_.data() + row * static_cast<std::size_t>(this->Resolution_);
@@ -134,6 +205,33 @@ const float* SpecularTable::Octave(SpecularRow row) const
 }
 
 float SpecularTable::Lookup(float s, SpecularRow row) const
+{
+  if (!this->HasCompactForm(row))
+  {
+    return this->OctaveLookup(s, row);
+  }
+  const CompactRow& compact = this->CompactRows_[row];
+  if (!(s >= compact.start))
+  {
+    return 0.0f;
+  }
+  if (s >= 1.0f)
+  {
+    return 1.0f;
+  }
+  const float x = std::min((1.0f - s) * compact.scale, LastCompactX);
+  const int piece = static_cast<int>(x);
+  const float t = x - static_cast<float>(piece);
+  const float* c = this->CompactCoefficients_.data() + row * CompactFloatsPerRow + piece;
+  float value = c[CompactDegree * CompactIntervals];
+  for (int k = CompactDegree - 1; k >= 0; --k)
+  {
+    value = value * t + c[k * CompactIntervals];
+  }
+  return value;
+}
+
+float SpecularTable::OctaveLookup(float s, SpecularRow row) const
 {
   if (!(s >= 0.0f))
   {
@@ -160,6 +258,11 @@ float SpecularTable::Lookup(float s, SpecularRow row) const
 }
 
 double SpecularTable::ErrorBound() const
+{
+  return std::max(this->OctaveErrorBound(), CompactErrorBound);
+}
+
+double SpecularTable::OctaveErrorBound() const
 {
   const double n = MaximumExponent;
   const double r = this->Resolution_;

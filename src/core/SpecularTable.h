@@ -37,8 +37,22 @@ using SpecularRow = std::uint16_t;
  * (ErrorBound()): within the required 0.5/255 for every R >= 512 (tests/SpecularTableTest.cxx
  * checks it densely over s and n).
  *
- * Cost of a row: one word per interval and OctaveCount floats, 4 * (R + 191) bytes; 4,860 bytes
- * for R = 1024.
+ * The compact form. A vector of lanes that share one row would pay a gather for the form above.
+ * So rows with n = 0 or n >= 1 also hold s^n as CompactIntervals cubic pieces: few enough that
+ * each coefficient's pieces fit one AVX-512 register (or two AVX2 registers), where a permute
+ * looks them up. The pieces are uniform in x = (1 - s) / (1 - s0), s0 the exponent's cut-off:
+ * s0^n = CompactCutoff, and below s0 the form gives 0. Near s = 1, where high exponents are
+ * steep, this scales the pieces with 1 / n. Each piece interpolates s^n at the four Chebyshev
+ * nodes of its interval (piece 0 gives exactly 1 at s = 1). For 0 < n < 1 the cut-off and the
+ * cubics cannot follow s^n's infinite slope at s = 0, and those rows have no compact form. Lookup()
+ * uses the compact form where a row has one; `OctaveLookup()` gives the form above for every row,
+ * as the kernel uses it for vectors of several rows. The compact form errs by at most CompactCutoff
+ * = 0.045/255 where s^n is cut off, and by less than that elsewhere: tests/SpecularTableTest.cxx
+ * measures it densely within CompactErrorBound = 0.05/255.
+ *
+ * Cost of a row: one word per interval and OctaveCount floats, 4 * (R + 191) bytes, plus the
+ * compact form's 4 * CompactIntervals coefficients and its cut-off and scale, 264 bytes; 5,124
+ * bytes for R = 1024.
  *
  * Defined results: s < 0 and NaN give 0; s > 1 gives 1 (s is clamped to 1); n = 0 gives 1 for
  * every s >= 0 (0^0 = 1, as in the limit); n outside [0, 128] is clamped, NaN n is taken as 0.
@@ -54,6 +68,11 @@ public:
   static constexpr int OctaveCount = 191;
   /// Rows a table holds at most (what the G-buffer's 12-bit row field can name).
   static constexpr int MaximumRows = 4094;
+  /// Pieces of the compact form, and the coefficients of each piece (a cubic).
+  static constexpr int CompactIntervals = 16;
+  static constexpr int CompactDegree = 3;
+  static constexpr double CompactCutoff = 0.045 / 255.0;
+  static constexpr double CompactErrorBound = 0.05 / 255.0;
 
   /// `resolution` (intervals of the mantissa factor) is clamped to
   /// [MinimumResolution, MaximumResolution] and rounded up to a power of two.
@@ -77,8 +96,11 @@ public:
   /// Forgets every row (e.g. when the resolution changes).
   void Clear();
 
-  /// s^n looked up in `row`, with the defined results above.
+  /// s^n looked up in `row`, with the defined results above: from the compact form where the
+  /// row has one.
   float Lookup(float s, SpecularRow row) const;
+  /// s^n from the octave form, which every row has, with the same defined results.
+  float OctaveLookup(float s, SpecularRow row) const;
 
   /// Mantissa samples are unsigned 16-bit fractions of 1 (absolute error 0.5/65535 = 0.002/255,
   /// and the octave factor that multiplies them is at most 1); interval i of a row is one
@@ -95,17 +117,38 @@ public:
   /// Right shift that turns a float's 23 fraction bits into a mantissa sample index.
   int MantissaShift() const { return this->MantissaShift_; }
 
-  /// The worst bound of |table(s, n) - s^n| this resolution guarantees for n in [0, 128].
+  /// Where a row's compact form starts and how it scales s. For x = (1 - s) * scale, piece
+  /// i = floor(x) gives sum_k coefficient[k][i] (x - i)^k. `start` is s0, or NaN where the
+  /// row has no compact form (no s passes s >= NaN).
+  struct CompactRow
+  {
+    float start;
+    float scale;
+  };
+  bool HasCompactForm(SpecularRow row) const;
+  const CompactRow* CompactRows() const { return this->CompactRows_.data(); }
+  /// Row r's coefficients start at CompactCoefficients() + r * CompactFloatsPerRow: the pieces'
+  /// constant terms, then their linear terms, and so on, CompactIntervals floats each.
+  static constexpr int CompactFloatsPerRow = (CompactDegree + 1) * CompactIntervals;
+  const float* CompactCoefficients() const { return this->CompactCoefficients_.data(); }
+
+  /// The worst bound of |table(s, n) - s^n| this resolution guarantees for n in [0, 128], over
+  /// both forms.
   double ErrorBound() const;
+  /// The bound of the octave form alone (OctaveLookup()), which the resolution sets.
+  double OctaveErrorBound() const;
 
 private:
   void BuildRow(float n, std::uint32_t* pairs, float* octave) const;
+  static CompactRow BuildCompactRow(float n, float* coefficients);
 
   int Resolution_;
   int MantissaShift_; // 23 - log2(Resolution_)
   std::vector<float> Exponents_;
   std::vector<float> Octaves_;       // RowCount() x OctaveCount
   std::vector<std::uint32_t> Pairs_; // RowCount() x Resolution_: sample i | sample i + 1 << 16
+  std::vector<CompactRow> CompactRows_;
+  std::vector<float> CompactCoefficients_; // RowCount() x CompactFloatsPerRow
 };
 
 } // namespace tableshade
