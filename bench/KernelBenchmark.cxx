@@ -224,8 +224,10 @@ BENCHMARK(BM_Resolution)
   ->Unit(benchmark::kMillisecond)
   ->UseRealTime();
 
-// Table resolution against speed and the table's error (bound and measured at n = 128).
-void BM_TableResolution(benchmark::State& state)
+// Table resolution against speed and the table's error (bounds, and measured at n = 128). The
+// resolution sets the octave form; the compact form, which the table source takes on AVX2 and
+// AVX-512, has 16 pieces at every resolution.
+void ShadeAtResolution(benchmark::State& state, Source source)
 {
   const int resolution = static_cast<int>(state.range(0));
   Frame frame(1920, 1080, resolution);
@@ -235,21 +237,41 @@ void BM_TableResolution(benchmark::State& state)
   tableshade::SerialRunner serial;
   for (auto _ : state)
   {
-    kernel.Shade(frame.buffer, serial);
+    kernel.Shade(frame.buffer, serial, source);
   }
   tableshade::SpecularTable& table = frame.buffer.Table();
   const auto row = table.RowFor(128.0f);
-  double worst = 0.0;
+  double compact = 0.0;
+  double octave = 0.0;
   for (int i = 0; i <= 1 << 20; ++i)
   {
     const float s = static_cast<float>(i) / static_cast<float>(1 << 20);
-    worst = std::max(
-      worst, std::abs(static_cast<double>(table.Lookup(s, row)) - std::pow(double(s), 128.0)));
+    const double exact = std::pow(double(s), 128.0);
+    compact = std::max(compact, std::abs(static_cast<double>(table.Lookup(s, row)) - exact));
+    octave = std::max(octave, std::abs(static_cast<double>(table.OctaveLookup(s, row)) - exact));
   }
-  state.counters["bound/255"] = table.ErrorBound() * 255.0;
-  state.counters["error128/255"] = worst * 255.0;
+  state.counters["octave_bound/255"] = table.OctaveErrorBound() * 255.0;
+  state.counters["octave128/255"] = octave * 255.0;
+  state.counters["compact128/255"] = compact * 255.0;
   state.counters["bytes/row"] = static_cast<double>(table.BytesPerRow());
 }
+void BM_TableResolution(benchmark::State& state)
+{
+  ShadeAtResolution(state, Source::Table);
+}
+void BM_OctaveTableResolution(benchmark::State& state)
+{
+  ShadeAtResolution(state, Source::OctaveTable);
+}
+BENCHMARK(BM_OctaveTableResolution)
+  ->Arg(256)
+  ->Arg(512)
+  ->Arg(1024)
+  ->Arg(4096)
+  ->Arg(16384)
+  ->ArgName("resolution")
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime();
 BENCHMARK(BM_TableResolution)
   ->Arg(256)
   ->Arg(512)
