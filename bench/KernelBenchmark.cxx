@@ -5,10 +5,15 @@
 #include "SyntheticScene.h"
 
 #include <benchmark/benchmark.h>
+#include <hwy/targets.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <memory>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -281,6 +286,48 @@ BENCHMARK(BM_TableResolution)
   ->ArgName("resolution")
   ->Unit(benchmark::kMillisecond)
   ->UseRealTime();
+// TABLESHADE_BENCH_TARGET=AVX2 (SSE4, SCALAR, ...: Highway's target names) runs every benchmark
+// on that one target, as a CPU without the wider ones would; the run's context records it.
+bool ChooseHighwayTarget()
+{
+  const char* wanted = std::getenv("TABLESHADE_BENCH_TARGET");
+  if (wanted != nullptr && *wanted != '\0')
+  {
+    bool found = false;
+    for (const std::int64_t target : hwy::SupportedAndGeneratedTargets())
+    {
+      if (std::string(hwy::TargetName(target)) == wanted)
+      {
+        hwy::SetSupportedTargetsForTest(target);
+        hwy::GetChosenTarget().Update(hwy::SupportedTargets());
+        found = true;
+      }
+    }
+    if (!found)
+    {
+      std::fprintf(stderr, "this CPU or build has no Highway target %s\n", wanted);
+      return false;
+    }
+  }
+  // The dispatch takes the lowest bit: Highway numbers better targets lower.
+  const std::int64_t usable = hwy::SupportedTargets() & HWY_TARGETS;
+  benchmark::AddCustomContext("highway_target", hwy::TargetName(usable & -usable));
+  return true;
+}
 } // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv)
+{
+  if (!ChooseHighwayTarget())
+  {
+    return 1;
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv))
+  {
+    return 1;
+  }
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
