@@ -301,6 +301,7 @@ bool ChooseHighwayTarget()
         hwy::SetSupportedTargetsForTest(target);
         hwy::GetChosenTarget().Update(hwy::SupportedTargets());
         found = true;
+        break;
       }
     }
     if (!found)

@@ -8,6 +8,7 @@ add_executable(tableshade_core_tests
   GBufferPackingTest.cxx
   HighwayTarget.cxx
   KernelEdgeCaseTest.cxx
+  KernelTablePowerTest.cxx
   RandomFrame.cxx
   ShadingKernelTest.cxx
   SpecularTableTest.cxx
@@ -20,7 +21,8 @@ gtest_discover_tests(tableshade_core_tests PROPERTIES LABELS "core")
 # x86-64 without SSSE3 runs. A target the CPU or the build lacks is skipped.
 foreach(target AVX2 SSE4 SSSE3 SCALAR)
   add_test(NAME kernel_on_${target}
-    COMMAND tableshade_core_tests --gtest_filter=ShadingKernel.*:KernelEdgeCases.*:CoveredColumns.*)
+    COMMAND tableshade_core_tests
+      --gtest_filter=ShadingKernel.*:KernelEdgeCases.*:KernelTablePower.*:CoveredColumns.*)
   set_tests_properties(kernel_on_${target} PROPERTIES
     LABELS "core" ENVIRONMENT "TABLESHADE_TEST_TARGET=${target}")
 endforeach()

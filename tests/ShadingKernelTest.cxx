@@ -653,9 +653,9 @@ TEST(ShadingKernel, PowBasedSourcesAgreeWithTheTableWithinItsBound)
   }
 }
 
-// Vectors of one row take the compact form (on targets of 8 lanes or more), the others the
-// octave form: the two must agree within their bounds, which a random frame's many materials
-// put side by side.
+// Rows with a compact form take it (on x86 targets of 8 lanes or more), the others the octave
+// form: the two sources must agree within the two forms' bounds over a random frame's many
+// materials.
 TEST(ShadingKernel, CompactAndOctaveFormsAgreeWithinTheirBounds)
 {
   const SpecularTable table;

@@ -60,7 +60,20 @@ double WorstError(SpecularTable& table,
   return worst;
 }
 
-// Where the compact form cuts s^n off, s0 and the floats next to it: its largest error.
+// The compact form's last piece, [s0, s0 + (1 - s0) / 16], at 4,096 points.
+std::vector<float> LastPiece(const SpecularTable& table, tableshade::SpecularRow row)
+{
+  const double start = table.CompactRows()[row].start;
+  const double width = (1.0 - start) / SpecularTable::CompactIntervals;
+  std::vector<float> s;
+  for (int i = 0; i <= 4096; ++i)
+  {
+    s.push_back(static_cast<float>(start + width * i / 4096.0));
+  }
+  return s;
+}
+
+// Where the compact form cuts s^n off, s0 and the floats next to it.
 std::vector<float> AroundCutoff(const SpecularTable& table, tableshade::SpecularRow row)
 {
   std::vector<float> s;
@@ -135,16 +148,31 @@ TEST(SpecularTable, CompactFormWithinItsBoundForEveryExponentItServes)
     ASSERT_TRUE(table.HasCompactForm(row)) << "n = " << n;
     std::vector<float> near = samples;
     const std::vector<float> cutoff = AroundCutoff(table, row);
+    const std::vector<float> last = LastPiece(table, row);
     near.insert(near.end(), cutoff.begin(), cutoff.end());
+    near.insert(near.end(), last.begin(), last.end());
     const double worst = WorstError(table, n, near);
     worstOverall = std::max(worstOverall, worst);
     EXPECT_LE(worst, SpecularTable::CompactErrorBound) << "n = " << n;
   }
-  std::printf("compact form: worst over %zu exponents %.4f/255, bound %.4f/255\n",
+  // Near n = 1 the last piece's own error is as large as the cut-off's: a finer grid of
+  // exponents there, sampled where that error lies.
+  for (float n = 1.0f; n < 1.5f; n += 1.0f / 2048.0f)
+  {
+    const auto row = table.RowFor(n);
+    std::vector<float> near = AroundCutoff(table, row);
+    const std::vector<float> last = LastPiece(table, row);
+    near.insert(near.end(), last.begin(), last.end());
+    const double worst = WorstError(table, n, near);
+    worstOverall = std::max(worstOverall, worst);
+    EXPECT_LE(worst, SpecularTable::CompactErrorBound) << "n = " << n;
+  }
+  std::printf("compact form: worst over %zu + 1024 exponents %.4f/255, bound %.4f/255\n",
     exponents.size(),
     worstOverall * 255.0,
     SpecularTable::CompactErrorBound * 255.0);
-  // The cut-off is where the error peaks: a bound much above it would hide a poor fit.
+  // The error peaks at the cut-off and in the last piece near n = 1, both about the cut-off
+  // value: a bound much above it would hide a poor fit.
   EXPECT_GE(worstOverall, 0.9 * SpecularTable::CompactCutoff);
 }
 

@@ -134,8 +134,10 @@ HWY_INLINE Rows RowsOf(DI di, VI row, hn::Mask<DI> needed)
   return { row, needed, -1 };
 }
 
-// Vectors of 8 lanes or more hold a compact row's pieces in registers (SpecularTable.h).
-constexpr bool PiecesInRegisters = hn::MaxLanes(DF()) >= 8;
+// x86 vectors of 8 lanes or more hold a compact row's pieces in registers (SpecularTable.h).
+// Scalable vectors (SVE, RVV) are left out: their MaxLanes() is only an upper bound, and the
+// permutes below assume it is the vector's size.
+constexpr bool PiecesInRegisters = HWY_ARCH_X86 && !HWY_HAVE_SCALABLE && hn::MaxLanes(DF()) >= 8;
 static_assert(SpecularTable::CompactIntervals == 16, "the permutes below look up 16 pieces");
 
 // One coefficient of the 16 pieces at `pieces`, for each lane's piece: one permute of one
@@ -156,9 +158,10 @@ HWY_INLINE VF PieceCoefficient(DF d, const float* pieces, VI piece)
   }
 }
 
-// s^n from the SpecularTable. A vector of one row with a compact form evaluates that form's
-// cubic pieces, looked up by permutes. Otherwise: split s into octave and mantissa by its float
-// bits, interpolate the mantissa factor, multiply by the octave factor (see SpecularTable.h).
+// s^n from the SpecularTable. A row with a compact form evaluates that form's cubic pieces,
+// looked up by permutes. Otherwise (and on narrower targets): split s into octave and mantissa
+// by its float bits, interpolate the mantissa factor, multiply by the octave factor (see
+// SpecularTable.h).
 // `UseCompact` false measures the octave form alone.
 template<bool UseCompact>
 struct TablePower
@@ -172,7 +175,7 @@ struct TablePower
       if (rows.uniform >= 0)
       {
         const SpecularTable::CompactRow& compact = this->in.compactRows[rows.uniform];
-        if (!std::isnan(compact.start))
+        if (compact.scale > 0.0f)
         {
           return this->Compact(d, s, compact, rows.uniform);
         }
@@ -183,26 +186,35 @@ struct TablePower
     return this->Octave(d, s, rows);
   }
 
-  // A vector of several rows, as at the border of two materials, takes each row's compact form
-  // in turn, so that a pixel's s^n does not depend on its neighbours' materials. Where one of
-  // the rows has no compact form, the whole vector takes the octave form.
+  // A vector of several rows, as at the border of two materials, takes each row's form in turn,
+  // so that a pixel's s^n does not depend on its neighbours' materials: the compact form where
+  // the row has one, else the octave form (one look-up for all such lanes).
   HWY_INLINE VF EachRowCompact(DF d, VF s, const Rows& rows) const
   {
     const DI di;
     VF result = hn::Zero(d);
     auto remaining = rows.needed;
+    auto withoutCompact = hn::FirstN(di, 0);
     while (!hn::AllFalse(di, remaining))
     {
       const std::int32_t row =
         hn::GetLane(hn::MaxOfLanes(di, hn::IfThenElse(remaining, rows.lanes, hn::Set(di, -1))));
-      const SpecularTable::CompactRow& compact = this->in.compactRows[row];
-      if (std::isnan(compact.start))
-      {
-        return this->Octave(d, s, rows);
-      }
       const auto lanes = hn::And(remaining, hn::Eq(rows.lanes, hn::Set(di, row)));
-      result = hn::IfThenElse(hn::RebindMask(d, lanes), this->Compact(d, s, compact, row), result);
       remaining = hn::AndNot(lanes, remaining);
+      const SpecularTable::CompactRow& compact = this->in.compactRows[row];
+      if (compact.scale > 0.0f)
+      {
+        result =
+          hn::IfThenElse(hn::RebindMask(d, lanes), this->Compact(d, s, compact, row), result);
+      }
+      else
+      {
+        withoutCompact = hn::Or(withoutCompact, lanes);
+      }
+    }
+    if (!hn::AllFalse(di, withoutCompact))
+    {
+      result = hn::IfThenElse(hn::RebindMask(d, withoutCompact), this->Octave(d, s, rows), result);
     }
     return result;
   }
@@ -748,6 +760,39 @@ std::size_t ShadeSpanCompilerPowf(const SpanInputs& in, int row, int xBegin, int
   return ShadeSpanWith(in, row, xBegin, xEnd, PowBasedPower<Libmvec>{ in });
 }
 
+// For tests: the table source's s^n over arrays, vector by vector as the kernel takes it, every
+// lane of `count` needed (the last vector is padded with lanes that are not).
+void LookUpTablePowersOn(const SpanInputs& in,
+  const float* s,
+  const std::int32_t* rows,
+  std::size_t count,
+  bool compact,
+  float* out)
+{
+  const DF d;
+  const DI di;
+  const std::size_t lanes = hn::Lanes(d);
+  for (std::size_t i = 0; i < count; i += lanes)
+  {
+    const std::size_t used = std::min(lanes, count - i);
+    HWY_ALIGN float base[hn::MaxLanes(DF())] = {};
+    HWY_ALIGN std::int32_t row[hn::MaxLanes(DF())];
+    std::fill_n(row, lanes, rows[i]);
+    std::copy_n(s + i, used, base);
+    std::copy_n(rows + i, used, row);
+    const Rows vectorRows = RowsOf(di, hn::Load(di, row), hn::FirstN(di, used));
+    const VF value = compact ? TablePower<true>{ in }(d, hn::Load(d, base), vectorRows)
+                             : TablePower<false>{ in }(d, hn::Load(d, base), vectorRows);
+    hn::Store(value, d, base);
+    std::copy_n(base, used, out + i);
+  }
+}
+
+bool TablePowersUseCompactFormOn()
+{
+  return PiecesInRegisters;
+}
+
 } // namespace HWY_NAMESPACE
 } // namespace detail
 } // namespace tableshade
@@ -764,6 +809,42 @@ HWY_EXPORT(ShadeSpanStdPow);
 HWY_EXPORT(ShadeSpanExpLog);
 HWY_EXPORT(ShadeSpanPolynomialExpLog);
 HWY_EXPORT(ShadeSpanCompilerPowf);
+HWY_EXPORT(LookUpTablePowersOn);
+HWY_EXPORT(TablePowersUseCompactFormOn);
+
+void SetTableInputs(const SpecularTable& table, SpanInputs& inputs)
+{
+  inputs.rowCount = static_cast<std::uint32_t>(table.RowCount());
+  if (inputs.rowCount > 0)
+  {
+    inputs.mantissaPairs = table.MantissaPairs(0);
+    inputs.octave = table.Octave(0);
+    inputs.exponents = table.Exponents();
+    inputs.compactRows = table.CompactRows();
+    inputs.compactCoefficients = table.CompactCoefficients();
+  }
+  inputs.intervals = static_cast<std::uint32_t>(table.Resolution());
+  inputs.mantissaShift = table.MantissaShift();
+  inputs.weightScale = std::ldexp(1.0f, -inputs.mantissaShift);
+}
+
+void LookUpTablePowers(const SpecularTable& table,
+  const float* s,
+  const std::int32_t* rows,
+  std::size_t count,
+  PowerSource power,
+  float* out)
+{
+  SpanInputs inputs{};
+  SetTableInputs(table, inputs);
+  HWY_DYNAMIC_DISPATCH(LookUpTablePowersOn)
+  (inputs, s, rows, count, power == PowerSource::Table, out);
+}
+
+bool TablePowersUseCompactForm()
+{
+  return HWY_DYNAMIC_DISPATCH(TablePowersUseCompactFormOn)();
+}
 
 std::size_t ShadeSpan(const SpanInputs& inputs, int row, int xBegin, int xEnd, PowerSource power)
 {

@@ -201,18 +201,7 @@ std::size_t ShadingKernel::ShadeRect(FrameBuffer& frame,
   }
   in.width = frame.Width();
   in.height = frame.Height();
-  in.rowCount = static_cast<std::uint32_t>(table.RowCount());
-  if (in.rowCount > 0)
-  {
-    in.mantissaPairs = table.MantissaPairs(0);
-    in.octave = table.Octave(0);
-    in.exponents = table.Exponents();
-    in.compactRows = table.CompactRows();
-    in.compactCoefficients = table.CompactCoefficients();
-  }
-  in.intervals = static_cast<std::uint32_t>(table.Resolution());
-  in.mantissaShift = table.MantissaShift();
-  in.weightScale = std::ldexp(1.0f, -in.mantissaShift);
+  detail::SetTableInputs(table, in);
   in.lights = this->Lights_.data();
   in.lightCount = static_cast<int>(this->Lights_.size());
   in.needPosition = this->NeedPosition_;

@@ -32,7 +32,7 @@ struct PreparedLight
 enum class PowerSource
 {
   Table,
-  OctaveTable,      // the table's octave form only, as vectors of several rows read it
+  OctaveTable,      // the table's octave form only, as rows without a compact form read it
   StdPow,           // std::pow per lane
   VectorExpLog,     // exp(n log s), vectorised (Highway's contrib math)
   PolynomialExpLog, // 2^(n log2 s), polynomials as short as the table's accuracy allows
@@ -74,6 +74,20 @@ struct SpanInputs
 /// Shades pixels [xBegin, xEnd) of one row of the frame (rows counted from the bottom);
 /// returns how many of them a surface covers.
 std::size_t ShadeSpan(const SpanInputs& inputs, int row, int xBegin, int xEnd, PowerSource power);
+
+/// The table's part of `inputs`.
+void SetTableInputs(const SpecularTable& table, SpanInputs& inputs);
+
+/// For tests: s^n of rows[i] at s[i], as the kernel's Table or OctaveTable source looks it up on
+/// the dispatched target, vector by vector.
+void LookUpTablePowers(const SpecularTable& table,
+  const float* s,
+  const std::int32_t* rows,
+  std::size_t count,
+  PowerSource power,
+  float* out);
+/// Whether the dispatched target's Table source takes the compact form of rows that have one.
+bool TablePowersUseCompactForm();
 
 } // namespace tableshade::detail
 

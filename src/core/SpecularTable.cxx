@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <limits>
 
 namespace tableshade
 {
@@ -143,7 +142,7 @@ SpecularTable::CompactRow SpecularTable::BuildCompactRow(float n, float* coeffic
   }
   if (n < 1.0f)
   {
-    return { std::numeric_limits<float>::quiet_NaN(), 0.0f };
+    return { 0.0f, 0.0f };
   }
   const double exponent = n;
   const auto start = static_cast<float>(std::pow(CompactCutoff, 1.0 / exponent));
@@ -191,7 +190,7 @@ SpecularTable::CompactRow SpecularTable::BuildCompactRow(float n, float* coeffic
 
 bool SpecularTable::HasCompactForm(SpecularRow row) const
 {
-  return !std::isnan(this->CompactRows_[row].start);
+  return this->CompactRows_[row].scale > 0.0f;
 }
 
 const std::uint32_t* SpecularTable::MantissaPairs(SpecularRow row) const

@@ -37,18 +37,20 @@ using SpecularRow = std::uint16_t;
  * (ErrorBound()): within the required 0.5/255 for every R >= 512 (tests/SpecularTableTest.cxx
  * checks it densely over s and n).
  *
- * The compact form. A vector of lanes that share one row would pay a gather for the form above.
- * So rows with n = 0 or n >= 1 also hold s^n as CompactIntervals cubic pieces: few enough that
- * each coefficient's pieces fit one AVX-512 register (or two AVX2 registers), where a permute
- * looks them up. The pieces are uniform in x = (1 - s) / (1 - s0), s0 the exponent's cut-off:
- * s0^n = CompactCutoff, and below s0 the form gives 0. Near s = 1, where high exponents are
- * steep, this scales the pieces with 1 / n. Each piece interpolates s^n at the four Chebyshev
- * nodes of its interval (piece 0 gives exactly 1 at s = 1). For 0 < n < 1 the cut-off and the
- * cubics cannot follow s^n's infinite slope at s = 0, and those rows have no compact form. Lookup()
- * uses the compact form where a row has one; `OctaveLookup()` gives the form above for every row,
- * as the kernel uses it for vectors of several rows. The compact form errs by at most CompactCutoff
- * = 0.045/255 where s^n is cut off, and by less than that elsewhere: tests/SpecularTableTest.cxx
- * measures it densely within CompactErrorBound = 0.05/255.
+ * The compact form. The form above costs a vector look-up a gather. So rows with n = 0 or
+ * n >= 1 also hold s^n as CompactIntervals cubic pieces: few enough that each coefficient's
+ * pieces fit one AVX-512 register (or two AVX2 registers), where a permute looks them up. The
+ * pieces are uniform in x = (1 - s) / (1 - s0), s0 the exponent's cut-off: s0^n = CompactCutoff,
+ * and below s0 the form gives 0. Near s = 1, where high exponents are steep, this scales the
+ * pieces with 1 / n. Each piece interpolates s^n at the four Chebyshev nodes of its interval
+ * (piece 0 gives exactly 1 at s = 1). For 0 < n < 1 the cut-off and the cubics cannot follow
+ * s^n's infinite slope at s = 0, and those rows have no compact form. Lookup() uses the compact
+ * form where a row has one, as the kernel does on x86 targets of 8 lanes or more; `OctaveLookup()`
+ * gives the form above for every row, as the kernel uses it for rows without a compact form and
+ * on narrower targets. The compact form errs by up to CompactCutoff = 0.045/255 just below s0,
+ * and by up to about as much in its last piece for n in about (1.05, 1.3), where the cubic
+ * follows s^n's curvature near s = 0 least well (measured 0.0454/255 at n = 1.1448, just above
+ * s0): tests/SpecularTableTest.cxx measures it densely within CompactErrorBound = 0.05/255.
  *
  * Cost of a row: one word per interval and OctaveCount floats, 4 * (R + 191) bytes, plus the
  * compact form's 4 * CompactIntervals coefficients and its cut-off and scale, 264 bytes; 5,124
@@ -118,8 +120,8 @@ public:
   int MantissaShift() const { return this->MantissaShift_; }
 
   /// Where a row's compact form starts and how it scales s. For x = (1 - s) * scale, piece
-  /// i = floor(x) gives sum_k coefficient[k][i] (x - i)^k. `start` is s0, or NaN where the
-  /// row has no compact form (no s passes s >= NaN).
+  /// i = floor(x) gives sum_k coefficient[k][i] (x - i)^k. `start` is s0; `scale` is 0 where the
+  /// row has no compact form (a flag that survives -ffinite-math-only, unlike a NaN).
   struct CompactRow
   {
     float start;
