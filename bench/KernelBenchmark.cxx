@@ -268,24 +268,17 @@ void BM_OctaveTableResolution(benchmark::State& state)
 {
   ShadeAtResolution(state, Source::OctaveTable);
 }
-BENCHMARK(BM_OctaveTableResolution)
-  ->Arg(256)
-  ->Arg(512)
-  ->Arg(1024)
-  ->Arg(4096)
-  ->Arg(16384)
-  ->ArgName("resolution")
-  ->Unit(benchmark::kMillisecond)
-  ->UseRealTime();
-BENCHMARK(BM_TableResolution)
-  ->Arg(256)
-  ->Arg(512)
-  ->Arg(1024)
-  ->Arg(4096)
-  ->Arg(16384)
-  ->ArgName("resolution")
-  ->Unit(benchmark::kMillisecond)
-  ->UseRealTime();
+void TableResolutions(benchmark::internal::Benchmark* b)
+{
+  for (int resolution : { 256, 512, 1024, 4096, 16384 })
+  {
+    b->Arg(resolution);
+  }
+  b->ArgName("resolution")->Unit(benchmark::kMillisecond)->UseRealTime();
+}
+BENCHMARK(BM_OctaveTableResolution)->Apply(TableResolutions);
+BENCHMARK(BM_TableResolution)->Apply(TableResolutions);
+
 // TABLESHADE_BENCH_TARGET=AVX2 (SSE4, SCALAR, ...: Highway's target names) runs every benchmark
 // on that one target, as a CPU without the wider ones would; the run's context records it.
 bool ChooseHighwayTarget()

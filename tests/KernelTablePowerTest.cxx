@@ -5,6 +5,8 @@
 #include "SpanInputs.h"
 #include "SpecularTable.h"
 
+#include "CompactFormSamples.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -52,15 +54,9 @@ std::vector<float> Inputs(const SpecularTable& table)
   }
   for (std::size_t row = 0; row < table.RowCount(); ++row)
   {
-    float below = table.CompactRows()[row].start;
-    float above = below;
-    for (int i = 0; i < 4; ++i)
-    {
-      s.push_back(below);
-      s.push_back(above);
-      below = std::nextafter(below, 0.0f);
-      above = std::nextafter(above, 1.0f);
-    }
+    const std::vector<float> cutoff =
+      tableshade::test::FloatsAroundCutoff(table, static_cast<SpecularRow>(row), 4);
+    s.insert(s.end(), cutoff.begin(), cutoff.end());
   }
   return s;
 }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "SpecularTable.h"
 
+#include "CompactFormSamples.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -73,22 +75,6 @@ std::vector<float> LastPiece(const SpecularTable& table, tableshade::SpecularRow
   return s;
 }
 
-// Where the compact form cuts s^n off, s0 and the floats next to it.
-std::vector<float> AroundCutoff(const SpecularTable& table, tableshade::SpecularRow row)
-{
-  std::vector<float> s;
-  float below = table.CompactRows()[row].start;
-  float above = below;
-  for (int i = 0; i < 64; ++i)
-  {
-    s.push_back(below);
-    s.push_back(above);
-    below = std::nextafter(below, 0.0f);
-    above = std::nextafter(above, 1.0f);
-  }
-  return s;
-}
-
 TEST(SpecularTable, ErrorWithinHalfAnEightBitStepForEveryExponent)
 {
   SpecularTable table;
@@ -147,7 +133,7 @@ TEST(SpecularTable, CompactFormWithinItsBoundForEveryExponentItServes)
     const auto row = table.RowFor(n);
     ASSERT_TRUE(table.HasCompactForm(row)) << "n = " << n;
     std::vector<float> near = samples;
-    const std::vector<float> cutoff = AroundCutoff(table, row);
+    const std::vector<float> cutoff = tableshade::test::FloatsAroundCutoff(table, row, 64);
     const std::vector<float> last = LastPiece(table, row);
     near.insert(near.end(), cutoff.begin(), cutoff.end());
     near.insert(near.end(), last.begin(), last.end());
@@ -160,7 +146,7 @@ TEST(SpecularTable, CompactFormWithinItsBoundForEveryExponentItServes)
   for (float n = 1.0f; n < 1.5f; n += 1.0f / 2048.0f)
   {
     const auto row = table.RowFor(n);
-    std::vector<float> near = AroundCutoff(table, row);
+    std::vector<float> near = tableshade::test::FloatsAroundCutoff(table, row, 64);
     const std::vector<float> last = LastPiece(table, row);
     near.insert(near.end(), last.begin(), last.end());
     const double worst = WorstError(table, n, near);
