@@ -229,8 +229,8 @@ struct TablePower
     // exactly 1. The lanes below s0 are replaced; for them (NaN too becomes 0 with x86's max)
     // the clamp only keeps the piece in range.
     const VF scale = hn::Set(d, compact.scale);
-    const VF x =
-      hn::Min(hn::Max(hn::NegMulAdd(s, scale, scale), hn::Zero(d)), hn::Set(d, 0x1.fffffep3f));
+    const VF x = hn::Min(hn::Max(hn::NegMulAdd(s, scale, scale), hn::Zero(d)),
+      hn::Set(d, SpecularTable::CompactLastX));
     const VI piece = hn::ConvertTo(di, x);
     const VF t = hn::Sub(x, hn::ConvertTo(d, piece));
     VF value = PieceCoefficient(d, coefficients + SpecularTable::CompactDegree * Pieces, piece);

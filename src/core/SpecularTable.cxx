@@ -24,10 +24,6 @@ int RoundUpToPowerOfTwo(int value)
   return power;
 }
 
-// The compact form's pieces are read at x = (1 - s) * scale below this, so that x = 16 at
-// s = s0 stays in the last piece.
-constexpr float LastCompactX = 0x1.fffffep3f;
-
 int Log2(int powerOfTwo)
 {
   int log = 0;
@@ -218,7 +214,7 @@ float SpecularTable::Lookup(float s, SpecularRow row) const
   {
     return 1.0f;
   }
-  const float x = std::min((1.0f - s) * compact.scale, LastCompactX);
+  const float x = std::min((1.0f - s) * compact.scale, CompactLastX);
   const int piece = static_cast<int>(x);
   const float t = x - static_cast<float>(piece);
   const float* c = this->CompactCoefficients_.data() + row * CompactFloatsPerRow + piece;

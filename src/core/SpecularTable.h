@@ -75,6 +75,10 @@ public:
   static constexpr int CompactDegree = 3;
   static constexpr double CompactCutoff = 0.045 / 255.0;
   static constexpr double CompactErrorBound = 0.05 / 255.0;
+  /// The largest x = (1 - s) * scale a compact look-up reads: the float below CompactIntervals,
+  /// so that s = s0 (x = 16) stays in the last piece.
+  static constexpr float CompactLastX = 0x1.fffffep3f;
+  static_assert(CompactIntervals == 16, "CompactLastX is the float below 16");
 
   /// `resolution` (intervals of the mantissa factor) is clamped to
   /// [MinimumResolution, MaximumResolution] and rounded up to a power of two.
