@@ -2,15 +2,19 @@
 // The pass in a real (offscreen, Xvfb) render window: what the G-buffer captures, and the
 // shaded output against the core's double-precision reference on that same G-buffer.
 #include "ReferenceShading.h"
+#include "WindowImage.h"
 #include "vtkTableShadingPass.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCommand.h>
+#include <vtkCullerCollection.h>
 #include <vtkLight.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
+#include <vtkObjectFactory.h>
 #include <vtkOpenGLCamera.h>
+#include <vtkOpenGLPolyDataMapper.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderStepsPass.h>
@@ -268,6 +272,80 @@ TEST(PassGBuffer, ShadedRegionHoldsEveryPixelVtkCovers)
     region[2],
     region[3],
     vtkCovered);
+}
+
+// Counts the requests for its bounds, each of which asks the pipeline for an update.
+class BoundsCountingMapper : public vtkOpenGLPolyDataMapper
+{
+public:
+  static BoundsCountingMapper* New();
+  vtkTypeMacro(BoundsCountingMapper, vtkOpenGLPolyDataMapper);
+  using Superclass::GetBounds;
+  double* GetBounds() override
+  {
+    ++this->Requests;
+    return this->Superclass::GetBounds();
+  }
+  int Requests = 0;
+};
+vtkStandardNewMacro(BoundsCountingMapper);
+
+// The pass keeps the bounds of a plain actor between frames (each request allocates in VTK's
+// pipeline). Without VTK's culler, which would bring the data up to date before the pass runs,
+// the region must still follow a change of the data, of the actor and of its property, in the
+// very frame of the change: as a new pass, which knows no earlier frame, finds it.
+TEST(PassGBuffer, ShadedRegionFollowsEachChangeWithoutAskingForBoundsInBetween)
+{
+  SphereScene scene(128);
+  vtkNew<BoundsCountingMapper> counting;
+  counting->SetInputConnection(scene.source->GetOutputPort());
+  scene.actor->SetMapper(counting);
+  scene.renderer->GetCullers()->RemoveAllItems();
+  scene.renderer->GetActiveCamera()->Zoom(0.5);
+  scene.window->Render();
+  scene.window->Render();
+  const int steady = counting->Requests;
+  for (int i = 0; i < 3; ++i)
+  {
+    scene.window->Render();
+  }
+  EXPECT_EQ(counting->Requests, steady) << "bounds asked for with nothing changed";
+
+  std::vector<int> previous(
+    scene.pass->GetLastShadedRegion(), scene.pass->GetLastShadedRegion() + 4);
+  const auto expectAsANewPass = [&](const char* change)
+  {
+    scene.window->Render();
+    const std::vector<int> region(
+      scene.pass->GetLastShadedRegion(), scene.pass->GetLastShadedRegion() + 4);
+    EXPECT_NE(region, previous) << change << ": a change that does not move the region";
+    previous = region;
+    const std::vector<unsigned char> image = tableshade::test::GrabRGB(scene.window);
+    vtkNew<vtkTableShadingPass> fresh;
+    fresh->SetLocalViewer(scene.pass->GetLocalViewer());
+    scene.renderer->SetPass(fresh);
+    scene.window->Render();
+    EXPECT_EQ(
+      region, std::vector<int>(fresh->GetLastShadedRegion(), fresh->GetLastShadedRegion() + 4))
+      << change;
+    EXPECT_EQ(
+      tableshade::test::CompareImages(image, tableshade::test::GrabRGB(scene.window)).maxDifference,
+      0)
+      << change;
+    scene.renderer->SetPass(scene.pass);
+  };
+  scene.source->SetCenter(0.6, 0.2, 0.0); // the data
+  expectAsANewPass("source moved");
+  scene.actor->SetPosition(-0.8, 0.0, 0.0); // the actor's matrix
+  expectAsANewPass("actor moved");
+  scene.actor->GetProperty()->SetRepresentationToPoints(); // the property: wide points
+  scene.actor->GetProperty()->SetPointSize(9.0f);
+  expectAsANewPass("point size");
+  vtkNew<vtkSphereSource> other; // another input
+  other->SetCenter(0.0, -0.7, 0.0);
+  other->SetRadius(0.2);
+  counting->SetInputConnection(other->GetOutputPort());
+  expectAsANewPass("input replaced");
 }
 
 // The window's depth after the pass against VTK's own, pixel by pixel. With its own render steps

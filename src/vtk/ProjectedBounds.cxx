@@ -2,6 +2,7 @@
 #include "ProjectedBounds.h"
 
 #include "GlmConversions.h"
+#include "PropBoundsCache.h"
 
 #include "vtkActor.h"
 #include "vtkBoundingBox.h"
@@ -19,6 +20,7 @@ namespace tableshade::rendering
 
 tableshade::PixelRect ProjectedBounds(vtkProp* const* props,
   int propCount,
+  PropBoundsCache& boundsOfProps,
   const glm::mat4& worldToClip,
   int width,
   int height)
@@ -33,7 +35,7 @@ tableshade::PixelRect ProjectedBounds(vtkProp* const* props,
     {
       continue;
     }
-    const double* bounds = prop->GetBounds();
+    const double* bounds = boundsOfProps.BoundsOf(static_cast<std::size_t>(i), prop);
     if (bounds == nullptr)
     {
       return whole;

@@ -6,5 +6,6 @@ set(TABLESHADE_RENDERING_SOURCES
   GBufferShaders.cxx
   PixelRowLayout.cxx
   ProjectedBounds.cxx
+  PropBoundsCache.cxx
   SMPTaskRunner.cxx
   WindowColorBands.cxx)

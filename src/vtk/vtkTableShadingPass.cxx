@@ -8,6 +8,7 @@
 #include "GlmConversions.h"
 #include "PixelRowLayout.h"
 #include "ProjectedBounds.h"
+#include "PropBoundsCache.h"
 #include "SMPTaskRunner.h"
 #include "ShadingKernel.h"
 #include "WindowColorBands.h"
@@ -71,6 +72,7 @@ using tableshade::rendering::FlagsTarget;
 using tableshade::rendering::GBufferShaderOptions;
 using tableshade::rendering::MarkGBufferSites;
 using tableshade::rendering::ProjectedBounds;
+using tableshade::rendering::PropBoundsCache;
 using tableshade::rendering::QueryDrawFramebuffer;
 using tableshade::rendering::ScopedRowLayout;
 using tableshade::rendering::ShareableDepth;
@@ -510,6 +512,7 @@ struct vtkTableShadingPass::Internals
   // The part of the viewport the opaque props can cover (their projected bounds): only it is
   // read back, shaded, uploaded and composited.
   tableshade::PixelRect Covered;
+  PropBoundsCache BoundsOfProps;
   // The depth target's vtkTextureObject format.
   int DepthFormat = vtkTextureObject::Float32;
   // False until the flags target has been cleared since it was (re)allocated.
@@ -674,14 +677,7 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
     (vtkSkybox::SafeDownCast(prop) != nullptr ? skyboxes : gbufferProps).push_back(prop);
   }
   const int gbufferPropCount = static_cast<int>(gbufferProps.size());
-  // The key matrices (the very ones the mappers use) are stored transposed for OpenGL.
-  this->Impl->Covered = ProjectedBounds(
-    gbufferProps.data(), gbufferPropCount, glm::transpose(ToGlm(worldToDisplay)), width, height);
   const tableshade::PixelRect& covered = this->Impl->Covered;
-  this->LastShadedRegion[0] = covered.x;
-  this->LastShadedRegion[1] = covered.y;
-  this->LastShadedRegion[2] = covered.width;
-  this->LastShadedRegion[3] = covered.height;
 
   // This frame's tag (GBufferPacking.h): the flags target is cleared only when the
   // targets are new or the tags have run out (NextFrameTag() then clears the CPU words itself).
@@ -732,15 +728,6 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
   {
     rendered += DrawAsVtkDoes(skyboxes, s);
   }
-  // The copy composite writes the whole rectangle's colour: the window's own pixels where
-  // nothing is covered (read back with the G-buffer). A shared depth already holds the surfaces'
-  // depth; otherwise the G-buffer's is copied too, which holds 1.0 where nothing is covered, as the
-  // window does once vtkOpenGLRenderer::Clear() has cleared it (unless the depth is preserved).
-  // PrepareTargets gave the G-buffer's depth the target's format.
-  const bool copy =
-    !covered.Empty() &&
-    (sharedDepth != nullptr || (target.Copyable() && window->GetErase() && renderer->GetErase() &&
-                                 !renderer->GetPreserveDepthBuffer()));
   tableshade::ShadingSettings settings;
   settings.model = this->SpecularModel == REFLECTION ? tableshade::SpecularModel::Reflection
                                                      : tableshade::SpecularModel::Halfway;
@@ -756,6 +743,7 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
   const Clock::time_point start = Clock::now();
 
   // 1. The ambient pass and the G-buffer, in one draw of the geometry.
+  bool copy = false;
   state->PushFramebufferBindings();
   {
     vtkOpenGLState::ScopedglViewport savedWindowViewport(state);
@@ -808,6 +796,26 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
     glFinish();
     this->CheckGLError("drawing the G-buffer");
     const Clock::time_point drawn = Clock::now();
+    // The props' rectangle, from bounds the draw has brought up to date. The key matrices (the
+    // very ones the mappers use) are stored transposed for OpenGL.
+    this->Impl->Covered = ProjectedBounds(gbufferProps.data(),
+      gbufferPropCount,
+      this->Impl->BoundsOfProps,
+      glm::transpose(ToGlm(worldToDisplay)),
+      width,
+      height);
+    this->LastShadedRegion[0] = covered.x;
+    this->LastShadedRegion[1] = covered.y;
+    this->LastShadedRegion[2] = covered.width;
+    this->LastShadedRegion[3] = covered.height;
+    // The copy composite writes the whole rectangle's colour: the window's own pixels where
+    // nothing is covered (read back with the G-buffer). A shared depth already holds the surfaces'
+    // depth; otherwise the G-buffer's is copied too, which holds 1.0 where nothing is covered, as
+    // the window does once vtkOpenGLRenderer::Clear() has cleared it (unless the depth is
+    // preserved). PrepareTargets gave the G-buffer's depth the target's format.
+    copy = !covered.Empty() && (sharedDepth != nullptr ||
+                                 (target.Copyable() && window->GetErase() && renderer->GetErase() &&
+                                   !renderer->GetPreserveDepthBuffer()));
     // The copy composite writes the uncovered pixels of the rectangle too. They keep the
     // window's colour, read under every band, unless the kernel can fill them with the one
     // colour the clear left there. Only for the direct upload, whose target is linear RGBA8
