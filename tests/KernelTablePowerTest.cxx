@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace
@@ -96,14 +97,14 @@ void ExpectLikeTheTable(const SpecularTable& table, const Case& c, PowerSource s
   std::vector<float> out(c.s.size());
   tableshade::detail::LookUpTablePowers(
     table, c.s.data(), c.rows.data(), c.s.size(), source, out.data());
-  const bool compact =
-    source == PowerSource::Table && tableshade::detail::TablePowersUseCompactForm();
+  const std::optional<SpecularTable::CompactShape> shape =
+    source == PowerSource::Table ? tableshade::detail::TablePowersCompactShape() : std::nullopt;
   int failures = 0;
   for (std::size_t i = 0; i < c.s.size() && failures < 10; ++i)
   {
     const float s = c.s[i];
     const auto row = static_cast<SpecularRow>(c.rows[i]);
-    const float expected = compact ? table.Lookup(s, row) : table.OctaveLookup(s, row);
+    const float expected = shape ? table.Lookup(s, row, *shape) : table.OctaveLookup(s, row);
     const bool edge = !(s > 0.0f && s < 1.0f); // a defined result: exact
     const double allowed = edge ? 0.0 : Rounding;
     if (!(std::abs(static_cast<double>(out[i]) - expected) <= allowed))

@@ -42,9 +42,33 @@ std::vector<float> DenseS()
 
 enum class Form
 {
-  Lookup, // the compact form where the row has one
+  Lookup, // the compact form where the row has one (the wide shape)
+  Narrow, // the same, the narrow shape
   Octave
 };
+
+using Shape = SpecularTable::CompactShape;
+
+float ValueOf(const SpecularTable& table, float s, tableshade::SpecularRow row, Form form)
+{
+  switch (form)
+  {
+    case Form::Lookup:
+      return table.Lookup(s, row);
+    case Form::Narrow:
+      return table.Lookup(s, row, Shape::Narrow);
+    case Form::Octave:
+      break;
+  }
+  return table.OctaveLookup(s, row);
+}
+
+const char* NameOf(Form form)
+{
+  return form == Form::Lookup   ? "compact form, wide"
+         : form == Form::Narrow ? "compact form, narrow"
+                                : "octave form";
+}
 
 double WorstError(SpecularTable& table,
   float n,
@@ -56,17 +80,18 @@ double WorstError(SpecularTable& table,
   for (float s : samples)
   {
     const double exact = std::pow(static_cast<double>(s), static_cast<double>(n));
-    const float value = form == Form::Lookup ? table.Lookup(s, row) : table.OctaveLookup(s, row);
+    const float value = ValueOf(table, s, row, form);
     worst = std::max(worst, std::abs(static_cast<double>(value) - exact));
   }
   return worst;
 }
 
-// The compact form's last piece, [s0, s0 + (1 - s0) / 16], at 4,096 points.
-std::vector<float> LastPiece(const SpecularTable& table, tableshade::SpecularRow row)
+// The compact form's last piece, [s0, s0 + (1 - s0) / pieces], at 4,096 points.
+std::vector<float> LastPiece(const SpecularTable& table, tableshade::SpecularRow row, Form form)
 {
   const double start = table.CompactRows()[row].start;
-  const double width = (1.0 - start) / SpecularTable::CompactIntervals;
+  const double width = (1.0 - start) / SpecularTable::CompactPieces(
+                                         form == Form::Narrow ? Shape::Narrow : Shape::Wide);
   std::vector<float> s;
   for (int i = 0; i <= 4096; ++i)
   {
@@ -89,7 +114,7 @@ TEST(SpecularTable, ErrorWithinHalfAnEightBitStepForEveryExponent)
   double worstOverall = 0.0;
   for (float n : exponents)
   {
-    for (Form form : { Form::Lookup, Form::Octave })
+    for (Form form : { Form::Lookup, Form::Narrow, Form::Octave })
     {
       const double worst = WorstError(table, n, samples, form);
       worstOverall = std::max(worstOverall, worst);
@@ -112,8 +137,8 @@ TEST(SpecularTable, ErrorWithinHalfAnEightBitStepForEveryExponent)
     table.BytesPerRow());
 }
 
-// Every exponent from 1 to 128 and 0 has a compact form, within its own bound; the finest grid
-// is near n = 1, where the cubics follow s^n's curvature near s = 0 least well.
+// Every exponent from 1 to 128 and 0 has a compact form, each shape within its own bound; the
+// finest grid is near n = 1, where the polynomials follow s^n's curvature near s = 0 least well.
 TEST(SpecularTable, CompactFormWithinItsBoundForEveryExponentItServes)
 {
   SpecularTable table;
@@ -127,39 +152,44 @@ TEST(SpecularTable, CompactFormWithinItsBoundForEveryExponentItServes)
   {
     exponents.push_back(n);
   }
-  double worstOverall = 0.0;
-  for (float n : exponents)
+  for (Form form : { Form::Lookup, Form::Narrow })
   {
-    const auto row = table.RowFor(n);
-    ASSERT_TRUE(table.HasCompactForm(row)) << "n = " << n;
-    std::vector<float> near = samples;
-    const std::vector<float> cutoff = tableshade::test::FloatsAroundCutoff(table, row, 64);
-    const std::vector<float> last = LastPiece(table, row);
-    near.insert(near.end(), cutoff.begin(), cutoff.end());
-    near.insert(near.end(), last.begin(), last.end());
-    const double worst = WorstError(table, n, near);
-    worstOverall = std::max(worstOverall, worst);
-    EXPECT_LE(worst, SpecularTable::CompactErrorBound) << "n = " << n;
+    SCOPED_TRACE(NameOf(form));
+    double worstOverall = 0.0;
+    for (float n : exponents)
+    {
+      const auto row = table.RowFor(n);
+      ASSERT_TRUE(table.HasCompactForm(row)) << "n = " << n;
+      std::vector<float> near = samples;
+      const std::vector<float> cutoff = tableshade::test::FloatsAroundCutoff(table, row, 64);
+      const std::vector<float> last = LastPiece(table, row, form);
+      near.insert(near.end(), cutoff.begin(), cutoff.end());
+      near.insert(near.end(), last.begin(), last.end());
+      const double worst = WorstError(table, n, near, form);
+      worstOverall = std::max(worstOverall, worst);
+      EXPECT_LE(worst, SpecularTable::CompactErrorBound) << "n = " << n;
+    }
+    // Near n = 1 the last piece's own error is as large as the cut-off's: a finer grid of
+    // exponents there, sampled where that error lies.
+    for (float n = 1.0f; n < 1.5f; n += 1.0f / 2048.0f)
+    {
+      const auto row = table.RowFor(n);
+      std::vector<float> near = tableshade::test::FloatsAroundCutoff(table, row, 64);
+      const std::vector<float> last = LastPiece(table, row, form);
+      near.insert(near.end(), last.begin(), last.end());
+      const double worst = WorstError(table, n, near, form);
+      worstOverall = std::max(worstOverall, worst);
+      EXPECT_LE(worst, SpecularTable::CompactErrorBound) << "n = " << n;
+    }
+    std::printf("%s: worst over %zu + 1024 exponents %.4f/255, bound %.4f/255\n",
+      NameOf(form),
+      exponents.size(),
+      worstOverall * 255.0,
+      SpecularTable::CompactErrorBound * 255.0);
+    // The error peaks at the cut-off and in the last piece near n = 1, both about the cut-off
+    // value: a bound much above it would hide a poor fit.
+    EXPECT_GE(worstOverall, 0.9 * SpecularTable::CompactCutoff);
   }
-  // Near n = 1 the last piece's own error is as large as the cut-off's: a finer grid of
-  // exponents there, sampled where that error lies.
-  for (float n = 1.0f; n < 1.5f; n += 1.0f / 2048.0f)
-  {
-    const auto row = table.RowFor(n);
-    std::vector<float> near = tableshade::test::FloatsAroundCutoff(table, row, 64);
-    const std::vector<float> last = LastPiece(table, row);
-    near.insert(near.end(), last.begin(), last.end());
-    const double worst = WorstError(table, n, near);
-    worstOverall = std::max(worstOverall, worst);
-    EXPECT_LE(worst, SpecularTable::CompactErrorBound) << "n = " << n;
-  }
-  std::printf("compact form: worst over %zu + 1024 exponents %.4f/255, bound %.4f/255\n",
-    exponents.size(),
-    worstOverall * 255.0,
-    SpecularTable::CompactErrorBound * 255.0);
-  // The error peaks at the cut-off and in the last piece near n = 1, both about the cut-off
-  // value: a bound much above it would hide a poor fit.
-  EXPECT_GE(worstOverall, 0.9 * SpecularTable::CompactCutoff);
 }
 
 TEST(SpecularTable, ExponentsBelowOneKeepTheOctaveFormOnly)
@@ -172,6 +202,7 @@ TEST(SpecularTable, ExponentsBelowOneKeepTheOctaveFormOnly)
     for (float s : { 0.0f, 1e-30f, 0.001f, 0.3f, 0.99f, 1.0f })
     {
       EXPECT_EQ(table.Lookup(s, row), table.OctaveLookup(s, row)) << n << " " << s;
+      EXPECT_EQ(table.Lookup(s, row, Shape::Narrow), table.OctaveLookup(s, row)) << n << " " << s;
     }
   }
   EXPECT_TRUE(table.HasCompactForm(table.RowFor(0.0f)));
@@ -205,11 +236,11 @@ TEST(SpecularTable, DefinedResultsAtTheEdgesInBothForms)
   const auto rowHalf = table.RowFor(0.5f);
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const float inf = std::numeric_limits<float>::infinity();
-  for (Form form : { Form::Lookup, Form::Octave })
+  for (Form form : { Form::Lookup, Form::Narrow, Form::Octave })
   {
     const auto value = [&](float s, tableshade::SpecularRow row)
-    { return form == Form::Lookup ? table.Lookup(s, row) : table.OctaveLookup(s, row); };
-    SCOPED_TRACE(form == Form::Lookup ? "compact form" : "octave form");
+    { return ValueOf(table, s, row, form); };
+    SCOPED_TRACE(NameOf(form));
     for (auto row : { row40, row0, rowHalf })
     {
       EXPECT_EQ(value(-0.5f, row), 0.0f);
@@ -260,7 +291,8 @@ TEST(SpecularTable, ResolutionIsClampedToPowersOfTwo)
   EXPECT_EQ(SpecularTable(1).Resolution(), SpecularTable::MinimumResolution);
   EXPECT_EQ(SpecularTable(-5).Resolution(), SpecularTable::MinimumResolution);
   EXPECT_EQ(SpecularTable(1 << 30).Resolution(), SpecularTable::MaximumResolution);
-  EXPECT_EQ(SpecularTable().BytesPerRow(), 4u * (1024 + 191 + 66));
+  // Intervals, octaves, the two compact shapes (64 + 48 floats), cut-off and scale.
+  EXPECT_EQ(SpecularTable().BytesPerRow(), 4u * (1024 + 191 + 64 + 48 + 2));
 }
 
 } // namespace

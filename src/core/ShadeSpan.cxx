@@ -137,25 +137,18 @@ HWY_INLINE Rows RowsOf(DI di, VI row, hn::Mask<DI> needed)
 // x86 vectors of 8 lanes or more hold a compact row's pieces in registers (SpecularTable.h).
 // Scalable vectors (SVE, RVV) are left out: their MaxLanes() is only an upper bound, and the
 // permutes below assume it is the vector's size.
+// The shape is the one whose pieces fill a register: 16 cubics with 16 lanes, 8 quintics with 8.
 constexpr bool PiecesInRegisters = HWY_ARCH_X86 && !HWY_HAVE_SCALABLE && hn::MaxLanes(DF()) >= 8;
-static_assert(SpecularTable::CompactIntervals == 16, "the permutes below look up 16 pieces");
+constexpr SpecularTable::CompactShape Shape = hn::MaxLanes(DF()) >= 16
+                                                ? SpecularTable::CompactShape::Wide
+                                                : SpecularTable::CompactShape::Narrow;
+static_assert(!PiecesInRegisters || SpecularTable::CompactPieces(Shape) == hn::MaxLanes(DF()),
+  "a coefficient's pieces fill one register");
 
-// One coefficient of the 16 pieces at `pieces`, for each lane's piece: one permute of one
-// register with 16 lanes, two and a blend with 8. `piece` is in [0, 16).
+// One coefficient of the pieces at `pieces`, for each lane's piece: one permute.
 HWY_INLINE VF PieceCoefficient(DF d, const float* pieces, VI piece)
 {
-  const DI di;
-  if constexpr (hn::MaxLanes(DF()) >= 16)
-  {
-    return hn::TableLookupLanes(hn::LoadU(d, pieces), hn::IndicesFromVec(d, piece));
-  }
-  else
-  {
-    const auto within = hn::IndicesFromVec(d, hn::And(piece, hn::Set(di, 7)));
-    return hn::IfThenElse(hn::RebindMask(d, hn::Lt(piece, hn::Set(di, 8))),
-      hn::TableLookupLanes(hn::LoadU(d, pieces), within),
-      hn::TableLookupLanes(hn::LoadU(d, pieces + 8), within));
-  }
+  return hn::TableLookupLanes(hn::LoadU(d, pieces), hn::IndicesFromVec(d, piece));
 }
 
 // s^n from the SpecularTable. A row with a compact form evaluates that form's cubic pieces,
@@ -222,19 +215,22 @@ struct TablePower
   HWY_INLINE VF Compact(DF d, VF s, const SpecularTable::CompactRow& compact, int row) const
   {
     const DI di;
-    constexpr int Pieces = SpecularTable::CompactIntervals;
-    const float* coefficients = this->in.compactCoefficients +
-                                static_cast<std::size_t>(row) * SpecularTable::CompactFloatsPerRow;
-    // x = (1 - s) scale, in [0, 16) for s in [s0, 1]. s >= 1 gives x = 0, where piece 0 is
+    constexpr int Pieces = SpecularTable::CompactPieces(Shape);
+    constexpr int Degree = SpecularTable::CompactDegree(Shape);
+    const float* coefficients =
+      (Shape == SpecularTable::CompactShape::Wide ? this->in.wideCoefficients
+                                                  : this->in.narrowCoefficients) +
+      static_cast<std::size_t>(row) * SpecularTable::CompactFloatsPerRow(Shape);
+    // x = (1 - s) scale, in [0, Pieces) for s in [s0, 1]. s >= 1 gives x = 0, where piece 0 is
     // exactly 1. The lanes below s0 are replaced; for them (NaN too becomes 0 with x86's max)
     // the clamp only keeps the piece in range.
-    const VF scale = hn::Set(d, compact.scale);
+    const VF scale = hn::Set(d, compact.ScaleFor(Shape));
     const VF x = hn::Min(hn::Max(hn::NegMulAdd(s, scale, scale), hn::Zero(d)),
-      hn::Set(d, SpecularTable::CompactLastX));
+      hn::Set(d, SpecularTable::CompactLastX(Shape)));
     const VI piece = hn::ConvertTo(di, x);
     const VF t = hn::Sub(x, hn::ConvertTo(d, piece));
-    VF value = PieceCoefficient(d, coefficients + SpecularTable::CompactDegree * Pieces, piece);
-    for (int k = SpecularTable::CompactDegree - 1; k >= 0; --k)
+    VF value = PieceCoefficient(d, coefficients + Degree * Pieces, piece);
+    for (int k = Degree - 1; k >= 0; --k)
     {
       value = hn::MulAdd(value, t, PieceCoefficient(d, coefficients + k * Pieces, piece));
     }
@@ -788,9 +784,10 @@ void LookUpTablePowersOn(const SpanInputs& in,
   }
 }
 
-bool TablePowersUseCompactFormOn()
+// 0 for the octave form, else 1 + the shape (an optional does not cross Highway's dispatch).
+int TablePowersCompactShapeOn()
 {
-  return PiecesInRegisters;
+  return PiecesInRegisters ? 1 + static_cast<int>(Shape) : 0;
 }
 
 } // namespace HWY_NAMESPACE
@@ -810,7 +807,7 @@ HWY_EXPORT(ShadeSpanExpLog);
 HWY_EXPORT(ShadeSpanPolynomialExpLog);
 HWY_EXPORT(ShadeSpanCompilerPowf);
 HWY_EXPORT(LookUpTablePowersOn);
-HWY_EXPORT(TablePowersUseCompactFormOn);
+HWY_EXPORT(TablePowersCompactShapeOn);
 
 void SetTableInputs(const SpecularTable& table, SpanInputs& inputs)
 {
@@ -821,7 +818,8 @@ void SetTableInputs(const SpecularTable& table, SpanInputs& inputs)
     inputs.octave = table.Octave(0);
     inputs.exponents = table.Exponents();
     inputs.compactRows = table.CompactRows();
-    inputs.compactCoefficients = table.CompactCoefficients();
+    inputs.wideCoefficients = table.CompactCoefficients(SpecularTable::CompactShape::Wide);
+    inputs.narrowCoefficients = table.CompactCoefficients(SpecularTable::CompactShape::Narrow);
   }
   inputs.intervals = static_cast<std::uint32_t>(table.Resolution());
   inputs.mantissaShift = table.MantissaShift();
@@ -841,9 +839,14 @@ void LookUpTablePowers(const SpecularTable& table,
   (inputs, s, rows, count, power == PowerSource::Table, out);
 }
 
-bool TablePowersUseCompactForm()
+std::optional<SpecularTable::CompactShape> TablePowersCompactShape()
 {
-  return HWY_DYNAMIC_DISPATCH(TablePowersUseCompactFormOn)();
+  const int shape = HWY_DYNAMIC_DISPATCH(TablePowersCompactShapeOn)();
+  if (shape == 0)
+  {
+    return std::nullopt;
+  }
+  return static_cast<SpecularTable::CompactShape>(shape - 1);
 }
 
 std::size_t ShadeSpan(const SpanInputs& inputs, int row, int xBegin, int xEnd, PowerSource power)

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 
 namespace tableshade::detail
 {
@@ -61,7 +62,8 @@ struct SpanInputs
   float weightScale; // 2^-mantissaShift: the remainder bits as an interpolation weight
   std::uint32_t rowCount;
   const SpecularTable::CompactRow* compactRows; // every row's compact form
-  const float* compactCoefficients;
+  const float* wideCoefficients;                // every row's compact form of each shape
+  const float* narrowCoefficients;
   const PreparedLight* lights;
   int lightCount;
   bool needPosition; // a point on each pixel's ray (a local viewer) or the surface's own
@@ -86,8 +88,9 @@ void LookUpTablePowers(const SpecularTable& table,
   std::size_t count,
   PowerSource power,
   float* out);
-/// Whether the dispatched target's Table source takes the compact form of rows that have one.
-bool TablePowersUseCompactForm();
+/// The form the dispatched target's Table source takes for rows with a compact form: the shape
+/// that fills its registers, or none (the octave form).
+std::optional<SpecularTable::CompactShape> TablePowersCompactShape();
 
 } // namespace tableshade::detail
 

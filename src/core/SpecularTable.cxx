@@ -45,7 +45,9 @@ SpecularTable::SpecularTable(int resolution)
 std::size_t SpecularTable::BytesPerRow() const
 {
   return sizeof(std::uint32_t) * static_cast<std::size_t>(this->Resolution_) +
-         sizeof(float) * (OctaveCount + CompactFloatsPerRow) + sizeof(CompactRow);
+         sizeof(float) * (OctaveCount + CompactFloatsPerRow(CompactShape::Wide) +
+                           CompactFloatsPerRow(CompactShape::Narrow)) +
+         sizeof(CompactRow);
 }
 
 float SpecularTable::CanonicalExponent(float n)
@@ -88,9 +90,13 @@ SpecularRow SpecularTable::RowFor(float n)
   this->Octaves_.resize((row + 1) * OctaveCount);
   this->BuildRow(
     canonical, this->Pairs_.data() + row * intervals, this->Octaves_.data() + row * OctaveCount);
-  this->CompactCoefficients_.resize((row + 1) * CompactFloatsPerRow);
-  this->CompactRows_.push_back(
-    BuildCompactRow(canonical, this->CompactCoefficients_.data() + row * CompactFloatsPerRow));
+  constexpr std::size_t WideFloats = CompactFloatsPerRow(CompactShape::Wide);
+  constexpr std::size_t NarrowFloats = CompactFloatsPerRow(CompactShape::Narrow);
+  this->WideCoefficients_.resize((row + 1) * WideFloats);
+  this->NarrowCoefficients_.resize((row + 1) * NarrowFloats);
+  this->CompactRows_.push_back(BuildCompactRow(canonical,
+    this->WideCoefficients_.data() + row * WideFloats,
+    this->NarrowCoefficients_.data() + row * NarrowFloats));
   return static_cast<SpecularRow>(row);
 }
 
@@ -100,7 +106,8 @@ void SpecularTable::Clear()
   this->Octaves_.clear();
   this->Pairs_.clear();
   this->CompactRows_.clear();
-  this->CompactCoefficients_.clear();
+  this->WideCoefficients_.clear();
+  this->NarrowCoefficients_.clear();
 }
 
 void SpecularTable::BuildRow(float n, std::uint32_t* pairs, float* octave) const
@@ -128,13 +135,17 @@ void SpecularTable::BuildRow(float n, std::uint32_t* pairs, float* octave) const
   }
 }
 
-SpecularTable::CompactRow SpecularTable::BuildCompactRow(float n, float* coefficients)
+SpecularTable::CompactRow SpecularTable::BuildCompactRow(float n, float* wide, float* narrow)
 {
-  std::fill_n(coefficients, CompactFloatsPerRow, 0.0f);
+  constexpr CompactShape Wide = CompactShape::Wide;
+  constexpr CompactShape Narrow = CompactShape::Narrow;
+  std::fill_n(wide, CompactFloatsPerRow(Wide), 0.0f);
+  std::fill_n(narrow, CompactFloatsPerRow(Narrow), 0.0f);
   if (n == 0.0f)
   {
-    std::fill_n(coefficients, CompactIntervals, 1.0f);
-    return { 0.0f, static_cast<float>(CompactIntervals) };
+    std::fill_n(wide, CompactPieces(Wide), 1.0f);
+    std::fill_n(narrow, CompactPieces(Narrow), 1.0f);
+    return { 0.0f, static_cast<float>(CompactPieces(Wide)) };
   }
   if (n < 1.0f)
   {
@@ -142,46 +153,60 @@ SpecularTable::CompactRow SpecularTable::BuildCompactRow(float n, float* coeffic
   }
   const double exponent = n;
   const auto start = static_cast<float>(std::pow(CompactCutoff, 1.0 / exponent));
-  const auto scale = static_cast<float>(CompactIntervals / (1.0 - static_cast<double>(start)));
-  constexpr int Nodes = CompactDegree + 1;
+  const CompactRow row{ start,
+    static_cast<float>(CompactPieces(Wide) / (1.0 - static_cast<double>(start))) };
+  BuildCompactPieces(exponent, row.ScaleFor(Wide), Wide, wide);
+  BuildCompactPieces(exponent, row.ScaleFor(Narrow), Narrow, narrow);
+  return row;
+}
+
+void SpecularTable::BuildCompactPieces(double n,
+  float scale,
+  CompactShape shape,
+  float* coefficients)
+{
+  constexpr int MaximumNodes = 6;
+  static_assert(CompactDegree(CompactShape::Narrow) < MaximumNodes &&
+                CompactDegree(CompactShape::Wide) < MaximumNodes);
+  const int pieces = CompactPieces(shape);
+  const int nodes = CompactDegree(shape) + 1;
   const double pi = std::acos(-1.0);
-  for (int piece = 0; piece < CompactIntervals; ++piece)
+  for (int piece = 0; piece < pieces; ++piece)
   {
     // Interpolation at the Chebyshev nodes t of [0, 1], in Newton's form...
-    double t[Nodes];
-    double divided[Nodes];
-    for (int k = 0; k < Nodes; ++k)
+    double t[MaximumNodes];
+    double divided[MaximumNodes];
+    for (int k = 0; k < nodes; ++k)
     {
-      t[k] = 0.5 - 0.5 * std::cos((2 * k + 1) * pi / (2 * Nodes));
+      t[k] = 0.5 - 0.5 * std::cos((2 * k + 1) * pi / (2 * nodes));
       const double base = 1.0 - (piece + t[k]) / static_cast<double>(scale);
-      divided[k] = std::pow(std::max(base, 0.0), exponent);
+      divided[k] = std::pow(std::max(base, 0.0), n);
     }
-    for (int order = 1; order < Nodes; ++order)
+    for (int order = 1; order < nodes; ++order)
     {
-      for (int k = Nodes - 1; k >= order; --k)
+      for (int k = nodes - 1; k >= order; --k)
       {
         divided[k] = (divided[k] - divided[k - 1]) / (t[k] - t[k - order]);
       }
     }
     // ... then expanded into powers of t, which the look-up evaluates with Horner's rule.
-    double power[Nodes] = { divided[Nodes - 1] };
-    for (int k = Nodes - 2; k >= 0; --k)
+    double power[MaximumNodes] = { divided[nodes - 1] };
+    for (int k = nodes - 2; k >= 0; --k)
     {
-      for (int j = Nodes - 1; j > 0; --j)
+      for (int j = nodes - 1; j > 0; --j)
       {
         power[j] = power[j - 1] - t[k] * power[j];
       }
       power[0] = divided[k] - t[k] * power[0];
     }
-    for (int k = 0; k < Nodes; ++k)
+    for (int k = 0; k < nodes; ++k)
     {
-      coefficients[k * CompactIntervals + piece] = static_cast<float>(power[k]);
+      coefficients[k * pieces + piece] = static_cast<float>(power[k]);
     }
   }
   // s = 1 exactly at x = 0, where the interpolation is off by about 1e-7: the vector look-up
   // takes every s >= 1 to x = 0 and relies on this 1.
   coefficients[0] = 1.0f;
-  return { start, scale };
 }
 
 bool SpecularTable::HasCompactForm(SpecularRow row) const
@@ -199,7 +224,7 @@ const float* SpecularTable::Octave(SpecularRow row) const
   return this->Octaves_.data() + row * static_cast<std::size_t>(OctaveCount);
 }
 
-float SpecularTable::Lookup(float s, SpecularRow row) const
+float SpecularTable::Lookup(float s, SpecularRow row, CompactShape shape) const
 {
   if (!this->HasCompactForm(row))
   {
@@ -214,14 +239,16 @@ float SpecularTable::Lookup(float s, SpecularRow row) const
   {
     return 1.0f;
   }
-  const float x = std::min((1.0f - s) * compact.scale, CompactLastX);
+  const float x = std::min((1.0f - s) * compact.ScaleFor(shape), CompactLastX(shape));
   const int piece = static_cast<int>(x);
   const float t = x - static_cast<float>(piece);
-  const float* c = this->CompactCoefficients_.data() + row * CompactFloatsPerRow + piece;
-  float value = c[CompactDegree * CompactIntervals];
-  for (int k = CompactDegree - 1; k >= 0; --k)
+  const int pieces = CompactPieces(shape);
+  const float* c = this->CompactCoefficients(shape) +
+                   row * static_cast<std::size_t>(CompactFloatsPerRow(shape)) + piece;
+  float value = c[CompactDegree(shape) * pieces];
+  for (int k = CompactDegree(shape) - 1; k >= 0; --k)
   {
-    value = value * t + c[k * CompactIntervals];
+    value = value * t + c[k * pieces];
   }
   return value;
 }

@@ -38,23 +38,25 @@ using SpecularRow = std::uint16_t;
  * checks it densely over s and n).
  *
  * The compact form. The form above costs a vector look-up a gather. So rows with n = 0 or
- * n >= 1 also hold s^n as CompactIntervals cubic pieces: few enough that each coefficient's
- * pieces fit one AVX-512 register (or two AVX2 registers), where a permute looks them up. The
+ * n >= 1 also hold s^n as a few polynomial pieces: few enough that each coefficient's pieces
+ * fill one vector register, where a permute looks them up. It comes in two shapes, one for each
+ * register width (CompactShape): 16 cubic pieces (AVX-512) and 8 quintic ones (AVX2). The
  * pieces are uniform in x = (1 - s) / (1 - s0), s0 the exponent's cut-off: s0^n = CompactCutoff,
  * and below s0 the form gives 0. Near s = 1, where high exponents are steep, this scales the
- * pieces with 1 / n. Each piece interpolates s^n at the four Chebyshev nodes of its interval
- * (piece 0 gives exactly 1 at s = 1). For 0 < n < 1 the cut-off and the cubics cannot follow
- * s^n's infinite slope at s = 0, and those rows have no compact form. Lookup() uses the compact
- * form where a row has one, as the kernel does on x86 targets of 8 lanes or more; `OctaveLookup()`
- * gives the form above for every row, as the kernel uses it for rows without a compact form and
- * on narrower targets. The compact form errs by up to CompactCutoff = 0.045/255 just below s0,
- * and by up to about as much in its last piece for n in about (1.05, 1.3), where the cubic
- * follows s^n's curvature near s = 0 least well (measured 0.0454/255 at n = 1.1448, just above
- * s0): tests/SpecularTableTest.cxx measures it densely within CompactErrorBound = 0.05/255.
+ * pieces with 1 / n. Each piece interpolates s^n at the Chebyshev nodes of its interval
+ * (piece 0 gives exactly 1 at s = 1). For 0 < n < 1 the cut-off and the polynomials cannot
+ * follow s^n's infinite slope at s = 0, and those rows have no compact form. Lookup() uses the
+ * compact form where a row has one, as the kernel does on x86 targets of 8 lanes or more (the
+ * shape of their width); `OctaveLookup()` gives the form above for every row, as the kernel uses
+ * it for rows without a compact form and on narrower targets. Both shapes err by up to
+ * CompactCutoff = 0.045/255 just below s0, and by up to about as much in their last piece for n
+ * in about (1.05, 1.3), where the polynomials follow s^n's curvature near s = 0 least well
+ * (measured 0.0454/255 at n = 1.1448 for the cubics, 0.036/255 for the quintics, just above s0):
+ * tests/SpecularTableTest.cxx measures both densely within CompactErrorBound = 0.05/255.
  *
  * Cost of a row: one word per interval and OctaveCount floats, 4 * (R + 191) bytes, plus the
- * compact form's 4 * CompactIntervals coefficients and its cut-off and scale, 264 bytes; 5,124
- * bytes for R = 1024.
+ * compact form's 64 + 48 coefficients and its cut-off and scale, 456 bytes; 5,316 bytes for
+ * R = 1024.
  *
  * Defined results: s < 0 and NaN give 0; s > 1 gives 1 (s is clamped to 1); n = 0 gives 1 for
  * every s >= 0 (0^0 = 1, as in the limit); n outside [0, 128] is clamped, NaN n is taken as 0.
@@ -70,15 +72,35 @@ public:
   static constexpr int OctaveCount = 191;
   /// Rows a table holds at most (what the G-buffer's 12-bit row field can name).
   static constexpr int MaximumRows = 4094;
-  /// Pieces of the compact form, and the coefficients of each piece (a cubic).
-  static constexpr int CompactIntervals = 16;
-  static constexpr int CompactDegree = 3;
   static constexpr double CompactCutoff = 0.045 / 255.0;
   static constexpr double CompactErrorBound = 0.05 / 255.0;
-  /// The largest x = (1 - s) * scale a compact look-up reads: the float below CompactIntervals,
-  /// so that s = s0 (x = 16) stays in the last piece.
-  static constexpr float CompactLastX = 0x1.fffffep3f;
-  static_assert(CompactIntervals == 16, "CompactLastX is the float below 16");
+  /// The compact form's shapes: 16 cubic pieces, which fill a 16-lane register, and 8 quintic
+  /// pieces, which fill an 8-lane one.
+  enum class CompactShape
+  {
+    Wide,
+    Narrow
+  };
+  static constexpr int CompactPieces(CompactShape shape)
+  {
+    return shape == CompactShape::Wide ? 16 : 8;
+  }
+  static constexpr int CompactDegree(CompactShape shape)
+  {
+    return shape == CompactShape::Wide ? 3 : 5;
+  }
+  /// A row's coefficients of one shape: the pieces' constant terms, then their linear terms,
+  /// and so on, CompactPieces() floats each.
+  static constexpr int CompactFloatsPerRow(CompactShape shape)
+  {
+    return (CompactDegree(shape) + 1) * CompactPieces(shape);
+  }
+  /// The largest x = (1 - s) * scale a compact look-up reads: the float below CompactPieces(),
+  /// so that s = s0 (x = pieces) stays in the last piece.
+  static constexpr float CompactLastX(CompactShape shape)
+  {
+    return shape == CompactShape::Wide ? 0x1.fffffep3f : 0x1.fffffep2f;
+  }
 
   /// `resolution` (intervals of the mantissa factor) is clamped to
   /// [MinimumResolution, MaximumResolution] and rounded up to a power of two.
@@ -102,9 +124,9 @@ public:
   /// Forgets every row (e.g. when the resolution changes).
   void Clear();
 
-  /// s^n looked up in `row`, with the defined results above: from the compact form where the
-  /// row has one.
-  float Lookup(float s, SpecularRow row) const;
+  /// s^n looked up in `row`, with the defined results above: from the compact form of `shape`
+  /// where the row has one.
+  float Lookup(float s, SpecularRow row, CompactShape shape = CompactShape::Wide) const;
   /// s^n from the octave form, which every row has, with the same defined results.
   float OctaveLookup(float s, SpecularRow row) const;
 
@@ -123,20 +145,29 @@ public:
   /// Right shift that turns a float's 23 fraction bits into a mantissa sample index.
   int MantissaShift() const { return this->MantissaShift_; }
 
-  /// Where a row's compact form starts and how it scales s. For x = (1 - s) * scale, piece
-  /// i = floor(x) gives sum_k coefficient[k][i] (x - i)^k. `start` is s0; `scale` is 0 where the
-  /// row has no compact form (a flag that survives -ffinite-math-only, unlike a NaN).
+  /// Where a row's compact form starts and how it scales s. For x = (1 - s) * ScaleFor(shape),
+  /// piece i = floor(x) gives sum_k coefficient[k][i] (x - i)^k. `start` is s0; `scale`, the
+  /// wide shape's, is 0 where the row has no compact form (a flag that survives
+  /// -ffinite-math-only, unlike a NaN). The narrow shape's is half of it, exactly.
   struct CompactRow
   {
     float start;
     float scale;
+
+    float ScaleFor(CompactShape shape) const
+    {
+      return shape == CompactShape::Wide ? this->scale : 0.5f * this->scale;
+    }
   };
   bool HasCompactForm(SpecularRow row) const;
   const CompactRow* CompactRows() const { return this->CompactRows_.data(); }
-  /// Row r's coefficients start at CompactCoefficients() + r * CompactFloatsPerRow: the pieces'
-  /// constant terms, then their linear terms, and so on, CompactIntervals floats each.
-  static constexpr int CompactFloatsPerRow = (CompactDegree + 1) * CompactIntervals;
-  const float* CompactCoefficients() const { return this->CompactCoefficients_.data(); }
+  /// Row r's coefficients of `shape` start at CompactCoefficients(shape) + r *
+  /// CompactFloatsPerRow(shape).
+  const float* CompactCoefficients(CompactShape shape) const
+  {
+    return (shape == CompactShape::Wide ? this->WideCoefficients_ : this->NarrowCoefficients_)
+      .data();
+  }
 
   /// The worst bound of |table(s, n) - s^n| this resolution guarantees for n in [0, 128], over
   /// both forms.
@@ -146,7 +177,8 @@ public:
 
 private:
   void BuildRow(float n, std::uint32_t* pairs, float* octave) const;
-  static CompactRow BuildCompactRow(float n, float* coefficients);
+  static CompactRow BuildCompactRow(float n, float* wide, float* narrow);
+  static void BuildCompactPieces(double n, float scale, CompactShape shape, float* coefficients);
 
   int Resolution_;
   int MantissaShift_; // 23 - log2(Resolution_)
@@ -154,7 +186,8 @@ private:
   std::vector<float> Octaves_;       // RowCount() x OctaveCount
   std::vector<std::uint32_t> Pairs_; // RowCount() x Resolution_: sample i | sample i + 1 << 16
   std::vector<CompactRow> CompactRows_;
-  std::vector<float> CompactCoefficients_; // RowCount() x CompactFloatsPerRow
+  std::vector<float> WideCoefficients_;   // RowCount() x CompactFloatsPerRow(Wide)
+  std::vector<float> NarrowCoefficients_; // RowCount() x CompactFloatsPerRow(Narrow)
 };
 
 } // namespace tableshade
