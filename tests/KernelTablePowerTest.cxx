@@ -29,7 +29,35 @@ std::vector<float> Exponents()
   return { 0.0f, 1.0f, 1.1448f, 1.5f, 2.0f, 3.0f, 7.3f, 40.0f, 127.5f, 128.0f, 0.5f, 0.02f };
 }
 
-// Every defined-result edge, a grid, and the floats around each row's cut-off.
+// The floats around each end of the row's compact pieces, in both shapes: there a different
+// rounding of x = (1 - s) scale would pick the neighbouring piece.
+std::vector<float> FloatsAroundPieceEnds(const SpecularTable& table, SpecularRow row, int each)
+{
+  std::vector<float> s;
+  if (!table.HasCompactForm(row))
+  {
+    return s;
+  }
+  for (auto shape : { SpecularTable::CompactShape::Wide, SpecularTable::CompactShape::Narrow })
+  {
+    const double scale = table.CompactRows()[row].ScaleFor(shape);
+    for (int end = 1; end < SpecularTable::CompactPieces(shape); ++end)
+    {
+      float below = static_cast<float>(1.0 - end / scale);
+      float above = below;
+      for (int i = 0; i < each; ++i)
+      {
+        s.push_back(below);
+        s.push_back(above);
+        below = std::nextafter(below, 0.0f);
+        above = std::nextafter(above, 1.0f);
+      }
+    }
+  }
+  return s;
+}
+
+// Every defined-result edge, a grid, and the floats around each row's cut-off and piece ends.
 std::vector<float> Inputs(const SpecularTable& table)
 {
   const float inf = std::numeric_limits<float>::infinity();
@@ -58,6 +86,8 @@ std::vector<float> Inputs(const SpecularTable& table)
     const std::vector<float> cutoff =
       tableshade::test::FloatsAroundCutoff(table, static_cast<SpecularRow>(row), 4);
     s.insert(s.end(), cutoff.begin(), cutoff.end());
+    const std::vector<float> ends = FloatsAroundPieceEnds(table, static_cast<SpecularRow>(row), 8);
+    s.insert(s.end(), ends.begin(), ends.end());
   }
   return s;
 }

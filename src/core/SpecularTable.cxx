@@ -239,7 +239,10 @@ float SpecularTable::Lookup(float s, SpecularRow row, CompactShape shape) const
   {
     return 1.0f;
   }
-  const float x = std::min((1.0f - s) * compact.ScaleFor(shape), CompactLastX(shape));
+  // One rounding, as the kernel's multiply-add: (1 - s) rounds for s < 0.5, and near a piece's
+  // end that could pick the neighbouring piece, whose value differs by up to 3e-5.
+  const float scale = compact.ScaleFor(shape);
+  const float x = std::min(std::fma(-s, scale, scale), CompactLastX(shape));
   const int piece = static_cast<int>(x);
   const float t = x - static_cast<float>(piece);
   const int pieces = CompactPieces(shape);
