@@ -3,7 +3,8 @@
 // through VTK's own vtkRenderStepsPass and with no pass, each allocation's call stack recorded by
 // a replaced operator new. Prints the count a frame, how many of them vtkOpenGLState::CheckState()
 // makes (it runs only in VTK builds that report OpenGL errors), and, for the pass, the calls out
-// of the pass's own code that allocate outside CheckState.
+// of the pass's own code that allocate outside CheckState. Like the tests' counter, it replaces the
+// plain and array forms (which the nothrow ones call); aligned allocations are not counted.
 //
 //   xvfb-run -a bench/tableshade_allocation_sources [frames]
 #include "vtkTableShadingPass.h"
@@ -21,6 +22,8 @@
 #include <cxxabi.h>
 #include <execinfo.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -41,10 +44,18 @@ struct Record
   int depth;
 };
 
-// Filled by operator new while `Recording`; the storage is taken before, with malloc.
+// Filled by operator new while `Recording`, from any thread; the storage is taken before, with
+// malloc. A record's slot is claimed before its stack is taken, so slots past MaxRecords are
+// counted but not kept.
 Record* Records = nullptr;
-std::size_t RecordCount = 0;
-bool Recording = false;
+std::atomic<std::size_t> Claimed{ 0 };
+std::atomic<bool> Recording{ false };
+thread_local bool InsideNew = false; // backtrace() may allocate the first time a thread runs it
+
+std::size_t RecordCount()
+{
+  return std::min(Claimed.load(), MaxRecords);
+}
 
 vtkSmartPointer<vtkActor> SphereActor(double x, double power)
 {
@@ -91,7 +102,8 @@ void Report(const char* label, int frames, bool byPassCall)
 {
   std::size_t checked = 0;
   std::map<std::string, std::size_t> calls;
-  for (std::size_t r = 0; r < RecordCount; ++r)
+  const std::size_t records = RecordCount();
+  for (std::size_t r = 0; r < records; ++r)
   {
     char** text = backtrace_symbols(Records[r].frames, Records[r].depth);
     bool underCheckState = false;
@@ -115,9 +127,9 @@ void Report(const char* label, int frames, bool byPassCall)
   std::printf("%-18s %6.1f allocations a frame, %6.1f of them in vtkOpenGLState::CheckState, "
               "%6.1f others\n",
     label,
-    static_cast<double>(RecordCount) / frames,
+    static_cast<double>(records) / frames,
     static_cast<double>(checked) / frames,
-    static_cast<double>(RecordCount - checked) / frames);
+    static_cast<double>(records - checked) / frames);
   for (const auto& call : calls)
   {
     std::printf("    %5.1f  %s\n", static_cast<double>(call.second) / frames, call.first.c_str());
@@ -127,12 +139,15 @@ void Report(const char* label, int frames, bool byPassCall)
 
 void* operator new(std::size_t size)
 {
-  if (Recording && RecordCount < MaxRecords)
+  if (Recording.load(std::memory_order_relaxed) && !InsideNew)
   {
-    Recording = false; // backtrace() may allocate the first time it runs
-    Record& record = Records[RecordCount++];
-    record.depth = backtrace(record.frames, StackDepth);
-    Recording = true;
+    const std::size_t slot = Claimed.fetch_add(1, std::memory_order_relaxed);
+    if (slot < MaxRecords)
+    {
+      InsideNew = true;
+      Records[slot].depth = backtrace(Records[slot].frames, StackDepth);
+      InsideNew = false;
+    }
   }
   if (void* p = std::malloc(size == 0 ? 1 : size))
   {
@@ -194,14 +209,22 @@ int main(int argc, char* argv[])
     {
       window->Render(); // shaders, buffers, table rows
     }
-    RecordCount = 0;
+    Claimed = 0;
     Recording = true;
     for (int i = 0; i < frames; ++i)
     {
       window->Render();
     }
     Recording = false;
+    if (Claimed.load() > MaxRecords)
+    {
+      std::fprintf(stderr,
+        "%zu allocations, more than the %zu records kept: use fewer frames\n",
+        Claimed.load(),
+        MaxRecords);
+      return EXIT_FAILURE;
+    }
     Report(variant.first, frames, variant.second == pass.Get());
   }
-  return RecordCount < MaxRecords ? EXIT_SUCCESS : EXIT_FAILURE;
+  return EXIT_SUCCESS;
 }

@@ -2,6 +2,7 @@
 // The shading kernel at 1920x1080: the table against pow-based s^n inside the same vectorised
 // kernel, on one thread and on all, with 1, 4 and 8 lights; and the table's resolution.
 #include "ShadingKernel.h"
+#include "SpanInputs.h"
 #include "SyntheticScene.h"
 
 #include <benchmark/benchmark.h>
@@ -246,13 +247,16 @@ void ShadeAtResolution(benchmark::State& state, Source source)
   }
   tableshade::SpecularTable& table = frame.buffer.Table();
   const auto row = table.RowFor(128.0f);
+  // The shape the dispatched target's kernel takes (the wide one where it takes none).
+  const auto shape = tableshade::detail::TablePowersCompactShape().value_or(
+    tableshade::SpecularTable::CompactShape::Wide);
   double compact = 0.0;
   double octave = 0.0;
   for (int i = 0; i <= 1 << 20; ++i)
   {
     const float s = static_cast<float>(i) / static_cast<float>(1 << 20);
     const double exact = std::pow(double(s), 128.0);
-    compact = std::max(compact, std::abs(static_cast<double>(table.Lookup(s, row)) - exact));
+    compact = std::max(compact, std::abs(static_cast<double>(table.Lookup(s, row, shape)) - exact));
     octave = std::max(octave, std::abs(static_cast<double>(table.OctaveLookup(s, row)) - exact));
   }
   state.counters["octave_bound/255"] = table.OctaveErrorBound() * 255.0;

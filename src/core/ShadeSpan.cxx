@@ -151,11 +151,10 @@ HWY_INLINE VF PieceCoefficient(DF d, const float* pieces, VI piece)
   return hn::TableLookupLanes(hn::LoadU(d, pieces), hn::IndicesFromVec(d, piece));
 }
 
-// s^n from the SpecularTable. A row with a compact form evaluates that form's cubic pieces,
-// looked up by permutes. Otherwise (and on narrower targets): split s into octave and mantissa
-// by its float bits, interpolate the mantissa factor, multiply by the octave factor (see
-// SpecularTable.h).
-// `UseCompact` false measures the octave form alone.
+// s^n from the SpecularTable. A row with a compact form evaluates the pieces of the shape that
+// fills a register (Shape), looked up by permutes. Otherwise (and on narrower targets): split s
+// into octave and mantissa by its float bits, interpolate the mantissa factor, multiply by the
+// octave factor (see SpecularTable.h). `UseCompact` false measures the octave form alone.
 template<bool UseCompact>
 struct TablePower
 {

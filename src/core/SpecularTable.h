@@ -46,9 +46,10 @@ using SpecularRow = std::uint16_t;
  * pieces with 1 / n. Each piece interpolates s^n at the Chebyshev nodes of its interval
  * (piece 0 gives exactly 1 at s = 1). For 0 < n < 1 the cut-off and the polynomials cannot
  * follow s^n's infinite slope at s = 0, and those rows have no compact form. Lookup() uses the
- * compact form where a row has one, as the kernel does on x86 targets of 8 lanes or more (the
- * shape of their width); `OctaveLookup()` gives the form above for every row, as the kernel uses
- * it for rows without a compact form and on narrower targets. Both shapes err by up to
+ * compact form of the shape it is given (the wide one by default) where a row has one, as the
+ * kernel does with the shape of its width on x86 targets of 8 lanes or more; `OctaveLookup()`
+ * gives the form above for every row, as the kernel uses it for rows without a compact form and
+ * on narrower targets. Both shapes err by up to
  * CompactCutoff = 0.045/255 just below s0, and by up to about as much in their last piece for n
  * in about (1.05, 1.3), where the polynomials follow s^n's curvature near s = 0 least well
  * (measured 0.0454/255 at n = 1.1448 for the cubics, 0.036/255 for the quintics, just above s0):
