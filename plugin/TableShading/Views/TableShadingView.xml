@@ -51,8 +51,8 @@
           Intervals per row of the table's octave form (rounded up to a power of two), whose
           largest error is 128 * 127 / (32 R^2): 0.12/255 at the default 1024. That form serves
           specular powers between 0 and 1, and CPUs without AVX2. Powers of 0 and from 1 up take
-          the table's compact form on AVX2 and AVX-512, 16 cubic pieces within 0.05/255 at
-          every resolution.
+          the table's compact form on AVX2 and AVX-512 (8 quintic or 16 cubic pieces, one
+          vector register a coefficient), within 0.05/255 at every resolution.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="TableResolutionInfo"
