@@ -10,13 +10,12 @@
 namespace tableshade::test
 {
 
-/// Where a row's compact form cuts s^n off: s0 and the `each` floats on either side of it (s0
-/// itself twice), where its error is largest and a look-up's clamps matter.
-inline std::vector<float> FloatsAroundCutoff(const SpecularTable& table, SpecularRow row, int each)
+/// `value` (twice) and the `each` - 1 floats on either side of it.
+inline std::vector<float> FloatsAround(float value, int each)
 {
   std::vector<float> s;
-  float below = table.CompactRows()[row].start;
-  float above = below;
+  float below = value;
+  float above = value;
   for (int i = 0; i < each; ++i)
   {
     s.push_back(below);
@@ -25,6 +24,13 @@ inline std::vector<float> FloatsAroundCutoff(const SpecularTable& table, Specula
     above = std::nextafter(above, 1.0f);
   }
   return s;
+}
+
+/// Where a row's compact form cuts s^n off: the floats around s0, where its error is largest and
+/// a look-up's clamps matter.
+inline std::vector<float> FloatsAroundCutoff(const SpecularTable& table, SpecularRow row, int each)
+{
+  return FloatsAround(table.CompactRows()[row].start, each);
 }
 
 } // namespace tableshade::test

@@ -43,15 +43,9 @@ std::vector<float> FloatsAroundPieceEnds(const SpecularTable& table, SpecularRow
     const double scale = table.CompactRows()[row].ScaleFor(shape);
     for (int end = 1; end < SpecularTable::CompactPieces(shape); ++end)
     {
-      float below = static_cast<float>(1.0 - end / scale);
-      float above = below;
-      for (int i = 0; i < each; ++i)
-      {
-        s.push_back(below);
-        s.push_back(above);
-        below = std::nextafter(below, 0.0f);
-        above = std::nextafter(above, 1.0f);
-      }
+      const std::vector<float> around =
+        tableshade::test::FloatsAround(static_cast<float>(1.0 - end / scale), each);
+      s.insert(s.end(), around.begin(), around.end());
     }
   }
   return s;
