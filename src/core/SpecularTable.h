@@ -49,11 +49,11 @@ using SpecularRow = std::uint16_t;
  * compact form of the shape it is given (the wide one by default) where a row has one, as the
  * kernel does with the shape of its width on x86 targets of 8 lanes or more; `OctaveLookup()`
  * gives the form above for every row, as the kernel uses it for rows without a compact form and
- * on narrower targets. Both shapes err by up to
- * CompactCutoff = 0.045/255 just below s0, and by up to about as much in their last piece for n
- * in about (1.05, 1.3), where the polynomials follow s^n's curvature near s = 0 least well
- * (measured 0.0454/255 at n = 1.1448 for the cubics, 0.036/255 for the quintics, just above s0):
- * tests/SpecularTableTest.cxx measures both densely within CompactErrorBound = 0.05/255.
+ * on narrower targets. Both shapes err by up to CompactCutoff = 0.045/255 just below s0, and by
+ * up to about as much in their last piece for n in about (1.05, 1.3), where the polynomials
+ * follow s^n's curvature near s = 0 least well (measured 0.0454/255 at n = 1.1448 for the
+ * cubics, 0.036/255 for the quintics, just above s0): tests/SpecularTableTest.cxx measures both
+ * densely within CompactErrorBound = 0.05/255.
  *
  * Cost of a row: one word per interval and OctaveCount floats, 4 * (R + 191) bytes, plus the
  * compact form's 64 + 48 coefficients and its cut-off and scale, 456 bytes; 5,316 bytes for

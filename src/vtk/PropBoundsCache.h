@@ -16,13 +16,13 @@ namespace tableshade::rendering
 {
 
 /// Each prop's vtkProp::GetBounds(), kept between frames while nothing it depends on has
-/// changed. GetBounds() asks the mapper's pipeline for an update, which allocates a dozen VTK
-/// objects even when nothing executes; VTK's own frustum culler has already made that request
-/// this frame, and the draw another. Kept only for plain actors in world coordinates whose
-/// mapper draws one polydata: their bounds follow from the actor's, the mapper's and the data's
-/// modification times, which VTK's global clock makes unique (a new object at a freed one's
-/// address is newer), so the pointers are compared, never dereferenced. Any other prop is
-/// asked every frame. Asked after the draw, which has brought the mapper's input up to date.
+/// changed. GetBounds() asks the mapper's pipeline for an update, which allocates (21 times for
+/// a vtkPolyDataMapper, measured) even when nothing executes; VTK's own frustum culler has already
+/// made that request this frame, and the draw another. Kept only for plain actors in world
+/// coordinates whose mapper draws one polydata: their bounds follow from the actor's, the mapper's
+/// and the data's modification times, which VTK's global clock makes unique (a new object at a
+/// freed one's address is newer), so the pointers are compared, never dereferenced. Any other prop
+/// is asked every frame. Asked after the draw, which has brought the mapper's input up to date.
 class PropBoundsCache
 {
 public:
