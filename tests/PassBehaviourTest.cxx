@@ -989,5 +989,11 @@ TEST(PassBehaviour, SteadyStateAllocationsDoNotGrowWithFramesOrSize)
   // from the pass would be one allocation per frame at least, or per resize.
   EXPECT_LE(smallLonger, small + 2);
   EXPECT_LE(large, small + 2);
+  // Beyond VTK's own render steps the pass's VTK calls allocate 64 times a frame here
+  // (bench/tableshade_allocation_sources): 30 more checked state calls, two allocations each in
+  // a VTK that checks its state (Debian's does), PreRender's render-pass keys (3 a prop), two
+  // framebuffer pushes and the composite texture's unit. The bound leaves room for a few more
+  // state calls, not for a pipeline request per prop (21 allocations each, PropBoundsCache.h).
+  EXPECT_LE(small, vtkSteps + 80);
 }
 } // namespace
