@@ -311,13 +311,13 @@ TEST(PassGBuffer, ShadedRegionFollowsEachChangeWithoutAskingForBoundsInBetween)
   }
   EXPECT_EQ(counting->Requests, steady) << "bounds asked for with nothing changed";
 
-  std::vector<int> previous(
-    scene.pass->GetLastShadedRegion(), scene.pass->GetLastShadedRegion() + 4);
+  const auto regionOf = [](vtkTableShadingPass* pass)
+  { return std::vector<int>(pass->GetLastShadedRegion(), pass->GetLastShadedRegion() + 4); };
+  std::vector<int> previous = regionOf(scene.pass);
   const auto expectAsANewPass = [&](const char* change)
   {
     scene.window->Render();
-    const std::vector<int> region(
-      scene.pass->GetLastShadedRegion(), scene.pass->GetLastShadedRegion() + 4);
+    const std::vector<int> region = regionOf(scene.pass);
     EXPECT_NE(region, previous) << change << ": a change that does not move the region";
     previous = region;
     const std::vector<unsigned char> image = tableshade::test::GrabRGB(scene.window);
@@ -325,9 +325,7 @@ TEST(PassGBuffer, ShadedRegionFollowsEachChangeWithoutAskingForBoundsInBetween)
     fresh->SetLocalViewer(scene.pass->GetLocalViewer());
     scene.renderer->SetPass(fresh);
     scene.window->Render();
-    EXPECT_EQ(
-      region, std::vector<int>(fresh->GetLastShadedRegion(), fresh->GetLastShadedRegion() + 4))
-      << change;
+    EXPECT_EQ(region, regionOf(fresh)) << change;
     EXPECT_EQ(
       tableshade::test::CompareImages(image, tableshade::test::GrabRGB(scene.window)).maxDifference,
       0)
