@@ -215,6 +215,44 @@ int DrawAsVtkDoes(const std::vector<vtkProp*>& props, const vtkRenderState* s)
   return rendered;
 }
 
+struct Viewport
+{
+  int x = 0;
+  int y = 0;
+  int width = 0;
+  int height = 0;
+};
+
+// A frame's read-back and shading: the pixels shaded, and when the kernel was prepared, the last
+// band read and the last shaded.
+struct ShadedFrame
+{
+  vtkIdType coveredPixels = 0;
+  std::chrono::steady_clock::time_point prepared;
+  std::chrono::steady_clock::time_point read;
+  std::chrono::steady_clock::time_point shaded;
+};
+
+// The renderer's viewport in the framebuffer it is drawn into: its origin there, and its size.
+// An enclosing pass's framebuffer holds the viewport alone, from its origin (as
+// vtkFramebufferPass and vtkSSAOPass lay theirs out).
+Viewport ViewportOf(const vtkRenderState* s, vtkRenderer* renderer)
+{
+  Viewport viewport;
+  if (s->GetFrameBuffer() == nullptr)
+  {
+    renderer->GetTiledSizeAndOrigin(&viewport.width, &viewport.height, &viewport.x, &viewport.y);
+  }
+  else
+  {
+    int size[2] = { 0, 0 };
+    s->GetWindowSize(size);
+    viewport.width = size[0];
+    viewport.height = size[1];
+  }
+  return viewport;
+}
+
 double Milliseconds(std::chrono::steady_clock::time_point from,
   std::chrono::steady_clock::time_point to)
 {
@@ -503,7 +541,25 @@ struct vtkTableShadingPass::Internals
     this->Frame.Resize(width, height);
   }
 
+  bool PrepareFrame(const vtkRenderState* s,
+    vtkOpenGLRenderWindow* window,
+    const WindowTarget& target,
+    const Viewport& viewport,
+    bool ownSteps);
+  void SortProps(const vtkRenderState* s);
+  bool NextFrameClearsFlags();
+  void ChooseAlphaTest(const vtkRenderState* s, bool ownSteps);
+  const tableshade::PixelRect& FindCovered(const glm::mat4& worldToDisplay, int width, int height);
+  bool ChooseComposite(vtkRenderer* renderer,
+    vtkRenderWindow* window,
+    const WindowTarget& target,
+    const Viewport& viewport,
+    bool sharedDepth);
   static void ReadTargets(void* context, int);
+  ShadedFrame ReadBackAndShade(vtkRenderer* renderer,
+    vtkCamera* camera,
+    const tableshade::ShadingSettings& settings,
+    const tableshade::ViewProjection& view);
   void CollectLights(vtkRenderer* renderer, vtkCamera* camera);
   void CompositeInto(vtkOpenGLRenderWindow* window, bool copy, int originX, int originY);
   void CopyInto(vtkOpenGLState* state, int originX, int originY);
@@ -616,44 +672,17 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
     vtkErrorMacro("vtkTableShadingPass needs a vtkOpenGLRenderer in a vtkOpenGLRenderWindow.");
     return 0;
   }
-  int width = 0;
-  int height = 0;
-  int x = 0;
-  int y = 0;
-  if (s->GetFrameBuffer() == nullptr)
-  {
-    renderer->GetTiledSizeAndOrigin(&width, &height, &x, &y);
-  }
-  else
-  {
-    // An enclosing pass's framebuffer holds this renderer's viewport alone, from its origin (as
-    // vtkFramebufferPass and vtkSSAOPass lay theirs out).
-    int size[2] = { 0, 0 };
-    s->GetWindowSize(size);
-    width = size[0];
-    height = size[1];
-  }
-  if (width <= 0 || height <= 0)
+  const Viewport viewport = ViewportOf(s, renderer);
+  if (viewport.width <= 0 || viewport.height <= 0)
   {
     this->LastCoveredPixels = 0;
     std::fill_n(this->LastShadedRegion, 4, 0);
     return 0;
   }
   const bool ownSteps = geometry != this->DelegatePass;
-  this->Impl->Frame.SetTableResolution(this->TableResolution);
   // Queried while the window's draw framebuffer (the composite's target) is bound.
   const WindowTarget target = QueryDrawFramebuffer();
-  // With its own render steps the pass draws the opaque geometry where VTK would, after the
-  // camera pass has cleared (or, as asked, kept) the target's depth: the G-buffer can use it.
-  vtkOpenGLFramebufferObject* vtkTarget = VtkTarget(s, window, target, x, y);
-  vtkTextureObject* sharedDepth = ownSteps ? ShareableDepth(vtkTarget, width, height) : nullptr;
-  // The G-buffer drawn into the target's depth leaves the composite only colour to write:
-  // straight into the target's colour texture where it has one.
-  this->Impl->TargetColor =
-    sharedDepth != nullptr ? UploadableColor(vtkTarget, target, width, height) : nullptr;
-  this->Impl->PrepareTargets(
-    window, width, height, sharedDepth == nullptr && target.Copyable() ? target.depthFormat : -1);
-  this->Impl->AttachDepth(sharedDepth != nullptr ? sharedDepth : this->Impl->Depth.Get());
+  const bool sharedDepth = this->Impl->PrepareFrame(s, window, target, viewport, ownSteps);
   vtkOpenGLState* state = window->GetState();
 
   vtkCamera* camera = renderer->GetActiveCamera();
@@ -663,47 +692,9 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
   vtkMatrix4x4* worldToDisplay = nullptr;
   vtkOpenGLCamera::SafeDownCast(camera)->GetKeyMatrices(
     renderer, worldToView, normalMatrix, viewToDisplay, worldToDisplay);
-  // A skybox draws through an actor and mapper of its own, which a render pass's shader hooks do
-  // not reach: in the G-buffer it would write VTK's colour into the integer surface target and
-  // no flags. It is left out of the G-buffer and drawn into the target as VTK draws it, below.
-  int rendered = 0;
-  std::vector<vtkProp*>& gbufferProps = this->Impl->GBufferProps;
-  std::vector<vtkProp*>& skyboxes = this->Impl->Skyboxes;
-  gbufferProps.clear();
-  skyboxes.clear();
-  for (int i = 0; i < s->GetPropArrayCount(); ++i)
-  {
-    vtkProp* prop = s->GetPropArray()[i];
-    (vtkSkybox::SafeDownCast(prop) != nullptr ? skyboxes : gbufferProps).push_back(prop);
-  }
-  const int gbufferPropCount = static_cast<int>(gbufferProps.size());
-  const tableshade::PixelRect& covered = this->Impl->Covered;
-
-  // This frame's tag (GBufferPacking.h): the flags target is cleared only when the
-  // targets are new or the tags have run out (NextFrameTag() then clears the CPU words itself).
-  bool clearFlags = true;
-  if (!this->Impl->FlagsCleared)
-  {
-    this->Impl->Frame.ClearInputs();
-    this->Impl->FlagsCleared = true;
-  }
-  else
-  {
-    clearFlags = !this->Impl->Frame.NextFrameTag();
-  }
-
-  // VTK does not rebuild a shader when ForceOpaque changes: the stage time below makes it.
-  bool forcedOpaque = false;
-  for (int i = 0; i < s->GetPropArrayCount() && !forcedOpaque; ++i)
-  {
-    forcedOpaque = HoldsForcedOpaqueActor(s->GetPropArray()[i]);
-  }
-  const bool dropAlphaTest = ownSteps && !forcedOpaque;
-  if (dropAlphaTest != this->Impl->DropAlphaTest)
-  {
-    this->Impl->DropAlphaTest = dropAlphaTest;
-    this->Impl->ShaderStage.Modified();
-  }
+  this->Impl->SortProps(s);
+  const bool clearFlags = this->Impl->NextFrameClearsFlags();
+  this->Impl->ChooseAlphaTest(s, ownSteps);
 
   // The window's rectangle. A delegate clears the G-buffer, not the window: the background is
   // drawn here, before the G-buffer, whose draw touches no window colour, so that the window's
@@ -711,8 +702,8 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
   vtkOpenGLState::ScopedglViewport savedViewport(state);
   vtkOpenGLState::ScopedglScissor savedScissor(state);
   vtkOpenGLState::ScopedglEnableDisable savedScissorTest(state, GL_SCISSOR_TEST);
-  state->vtkglViewport(x, y, width, height);
-  state->vtkglScissor(x, y, width, height);
+  state->vtkglViewport(viewport.x, viewport.y, viewport.width, viewport.height);
+  state->vtkglScissor(viewport.x, viewport.y, viewport.width, viewport.height);
   state->vtkglEnable(GL_SCISSOR_TEST);
   if (!ownSteps && window->GetErase() && renderer->GetErase())
   {
@@ -723,15 +714,13 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
   // depth-tested against them; otherwise they go after the composite, depth-tested against the
   // surfaces' depth it writes (a sphere or cube sky lies at the far plane and shows only where
   // nothing is covered).
-  const bool skyboxesFirst = sharedDepth != nullptr;
+  int rendered = 0;
+  const bool skyboxesFirst = sharedDepth;
   if (skyboxesFirst)
   {
-    rendered += DrawAsVtkDoes(skyboxes, s);
+    rendered += DrawAsVtkDoes(this->Impl->Skyboxes, s);
   }
-  tableshade::ShadingSettings settings;
-  settings.model = this->SpecularModel == REFLECTION ? tableshade::SpecularModel::Reflection
-                                                     : tableshade::SpecularModel::Halfway;
-  settings.localViewer = this->LocalViewer;
+  const tableshade::ShadingSettings settings = this->Settings();
   tableshade::ViewProjection view;
   view.projection = glm::transpose(ToGlm(viewToDisplay));
   view.parallel = camera->GetParallelProjection() != 0;
@@ -742,7 +731,6 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
     tableshade::ShadingKernel::ReadsDepth(AnyPositionalLight(renderer), settings, view);
   const Clock::time_point start = Clock::now();
 
-  // 1. The ambient pass and the G-buffer, in one draw of the geometry.
   bool copy = false;
   state->PushFramebufferBindings();
   {
@@ -752,127 +740,257 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
     // The G-buffer holds data, not colours to blend.
     vtkOpenGLState::ScopedglEnableDisable savedBlend(state, GL_BLEND);
     state->vtkglDisable(GL_BLEND);
-    this->Impl->GBuffer->Bind();
-    // StartNonOrtho records the targets' size, which a delegate's camera pass reads
-    // (vtkRenderState::GetWindowSize); the viewport and enables it sets are set here anyway.
-    const int* lastSize = this->Impl->GBuffer->GetLastSize();
-    if (lastSize[0] != width || lastSize[1] != height)
-    {
-      this->Impl->GBuffer->StartNonOrtho(width, height);
-    }
-    // The window's viewport and scissor are in window coordinates; the G-buffer holds this
-    // renderer's viewport alone. Only the covered rectangle is used, but whole-target clears
-    // are the fast ones (llvmpipe measured 4K G-buffer stages of 33 ms scissored, 30 ms whole).
-    state->vtkglViewport(0, 0, width, height);
-    state->vtkglScissor(0, 0, width, height);
-    state->vtkglEnable(GL_SCISSOR_TEST);
-    state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    if (sharedDepth == nullptr)
-    {
-      state->vtkglClearDepth(1.0);
-      state->vtkglDepthMask(GL_TRUE);
-      state->vtkglClear(GL_DEPTH_BUFFER_BIT);
-    }
-    // Flags of earlier frames' tags mark the background, zero words (tag 0) too; the surface
-    // and depth-word targets need no clearing.
-    if (clearFlags)
-    {
-      DrawIntoTargets(state, TargetCount);
-      const GLuint background[4] = { 0, 0, 0, 0 };
-      glClearBufferuiv(GL_COLOR, FlagsTarget, background);
-    }
-    // Until a polygonal mapper draws (SetShaderParameters), only the surface target is a draw
-    // buffer: a delegate's glClear, undefined on integer targets, cannot touch the other targets.
-    DrawIntoTargets(state, 1);
-    // A state naming the G-buffer, so that a delegate's camera pass draws into its origin.
-    vtkRenderState gbufferState(renderer);
-    gbufferState.SetPropArrayAndCount(gbufferProps.data(), gbufferPropCount);
-    gbufferState.SetRequiredKeys(s->GetRequiredKeys());
-    gbufferState.SetFrameBuffer(this->Impl->GBuffer);
-    this->PreRender(&gbufferState);
-    geometry->Render(&gbufferState);
-    rendered += geometry->GetNumberOfRenderedProps();
-    this->PostRender(&gbufferState);
-    glFinish();
-    this->CheckGLError("drawing the G-buffer");
+
+    // 1. The ambient pass and the G-buffer, in one draw of the geometry.
+    rendered +=
+      this->DrawGBuffer(s, geometry, viewport.width, viewport.height, !sharedDepth, clearFlags);
     const Clock::time_point drawn = Clock::now();
     // The props' rectangle, from bounds the draw has brought up to date. The key matrices (the
     // very ones the mappers use) are stored transposed for OpenGL.
-    this->Impl->Covered = ProjectedBounds(gbufferProps.data(),
-      gbufferPropCount,
-      this->Impl->BoundsOfProps,
-      glm::transpose(ToGlm(worldToDisplay)),
-      width,
-      height);
+    const tableshade::PixelRect& covered = this->Impl->FindCovered(
+      glm::transpose(ToGlm(worldToDisplay)), viewport.width, viewport.height);
     this->LastShadedRegion[0] = covered.x;
     this->LastShadedRegion[1] = covered.y;
     this->LastShadedRegion[2] = covered.width;
     this->LastShadedRegion[3] = covered.height;
-    // The copy composite writes the whole rectangle's colour: the window's own pixels where
-    // nothing is covered (read back with the G-buffer). A shared depth already holds the surfaces'
-    // depth; otherwise the G-buffer's is copied too, which holds 1.0 where nothing is covered, as
-    // the window does once vtkOpenGLRenderer::Clear() has cleared it (unless the depth is
-    // preserved). PrepareTargets gave the G-buffer's depth the target's format.
-    copy = !covered.Empty() && (sharedDepth != nullptr ||
-                                 (target.Copyable() && window->GetErase() && renderer->GetErase() &&
-                                   !renderer->GetPreserveDepthBuffer()));
-    // The copy composite writes the uncovered pixels of the rectangle too. They keep the
-    // window's colour, read under every band, unless the kernel can fill them with the one
-    // colour the clear left there. Only for the direct upload, whose target is linear RGBA8
-    // (UploadableColor): the pixel read back is then the very word the upload writes.
-    const std::optional<std::uint32_t> background =
-      copy && this->Impl->TargetColor != nullptr && skyboxes.empty() &&
-          ClearsToOneColour(renderer, window)
-        ? std::optional<std::uint32_t>(StoredClearColour(target, x, y))
-        : std::nullopt;
-    this->Impl->Kernel.SetBackground(background);
-    this->Impl->ReadWindowColor = copy && !background;
-    this->Impl->Window = target;
-    this->Impl->WindowOrigin[0] = x;
-    this->Impl->WindowOrigin[1] = y;
+    copy = this->Impl->ChooseComposite(renderer, window, target, viewport, sharedDepth);
 
     // 2. and 3. Read-back into the CPU frame buffer, band by band, and diffuse and
     // table-driven specular for every light on the CPU: the runner's other threads shade each
     // band while this one reads the next.
-    this->Impl->CollectLights(renderer, camera);
-    this->Impl->Kernel.Prepare(this->Impl->Frame, this->Impl->Lights, settings, view);
+    const ShadedFrame result = this->Impl->ReadBackAndShade(renderer, camera, settings, view);
     if (this->Impl->Kernel.ReadsDepth() && !this->Impl->DrawsDepthWords)
     {
       vtkWarningMacro("A light became positional while the G-buffer was drawn: this frame "
                       "shades it with the depth words of an earlier frame, the next with its own.");
     }
-    const Clock::time_point prepared = Clock::now();
-    this->LastCoveredPixels =
-      static_cast<vtkIdType>(this->Impl->Kernel.ShadeWhile(this->Impl->Frame,
-        this->Impl->Runner,
-        covered,
-        this->Impl->Gate,
-        &Internals::ReadTargets,
-        this->Impl.get()));
     this->CheckGLError("reading the G-buffer back");
-    const Clock::time_point shaded = Clock::now();
+    this->LastCoveredPixels = result.coveredPixels;
     this->StageTimes[0] = Milliseconds(start, drawn);
-    this->StageTimes[1] = Milliseconds(prepared, this->Impl->ReadDone);
+    this->StageTimes[1] = Milliseconds(result.prepared, result.read);
     this->StageTimes[2] =
-      Milliseconds(drawn, prepared) + Milliseconds(this->Impl->ReadDone, shaded);
+      Milliseconds(drawn, result.prepared) + Milliseconds(result.read, result.shaded);
   }
   state->PopFramebufferBindings();
   const Clock::time_point compositeStart = Clock::now();
 
   // 4. Composite colour and depth into the window.
+  const tableshade::PixelRect& covered = this->Impl->Covered;
   if (!covered.Empty())
   {
-    state->vtkglScissor(x + covered.x, y + covered.y, covered.width, covered.height);
-    this->Impl->CompositeInto(window, copy, x, y);
+    state->vtkglScissor(
+      viewport.x + covered.x, viewport.y + covered.y, covered.width, covered.height);
+    this->Impl->CompositeInto(window, copy, viewport.x, viewport.y);
   }
   this->CheckGLError("compositing");
   this->StageTimes[3] = Milliseconds(compositeStart, Clock::now());
-  if (!skyboxesFirst && !skyboxes.empty())
+  if (!skyboxesFirst && !this->Impl->Skyboxes.empty())
   {
-    state->vtkglScissor(x, y, width, height);
-    rendered += DrawAsVtkDoes(skyboxes, s);
+    state->vtkglScissor(viewport.x, viewport.y, viewport.width, viewport.height);
+    rendered += DrawAsVtkDoes(this->Impl->Skyboxes, s);
   }
   return rendered;
+}
+
+tableshade::ShadingSettings vtkTableShadingPass::Settings() const
+{
+  tableshade::ShadingSettings settings;
+  settings.model = this->SpecularModel == REFLECTION ? tableshade::SpecularModel::Reflection
+                                                     : tableshade::SpecularModel::Halfway;
+  settings.localViewer = this->LocalViewer;
+  return settings;
+}
+
+// Draws the G-buffer, width x height from its origin: binds it, clears what
+// needs clearing (its own depth, and the flags when the frame tags start over), and has
+// `geometry` draw the G-buffer's props into it. Returns how many props were drawn.
+int vtkTableShadingPass::DrawGBuffer(const vtkRenderState* s,
+  vtkRenderPass* geometry,
+  int width,
+  int height,
+  bool clearDepth,
+  bool clearFlags)
+{
+  vtkOpenGLFramebufferObject* gbuffer = this->Impl->GBuffer;
+  vtkOpenGLState* state = gbuffer->GetContext()->GetState();
+  gbuffer->Bind();
+  // StartNonOrtho records the targets' size, which a delegate's camera pass reads
+  // (vtkRenderState::GetWindowSize); the viewport and enables it sets are set here anyway.
+  const int* lastSize = gbuffer->GetLastSize();
+  if (lastSize[0] != width || lastSize[1] != height)
+  {
+    gbuffer->StartNonOrtho(width, height);
+  }
+  // The window's viewport and scissor are in window coordinates; the G-buffer holds this
+  // renderer's viewport alone. Only the covered rectangle is used, but whole-target clears
+  // are the fast ones (llvmpipe measured 4K G-buffer stages of 33 ms scissored, 30 ms whole).
+  state->vtkglViewport(0, 0, width, height);
+  state->vtkglScissor(0, 0, width, height);
+  state->vtkglEnable(GL_SCISSOR_TEST);
+  state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  if (clearDepth)
+  {
+    state->vtkglClearDepth(1.0);
+    state->vtkglDepthMask(GL_TRUE);
+    state->vtkglClear(GL_DEPTH_BUFFER_BIT);
+  }
+  // Flags of earlier frames' tags mark the background, zero words (tag 0) too; the surface
+  // and depth-word targets need no clearing.
+  if (clearFlags)
+  {
+    DrawIntoTargets(state, TargetCount);
+    const GLuint background[4] = { 0, 0, 0, 0 };
+    glClearBufferuiv(GL_COLOR, FlagsTarget, background);
+  }
+  // Until a polygonal mapper draws (SetShaderParameters), only the surface target is a draw
+  // buffer: a delegate's glClear, undefined on integer targets, cannot touch the other targets.
+  DrawIntoTargets(state, 1);
+  // A state naming the G-buffer, so that a delegate's camera pass draws into its origin.
+  std::vector<vtkProp*>& props = this->Impl->GBufferProps;
+  vtkRenderState gbufferState(s->GetRenderer());
+  gbufferState.SetPropArrayAndCount(props.data(), static_cast<int>(props.size()));
+  gbufferState.SetRequiredKeys(s->GetRequiredKeys());
+  gbufferState.SetFrameBuffer(gbuffer);
+  this->PreRender(&gbufferState);
+  geometry->Render(&gbufferState);
+  const int rendered = geometry->GetNumberOfRenderedProps();
+  this->PostRender(&gbufferState);
+  glFinish();
+  this->CheckGLError("drawing the G-buffer");
+  return rendered;
+}
+
+// Prepares the GPU targets and the CPU frame buffer for a frame of `viewport`'s size, and picks
+// the G-buffer's depth. Returns whether that is the target's own (ShareableDepth).
+bool vtkTableShadingPass::Internals::PrepareFrame(const vtkRenderState* s,
+  vtkOpenGLRenderWindow* window,
+  const WindowTarget& target,
+  const Viewport& viewport,
+  bool ownSteps)
+{
+  const int width = viewport.width;
+  const int height = viewport.height;
+  // With its own render steps the pass draws the opaque geometry where VTK would, after the
+  // camera pass has cleared (or, as asked, kept) the target's depth: the G-buffer can use it.
+  vtkOpenGLFramebufferObject* vtkTarget = VtkTarget(s, window, target, viewport.x, viewport.y);
+  vtkTextureObject* sharedDepth = ownSteps ? ShareableDepth(vtkTarget, width, height) : nullptr;
+  // The G-buffer drawn into the target's depth leaves the composite only colour to write:
+  // straight into the target's colour texture where it has one.
+  this->TargetColor =
+    sharedDepth != nullptr ? UploadableColor(vtkTarget, target, width, height) : nullptr;
+  this->PrepareTargets(
+    window, width, height, sharedDepth == nullptr && target.Copyable() ? target.depthFormat : -1);
+  this->AttachDepth(sharedDepth != nullptr ? sharedDepth : this->Depth.Get());
+  return sharedDepth != nullptr;
+}
+
+// A skybox draws through an actor and mapper of its own, which a render pass's shader hooks do
+// not reach: in the G-buffer it would write VTK's colour into the integer surface target and
+// no flags. It is left out of the G-buffer and drawn into the target as VTK draws it.
+void vtkTableShadingPass::Internals::SortProps(const vtkRenderState* s)
+{
+  this->GBufferProps.clear();
+  this->Skyboxes.clear();
+  for (int i = 0; i < s->GetPropArrayCount(); ++i)
+  {
+    vtkProp* prop = s->GetPropArray()[i];
+    (vtkSkybox::SafeDownCast(prop) != nullptr ? this->Skyboxes : this->GBufferProps)
+      .push_back(prop);
+  }
+}
+
+// Takes this frame's tag (GBufferPacking.h). Returns whether the flags target must be cleared:
+// only when the targets are new or the tags have run out (NextFrameTag() then clears the CPU
+// words itself).
+bool vtkTableShadingPass::Internals::NextFrameClearsFlags()
+{
+  if (!this->FlagsCleared)
+  {
+    this->Frame.ClearInputs();
+    this->FlagsCleared = true;
+    return true;
+  }
+  return !this->Frame.NextFrameTag();
+}
+
+// VTK does not rebuild a shader when ForceOpaque changes: the stage time makes it.
+void vtkTableShadingPass::Internals::ChooseAlphaTest(const vtkRenderState* s, bool ownSteps)
+{
+  bool forcedOpaque = false;
+  for (int i = 0; i < s->GetPropArrayCount() && !forcedOpaque; ++i)
+  {
+    forcedOpaque = HoldsForcedOpaqueActor(s->GetPropArray()[i]);
+  }
+  const bool dropAlphaTest = ownSteps && !forcedOpaque;
+  if (dropAlphaTest != this->DropAlphaTest)
+  {
+    this->DropAlphaTest = dropAlphaTest;
+    this->ShaderStage.Modified();
+  }
+}
+
+const tableshade::PixelRect& vtkTableShadingPass::Internals::FindCovered(
+  const glm::mat4& worldToDisplay,
+  int width,
+  int height)
+{
+  this->Covered = ProjectedBounds(this->GBufferProps.data(),
+    static_cast<int>(this->GBufferProps.size()),
+    this->BoundsOfProps,
+    worldToDisplay,
+    width,
+    height);
+  return this->Covered;
+}
+
+// Chooses this frame's composite and what the read-back takes for it. Returns whether it is the
+// copy composite, which writes the whole rectangle's colour: the window's own pixels where
+// nothing is covered (read back with the G-buffer). A shared depth already holds the surfaces'
+// depth; otherwise the G-buffer's is copied too, which holds 1.0 where nothing is covered, as
+// the window does once vtkOpenGLRenderer::Clear() has cleared it (unless the depth is
+// preserved). PrepareTargets gave the G-buffer's depth the target's format.
+bool vtkTableShadingPass::Internals::ChooseComposite(vtkRenderer* renderer,
+  vtkRenderWindow* window,
+  const WindowTarget& target,
+  const Viewport& viewport,
+  bool sharedDepth)
+{
+  const bool copy = !this->Covered.Empty() &&
+                    (sharedDepth || (target.Copyable() && window->GetErase() &&
+                                      renderer->GetErase() && !renderer->GetPreserveDepthBuffer()));
+  // The copy composite writes the uncovered pixels of the rectangle too. They keep the
+  // window's colour, read under every band, unless the kernel can fill them with the one
+  // colour the clear left there. Only for the direct upload, whose target is linear RGBA8
+  // (UploadableColor): the pixel read back is then the very word the upload writes.
+  const std::optional<std::uint32_t> background =
+    copy && this->TargetColor != nullptr && this->Skyboxes.empty() &&
+        ClearsToOneColour(renderer, window)
+      ? std::optional<std::uint32_t>(StoredClearColour(target, viewport.x, viewport.y))
+      : std::nullopt;
+  this->Kernel.SetBackground(background);
+  this->ReadWindowColor = copy && !background;
+  this->Window = target;
+  this->WindowOrigin[0] = viewport.x;
+  this->WindowOrigin[1] = viewport.y;
+  return copy;
+}
+
+// The lights and the kernel prepared, the G-buffer read back band by band while the runner's
+// threads shade each band read.
+ShadedFrame vtkTableShadingPass::Internals::ReadBackAndShade(vtkRenderer* renderer,
+  vtkCamera* camera,
+  const tableshade::ShadingSettings& settings,
+  const tableshade::ViewProjection& view)
+{
+  this->CollectLights(renderer, camera);
+  this->Kernel.Prepare(this->Frame, this->Lights, settings, view);
+  ShadedFrame result;
+  result.prepared = std::chrono::steady_clock::now();
+  result.coveredPixels = static_cast<vtkIdType>(this->Kernel.ShadeWhile(
+    this->Frame, this->Runner, this->Covered, this->Gate, &Internals::ReadTargets, this));
+  result.read = this->ReadDone;
+  result.shaded = std::chrono::steady_clock::now();
+  return result;
 }
 
 // The G-buffer's targets, covered rectangle only, straight into the frame buffer's packed

@@ -62,6 +62,7 @@ class vtkVolumetricPass;
 namespace tableshade
 {
 class FrameBuffer;
+struct ShadingSettings;
 }
 
 class VTKTABLESHADERENDERING_EXPORT vtkTableShadingPass : public vtkImageProcessingPass
@@ -200,6 +201,13 @@ private:
   void operator=(const vtkTableShadingPass&) = delete;
 
   void CheckGLError(const char* stage);
+  tableshade::ShadingSettings Settings() const;
+  int DrawGBuffer(const vtkRenderState* s,
+    vtkRenderPass* geometry,
+    int width,
+    int height,
+    bool clearDepth,
+    bool clearFlags);
 
   struct Internals;
   std::unique_ptr<Internals> Impl;
