@@ -542,25 +542,202 @@ HWY_INLINE void StoreResult(const SpanInputs& in,
   StoreLinear(in, i, count, color, covered);
 }
 
-template<typename Power>
-std::size_t ShadeSpanWith(const SpanInputs& in, int row, int xBegin, int xEnd, const Power& power)
+// What every vector of a span shares, read from the inputs once: the output's stores may alias
+// them (unsigned words), so the compiler would read them again for each vector.
+struct SpanConstants
+{
+  VF xScale; // pixel x to ndc x
+  VF ndcY;   // the row's
+  VI rowLimit;
+  bool anySpecular;
+};
+
+// The view-space point of each lane's pixel: at its depth where the depth words are read, else
+// the point of its ray at ndc z = 0. Without positional lights, and with the eye at the
+// projection's centre, only the direction to the viewer is needed, the same for every point of
+// the pixel's ray: that point serves, and the depth words are not read (ReadsDepth()).
+HWY_INLINE Vec3 ViewPosition(const SpanInputs& in, const SpanConstants& span, std::size_t i, int x0)
+{
+  const DF d;
+  const DU du;
+  const VF one = hn::Set(d, 1.0f);
+  const VF zero = hn::Zero(d);
+  const VF half = hn::Set(d, 0.5f);
+  const float* m = in.inverseProjection;
+  const VF x = hn::Add(hn::Set(d, static_cast<float>(x0)), hn::Iota(d, 0.0f));
+  const VF ndcX = hn::MulAdd(hn::Add(x, half), span.xScale, hn::Neg(one));
+  const VF ndcZ =
+    in.needDepth
+      ? hn::MulAdd(WindowDepth(d, hn::LoadU(du, in.depth + i)), hn::Set(d, 2.0f), hn::Neg(one))
+      : zero;
+  const auto transformed = [&](int r)
+  {
+    return hn::MulAdd(hn::Set(d, m[r]),
+      ndcX,
+      hn::MulAdd(hn::Set(d, m[4 + r]),
+        span.ndcY,
+        hn::MulAdd(hn::Set(d, m[8 + r]), ndcZ, hn::Set(d, m[12 + r]))));
+  };
+  const VF w = transformed(3);
+  const MF usable = hn::Ne(w, zero);
+  const VF inverseW = hn::IfThenElseZero(usable, hn::Div(one, hn::IfThenElse(usable, w, one)));
+  return { hn::Mul(transformed(0), inverseW),
+    hn::Mul(transformed(1), inverseW),
+    hn::Mul(transformed(2), inverseW) };
+}
+
+// One vector of covered pixels as the lights see them: decoded from the G-buffer words.
+struct SurfaceLanes
+{
+  MF hasSpecular; // with a usable table row
+  Vec3 unit;      // the unit normal
+  Vec3 position;  // view space, where needed
+  Vec3 toViewer;  // unit
+  Rows specularRows;
+};
+
+// The normal, the point and the direction to the viewer, and the rows of the specular powers.
+HWY_INLINE SurfaceLanes DecodeSurface(const SpanInputs& in,
+  const SpanConstants& span,
+  std::size_t i,
+  int x0,
+  hn::Vec<DU> flags,
+  hn::Vec<DU> normalWord,
+  MF shaded)
 {
   const DF d;
   const DI di;
   const DU du;
+  const VF zero = hn::Zero(d);
+  SurfaceLanes lanes;
+  const Vec3 normal = OctahedralNormal(d, normalWord);
+  // The decoded normal has |N|_1 = 1, so |N| is in [1/sqrt(3), 1]: never zero.
+  lanes.unit = Scale(normal, ReciprocalSqrt(d, Dot(normal, normal)));
+  lanes.position = in.needPosition ? ViewPosition(in, span, i, x0) : Vec3{ zero, zero, zero };
+  const Vec3 viewDirection{ zero, zero, hn::Set(d, 1.0f) };
+  lanes.toViewer =
+    in.perPixelViewer
+      ? NormalizedOr(d,
+          { hn::Neg(lanes.position.x), hn::Neg(lanes.position.y), hn::Neg(lanes.position.z) },
+          viewDirection)
+      : viewDirection;
+  // Row field: table row + 1, 0 for none.
+  const VI rowField =
+    hn::Sub(hn::BitCast(di, hn::And(flags, hn::Set(du, packing::RowFieldMask))), hn::Set(di, 1));
+  const auto rowUsable =
+    hn::And(hn::Gt(rowField, hn::Set(di, -1)), hn::Lt(rowField, span.rowLimit));
+  lanes.hasSpecular = hn::RebindMask(d, rowUsable);
+  lanes.specularRows = RowsOf(di,
+    hn::IfThenElseZero(rowUsable, rowField),
+    hn::RebindMask(di, hn::And(shaded, lanes.hasSpecular)));
+  return lanes;
+}
+
+// A positional light's direction from each lane's point, and its attenuation: distance, and the
+// spot's cone and falloff.
+template<typename Power>
+HWY_INLINE VF
+PositionalLight(const PreparedLight& light, const Vec3& position, const Power& power, Vec3& toLight)
+{
+  const DF d;
+  const DI di;
+  const VF zero = hn::Zero(d);
+  const Vec3 offset{ hn::Sub(hn::Set(d, light.position[0]), position.x),
+    hn::Sub(hn::Set(d, light.position[1]), position.y),
+    hn::Sub(hn::Set(d, light.position[2]), position.z) };
+  const VF distance = hn::Sqrt(Dot(offset, offset));
+  toLight = NormalizedOr(d, offset, { zero, zero, zero });
+  const VF denominator = hn::MulAdd(hn::Mul(distance, distance),
+    hn::Set(d, light.attenuation[2]),
+    hn::MulAdd(distance, hn::Set(d, light.attenuation[1]), hn::Set(d, light.attenuation[0])));
+  VF attenuation = hn::IfThenElseZero(hn::Gt(denominator, zero),
+    hn::Min(hn::Div(hn::Set(d, 1.0f), denominator), hn::Set(d, AttenuationLimit)));
+  if (light.spot)
+  {
+    const VF coneDot = hn::Neg(Dot(toLight, Splat(d, light.spotAxis)));
+    const VF falloff = power(d, coneDot, SameRow(di, light.spotRow));
+    attenuation = hn::IfThenElseZero(
+      hn::Ge(coneDot, hn::Set(d, light.coneCosine)), hn::Mul(attenuation, falloff));
+  }
+  return attenuation;
+}
+
+// The base s of the specular power: N.H / |H| (halfway model), or R.V (reflection model).
+HWY_INLINE VF SpecularBase(const SpanInputs& in,
+  const PreparedLight& light,
+  const SurfaceLanes& surface,
+  const Vec3& toLight,
+  VF cosine)
+{
+  const DF d;
+  const Vec3& unit = surface.unit;
+  const Vec3& toViewer = surface.toViewer;
+  if (light.fixedHalfway)
+  {
+    return Dot(unit, Splat(d, light.halfway));
+  }
+  if (in.model == SpecularModel::Halfway)
+  {
+    const Vec3 halfway{
+      hn::Add(toLight.x, toViewer.x), hn::Add(toLight.y, toViewer.y), hn::Add(toLight.z, toViewer.z)
+    };
+    const VF halfwayLengthSquared = Dot(halfway, halfway);
+    const MF usable = hn::Gt(halfwayLengthSquared, hn::Zero(d));
+    return hn::IfThenElseZero(usable,
+      hn::Mul(Dot(unit, halfway),
+        ReciprocalSqrt(d, hn::IfThenElse(usable, halfwayLengthSquared, hn::Set(d, 1.0f)))));
+  }
+  const VF twice = hn::Add(cosine, cosine);
+  const Vec3 reflected{ hn::MulSub(twice, unit.x, toLight.x),
+    hn::MulSub(twice, unit.y, toLight.y),
+    hn::MulSub(twice, unit.z, toLight.z) };
+  return Dot(reflected, toViewer);
+}
+
+HWY_INLINE void AddWeighted(VF weight, const float color[3], Vec3& sum)
+{
+  const DF d;
+  sum.x = hn::MulAdd(weight, hn::Set(d, color[0]), sum.x);
+  sum.y = hn::MulAdd(weight, hn::Set(d, color[1]), sum.y);
+  sum.z = hn::MulAdd(weight, hn::Set(d, color[2]), sum.z);
+}
+
+// ambient + diffuse x diffuse sum + specular x specular sum where shaded, the ambient elsewhere.
+HWY_INLINE void Combine(MF shaded,
+  const Vec3& ambient,
+  const Vec3& diffuse,
+  const Vec3& specular,
+  const Vec3& diffuseSum,
+  const Vec3& specularSum,
+  VF color[3])
+{
+  color[0] = hn::IfThenElse(shaded,
+    hn::MulAdd(specular.x, specularSum.x, hn::MulAdd(diffuse.x, diffuseSum.x, ambient.x)),
+    ambient.x);
+  color[1] = hn::IfThenElse(shaded,
+    hn::MulAdd(specular.y, specularSum.y, hn::MulAdd(diffuse.y, diffuseSum.y, ambient.y)),
+    ambient.y);
+  color[2] = hn::IfThenElse(shaded,
+    hn::MulAdd(specular.z, specularSum.z, hn::MulAdd(diffuse.z, diffuseSum.z, ambient.z)),
+    ambient.z);
+}
+
+template<typename Power>
+std::size_t ShadeSpanWith(const SpanInputs& in, int row, int xBegin, int xEnd, const Power& power)
+{
+  const DF d;
+  const DU du;
   const std::size_t lanes = hn::Lanes(d);
   const VF zero = hn::Zero(d);
-  const VF one = hn::Set(d, 1.0f);
-  const float* m = in.inverseProjection;
-  const VF xScale = hn::Set(d, 2.0f / static_cast<float>(in.width));
-  const VF yScale = hn::Set(d, 2.0f / static_cast<float>(in.height));
-  const VI rowLimit = hn::Set(di, static_cast<std::int32_t>(in.rowCount));
-  const bool anySpecular = in.rowCount > 0;
-  const Vec3 viewDirection{ zero, zero, one };
   const std::size_t rowStart = static_cast<std::size_t>(row) * static_cast<std::size_t>(in.width);
-  const VF half = hn::Set(d, 0.5f);
-  const VF ndcY =
-    hn::MulAdd(hn::Add(hn::Set(d, static_cast<float>(row)), half), yScale, hn::Neg(one));
+  const VF one = hn::Set(d, 1.0f);
+  SpanConstants span;
+  span.xScale = hn::Set(d, 2.0f / static_cast<float>(in.width));
+  span.ndcY = hn::MulAdd(hn::Add(hn::Set(d, static_cast<float>(row)), hn::Set(d, 0.5f)),
+    hn::Set(d, 2.0f / static_cast<float>(in.height)),
+    hn::Neg(one));
+  span.rowLimit = hn::Set(DI(), static_cast<std::int32_t>(in.rowCount));
+  span.anySpecular = in.rowCount > 0;
   std::size_t coveredCount = 0;
 
   for (int x0 = xBegin; x0 < xEnd; x0 += static_cast<int>(lanes))
@@ -584,66 +761,20 @@ std::size_t ShadeSpanWith(const SpanInputs& in, int row, int xBegin, int xEnd, c
     hn::Vec<DU> normalWord, ambientWord, diffuseWord, specularWord;
     hn::LoadInterleaved4(
       du, in.surface + 4 * i, normalWord, ambientWord, diffuseWord, specularWord);
-    const Vec3 ambientColor = ColorTriple(d, ambientWord, flags, packing::BlueLowShift[0]);
-    const VF ambient[3] = { ambientColor.x, ambientColor.y, ambientColor.z };
+    const Vec3 ambient = ColorTriple(d, ambientWord, flags, packing::BlueLowShift[0]);
     const MF shaded = hn::And(covered,
       hn::RebindMask(d, hn::Ne(hn::And(flags, hn::Set(du, packing::LitBit)), hn::Zero(du))));
     if (hn::AllFalse(d, shaded))
     {
       // Unlit surfaces only: the ambient image as it is.
-      StoreResult(in, i, count, ambient, covered);
+      const VF color[3] = { ambient.x, ambient.y, ambient.z };
+      StoreResult(in, i, count, color, covered);
       continue;
     }
-    const Vec3 normal = OctahedralNormal(d, normalWord);
-    // The decoded normal has |N|_1 = 1, so |N| is in [1/sqrt(3), 1]: never zero.
-    const Vec3 unit = Scale(normal, ReciprocalSqrt(d, Dot(normal, normal)));
-
-    Vec3 position{ zero, zero, zero };
-    if (in.needPosition)
-    {
-      const VF x = hn::Add(hn::Set(d, static_cast<float>(x0)), hn::Iota(d, 0.0f));
-      const VF ndcX = hn::MulAdd(hn::Add(x, half), xScale, hn::Neg(one));
-      // Without positional lights, and with the eye at the projection's centre, only the
-      // direction to the viewer is needed, the same for every point of the pixel's ray: the
-      // ray's point at ndc z = 0 serves, and the depth words are not read (ReadsDepth()).
-      const VF ndcZ =
-        in.needDepth
-          ? hn::MulAdd(WindowDepth(d, hn::LoadU(du, in.depth + i)), hn::Set(d, 2.0f), hn::Neg(one))
-          : zero;
-      const auto transformed = [&](int r)
-      {
-        return hn::MulAdd(hn::Set(d, m[r]),
-          ndcX,
-          hn::MulAdd(hn::Set(d, m[4 + r]),
-            ndcY,
-            hn::MulAdd(hn::Set(d, m[8 + r]), ndcZ, hn::Set(d, m[12 + r]))));
-      };
-      const VF w = transformed(3);
-      const MF usable = hn::Ne(w, zero);
-      const VF inverseW = hn::IfThenElseZero(usable, hn::Div(one, hn::IfThenElse(usable, w, one)));
-      position = { hn::Mul(transformed(0), inverseW),
-        hn::Mul(transformed(1), inverseW),
-        hn::Mul(transformed(2), inverseW) };
-    }
-    const Vec3 toViewer =
-      in.perPixelViewer
-        ? NormalizedOr(
-            d, { hn::Neg(position.x), hn::Neg(position.y), hn::Neg(position.z) }, viewDirection)
-        : viewDirection;
-
-    // Row field: table row + 1, 0 for none.
-    const VI rowField =
-      hn::Sub(hn::BitCast(di, hn::And(flags, hn::Set(du, packing::RowFieldMask))), hn::Set(di, 1));
-    const auto rowUsable = hn::And(hn::Gt(rowField, hn::Set(di, -1)), hn::Lt(rowField, rowLimit));
-    const MF hasSpecular = hn::RebindMask(d, rowUsable);
-    const Rows specularRows = RowsOf(di,
-      hn::IfThenElseZero(rowUsable, rowField),
-      hn::RebindMask(di, hn::And(shaded, hasSpecular)));
-    const Vec3 diffuseColor = ColorTriple(d, diffuseWord, flags, packing::BlueLowShift[1]);
-    const Vec3 specularColor = ColorTriple(d, specularWord, flags, packing::BlueLowShift[2]);
-
+    const SurfaceLanes surface = DecodeSurface(in, span, i, x0, flags, normalWord, shaded);
     Vec3 diffuseSum{ zero, zero, zero };
     Vec3 specularSum{ zero, zero, zero };
+    // Each light's diffuse and specular weights, times its colour, added to the sums.
     for (int l = 0; l < in.lightCount; ++l)
     {
       const PreparedLight& light = in.lights[l];
@@ -651,80 +782,32 @@ std::size_t ShadeSpanWith(const SpanInputs& in, int row, int xBegin, int xEnd, c
       VF attenuation = one;
       if (light.positional)
       {
-        const Vec3 offset{ hn::Sub(hn::Set(d, light.position[0]), position.x),
-          hn::Sub(hn::Set(d, light.position[1]), position.y),
-          hn::Sub(hn::Set(d, light.position[2]), position.z) };
-        const VF distance = hn::Sqrt(Dot(offset, offset));
-        toLight = NormalizedOr(d, offset, { zero, zero, zero });
-        const VF denominator = hn::MulAdd(hn::Mul(distance, distance),
-          hn::Set(d, light.attenuation[2]),
-          hn::MulAdd(distance, hn::Set(d, light.attenuation[1]), hn::Set(d, light.attenuation[0])));
-        attenuation = hn::IfThenElseZero(hn::Gt(denominator, zero),
-          hn::Min(hn::Div(one, denominator), hn::Set(d, AttenuationLimit)));
-        if (light.spot)
-        {
-          const VF coneDot = hn::Neg(Dot(toLight, Splat(d, light.spotAxis)));
-          const VF falloff = power(d, coneDot, SameRow(di, light.spotRow));
-          attenuation = hn::IfThenElseZero(
-            hn::Ge(coneDot, hn::Set(d, light.coneCosine)), hn::Mul(attenuation, falloff));
-        }
+        attenuation = PositionalLight(light, surface.position, power, toLight);
       }
-      const VF cosine = Dot(unit, toLight);
+      const VF cosine = Dot(surface.unit, toLight);
       const MF lit = hn::And(hn::Gt(cosine, zero), hn::Gt(attenuation, zero));
       if (hn::AllFalse(d, lit))
       {
         continue;
       }
-      const VF diffuseWeight = hn::IfThenElseZero(lit, hn::Mul(attenuation, cosine));
-      diffuseSum.x = hn::MulAdd(diffuseWeight, hn::Set(d, light.color[0]), diffuseSum.x);
-      diffuseSum.y = hn::MulAdd(diffuseWeight, hn::Set(d, light.color[1]), diffuseSum.y);
-      diffuseSum.z = hn::MulAdd(diffuseWeight, hn::Set(d, light.color[2]), diffuseSum.z);
-      if (!anySpecular)
+      AddWeighted(hn::IfThenElseZero(lit, hn::Mul(attenuation, cosine)), light.color, diffuseSum);
+      if (!span.anySpecular)
       {
         continue;
       }
-      VF s;
-      if (light.fixedHalfway)
-      {
-        s = Dot(unit, Splat(d, light.halfway));
-      }
-      else if (in.model == SpecularModel::Halfway)
-      {
-        const Vec3 halfway{ hn::Add(toLight.x, toViewer.x),
-          hn::Add(toLight.y, toViewer.y),
-          hn::Add(toLight.z, toViewer.z) };
-        const VF halfwayLengthSquared = Dot(halfway, halfway);
-        const MF usable = hn::Gt(halfwayLengthSquared, zero);
-        s = hn::IfThenElseZero(usable,
-          hn::Mul(Dot(unit, halfway),
-            ReciprocalSqrt(d, hn::IfThenElse(usable, halfwayLengthSquared, one))));
-      }
-      else
-      {
-        const VF twice = hn::Add(cosine, cosine);
-        const Vec3 reflected{ hn::MulSub(twice, unit.x, toLight.x),
-          hn::MulSub(twice, unit.y, toLight.y),
-          hn::MulSub(twice, unit.z, toLight.z) };
-        s = Dot(reflected, toViewer);
-      }
+      const VF s = SpecularBase(in, light, surface, toLight, cosine);
       const VF specularWeight = hn::IfThenElseZero(
-        hn::And(lit, hasSpecular), hn::Mul(attenuation, power(d, s, specularRows)));
-      specularSum.x = hn::MulAdd(specularWeight, hn::Set(d, light.color[0]), specularSum.x);
-      specularSum.y = hn::MulAdd(specularWeight, hn::Set(d, light.color[1]), specularSum.y);
-      specularSum.z = hn::MulAdd(specularWeight, hn::Set(d, light.color[2]), specularSum.z);
+        hn::And(lit, surface.hasSpecular), hn::Mul(attenuation, power(d, s, surface.specularRows)));
+      AddWeighted(specularWeight, light.color, specularSum);
     }
-
-    const VF diffuse[3] = { diffuseColor.x, diffuseColor.y, diffuseColor.z };
-    const VF specular[3] = { specularColor.x, specularColor.y, specularColor.z };
-    const VF sums[2][3] = { { diffuseSum.x, diffuseSum.y, diffuseSum.z },
-      { specularSum.x, specularSum.y, specularSum.z } };
     VF color[3];
-    for (int c = 0; c < 3; ++c)
-    {
-      const VF lit =
-        hn::MulAdd(specular[c], sums[1][c], hn::MulAdd(diffuse[c], sums[0][c], ambient[c]));
-      color[c] = hn::IfThenElse(shaded, lit, ambient[c]);
-    }
+    Combine(shaded,
+      ambient,
+      ColorTriple(d, diffuseWord, flags, packing::BlueLowShift[1]),
+      ColorTriple(d, specularWord, flags, packing::BlueLowShift[2]),
+      diffuseSum,
+      specularSum,
+      color);
     StoreResult(in, i, count, color, covered);
   }
   return coveredCount;
