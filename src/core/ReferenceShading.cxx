@@ -35,6 +35,103 @@ double PowerOf(double s, double n)
   }
   return std::pow(std::min(s, 1.0), n);
 }
+
+// The pixel's view-space point, from its window coordinates and depth.
+glm::dvec3 ViewPoint(const FrameBuffer& frame,
+  const ViewProjection& view,
+  int x,
+  int y,
+  double depth)
+{
+  const glm::dmat4 inverse = glm::inverse(glm::dmat4(view.projection));
+  const glm::dvec4 ndc(2.0 * (x + 0.5) / frame.Width() - 1.0,
+    2.0 * (y + 0.5) / frame.Height() - 1.0,
+    2.0 * depth - 1.0,
+    1.0);
+  const glm::dvec4 homogeneous = inverse * ndc;
+  return glm::dvec3(homogeneous) / homogeneous.w;
+}
+
+// How one light reaches a point: the unit direction to it, and the attenuation and spot factor
+// (both 1 for a directional light). `reaches` is false where the light adds nothing.
+struct Illumination
+{
+  bool reaches = false;
+  glm::dvec3 toLight{ 0.0 };
+  double attenuation = 1.0;
+  double spotFactor = 1.0;
+};
+
+Illumination PositionalIllumination(const Light& light,
+  const glm::dvec3& position,
+  bool& nearDiscontinuity)
+{
+  Illumination result;
+  const glm::dvec3 offset = glm::dvec3(light.position) - position;
+  const double distance = glm::length(offset);
+  if (!(distance > 0.0))
+  {
+    return result;
+  }
+  result.toLight = offset / distance;
+  const glm::dvec3 a(light.attenuation);
+  const double denominator = a.x + a.y * distance + a.z * distance * distance;
+  if (!(denominator > 0.0))
+  {
+    return result;
+  }
+  result.attenuation = std::min(1.0 / denominator, 1.0e6);
+  if (light.coneAngle < 90.0f)
+  {
+    const glm::dvec3 axis(light.direction);
+    if (!Usable(axis))
+    {
+      return result;
+    }
+    const double coneDot = -glm::dot(result.toLight, axis / glm::length(axis));
+    const double coneCosine = std::cos(std::max(0.0, double(light.coneAngle)) * M_PI / 180.0);
+    nearDiscontinuity = nearDiscontinuity || std::abs(coneDot - coneCosine) < DiscontinuityMargin;
+    if (coneDot < coneCosine)
+    {
+      return result;
+    }
+    result.spotFactor = PowerOf(coneDot, light.spotExponent);
+  }
+  result.reaches = true;
+  return result;
+}
+
+Illumination IlluminationOf(const Light& light, const glm::dvec3& position, bool& nearDiscontinuity)
+{
+  if (light.positional)
+  {
+    return PositionalIllumination(light, position, nearDiscontinuity);
+  }
+  Illumination result;
+  if (Usable(glm::dvec3(light.direction)))
+  {
+    result.toLight = glm::normalize(glm::dvec3(light.direction));
+    result.reaches = true;
+  }
+  return result;
+}
+
+// The base of the specular power: element 5, s = (N.H) / (|N| |H|), or VTK's s = R.V.
+double SpecularBaseOf(SpecularModel model,
+  const glm::dvec3& normal,
+  const glm::dvec3& toLight,
+  const glm::dvec3& toViewer)
+{
+  if (model == SpecularModel::Halfway)
+  {
+    const glm::dvec3 halfway = toLight + toViewer;
+    const double length = glm::length(halfway);
+    return length > 0.0 ? glm::dot(normal, halfway) / (glm::length(normal) * length) : 0.0;
+  }
+  const glm::dvec3 unitNormal = glm::normalize(normal);
+  const glm::dvec3 reflected = 2.0 * glm::dot(unitNormal, toLight) * unitNormal - toLight;
+  return glm::dot(reflected, toViewer);
+}
 } // namespace
 
 ReferencePixel ReferenceShade(const FrameBuffer& frame,
@@ -49,7 +146,6 @@ ReferencePixel ReferenceShade(const FrameBuffer& frame,
   const glm::dvec3 normal(pixel.normal);
   const glm::dvec3 diffuseColor(pixel.diffuse);
   const glm::dvec3 specularColor(pixel.specular);
-  const double depth = pixel.depth;
 
   ReferencePixel result;
   if (!pixel.covered)
@@ -65,14 +161,7 @@ ReferencePixel ReferenceShade(const FrameBuffer& frame,
     pixel.row >= 0 && static_cast<std::size_t>(pixel.row) < frame.Table().RowCount();
   const double exponent =
     hasSpecular ? frame.Table().RowExponent(static_cast<SpecularRow>(pixel.row)) : 0.0;
-
-  const glm::dmat4 inverse = glm::inverse(glm::dmat4(view.projection));
-  const glm::dvec4 ndc(2.0 * (x + 0.5) / frame.Width() - 1.0,
-    2.0 * (y + 0.5) / frame.Height() - 1.0,
-    2.0 * depth - 1.0,
-    1.0);
-  const glm::dvec4 homogeneous = inverse * ndc;
-  const glm::dvec3 position = glm::dvec3(homogeneous) / homogeneous.w;
+  const glm::dvec3 position = ViewPoint(frame, view, x, y, pixel.depth);
   glm::dvec3 toViewer(0.0, 0.0, 1.0);
   if (settings.localViewer && !view.parallel && Usable(position))
   {
@@ -82,79 +171,28 @@ ReferencePixel ReferenceShade(const FrameBuffer& frame,
   glm::dvec3 sum = ambient;
   for (const Light& light : lights)
   {
-    const glm::dvec3 color = glm::max(glm::dvec3(light.color), glm::dvec3(0.0));
-    glm::dvec3 toLight;
-    double attenuation = 1.0;
-    double spotFactor = 1.0;
-    if (light.positional)
-    {
-      const glm::dvec3 offset = glm::dvec3(light.position) - position;
-      const double distance = glm::length(offset);
-      if (!(distance > 0.0))
-      {
-        continue;
-      }
-      toLight = offset / distance;
-      const glm::dvec3 a(light.attenuation);
-      const double denominator = a.x + a.y * distance + a.z * distance * distance;
-      if (!(denominator > 0.0))
-      {
-        continue;
-      }
-      attenuation = std::min(1.0 / denominator, 1.0e6);
-      if (light.coneAngle < 90.0f)
-      {
-        const glm::dvec3 axis(light.direction);
-        if (!Usable(axis))
-        {
-          continue;
-        }
-        const double coneDot = -glm::dot(toLight, axis / glm::length(axis));
-        const double coneCosine = std::cos(std::max(0.0, double(light.coneAngle)) * M_PI / 180.0);
-        result.nearDiscontinuity =
-          result.nearDiscontinuity || std::abs(coneDot - coneCosine) < DiscontinuityMargin;
-        if (coneDot < coneCosine)
-        {
-          continue;
-        }
-        spotFactor = PowerOf(coneDot, light.spotExponent);
-      }
-    }
-    else
-    {
-      if (!Usable(glm::dvec3(light.direction)))
-      {
-        continue;
-      }
-      toLight = glm::normalize(glm::dvec3(light.direction));
-    }
-    // Element 6: d = (N.L) / (|N| |L|).
-    const double d = glm::dot(normal, toLight) / (glm::length(normal) * glm::length(toLight));
-    result.nearDiscontinuity = result.nearDiscontinuity || std::abs(d) < DiscontinuityMargin;
-    if (!(d > 0.0) || !(attenuation * spotFactor > 0.0))
+    const Illumination lit = IlluminationOf(light, position, result.nearDiscontinuity);
+    if (!lit.reaches)
     {
       continue;
     }
-    double s = 0.0;
-    if (settings.model == SpecularModel::Halfway)
+    // Element 6: d = (N.L) / (|N| |L|).
+    const double d =
+      glm::dot(normal, lit.toLight) / (glm::length(normal) * glm::length(lit.toLight));
+    result.nearDiscontinuity = result.nearDiscontinuity || std::abs(d) < DiscontinuityMargin;
+    if (!(d > 0.0) || !(lit.attenuation * lit.spotFactor > 0.0))
     {
-      // Element 5: s = (N.H) / (|N| |H|).
-      const glm::dvec3 halfway = toLight + toViewer;
-      const double length = glm::length(halfway);
-      s = length > 0.0 ? glm::dot(normal, halfway) / (glm::length(normal) * length) : 0.0;
+      continue;
     }
-    else
-    {
-      const glm::dvec3 unitNormal = glm::normalize(normal);
-      const glm::dvec3 reflected = 2.0 * glm::dot(unitNormal, toLight) * unitNormal - toLight;
-      s = glm::dot(reflected, toViewer);
-    }
+    const double s = SpecularBaseOf(settings.model, normal, lit.toLight, toViewer);
     const double power = hasSpecular ? PowerOf(s, exponent) : 0.0;
-    const glm::dvec3 unspotted = attenuation * color * (d * diffuseColor + power * specularColor);
-    sum += spotFactor * unspotted;
+    const glm::dvec3 color = glm::max(glm::dvec3(light.color), glm::dvec3(0.0));
+    const glm::dvec3 unspotted =
+      lit.attenuation * color * (d * diffuseColor + power * specularColor);
+    sum += lit.spotFactor * unspotted;
     if (hasSpecular)
     {
-      result.specularWeight += spotFactor * attenuation * color * specularColor;
+      result.specularWeight += lit.spotFactor * lit.attenuation * color * specularColor;
     }
     if (light.positional && light.coneAngle < 90.0f)
     {
