@@ -61,12 +61,18 @@ execute_process(COMMAND "${TABLESHADE}" diff "${baselines}/headlight.png" "${bas
 if(NOT result EQUAL 1)
   message(FATAL_ERROR "diff of two different scenes should exit 1, got ${result}")
 endif()
-# Truncated binary PLY and STL files: the header promises more than the file holds.
+# Truncated binary PLY and STL files: the header promises more than the file holds. The counts
+# are written with string(ASCII): a CMake string holds no zero byte and knows no \x escape.
 file(WRITE "${WORK_DIR}/truncated.ply" "ply\nformat binary_little_endian 1.0\nelement vertex 1000\nproperty float x\nproperty float y\nproperty float z\nelement face 500\nproperty list uchar int vertex_indices\nend_header\nabcdefgh")
+# The last list claims 0x7F7F7F7F items: a seek past the end succeeds, so only a check of the
+# position against the size finds it (VTK's reader crashed on this file).
+string(ASCII 127 127 127 127 hugeCount)
+string(REPEAT "A" 36 threeVertices)
+file(WRITE "${WORK_DIR}/huge_list.ply" "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uint int vertex_indices\nend_header\n${threeVertices}${hugeCount}")
 string(REPEAT "x" 80 header)
-file(WRITE "${WORK_DIR}/truncated.stl" "${header}")
-file(APPEND "${WORK_DIR}/truncated.stl" "\xe8\x03\x00\x00 only a few bytes of triangles")
-foreach(bad truncated.ply truncated.stl)
+string(ASCII 1 1 1 1 triangleCount) # 16,843,009 triangles
+file(WRITE "${WORK_DIR}/truncated.stl" "${header}${triangleCount} only a few bytes of triangles")
+foreach(bad truncated.ply huge_list.ply truncated.stl)
   execute_process(COMMAND "${TABLESHADE}" render "${WORK_DIR}/${bad}" -o "${WORK_DIR}/bad.png"
     RESULT_VARIABLE result ERROR_VARIABLE error OUTPUT_QUIET)
   string(STRIP "${error}" error)

@@ -165,17 +165,9 @@ int PlyScalarBytes(const std::string& type)
   return 0;
 }
 
-// VTK's PLY reader reads past the end of a truncated binary file (it crashed here), so binary
-// PLY files are walked element by element first: every element and list must fit in the file.
-void CheckBinaryPly(const std::string& path)
+// What a PLY header declares: its elements, each with its count and its properties' sizes.
+struct PlyLayout
 {
-  std::ifstream file(path, std::ios::binary);
-  std::string line;
-  std::getline(file, line);
-  if (line.rfind("ply", 0) != 0)
-  {
-    throw UsageError("cannot read '" + path + "': not a PLY file (no 'ply' header)");
-  }
   struct Property
   {
     int bytes;     // fixed size, or the list's count size
@@ -189,6 +181,18 @@ void CheckBinaryPly(const std::string& path)
   std::vector<Element> elements;
   bool binary = false;
   bool bigEndian = false;
+};
+
+// Reads the header of the PLY file `file` (opened on `path`), leaving `file` at its body.
+PlyLayout ReadPlyHeader(std::ifstream& file, const std::string& path)
+{
+  std::string line;
+  std::getline(file, line);
+  if (line.rfind("ply", 0) != 0)
+  {
+    throw UsageError("cannot read '" + path + "': not a PLY file (no 'ply' header)");
+  }
+  PlyLayout layout;
   while (std::getline(file, line))
   {
     std::istringstream words(line);
@@ -198,33 +202,33 @@ void CheckBinaryPly(const std::string& path)
     {
       std::string format;
       words >> format;
-      binary = format != "ascii";
-      bigEndian = format == "binary_big_endian";
+      layout.binary = format != "ascii";
+      layout.bigEndian = format == "binary_big_endian";
     }
     else if (keyword == "element")
     {
       std::string name;
-      Element element{ 0, {} };
+      PlyLayout::Element element{ 0, {} };
       words >> name >> element.count;
-      elements.push_back(element);
+      layout.elements.push_back(element);
     }
-    else if (keyword == "property" && !elements.empty())
+    else if (keyword == "property" && !layout.elements.empty())
     {
       std::string type;
       words >> type;
+      auto& properties = layout.elements.back().properties;
       if (type == "list")
       {
         std::string countType;
         std::string itemType;
         words >> countType >> itemType;
-        elements.back().properties.push_back(
-          { PlyScalarBytes(countType), PlyScalarBytes(itemType) });
+        properties.push_back({ PlyScalarBytes(countType), PlyScalarBytes(itemType) });
       }
       else
       {
-        elements.back().properties.push_back({ PlyScalarBytes(type), 0 });
+        properties.push_back({ PlyScalarBytes(type), 0 });
       }
-      if (elements.back().properties.back().bytes == 0)
+      if (properties.back().bytes == 0)
       {
         throw UsageError("cannot read '" + path + "': unknown PLY property type in '" + line + "'");
       }
@@ -238,35 +242,51 @@ void CheckBinaryPly(const std::string& path)
   {
     throw UsageError("cannot read '" + path + "': the PLY header has no end_header");
   }
-  if (!binary)
+  return layout;
+}
+
+// An unsigned integer of `bytes` bytes from `file`, or ~0 where the file ends first.
+unsigned long long ReadPlyCount(std::ifstream& file, int bytes, bool bigEndian)
+{
+  unsigned char raw[8] = {};
+  if (!file.read(reinterpret_cast<char*>(raw), bytes))
+  {
+    return ~0ull;
+  }
+  unsigned long long value = 0;
+  for (int i = 0; i < bytes; ++i)
+  {
+    const int shift = bigEndian ? 8 * (bytes - 1 - i) : 8 * i;
+    value |= static_cast<unsigned long long>(raw[i]) << shift;
+  }
+  return value;
+}
+
+// VTK's PLY reader reads past the end of a truncated binary file (it crashed here), so binary
+// PLY files are walked element by element first: every element and list must fit in the file.
+void CheckBinaryPly(const std::string& path)
+{
+  std::ifstream file(path, std::ios::binary);
+  const PlyLayout layout = ReadPlyHeader(file, path);
+  if (!layout.binary)
   {
     return;
   }
-  const auto readCount = [&](int bytes) -> unsigned long long
-  {
-    unsigned char raw[8] = {};
-    if (!file.read(reinterpret_cast<char*>(raw), bytes))
-    {
-      return ~0ull;
-    }
-    unsigned long long value = 0;
-    for (int i = 0; i < bytes; ++i)
-    {
-      const int shift = bigEndian ? 8 * (bytes - 1 - i) : 8 * i;
-      value |= static_cast<unsigned long long>(raw[i]) << shift;
-    }
-    return value;
-  };
-  for (const Element& element : elements)
+  // A seek past the end succeeds: positions are checked against the size.
+  const std::streampos body = file.tellg();
+  file.seekg(0, std::ios::end);
+  const std::streampos size = file.tellg();
+  file.seekg(body);
+  for (const PlyLayout::Element& element : layout.elements)
   {
     for (unsigned long long e = 0; e < element.count; ++e)
     {
-      for (const Property& property : element.properties)
+      for (const PlyLayout::Property& property : element.properties)
       {
         std::streamoff skip = property.bytes;
         if (property.itemBytes > 0)
         {
-          const unsigned long long count = readCount(property.bytes);
+          const unsigned long long count = ReadPlyCount(file, property.bytes, layout.bigEndian);
           if (count == ~0ull || count > (1ull << 32))
           {
             throw UsageError("cannot read '" + path + "': truncated or corrupt binary PLY");
@@ -274,13 +294,13 @@ void CheckBinaryPly(const std::string& path)
           skip = static_cast<std::streamoff>(
             count * static_cast<unsigned long long>(property.itemBytes));
         }
-        if (skip > 0 && !file.seekg(skip, std::ios::cur))
+        if (skip > 0 && (!file.seekg(skip, std::ios::cur) || file.tellg() > size))
         {
           throw UsageError("cannot read '" + path + "': truncated or corrupt binary PLY");
         }
         if (file.peek() == std::char_traits<char>::eof() &&
             !(e + 1 == element.count && &property == &element.properties.back() &&
-              &element == &elements.back()))
+              &element == &layout.elements.back()))
         {
           throw UsageError("cannot read '" + path + "': truncated binary PLY");
         }
