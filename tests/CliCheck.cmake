@@ -69,10 +69,31 @@ file(WRITE "${WORK_DIR}/truncated.ply" "ply\nformat binary_little_endian 1.0\nel
 string(ASCII 127 127 127 127 hugeCount)
 string(REPEAT "A" 36 threeVertices)
 file(WRITE "${WORK_DIR}/huge_list.ply" "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uint int vertex_indices\nend_header\n${threeVertices}${hugeCount}")
-string(REPEAT "x" 80 header)
+string(REPEAT "x" 80 stlHeader)
 string(ASCII 1 1 1 1 triangleCount) # 16,843,009 triangles
-file(WRITE "${WORK_DIR}/truncated.stl" "${header}${triangleCount} only a few bytes of triangles")
-foreach(bad truncated.ply huge_list.ply truncated.stl)
+file(WRITE "${WORK_DIR}/truncated.stl" "${stlHeader}${triangleCount} only a few bytes of triangles")
+# ASCII PLY files that end early or claim a list no line holds (VTK's reader aborted on an
+# assertion, or tried to allocate 4 billion items), and meshes whose cells name points the
+# file does not have (vtkPolyDataNormals crashed on each of these four).
+set(plyHeader "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n")
+file(WRITE "${WORK_DIR}/truncated_ascii.ply" "${plyHeader}0 0 0\n1 0 0\n")
+file(WRITE "${WORK_DIR}/huge_ascii_list.ply" "${plyHeader}0 0 0\n1 0 0\n0 1 0\n4000000000 0 1 2\n")
+file(WRITE "${WORK_DIR}/point_out_of_range.ply" "${plyHeader}0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n")
+file(WRITE "${WORK_DIR}/negative_point.ply" "${plyHeader}0 0 0\n1 0 0\n0 1 0\n3 0 1 -5\n")
+file(WRITE "${WORK_DIR}/point_out_of_range.obj" "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n")
+file(WRITE "${WORK_DIR}/point_out_of_range.vtk" "# vtk DataFile Version 3.0\nbad\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 9\n")
+file(WRITE "${WORK_DIR}/grid_point_out_of_range.vtk" "# vtk DataFile Version 3.0\nbad\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nCELLS 1 5\n4 0 1 2 7\nCELL_TYPES 1\n10\n")
+# The same ASCII PLY, whole and with CRLF line ends, renders.
+string(REPLACE "\n" "\r\n" crlfHeader "${plyHeader}")
+file(WRITE "${WORK_DIR}/crlf.ply" "${crlfHeader}0 0 0\r\n1 0 0\r\n0 1 0\r\n3 0 1 2\r\n")
+execute_process(COMMAND "${TABLESHADE}" render "${WORK_DIR}/crlf.ply" --size 64x64
+  -o "${WORK_DIR}/crlf.png" RESULT_VARIABLE result ERROR_VARIABLE error OUTPUT_QUIET)
+if(result OR NOT EXISTS "${WORK_DIR}/crlf.png")
+  message(FATAL_ERROR "a whole ASCII PLY with CRLF line ends: exit ${result}, '${error}'")
+endif()
+foreach(bad truncated.ply huge_list.ply truncated.stl truncated_ascii.ply huge_ascii_list.ply
+    point_out_of_range.ply negative_point.ply point_out_of_range.obj point_out_of_range.vtk
+    grid_point_out_of_range.vtk)
   execute_process(COMMAND "${TABLESHADE}" render "${WORK_DIR}/${bad}" -o "${WORK_DIR}/bad.png"
     RESULT_VARIABLE result ERROR_VARIABLE error OUTPUT_QUIET)
   string(STRIP "${error}" error)

@@ -2,10 +2,13 @@
 #include "MeshReader.h"
 
 #include "Arguments.h"
+#include "PlyCheck.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
+#include <vtkCellArray.h>
 #include <vtkCommand.h>
+#include <vtkDataArray.h>
 #include <vtkDataSet.h>
 #include <vtkDataSetSurfaceFilter.h>
 #include <vtkExecutive.h>
@@ -18,6 +21,7 @@
 #include <vtkPolyDataNormals.h>
 #include <vtkSTLReader.h>
 #include <vtkSphereSource.h>
+#include <vtkUnstructuredGrid.h>
 #include <vtkXMLGenericDataObjectReader.h>
 #include <vtkXMLPolyDataReader.h>
 
@@ -143,170 +147,39 @@ void CheckFile(const std::string& path)
   }
 }
 
-int PlyScalarBytes(const std::string& type)
+// Whether every point id of `cells` names one of `points` points: VTK's filters index with them
+// unchecked (vtkPolyDataNormals crashed on a face naming point 9 of 3, and on a negative id).
+bool PointIdsInRange(vtkCellArray* cells, vtkIdType points)
 {
-  if (type == "char" || type == "uchar" || type == "int8" || type == "uint8")
+  vtkDataArray* ids = cells != nullptr ? cells->GetConnectivityArray() : nullptr;
+  if (ids == nullptr || ids->GetNumberOfTuples() == 0)
   {
-    return 1;
+    return true;
   }
-  if (type == "short" || type == "ushort" || type == "int16" || type == "uint16")
-  {
-    return 2;
-  }
-  if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" ||
-      type == "float32")
-  {
-    return 4;
-  }
-  if (type == "double" || type == "float64")
-  {
-    return 8;
-  }
-  return 0;
+  double range[2];
+  ids->GetRange(range, 0);
+  return range[0] >= 0.0 && range[1] < static_cast<double>(points);
 }
 
-// What a PLY header declares: its elements, each with its count and its properties' sizes.
-struct PlyLayout
+void CheckPointIds(vtkDataObject* data, const std::string& path)
 {
-  struct Property
+  bool inRange = true;
+  if (auto* mesh = vtkPolyData::SafeDownCast(data))
   {
-    int bytes;     // fixed size, or the list's count size
-    int itemBytes; // list items; 0 for a scalar
-  };
-  struct Element
-  {
-    unsigned long long count;
-    std::vector<Property> properties;
-  };
-  std::vector<Element> elements;
-  bool binary = false;
-  bool bigEndian = false;
-};
-
-// Reads the header of the PLY file `file` (opened on `path`), leaving `file` at its body.
-PlyLayout ReadPlyHeader(std::ifstream& file, const std::string& path)
-{
-  std::string line;
-  std::getline(file, line);
-  if (line.rfind("ply", 0) != 0)
-  {
-    throw UsageError("cannot read '" + path + "': not a PLY file (no 'ply' header)");
-  }
-  PlyLayout layout;
-  while (std::getline(file, line))
-  {
-    std::istringstream words(line);
-    std::string keyword;
-    words >> keyword;
-    if (keyword == "format")
+    const vtkIdType points = mesh->GetNumberOfPoints();
+    for (vtkCellArray* cells :
+      { mesh->GetVerts(), mesh->GetLines(), mesh->GetPolys(), mesh->GetStrips() })
     {
-      std::string format;
-      words >> format;
-      layout.binary = format != "ascii";
-      layout.bigEndian = format == "binary_big_endian";
-    }
-    else if (keyword == "element")
-    {
-      std::string name;
-      PlyLayout::Element element{ 0, {} };
-      words >> name >> element.count;
-      layout.elements.push_back(element);
-    }
-    else if (keyword == "property" && !layout.elements.empty())
-    {
-      std::string type;
-      words >> type;
-      auto& properties = layout.elements.back().properties;
-      if (type == "list")
-      {
-        std::string countType;
-        std::string itemType;
-        words >> countType >> itemType;
-        properties.push_back({ PlyScalarBytes(countType), PlyScalarBytes(itemType) });
-      }
-      else
-      {
-        properties.push_back({ PlyScalarBytes(type), 0 });
-      }
-      if (properties.back().bytes == 0)
-      {
-        throw UsageError("cannot read '" + path + "': unknown PLY property type in '" + line + "'");
-      }
-    }
-    else if (keyword == "end_header")
-    {
-      break;
+      inRange = inRange && PointIdsInRange(cells, points);
     }
   }
-  if (!file)
+  else if (auto* grid = vtkUnstructuredGrid::SafeDownCast(data))
   {
-    throw UsageError("cannot read '" + path + "': the PLY header has no end_header");
+    inRange = PointIdsInRange(grid->GetCells(), grid->GetNumberOfPoints());
   }
-  return layout;
-}
-
-// An unsigned integer of `bytes` bytes from `file`, or ~0 where the file ends first.
-unsigned long long ReadPlyCount(std::ifstream& file, int bytes, bool bigEndian)
-{
-  unsigned char raw[8] = {};
-  if (!file.read(reinterpret_cast<char*>(raw), bytes))
+  if (!inRange)
   {
-    return ~0ull;
-  }
-  unsigned long long value = 0;
-  for (int i = 0; i < bytes; ++i)
-  {
-    const int shift = bigEndian ? 8 * (bytes - 1 - i) : 8 * i;
-    value |= static_cast<unsigned long long>(raw[i]) << shift;
-  }
-  return value;
-}
-
-// VTK's PLY reader reads past the end of a truncated binary file (it crashed here), so binary
-// PLY files are walked element by element first: every element and list must fit in the file.
-void CheckBinaryPly(const std::string& path)
-{
-  std::ifstream file(path, std::ios::binary);
-  const PlyLayout layout = ReadPlyHeader(file, path);
-  if (!layout.binary)
-  {
-    return;
-  }
-  // A seek past the end succeeds: positions are checked against the size.
-  const std::streampos body = file.tellg();
-  file.seekg(0, std::ios::end);
-  const std::streampos size = file.tellg();
-  file.seekg(body);
-  for (const PlyLayout::Element& element : layout.elements)
-  {
-    for (unsigned long long e = 0; e < element.count; ++e)
-    {
-      for (const PlyLayout::Property& property : element.properties)
-      {
-        std::streamoff skip = property.bytes;
-        if (property.itemBytes > 0)
-        {
-          const unsigned long long count = ReadPlyCount(file, property.bytes, layout.bigEndian);
-          if (count == ~0ull || count > (1ull << 32))
-          {
-            throw UsageError("cannot read '" + path + "': truncated or corrupt binary PLY");
-          }
-          skip = static_cast<std::streamoff>(
-            count * static_cast<unsigned long long>(property.itemBytes));
-        }
-        if (skip > 0 && (!file.seekg(skip, std::ios::cur) || file.tellg() > size))
-        {
-          throw UsageError("cannot read '" + path + "': truncated or corrupt binary PLY");
-        }
-        if (file.peek() == std::char_traits<char>::eof() &&
-            !(e + 1 == element.count && &property == &element.properties.back() &&
-              &element == &layout.elements.back()))
-        {
-          throw UsageError("cannot read '" + path + "': truncated binary PLY");
-        }
-      }
-    }
-    file.clear();
+    throw UsageError("cannot read '" + path + "': a cell names a point the file does not have");
   }
 }
 
@@ -374,7 +247,7 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
   }
   if (extension == ".ply")
   {
-    CheckBinaryPly(path);
+    CheckPlyFile(path);
   }
   else if (extension == ".stl")
   {
@@ -388,6 +261,7 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
     throw UsageError("cannot read '" + path + "': " + errors.message);
   }
   vtkDataObject* output = reader->GetOutputDataObject(0);
+  CheckPointIds(output, path);
   vtkSmartPointer<vtkPolyData> mesh = vtkPolyData::SafeDownCast(output);
   if (!mesh)
   {
