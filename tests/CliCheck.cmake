@@ -83,6 +83,17 @@ file(WRITE "${WORK_DIR}/negative_point.ply" "${plyHeader}0 0 0\n1 0 0\n0 1 0\n3 
 file(WRITE "${WORK_DIR}/point_out_of_range.obj" "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n")
 file(WRITE "${WORK_DIR}/point_out_of_range.vtk" "# vtk DataFile Version 3.0\nbad\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 9\n")
 file(WRITE "${WORK_DIR}/grid_point_out_of_range.vtk" "# vtk DataFile Version 3.0\nbad\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nCELLS 1 5\n4 0 1 2 7\nCELL_TYPES 1\n10\n")
+# A legacy VTK file declaring 300 points and holding 3: VTK only warns, and the mesh kept
+# points it never read.
+file(WRITE "${WORK_DIR}/truncated_points.vtk" "# vtk DataFile Version 3.0\nbad\nASCII\nDATASET POLYDATA\nPOINTS 300 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 2\n")
+# VTK's own reason, without its source file, line and object address.
+file(WRITE "${WORK_DIR}/two_vertex_face.obj" "v 0 0 0\nv 1 0 0\nf 1 2\n")
+execute_process(COMMAND "${TABLESHADE}" render "${WORK_DIR}/two_vertex_face.obj"
+  -o "${WORK_DIR}/bad.png" RESULT_VARIABLE result ERROR_VARIABLE error OUTPUT_QUIET)
+string(STRIP "${error}" error)
+if(NOT error STREQUAL "tableshade: cannot read '${WORK_DIR}/two_vertex_face.obj': Error reading file near line 3 while processing the 'f' command")
+  message(FATAL_ERROR "two_vertex_face.obj: exit ${result}, '${error}'")
+endif()
 # The same ASCII PLY, whole and with CRLF line ends, renders.
 string(REPLACE "\n" "\r\n" crlfHeader "${plyHeader}")
 file(WRITE "${WORK_DIR}/crlf.ply" "${crlfHeader}0 0 0\r\n1 0 0\r\n0 1 0\r\n3 0 1 2\r\n")
@@ -93,7 +104,7 @@ if(result OR NOT EXISTS "${WORK_DIR}/crlf.png")
 endif()
 foreach(bad truncated.ply huge_list.ply truncated.stl truncated_ascii.ply huge_ascii_list.ply
     point_out_of_range.ply negative_point.ply point_out_of_range.obj point_out_of_range.vtk
-    grid_point_out_of_range.vtk)
+    grid_point_out_of_range.vtk truncated_points.vtk)
   execute_process(COMMAND "${TABLESHADE}" render "${WORK_DIR}/${bad}" -o "${WORK_DIR}/bad.png"
     RESULT_VARIABLE result ERROR_VARIABLE error OUTPUT_QUIET)
   string(STRIP "${error}" error)

@@ -13,14 +13,17 @@
 #include <vtkDataSetSurfaceFilter.h>
 #include <vtkExecutive.h>
 #include <vtkGenericDataObjectReader.h>
+#include <vtkLogger.h>
 #include <vtkNew.h>
 #include <vtkOBJReader.h>
+#include <vtkOutputWindow.h>
 #include <vtkPLYReader.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataNormals.h>
 #include <vtkSTLReader.h>
 #include <vtkSphereSource.h>
+#include <vtkStringOutputWindow.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLGenericDataObjectReader.h>
 #include <vtkXMLPolyDataReader.h>
@@ -39,6 +42,58 @@ namespace tableshade::cli
 {
 namespace
 {
+// The reason in a VTK error or warning text, on one line: "ERROR: In file.cxx, line N\n
+// vtkClass (0x...): reason\n" and "Generic Warning: In file.cxx, line N\nreason" give "reason".
+std::string MessageText(std::string text)
+{
+  const std::size_t firstEnd = text.find('\n');
+  if (firstEnd != std::string::npos && text.rfind(", line ", firstEnd) != std::string::npos)
+  {
+    text.erase(0, firstEnd + 1);
+    const std::size_t origin = text.find(" (0x");
+    const std::size_t reason = text.find("): ");
+    if (origin != std::string::npos && reason != std::string::npos && origin < reason &&
+        text.find_first_of(" \n") == origin)
+    {
+      text.erase(0, reason + 3);
+    }
+  }
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  const std::size_t last = text.find_last_not_of(' ');
+  text.erase(last == std::string::npos ? 0 : last + 1);
+  return text;
+}
+
+// Takes what VTK prints while it lives, instead of printing it: a reader that finds less data
+// than the file declares warns (vtkDataReader: "Possible mismatch of datasize with
+// declaration") and goes on with memory it never filled. VTK 9 also logs each warning to
+// stderr before the output window shows it: that log is off meanwhile.
+class ScopedOutputCapture
+{
+public:
+  ScopedOutputCapture()
+    : Previous(vtkOutputWindow::GetInstance())
+    , PreviousVerbosity(vtkLogger::GetCurrentVerbosityCutoff())
+  {
+    vtkOutputWindow::SetInstance(this->Capture);
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+  }
+  ~ScopedOutputCapture()
+  {
+    vtkLogger::SetStderrVerbosity(this->PreviousVerbosity);
+    vtkOutputWindow::SetInstance(this->Previous);
+  }
+  ScopedOutputCapture(const ScopedOutputCapture&) = delete;
+  ScopedOutputCapture& operator=(const ScopedOutputCapture&) = delete;
+
+  std::string Message() { return MessageText(this->Capture->GetOutput()); }
+
+private:
+  vtkSmartPointer<vtkOutputWindow> Previous;
+  vtkLogger::Verbosity PreviousVerbosity;
+  vtkNew<vtkStringOutputWindow> Capture;
+};
+
 // Collects the first error message VTK reports, instead of printing it.
 struct ErrorCatcher
 {
@@ -54,9 +109,7 @@ struct ErrorCatcher
         auto* self = static_cast<ErrorCatcher*>(clientData);
         if (self->message.empty() && callData != nullptr)
         {
-          std::string text = static_cast<const char*>(callData);
-          text.erase(std::remove(text.begin(), text.end(), '\n'), text.end());
-          self->message = text;
+          self->message = MessageText(static_cast<const char*>(callData));
         }
       });
   }
@@ -255,10 +308,16 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
   }
   ErrorCatcher errors;
   errors.Watch(reader);
-  reader->Update();
-  if (!errors.message.empty())
+  std::string printed;
   {
-    throw UsageError("cannot read '" + path + "': " + errors.message);
+    ScopedOutputCapture capture;
+    reader->Update();
+    printed = capture.Message();
+  }
+  if (!errors.message.empty() || !printed.empty())
+  {
+    throw UsageError(
+      "cannot read '" + path + "': " + (errors.message.empty() ? printed : errors.message));
   }
   vtkDataObject* output = reader->GetOutputDataObject(0);
   CheckPointIds(output, path);
