@@ -94,6 +94,8 @@ string(STRIP "${error}" error)
 if(NOT error STREQUAL "tableshade: cannot read '${WORK_DIR}/two_vertex_face.obj': Error reading file near line 3 while processing the 'f' command")
   message(FATAL_ERROR "two_vertex_face.obj: exit ${result}, '${error}'")
 endif()
+# An image of 100001^3 points: its surface (6e10 quads) would abort the surface filter.
+file(WRITE "${WORK_DIR}/huge_image.vti" "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"0.1\"><ImageData WholeExtent=\"0 100000 0 100000 0 100000\" Origin=\"0 0 0\" Spacing=\"1 1 1\"><Piece Extent=\"0 100000 0 100000 0 100000\"></Piece></ImageData></VTKFile>\n")
 # The same ASCII PLY, whole and with CRLF line ends, renders.
 string(REPLACE "\n" "\r\n" crlfHeader "${plyHeader}")
 file(WRITE "${WORK_DIR}/crlf.ply" "${crlfHeader}0 0 0\r\n1 0 0\r\n0 1 0\r\n3 0 1 2\r\n")
@@ -104,7 +106,7 @@ if(result OR NOT EXISTS "${WORK_DIR}/crlf.png")
 endif()
 foreach(bad truncated.ply huge_list.ply truncated.stl truncated_ascii.ply huge_ascii_list.ply
     point_out_of_range.ply negative_point.ply point_out_of_range.obj point_out_of_range.vtk
-    grid_point_out_of_range.vtk truncated_points.vtk)
+    grid_point_out_of_range.vtk truncated_points.vtk huge_image.vti)
   execute_process(COMMAND "${TABLESHADE}" render "${WORK_DIR}/${bad}" -o "${WORK_DIR}/bad.png"
     RESULT_VARIABLE result ERROR_VARIABLE error OUTPUT_QUIET)
   string(STRIP "${error}" error)

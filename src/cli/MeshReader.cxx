@@ -13,6 +13,7 @@
 #include <vtkDataSetSurfaceFilter.h>
 #include <vtkExecutive.h>
 #include <vtkGenericDataObjectReader.h>
+#include <vtkImageData.h>
 #include <vtkLogger.h>
 #include <vtkNew.h>
 #include <vtkOBJReader.h>
@@ -21,9 +22,11 @@
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataNormals.h>
+#include <vtkRectilinearGrid.h>
 #include <vtkSTLReader.h>
 #include <vtkSphereSource.h>
 #include <vtkStringOutputWindow.h>
+#include <vtkStructuredGrid.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLGenericDataObjectReader.h>
 #include <vtkXMLPolyDataReader.h>
@@ -42,6 +45,10 @@ namespace tableshade::cli
 {
 namespace
 {
+// The most cells a mesh the command makes may have: a procedural sphere's triangles, a
+// structured dataset's surface quads.
+constexpr double MaximumCells = 2.0e7;
+
 // The reason in a VTK error or warning text, on one line: "ERROR: In file.cxx, line N\n
 // vtkClass (0x...): reason\n" and "Generic Warning: In file.cxx, line N\nreason" give "reason".
 std::string MessageText(std::string text)
@@ -236,6 +243,42 @@ void CheckPointIds(vtkDataObject* data, const std::string& path)
   }
 }
 
+// A structured dataset's surface has a quad for each boundary face of its cells; the surface
+// filter allocates them all at once, and aborts the process where that fails (an image of
+// 100001^3 points asked for 6e10). Too large a surface is refused first.
+void CheckSurfaceSize(vtkDataSet* dataset, const std::string& path)
+{
+  int dimensions[3] = { 0, 0, 0 };
+  if (auto* image = vtkImageData::SafeDownCast(dataset))
+  {
+    image->GetDimensions(dimensions);
+  }
+  else if (auto* rectilinear = vtkRectilinearGrid::SafeDownCast(dataset))
+  {
+    rectilinear->GetDimensions(dimensions);
+  }
+  else if (auto* structured = vtkStructuredGrid::SafeDownCast(dataset))
+  {
+    structured->GetDimensions(dimensions);
+  }
+  else
+  {
+    return;
+  }
+  double cells[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    cells[i] = std::max(1.0, static_cast<double>(dimensions[i]) - 1.0);
+  }
+  const double quads = 2.0 * (cells[0] * cells[1] + cells[1] * cells[2] + cells[0] * cells[2]);
+  if (quads > MaximumCells)
+  {
+    throw UsageError("cannot render '" + path + "': its surface would have " +
+                     std::to_string(static_cast<long long>(quads)) +
+                     " quads, more than the 20000000 cells the command renders");
+  }
+}
+
 // A binary STL is an 80-byte header, a triangle count and 50 bytes per triangle.
 void CheckBinaryStl(const std::string& path)
 {
@@ -271,7 +314,7 @@ vtkSmartPointer<vtkPolyData> ProceduralSphere(const std::string& spec)
   const std::string count = spec.substr(7);
   char* end = nullptr;
   const double triangles = std::strtod(count.c_str(), &end);
-  if (count.empty() || *end != '\0' || !(triangles >= 8.0) || triangles > 2.0e7)
+  if (count.empty() || *end != '\0' || !(triangles >= 8.0) || triangles > MaximumCells)
   {
     throw UsageError("bad mesh '" + spec + "': expected sphere:TRIANGLES, 8..20000000");
   }
@@ -329,6 +372,7 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
     {
       throw UsageError("cannot read '" + path + "': it holds no dataset");
     }
+    CheckSurfaceSize(dataset, path);
     vtkNew<vtkDataSetSurfaceFilter> surface;
     surface->SetInputData(dataset);
     surface->Update();
