@@ -83,9 +83,9 @@ file(WRITE "${WORK_DIR}/negative_point.ply" "${plyHeader}0 0 0\n1 0 0\n0 1 0\n3 
 file(WRITE "${WORK_DIR}/point_out_of_range.obj" "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n")
 file(WRITE "${WORK_DIR}/point_out_of_range.vtk" "# vtk DataFile Version 3.0\nbad\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 9\n")
 file(WRITE "${WORK_DIR}/grid_point_out_of_range.vtk" "# vtk DataFile Version 3.0\nbad\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nCELLS 1 5\n4 0 1 2 7\nCELL_TYPES 1\n10\n")
-# A legacy VTK file declaring 300 points and holding 3: VTK only warns, and the mesh kept
+# A legacy VTK file declaring 30 points and holding 3: VTK only warns, and the mesh kept
 # points it never read.
-file(WRITE "${WORK_DIR}/truncated_points.vtk" "# vtk DataFile Version 3.0\nbad\nASCII\nDATASET POLYDATA\nPOINTS 300 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 2\n")
+file(WRITE "${WORK_DIR}/truncated_points.vtk" "# vtk DataFile Version 3.0\nbad\nASCII\nDATASET POLYDATA\nPOINTS 30 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 2\n")
 # VTK's own reason, without its source file, line and object address.
 file(WRITE "${WORK_DIR}/two_vertex_face.obj" "v 0 0 0\nv 1 0 0\nf 1 2\n")
 execute_process(COMMAND "${TABLESHADE}" render "${WORK_DIR}/two_vertex_face.obj"
@@ -96,6 +96,18 @@ if(NOT error STREQUAL "tableshade: cannot read '${WORK_DIR}/two_vertex_face.obj'
 endif()
 # An image of 100001^3 points: its surface (6e10 quads) would abort the surface filter.
 file(WRITE "${WORK_DIR}/huge_image.vti" "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"0.1\"><ImageData WholeExtent=\"0 100000 0 100000 0 100000\" Origin=\"0 0 0\" Spacing=\"1 1 1\"><Piece Extent=\"0 100000 0 100000 0 100000\"></Piece></ImageData></VTKFile>\n")
+# Headers declaring far more than their files hold: VTK's readers allocate it first and abort.
+set(triangle "<Points><DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0 0 1 0</DataArray></Points><Polys><DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">0 1 2</DataArray><DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">3</DataArray></Polys>")
+file(WRITE "${WORK_DIR}/huge_declared.vtp" "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\"><PolyData><Piece NumberOfPoints=\"100000000000\" NumberOfPolys=\"1\">${triangle}</Piece></PolyData></VTKFile>\n")
+file(WRITE "${WORK_DIR}/huge_declared.vtk" "# vtk DataFile Version 3.0\nbad\nASCII\nDATASET POLYDATA\nPOINTS 100000000000 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 2\n")
+file(WRITE "${WORK_DIR}/huge_image_array.vti" "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"0.1\"><ImageData WholeExtent=\"0 100000 0 100000 0 100000\" Origin=\"0 0 0\" Spacing=\"1 1 1\"><Piece Extent=\"0 100000 0 100000 0 100000\"><PointData Scalars=\"s\"><DataArray type=\"Float32\" Name=\"s\" format=\"ascii\">1 2 3</DataArray></PointData></Piece></ImageData></VTKFile>\n")
+# The same triangle, declared as it is, renders.
+file(WRITE "${WORK_DIR}/triangle.vtp" "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\"><PolyData><Piece NumberOfPoints=\"3\" NumberOfPolys=\"1\">${triangle}</Piece></PolyData></VTKFile>\n")
+execute_process(COMMAND "${TABLESHADE}" render "${WORK_DIR}/triangle.vtp" --size 64x64
+  -o "${WORK_DIR}/triangle.png" RESULT_VARIABLE result ERROR_VARIABLE error OUTPUT_QUIET)
+if(result OR NOT EXISTS "${WORK_DIR}/triangle.png")
+  message(FATAL_ERROR "a whole VTP triangle: exit ${result}, '${error}'")
+endif()
 # The same ASCII PLY, whole and with CRLF line ends, renders.
 string(REPLACE "\n" "\r\n" crlfHeader "${plyHeader}")
 file(WRITE "${WORK_DIR}/crlf.ply" "${crlfHeader}0 0 0\r\n1 0 0\r\n0 1 0\r\n3 0 1 2\r\n")
@@ -106,7 +118,8 @@ if(result OR NOT EXISTS "${WORK_DIR}/crlf.png")
 endif()
 foreach(bad truncated.ply huge_list.ply truncated.stl truncated_ascii.ply huge_ascii_list.ply
     point_out_of_range.ply negative_point.ply point_out_of_range.obj point_out_of_range.vtk
-    grid_point_out_of_range.vtk truncated_points.vtk huge_image.vti)
+    grid_point_out_of_range.vtk truncated_points.vtk huge_image.vti huge_declared.vtp
+    huge_declared.vtk huge_image_array.vti)
   execute_process(COMMAND "${TABLESHADE}" render "${WORK_DIR}/${bad}" -o "${WORK_DIR}/bad.png"
     RESULT_VARIABLE result ERROR_VARIABLE error OUTPUT_QUIET)
   string(STRIP "${error}" error)

@@ -2,6 +2,7 @@
 #include "MeshReader.h"
 
 #include "Arguments.h"
+#include "DeclaredCounts.h"
 #include "PlyCheck.h"
 
 #include <vtkAlgorithm.h>
@@ -344,6 +345,11 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
   if (extension == ".ply")
   {
     CheckPlyFile(path);
+  }
+  else if (extension == ".vtk" || extension == ".vtp" || extension == ".vtu" ||
+           extension == ".vti" || extension == ".vts" || extension == ".vtr")
+  {
+    CheckDeclaredCounts(path, extension != ".vtk");
   }
   else if (extension == ".stl")
   {

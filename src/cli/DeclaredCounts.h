@@ -1,0 +1,21 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#ifndef TABLESHADE_CLI_DECLARED_COUNTS_H
+#define TABLESHADE_CLI_DECLARED_COUNTS_H
+
+#include <string>
+
+namespace tableshade::cli
+{
+
+/**
+ * Refuses a VTK file whose header declares more points, cells or values than its size could
+ * hold, with a one-line UsageError: VTK's readers allocate what a header declares before they
+ * read, and the process aborts where that fails (1e11 points declared in a 500-byte file).
+ * Legacy files hold at least a byte a value; XML ones may be compressed, at most 1032:1 (zlib's
+ * limit), so their counts may reach 1100 times the size.
+ */
+void CheckDeclaredCounts(const std::string& path, bool xml);
+
+} // namespace tableshade::cli
+
+#endif
