@@ -43,6 +43,17 @@ if(TARGET tableshade)
       -DMESH=${PROJECT_SOURCE_DIR}/data/bunny.ply
       -P ${CMAKE_CURRENT_SOURCE_DIR}/CliCheck.cmake)
   set_tests_properties(cli_default_scene PROPERTIES LABELS "cli")
+  # 300 mutants of small files of every format, the same every run (seed 1): each must render
+  # or be refused with one line. About 35 s.
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME cli_mutated_files
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/mutate_mesh_files.py
+        $<TARGET_FILE:tableshade> ${CMAKE_CURRENT_BINARY_DIR}/cli-mutants 300 1)
+    set_tests_properties(cli_mutated_files PROPERTIES LABELS "cli;fuzz" TIMEOUT 600)
+  else()
+    message(STATUS "TableShade: no Python 3 interpreter, the mutated-files test is skipped")
+  endif()
 endif()
 
 if(TARGET TableShadeRendering)

@@ -108,6 +108,35 @@ execute_process(COMMAND "${TABLESHADE}" render "${WORK_DIR}/triangle.vtp" --size
 if(result OR NOT EXISTS "${WORK_DIR}/triangle.png")
   message(FATAL_ERROR "a whole VTP triangle: exit ${result}, '${error}'")
 endif()
+# Found by mutating small files (the before-and-after fuzzing run is in the commit): PLY headers
+# VTK's reader crashes on, an ASCII PLY whose last line has no line end (it aborts), an OBJ
+# face naming a texture coordinate the file lacks.
+file(WRITE "${WORK_DIR}/no_z.ply" "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\npropertyoat z\nend_header\n0 0\n1 0\n0 1\n")
+file(WRITE "${WORK_DIR}/no_indices.ply" "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indies\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
+file(WRITE "${WORK_DIR}/no_last_line_end.ply" "${plyHeader}0 0 0\n1 0 0\n0 1 0\n3 0 1 2")
+file(WRITE "${WORK_DIR}/missing_texture_coordinate.obj" "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3/1e30/1\n")
+file(WRITE "${WORK_DIR}/mixed_references.obj" "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1/ 2//1 3//1\n")
+# A binary PLY face naming point 16843009 of 3, and a legacy cell claiming 999999993 points in a
+# block of 8: VTK's readers use both as they are and crashed.
+string(ASCII 3 three)
+string(ASCII 1 1 1 1 farPoint)
+file(WRITE "${WORK_DIR}/binary_point_out_of_range.ply" "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar uint vertex_indices\nend_header\n${threeVertices}${three}${farPoint}${farPoint}${farPoint}")
+file(WRITE "${WORK_DIR}/cell_too_long.vtk" "# vtk DataFile Version 3.0\nbad\nASCII\nDATASET POLYDATA\nPOINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nPOLYGONS 2 8\n999999993 0 1 2\n3 0 2 3\n")
+# The same legacy file whole, with point data, renders.
+file(WRITE "${WORK_DIR}/two_triangles.vtk" "# vtk DataFile Version 3.0\nok\nASCII\nDATASET POLYDATA\nPOINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nPOLYGONS 2 8\n3 0 1 2\n3 0 2 3\nPOINT_DATA 4\nSCALARS s float 1\nLOOKUP_TABLE default\n0 1 2 3\n")
+execute_process(COMMAND "${TABLESHADE}" render "${WORK_DIR}/two_triangles.vtk" --size 64x64
+  -o "${WORK_DIR}/two_triangles.png" RESULT_VARIABLE result ERROR_VARIABLE error OUTPUT_QUIET)
+if(result OR NOT EXISTS "${WORK_DIR}/two_triangles.png")
+  message(FATAL_ERROR "a whole legacy VTK file: exit ${result}, '${error}'")
+endif()
+# A reader's warning that only drops a part prints one line and the mesh renders.
+file(WRITE "${WORK_DIR}/mixed_faces.obj" "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nvn 0 0 1\nf 1//1 2//1 3//1\nf 1 3 4\n")
+execute_process(COMMAND "${TABLESHADE}" render "${WORK_DIR}/mixed_faces.obj" --size 64x64
+  -o "${WORK_DIR}/mixed.png" RESULT_VARIABLE result ERROR_VARIABLE error OUTPUT_QUIET)
+string(STRIP "${error}" error)
+if(result OR NOT EXISTS "${WORK_DIR}/mixed.png" OR NOT error MATCHES "^tableshade: warning: [^\n]*Skipping poly 2[^\n]*$")
+  message(FATAL_ERROR "mixed_faces.obj should render with one warning: exit ${result}, '${error}'")
+endif()
 # The same ASCII PLY, whole and with CRLF line ends, renders.
 string(REPLACE "\n" "\r\n" crlfHeader "${plyHeader}")
 file(WRITE "${WORK_DIR}/crlf.ply" "${crlfHeader}0 0 0\r\n1 0 0\r\n0 1 0\r\n3 0 1 2\r\n")
@@ -119,7 +148,9 @@ endif()
 foreach(bad truncated.ply huge_list.ply truncated.stl truncated_ascii.ply huge_ascii_list.ply
     point_out_of_range.ply negative_point.ply point_out_of_range.obj point_out_of_range.vtk
     grid_point_out_of_range.vtk truncated_points.vtk huge_image.vti huge_declared.vtp
-    huge_declared.vtk huge_image_array.vti)
+    huge_declared.vtk huge_image_array.vti no_z.ply no_indices.ply no_last_line_end.ply
+    missing_texture_coordinate.obj mixed_references.obj binary_point_out_of_range.ply
+    cell_too_long.vtk)
   execute_process(COMMAND "${TABLESHADE}" render "${WORK_DIR}/${bad}" -o "${WORK_DIR}/bad.png"
     RESULT_VARIABLE result ERROR_VARIABLE error OUTPUT_QUIET)
   string(STRIP "${error}" error)

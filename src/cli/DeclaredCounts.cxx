@@ -3,6 +3,7 @@
 
 #include "Arguments.h"
 
+#include <cstdint>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -48,9 +49,67 @@ bool CountsFollow(const std::string& keyword)
   return false;
 }
 
+// Whether the keyword starts a block of cells in the format before 5.1: "POLYGONS n size", then
+// `size` integers, each cell its point count and its points.
+bool CellBlock(const std::string& keyword)
+{
+  return keyword == "VERTICES" || keyword == "LINES" || keyword == "POLYGONS" ||
+         keyword == "TRIANGLE_STRIPS" || keyword == "CELLS";
+}
+
+// The next integer of a cell block: a word of an ASCII file, a big-endian int32 of a binary one.
+bool NextInteger(std::ifstream& file, bool binary, long long& value)
+{
+  if (!binary)
+  {
+    return static_cast<bool>(file >> value);
+  }
+  unsigned char raw[4];
+  if (!file.read(reinterpret_cast<char*>(raw), 4))
+  {
+    return false;
+  }
+  value = static_cast<std::int32_t>(
+    static_cast<std::uint32_t>(raw[0]) << 24 | raw[1] << 16 | raw[2] << 8 | raw[3]);
+  return true;
+}
+
+// Walks a cell block of `cells` cells in `size` integers: VTK's reader trusts each cell's point
+// count (it crashed on 999999993 in a block of 8).
+bool CellsFit(std::ifstream& file, bool binary, double cells, double size)
+{
+  double walked = 0.0;
+  double read = 0.0;
+  while (read < size)
+  {
+    long long points = 0;
+    if (!NextInteger(file, binary, points) || points < 0 || read + 1.0 + points > size)
+    {
+      return false;
+    }
+    read += 1.0;
+    for (long long k = 0; k < points; ++k, read += 1.0)
+    {
+      long long id = 0;
+      if (!NextInteger(file, binary, id))
+      {
+        return false;
+      }
+    }
+    walked += 1.0;
+  }
+  return walked == cells;
+}
+
 void CheckLegacy(std::ifstream& file, const std::string& path, double size)
 {
   std::string line;
+  std::getline(file, line);
+  // Version 5.1 keeps cells as offsets and connectivity arrays instead.
+  const bool cellBlocks = line.find("Version 5") == std::string::npos;
+  std::getline(file, line); // the title
+  std::getline(file, line);
+  const bool binary = line.rfind("BINARY", 0) == 0;
   while (std::getline(file, line))
   {
     std::istringstream words(line);
@@ -60,13 +119,21 @@ void CheckLegacy(std::ifstream& file, const std::string& path, double size)
     {
       continue;
     }
-    double count = 0.0;
-    while (words >> count)
+    double counts[2] = { 0.0, 0.0 };
+    int found = 0;
+    for (double count = 0.0; found < 2 && words >> count; ++found)
     {
       if (count > size)
       {
         Refuse(path, keyword, count, size, false);
       }
+      counts[found] = count;
+    }
+    if (cellBlocks && CellBlock(keyword) && found == 2 &&
+        !CellsFit(file, binary, counts[0], counts[1]))
+    {
+      throw UsageError(
+        "cannot read '" + path + "': its " + keyword + " do not fit the size their header gives");
     }
   }
 }

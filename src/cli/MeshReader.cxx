@@ -3,6 +3,7 @@
 
 #include "Arguments.h"
 #include "DeclaredCounts.h"
+#include "ObjCheck.h"
 #include "PlyCheck.h"
 
 #include <vtkAlgorithm.h>
@@ -37,6 +38,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -72,10 +74,10 @@ std::string MessageText(std::string text)
   return text;
 }
 
-// Takes what VTK prints while it lives, instead of printing it: a reader that finds less data
-// than the file declares warns (vtkDataReader: "Possible mismatch of datasize with
-// declaration") and goes on with memory it never filled. VTK 9 also logs each warning to
-// stderr before the output window shows it: that log is off meanwhile.
+// Takes what VTK prints while it lives, instead of printing it, so that ReadMesh can tell the
+// warnings that leave a mesh with memory it never filled from those that only drop a part.
+// VTK 9 also logs each warning to stderr before the output window shows it: that log is off
+// meanwhile.
 class ScopedOutputCapture
 {
 public:
@@ -94,7 +96,23 @@ public:
   ScopedOutputCapture(const ScopedOutputCapture&) = delete;
   ScopedOutputCapture& operator=(const ScopedOutputCapture&) = delete;
 
-  std::string Message() { return MessageText(this->Capture->GetOutput()); }
+  // The reasons of what was printed, one a message (VTK ends each with a blank line).
+  std::vector<std::string> Messages()
+  {
+    std::vector<std::string> messages;
+    const std::string text = this->Capture->GetOutput();
+    for (std::size_t start = 0; start < text.size();)
+    {
+      const std::size_t end = std::min(text.find("\n\n", start), text.size());
+      const std::string message = MessageText(text.substr(start, end - start));
+      if (!message.empty())
+      {
+        messages.push_back(message);
+      }
+      start = end + 2;
+    }
+    return messages;
+  }
 
 private:
   vtkSmartPointer<vtkOutputWindow> Previous;
@@ -346,6 +364,10 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
   {
     CheckPlyFile(path);
   }
+  else if (extension == ".obj")
+  {
+    CheckObjFile(path);
+  }
   else if (extension == ".vtk" || extension == ".vtp" || extension == ".vtu" ||
            extension == ".vti" || extension == ".vts" || extension == ".vtr")
   {
@@ -357,16 +379,25 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
   }
   ErrorCatcher errors;
   errors.Watch(reader);
-  std::string printed;
+  std::vector<std::string> printed;
   {
     ScopedOutputCapture capture;
     reader->Update();
-    printed = capture.Message();
+    printed = capture.Messages();
   }
-  if (!errors.message.empty() || !printed.empty())
+  if (!errors.message.empty())
   {
-    throw UsageError(
-      "cannot read '" + path + "': " + (errors.message.empty() ? printed : errors.message));
+    throw UsageError("cannot read '" + path + "': " + errors.message);
+  }
+  for (const std::string& message : printed)
+  {
+    // vtkDataReader warns so where a file holds less data than it declares, and keeps the
+    // array at the declared size, unfilled.
+    if (message.find("mismatch of datasize") != std::string::npos)
+    {
+      throw UsageError("cannot read '" + path + "': " + message);
+    }
+    std::cerr << "tableshade: warning: '" << path << "': " << message << "\n";
   }
   vtkDataObject* output = reader->GetOutputDataObject(0);
   CheckPointIds(output, path);

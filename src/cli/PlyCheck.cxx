@@ -3,6 +3,7 @@
 
 #include "Arguments.h"
 
+#include <cctype>
 #include <cerrno>
 #include <cstdlib>
 #include <fstream>
@@ -35,83 +36,212 @@ int PlyScalarBytes(const std::string& type)
   return 0;
 }
 
-// What a PLY header declares: its elements, each with its count and its properties' sizes.
+// What a PLY header declares: its elements, each with its count and its properties.
 struct PlyLayout
 {
   struct Property
   {
+    std::string name;
     int bytes;     // fixed size, or the list's count size
     int itemBytes; // list items; 0 for a scalar
+    bool itemSigned = false;
+    bool itemInteger = false;
   };
   struct Element
   {
     std::string name;
     unsigned long long count;
     std::vector<Property> properties;
+
+    const Property* Find(const std::string& property) const
+    {
+      for (const Property& candidate : this->properties)
+      {
+        if (candidate.name == property)
+        {
+          return &candidate;
+        }
+      }
+      return nullptr;
+    }
   };
   std::vector<Element> elements;
+  bool hasFormat = false;
   bool binary = false;
   bool bigEndian = false;
+
+  const Element* Find(const std::string& element) const
+  {
+    for (const Element& candidate : this->elements)
+    {
+      if (candidate.name == element)
+      {
+        return &candidate;
+      }
+    }
+    return nullptr;
+  }
+
+  // The faces' list of point indices, or null.
+  const Property* FaceIndices() const
+  {
+    const Element* face = this->Find("face");
+    if (face == nullptr)
+    {
+      return nullptr;
+    }
+    const Property* indices = face->Find("vertex_indices");
+    return indices != nullptr ? indices : face->Find("vertex_index");
+  }
+
+  unsigned long long VertexCount() const { return this->Find("vertex")->count; }
 };
+
+// A header line as an error message may quote it: printable characters, at most 60.
+std::string Printable(const std::string& line)
+{
+  std::string text = line.substr(0, 60);
+  for (char& c : text)
+  {
+    c = std::isprint(static_cast<unsigned char>(c)) ? c : '?';
+  }
+  return line.size() > 60 ? text + "..." : text;
+}
+
+std::vector<std::string> WordsOf(const std::string& line)
+{
+  std::istringstream stream(line);
+  std::vector<std::string> words;
+  for (std::string word; stream >> word;)
+  {
+    words.push_back(word);
+  }
+  return words;
+}
+
+// A count as VTK's reader takes it: decimal digits, within an int.
+bool ParseCount(const std::string& word, unsigned long long& count)
+{
+  if (word.empty() || word.size() > 10 || word.find_first_not_of("0123456789") != std::string::npos)
+  {
+    return false;
+  }
+  count = std::stoull(word);
+  return count <= 2147483647ull;
+}
+
+// One header line into `layout`; false where it is not PLY's grammar.
+bool ReadHeaderLine(const std::vector<std::string>& words, PlyLayout& layout)
+{
+  const std::string& keyword = words[0];
+  if (keyword == "comment" || keyword == "obj_info")
+  {
+    return true;
+  }
+  if (keyword == "format")
+  {
+    if (words.size() != 3)
+    {
+      return false;
+    }
+    const bool known =
+      words[1] == "ascii" || words[1] == "binary_little_endian" || words[1] == "binary_big_endian";
+    layout.hasFormat = known && !layout.hasFormat && layout.elements.empty();
+    layout.binary = words[1] != "ascii";
+    layout.bigEndian = words[1] == "binary_big_endian";
+    return layout.hasFormat;
+  }
+  if (keyword == "element")
+  {
+    PlyLayout::Element element{ {}, 0, {} };
+    if (words.size() != 3 || !ParseCount(words[2], element.count) || layout.Find(words[1]))
+    {
+      return false;
+    }
+    element.name = words[1];
+    layout.elements.push_back(element);
+    return true;
+  }
+  if (keyword != "property" || layout.elements.empty())
+  {
+    return false;
+  }
+  auto& properties = layout.elements.back().properties;
+  if (words.size() == 5 && words[1] == "list")
+  {
+    const auto integer = [](const std::string& type)
+    { return type.find("float") == std::string::npos && type != "double"; };
+    PlyLayout::Property list{
+      words[4], integer(words[2]) ? PlyScalarBytes(words[2]) : 0, PlyScalarBytes(words[3])
+    };
+    list.itemSigned = words[3][0] != 'u';
+    list.itemInteger = integer(words[3]);
+    properties.push_back(list);
+    return list.bytes > 0 && list.itemBytes > 0;
+  }
+  if (words.size() != 3)
+  {
+    return false;
+  }
+  properties.push_back({ words[2], PlyScalarBytes(words[1]), 0 });
+  return properties.back().bytes > 0;
+}
+
+// What VTK's reader needs and does not check: vertices with x, y and z, and faces (where there
+// are any) with their point indices as a list. It crashed on files without them.
+void CheckReadable(const PlyLayout& layout, const std::string& path)
+{
+  const PlyLayout::Element* vertex = layout.Find("vertex");
+  for (const char* axis : { "x", "y", "z" })
+  {
+    const PlyLayout::Property* property = vertex ? vertex->Find(axis) : nullptr;
+    if (property == nullptr || property->itemBytes != 0)
+    {
+      throw UsageError(
+        "cannot read '" + path + "': the PLY header has no vertex element with x, y and z");
+    }
+  }
+  const PlyLayout::Property* indices = layout.FaceIndices();
+  if (layout.Find("face") != nullptr &&
+      (indices == nullptr || indices->itemBytes == 0 || !indices->itemInteger))
+  {
+    throw UsageError("cannot read '" + path +
+                     "': the PLY header's face element has no vertex_indices list of integers");
+  }
+}
 
 // Reads the header of the PLY file `file` (opened on `path`), leaving `file` at its body.
 PlyLayout ReadPlyHeader(std::ifstream& file, const std::string& path)
 {
   std::string line;
   std::getline(file, line);
-  if (line.rfind("ply", 0) != 0)
+  if (WordsOf(line) != std::vector<std::string>{ "ply" })
   {
     throw UsageError("cannot read '" + path + "': not a PLY file (no 'ply' header)");
   }
   PlyLayout layout;
-  while (std::getline(file, line))
+  int number = 1;
+  bool ended = false;
+  while (!ended && std::getline(file, line))
   {
-    std::istringstream words(line);
-    std::string keyword;
-    words >> keyword;
-    if (keyword == "format")
+    ++number;
+    const std::vector<std::string> words = WordsOf(line);
+    ended = words.size() == 1 && words[0] == "end_header";
+    if (!ended && (words.empty() || !ReadHeaderLine(words, layout)))
     {
-      std::string format;
-      words >> format;
-      layout.binary = format != "ascii";
-      layout.bigEndian = format == "binary_big_endian";
-    }
-    else if (keyword == "element")
-    {
-      PlyLayout::Element element{ {}, 0, {} };
-      words >> element.name >> element.count;
-      layout.elements.push_back(element);
-    }
-    else if (keyword == "property" && !layout.elements.empty())
-    {
-      std::string type;
-      words >> type;
-      auto& properties = layout.elements.back().properties;
-      if (type == "list")
-      {
-        std::string countType;
-        std::string itemType;
-        words >> countType >> itemType;
-        properties.push_back({ PlyScalarBytes(countType), PlyScalarBytes(itemType) });
-      }
-      else
-      {
-        properties.push_back({ PlyScalarBytes(type), 0 });
-      }
-      if (properties.back().bytes == 0)
-      {
-        throw UsageError("cannot read '" + path + "': unknown PLY property type in '" + line + "'");
-      }
-    }
-    else if (keyword == "end_header")
-    {
-      break;
+      throw UsageError("cannot read '" + path + "': corrupt PLY header (line " +
+                       std::to_string(number) + ": '" + Printable(line) + "')");
     }
   }
-  if (!file)
+  if (!ended)
   {
     throw UsageError("cannot read '" + path + "': the PLY header has no end_header");
   }
+  if (!layout.hasFormat)
+  {
+    throw UsageError("cannot read '" + path + "': the PLY header has no format line");
+  }
+  CheckReadable(layout, path);
   return layout;
 }
 
@@ -132,6 +262,27 @@ unsigned long long ReadPlyCount(std::ifstream& file, int bytes, bool bigEndian)
   return value;
 }
 
+// Reads a face's `count` point indices; false where one does not name one of `points` vertices
+// (VTK's reader uses them as they are: it crashed on one past the end) or the file ends.
+bool IndicesInRange(std::ifstream& file,
+  const PlyLayout::Property& indices,
+  unsigned long long count,
+  bool bigEndian,
+  unsigned long long points)
+{
+  const int bits = 8 * indices.itemBytes;
+  for (unsigned long long k = 0; k < count; ++k)
+  {
+    const unsigned long long raw = ReadPlyCount(file, indices.itemBytes, bigEndian);
+    const bool negative = indices.itemSigned && (raw >> (bits - 1)) != 0;
+    if (raw == ~0ull || negative || raw >= points)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 // Every element and list of a binary body must fit in the file.
 void WalkBinaryPly(std::ifstream& file, const PlyLayout& layout, const std::string& path)
 {
@@ -140,6 +291,8 @@ void WalkBinaryPly(std::ifstream& file, const PlyLayout& layout, const std::stri
   file.seekg(0, std::ios::end);
   const std::streampos size = file.tellg();
   file.seekg(body);
+  const PlyLayout::Property* faceIndices = layout.FaceIndices();
+  const unsigned long long points = layout.VertexCount();
   for (const PlyLayout::Element& element : layout.elements)
   {
     for (unsigned long long e = 0; e < element.count; ++e)
@@ -156,6 +309,15 @@ void WalkBinaryPly(std::ifstream& file, const PlyLayout& layout, const std::stri
           }
           skip = static_cast<std::streamoff>(
             count * static_cast<unsigned long long>(property.itemBytes));
+          if (&property == faceIndices)
+          {
+            if (!IndicesInRange(file, property, count, layout.bigEndian, points))
+            {
+              throw UsageError("cannot read '" + path + "': face " + std::to_string(e) +
+                               " names a vertex the file does not have, or the file ends");
+            }
+            skip = 0;
+          }
         }
         if (skip > 0 && (!file.seekg(skip, std::ios::cur) || file.tellg() > size))
         {
@@ -173,6 +335,16 @@ void WalkBinaryPly(std::ifstream& file, const PlyLayout& layout, const std::stri
   }
 }
 
+// Whether `word` is a point index, 0 to points - 1.
+bool NamesVertex(const std::string& word, unsigned long long points)
+{
+  char* end = nullptr;
+  errno = 0;
+  const long long value = std::strtoll(word.c_str(), &end, 10);
+  return *end == '\0' && errno == 0 && value >= 0 &&
+         static_cast<unsigned long long>(value) < points;
+}
+
 // An ASCII body holds each element on a line of its own: a value for each scalar property, and
 // for each list its count and then that many values. VTK's reader asserts where a line holds
 // fewer, and allocates whatever count a list claims.
@@ -185,6 +357,8 @@ void WalkAsciiPly(std::ifstream& file, const PlyLayout& layout, const std::strin
                       std::to_string(item) + " of " + std::to_string(element.count) + ": " + why +
                       ")");
   };
+  const PlyLayout::Property* faceIndices = layout.FaceIndices();
+  const unsigned long long points = layout.VertexCount();
   std::string line;
   for (const PlyLayout::Element& element : layout.elements)
   {
@@ -193,6 +367,11 @@ void WalkAsciiPly(std::ifstream& file, const PlyLayout& layout, const std::strin
       if (!std::getline(file, line))
       {
         throw corrupt(element, item, "the file ends");
+      }
+      if (file.eof())
+      {
+        // VTK's reader aborts on a last line without its line end.
+        throw corrupt(element, item, "the last line has no line end");
       }
       std::istringstream words(line);
       std::string word;
@@ -218,6 +397,10 @@ void WalkAsciiPly(std::ifstream& file, const PlyLayout& layout, const std::strin
           if (!(words >> word))
           {
             throw corrupt(element, item, "a list shorter than its count");
+          }
+          if (&property == faceIndices && !NamesVertex(word, points))
+          {
+            throw corrupt(element, item, "no vertex " + Printable(word));
           }
         }
       }

@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ObjCheck.h"
+
+#include "Arguments.h"
+
+#include <cerrno>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace tableshade::cli
+{
+namespace
+{
+// How many vertices, texture coordinates and normals the file defines.
+struct ObjCounts
+{
+  long long vertices = 0;
+  long long textureCoordinates = 0;
+  long long normals = 0;
+};
+
+ObjCounts CountDefinitions(std::ifstream& file)
+{
+  ObjCounts counts;
+  std::string line;
+  while (std::getline(file, line))
+  {
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    counts.vertices += keyword == "v" ? 1 : 0;
+    counts.textureCoordinates += keyword == "vt" ? 1 : 0;
+    counts.normals += keyword == "vn" ? 1 : 0;
+  }
+  return counts;
+}
+
+// Whether `index` (an OBJ reference: 1..count, or -count..-1) names one of `count` items. An empty
+// reference ("1//3" has no texture coordinate) names none and is fine.
+bool Names(const std::string& index, long long count)
+{
+  if (index.empty())
+  {
+    return true;
+  }
+  char* end = nullptr;
+  errno = 0;
+  const long long value = std::strtoll(index.c_str(), &end, 10);
+  return *end == '\0' && errno == 0 && value != 0 && value >= -count && value <= count;
+}
+
+// What is wrong with the vertex references of a face, line or point ("v", "v/vt", "v//vn",
+// "v/vt/vn"), or nothing: each must name what the file has, all in the same form (vtkOBJReader
+// crashed on "f 1/ 2//1 3//1", a face with normals for some of its vertices).
+std::string ReferenceProblem(std::istringstream& words, const ObjCounts& counts)
+{
+  int firstForm = -1;
+  for (std::string reference; words >> reference;)
+  {
+    const std::size_t first = reference.find('/');
+    const std::size_t second = first == std::string::npos ? first : reference.find('/', first + 1);
+    const std::string vertex = reference.substr(0, first);
+    const std::string texture =
+      first == std::string::npos ? std::string() : reference.substr(first + 1, second - first - 1);
+    const std::string normal =
+      second == std::string::npos ? std::string() : reference.substr(second + 1);
+    const int form = (texture.empty() ? 0 : 1) + (normal.empty() ? 0 : 2);
+    firstForm = firstForm < 0 ? form : firstForm;
+    if (form != firstForm)
+    {
+      return "mixes the forms v, v/vt, v//vn and v/vt/vn";
+    }
+    if (vertex.empty() || !Names(vertex, counts.vertices) ||
+        !Names(texture, counts.textureCoordinates) || !Names(normal, counts.normals))
+    {
+      return "names a vertex, texture coordinate or normal the file does not have";
+    }
+  }
+  return {};
+}
+} // namespace
+
+void CheckObjFile(const std::string& path)
+{
+  std::ifstream file(path, std::ios::binary);
+  const ObjCounts counts = CountDefinitions(file);
+  file.clear();
+  file.seekg(0);
+  std::string line;
+  for (long long number = 1; std::getline(file, line); ++number)
+  {
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    if (keyword != "f" && keyword != "l" && keyword != "p")
+    {
+      continue;
+    }
+    const std::string problem = ReferenceProblem(words, counts);
+    if (!problem.empty())
+    {
+      throw UsageError("cannot read '" + path + "': corrupt OBJ (line " + std::to_string(number) +
+                       " " + problem + ")");
+    }
+  }
+}
+
+} // namespace tableshade::cli
