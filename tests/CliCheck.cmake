@@ -61,6 +61,17 @@ execute_process(COMMAND "${TABLESHADE}" diff "${baselines}/headlight.png" "${bas
 if(NOT result EQUAL 1)
   message(FATAL_ERROR "diff of two different scenes should exit 1, got ${result}")
 endif()
+# WORK_DIR/NAME must render (exit 0, a PNG) with what it prints on stderr, stripped, matching
+# STDERR_PATTERN.
+function(expect_render name stderr_pattern)
+  file(REMOVE "${WORK_DIR}/rendered.png")
+  execute_process(COMMAND "${TABLESHADE}" render "${WORK_DIR}/${name}" --size 64x64
+    -o "${WORK_DIR}/rendered.png" RESULT_VARIABLE result ERROR_VARIABLE error OUTPUT_QUIET)
+  string(STRIP "${error}" error)
+  if(result OR NOT EXISTS "${WORK_DIR}/rendered.png" OR NOT error MATCHES "${stderr_pattern}")
+    message(FATAL_ERROR "${name} should render: exit ${result}, '${error}'")
+  endif()
+endfunction()
 # Truncated binary PLY and STL files: the header promises more than the file holds. The counts
 # are written with string(ASCII): a CMake string holds no zero byte and knows no \x escape.
 file(WRITE "${WORK_DIR}/truncated.ply" "ply\nformat binary_little_endian 1.0\nelement vertex 1000\nproperty float x\nproperty float y\nproperty float z\nelement face 500\nproperty list uchar int vertex_indices\nend_header\nabcdefgh")
@@ -103,11 +114,7 @@ file(WRITE "${WORK_DIR}/huge_declared.vtk" "# vtk DataFile Version 3.0\nbad\nASC
 file(WRITE "${WORK_DIR}/huge_image_array.vti" "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"0.1\"><ImageData WholeExtent=\"0 100000 0 100000 0 100000\" Origin=\"0 0 0\" Spacing=\"1 1 1\"><Piece Extent=\"0 100000 0 100000 0 100000\"><PointData Scalars=\"s\"><DataArray type=\"Float32\" Name=\"s\" format=\"ascii\">1 2 3</DataArray></PointData></Piece></ImageData></VTKFile>\n")
 # The same triangle, declared as it is, renders.
 file(WRITE "${WORK_DIR}/triangle.vtp" "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\"><PolyData><Piece NumberOfPoints=\"3\" NumberOfPolys=\"1\">${triangle}</Piece></PolyData></VTKFile>\n")
-execute_process(COMMAND "${TABLESHADE}" render "${WORK_DIR}/triangle.vtp" --size 64x64
-  -o "${WORK_DIR}/triangle.png" RESULT_VARIABLE result ERROR_VARIABLE error OUTPUT_QUIET)
-if(result OR NOT EXISTS "${WORK_DIR}/triangle.png")
-  message(FATAL_ERROR "a whole VTP triangle: exit ${result}, '${error}'")
-endif()
+expect_render(triangle.vtp "^$")
 # Found by mutating small files (the before-and-after fuzzing run is in the commit): PLY headers
 # VTK's reader crashes on, an ASCII PLY whose last line has no line end (it aborts), an OBJ
 # face naming a texture coordinate the file lacks.
@@ -124,27 +131,14 @@ file(WRITE "${WORK_DIR}/binary_point_out_of_range.ply" "ply\nformat binary_littl
 file(WRITE "${WORK_DIR}/cell_too_long.vtk" "# vtk DataFile Version 3.0\nbad\nASCII\nDATASET POLYDATA\nPOINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nPOLYGONS 2 8\n999999993 0 1 2\n3 0 2 3\n")
 # The same legacy file whole, with point data, renders.
 file(WRITE "${WORK_DIR}/two_triangles.vtk" "# vtk DataFile Version 3.0\nok\nASCII\nDATASET POLYDATA\nPOINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nPOLYGONS 2 8\n3 0 1 2\n3 0 2 3\nPOINT_DATA 4\nSCALARS s float 1\nLOOKUP_TABLE default\n0 1 2 3\n")
-execute_process(COMMAND "${TABLESHADE}" render "${WORK_DIR}/two_triangles.vtk" --size 64x64
-  -o "${WORK_DIR}/two_triangles.png" RESULT_VARIABLE result ERROR_VARIABLE error OUTPUT_QUIET)
-if(result OR NOT EXISTS "${WORK_DIR}/two_triangles.png")
-  message(FATAL_ERROR "a whole legacy VTK file: exit ${result}, '${error}'")
-endif()
+expect_render(two_triangles.vtk "^$")
 # A reader's warning that only drops a part prints one line and the mesh renders.
 file(WRITE "${WORK_DIR}/mixed_faces.obj" "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nvn 0 0 1\nf 1//1 2//1 3//1\nf 1 3 4\n")
-execute_process(COMMAND "${TABLESHADE}" render "${WORK_DIR}/mixed_faces.obj" --size 64x64
-  -o "${WORK_DIR}/mixed.png" RESULT_VARIABLE result ERROR_VARIABLE error OUTPUT_QUIET)
-string(STRIP "${error}" error)
-if(result OR NOT EXISTS "${WORK_DIR}/mixed.png" OR NOT error MATCHES "^tableshade: warning: [^\n]*Skipping poly 2[^\n]*$")
-  message(FATAL_ERROR "mixed_faces.obj should render with one warning: exit ${result}, '${error}'")
-endif()
+expect_render(mixed_faces.obj "^tableshade: warning: [^\n]*Skipping poly 2[^\n]*$")
 # The same ASCII PLY, whole and with CRLF line ends, renders.
 string(REPLACE "\n" "\r\n" crlfHeader "${plyHeader}")
 file(WRITE "${WORK_DIR}/crlf.ply" "${crlfHeader}0 0 0\r\n1 0 0\r\n0 1 0\r\n3 0 1 2\r\n")
-execute_process(COMMAND "${TABLESHADE}" render "${WORK_DIR}/crlf.ply" --size 64x64
-  -o "${WORK_DIR}/crlf.png" RESULT_VARIABLE result ERROR_VARIABLE error OUTPUT_QUIET)
-if(result OR NOT EXISTS "${WORK_DIR}/crlf.png")
-  message(FATAL_ERROR "a whole ASCII PLY with CRLF line ends: exit ${result}, '${error}'")
-endif()
+expect_render(crlf.ply "^$")
 foreach(bad truncated.ply huge_list.ply truncated.stl truncated_ascii.ply huge_ascii_list.ply
     point_out_of_range.ply negative_point.ply point_out_of_range.obj point_out_of_range.vtk
     grid_point_out_of_range.vtk truncated_points.vtk huge_image.vti huge_declared.vtp
