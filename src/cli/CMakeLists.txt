@@ -1,5 +1,5 @@
 add_executable(tableshade main.cxx Arguments.cxx DeclaredCounts.cxx ImageDiff.cxx MeshReader.cxx
-  ObjCheck.cxx PlyCheck.cxx RenderCommand.cxx)
+  ObjCheck.cxx PlyCheck.cxx RenderCommand.cxx VtkMessages.cxx)
 target_link_libraries(tableshade PRIVATE TableShade::Rendering
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore
   VTK::FiltersGeometry VTK::FiltersSources VTK::IOGeometry VTK::IOImage VTK::IOLegacy VTK::IOPLY

@@ -5,21 +5,18 @@
 #include "DeclaredCounts.h"
 #include "ObjCheck.h"
 #include "PlyCheck.h"
+#include "VtkMessages.h"
 
 #include <vtkAlgorithm.h>
-#include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
 #include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkDataSet.h>
 #include <vtkDataSetSurfaceFilter.h>
-#include <vtkExecutive.h>
 #include <vtkGenericDataObjectReader.h>
 #include <vtkImageData.h>
-#include <vtkLogger.h>
 #include <vtkNew.h>
 #include <vtkOBJReader.h>
-#include <vtkOutputWindow.h>
 #include <vtkPLYReader.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -27,7 +24,6 @@
 #include <vtkRectilinearGrid.h>
 #include <vtkSTLReader.h>
 #include <vtkSphereSource.h>
-#include <vtkStringOutputWindow.h>
 #include <vtkStructuredGrid.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLGenericDataObjectReader.h>
@@ -51,100 +47,6 @@ namespace
 // The most cells a mesh the command makes may have: a procedural sphere's triangles, a
 // structured dataset's surface quads.
 constexpr double MaximumCells = 2.0e7;
-
-// The reason in a VTK error or warning text, on one line: "ERROR: In file.cxx, line N\n
-// vtkClass (0x...): reason\n" and "Generic Warning: In file.cxx, line N\nreason" give "reason".
-std::string MessageText(std::string text)
-{
-  const std::size_t firstEnd = text.find('\n');
-  if (firstEnd != std::string::npos && text.rfind(", line ", firstEnd) != std::string::npos)
-  {
-    text.erase(0, firstEnd + 1);
-    const std::size_t origin = text.find(" (0x");
-    const std::size_t reason = text.find("): ");
-    if (origin != std::string::npos && reason != std::string::npos && origin < reason &&
-        text.find_first_of(" \n") == origin)
-    {
-      text.erase(0, reason + 3);
-    }
-  }
-  std::replace(text.begin(), text.end(), '\n', ' ');
-  const std::size_t last = text.find_last_not_of(' ');
-  text.erase(last == std::string::npos ? 0 : last + 1);
-  return text;
-}
-
-// Takes what VTK prints while it lives, instead of printing it, so that ReadMesh can tell the
-// warnings that leave a mesh with memory it never filled from those that only drop a part.
-// VTK 9 also logs each warning to stderr before the output window shows it: that log is off
-// meanwhile.
-class ScopedOutputCapture
-{
-public:
-  ScopedOutputCapture()
-    : Previous(vtkOutputWindow::GetInstance())
-    , PreviousVerbosity(vtkLogger::GetCurrentVerbosityCutoff())
-  {
-    vtkOutputWindow::SetInstance(this->Capture);
-    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
-  }
-  ~ScopedOutputCapture()
-  {
-    vtkLogger::SetStderrVerbosity(this->PreviousVerbosity);
-    vtkOutputWindow::SetInstance(this->Previous);
-  }
-  ScopedOutputCapture(const ScopedOutputCapture&) = delete;
-  ScopedOutputCapture& operator=(const ScopedOutputCapture&) = delete;
-
-  // The reasons of what was printed, one a message (VTK ends each with a blank line).
-  std::vector<std::string> Messages()
-  {
-    std::vector<std::string> messages;
-    const std::string text = this->Capture->GetOutput();
-    for (std::size_t start = 0; start < text.size();)
-    {
-      const std::size_t end = std::min(text.find("\n\n", start), text.size());
-      const std::string message = MessageText(text.substr(start, end - start));
-      if (!message.empty())
-      {
-        messages.push_back(message);
-      }
-      start = end + 2;
-    }
-    return messages;
-  }
-
-private:
-  vtkSmartPointer<vtkOutputWindow> Previous;
-  vtkLogger::Verbosity PreviousVerbosity;
-  vtkNew<vtkStringOutputWindow> Capture;
-};
-
-// Collects the first error message VTK reports, instead of printing it.
-struct ErrorCatcher
-{
-  std::string message;
-  vtkNew<vtkCallbackCommand> command;
-
-  ErrorCatcher()
-  {
-    this->command->SetClientData(this);
-    this->command->SetCallback(
-      [](vtkObject*, unsigned long, void* clientData, void* callData)
-      {
-        auto* self = static_cast<ErrorCatcher*>(clientData);
-        if (self->message.empty() && callData != nullptr)
-        {
-          self->message = MessageText(static_cast<const char*>(callData));
-        }
-      });
-  }
-  void Watch(vtkAlgorithm* algorithm)
-  {
-    algorithm->AddObserver(vtkCommand::ErrorEvent, this->command);
-    algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, this->command);
-  }
-};
 
 std::string Extension(const std::string& path)
 {
