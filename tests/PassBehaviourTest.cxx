@@ -997,3 +997,18 @@ TEST(PassBehaviour, SteadyStateAllocationsDoNotGrowWithFramesOrSize)
   EXPECT_LE(small, vtkSteps + 80);
 }
 } // namespace
+
+TEST(PassBehaviour, TableResolutionReachesTheFramesTable)
+{
+  // The resolution set on the pass is the one its frame's table is built at, frame after frame.
+  Scene scene;
+  Window w(160, 100);
+  w.window->AddRenderer(scene.renderer);
+  scene.renderer->ResetCamera();
+  for (int resolution : { 64, 4096, 1024 })
+  {
+    scene.pass->SetTableResolution(resolution);
+    w.window->Render();
+    EXPECT_EQ(scene.pass->GetFrameBuffer().Table().Resolution(), resolution);
+  }
+}

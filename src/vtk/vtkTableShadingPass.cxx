@@ -680,6 +680,7 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
     return 0;
   }
   const bool ownSteps = geometry != this->DelegatePass;
+  this->Impl->Frame.SetTableResolution(this->TableResolution);
   // Queried while the window's draw framebuffer (the composite's target) is bound.
   const WindowTarget target = QueryDrawFramebuffer();
   const bool sharedDepth = this->Impl->PrepareFrame(s, window, target, viewport, ownSteps);
