@@ -132,6 +132,30 @@ file(WRITE "${WORK_DIR}/cell_too_long.vtk" "# vtk DataFile Version 3.0\nbad\nASC
 # The same legacy file whole, with point data, renders.
 file(WRITE "${WORK_DIR}/two_triangles.vtk" "# vtk DataFile Version 3.0\nok\nASCII\nDATASET POLYDATA\nPOINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nPOLYGONS 2 8\n3 0 1 2\n3 0 2 3\nPOINT_DATA 4\nSCALARS s float 1\nLOOKUP_TABLE default\n0 1 2 3\n")
 expect_render(two_triangles.vtk "^$")
+# From a review of the checks. Refused: lower-case legacy keywords (VTK takes any case) hiding a
+# cell block that overruns; a negative texture coordinate reaching past the ones defined so far;
+# a PLY element with items and no properties (VTK freed twice); a PLY comment longer than VTK's
+# 4,096-byte line buffer.
+file(WRITE "${WORK_DIR}/lower_case_cell_too_long.vtk" "# vtk DataFile Version 3.0\nbad\nascii\ndataset polydata\npoints 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\npolygons 2 8\n999999993 0 1 2\n3 0 2 3\n")
+file(WRITE "${WORK_DIR}/negative_texture_coordinate.obj" "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/-2 2/-2 3/-2\nvt 1 1\n")
+file(WRITE "${WORK_DIR}/items_without_properties.ply" "ply\nformat ascii 1.0\nelement junk 2147483647\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n1 0 0\n0 1 0\n")
+string(REPEAT "x" 5000 longComment)
+file(WRITE "${WORK_DIR}/long_comment.ply" "ply\nformat ascii 1.0\ncomment ${longComment}\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
+# Rendered, as VTK reads them: lower-case keywords and a binary file announced in lower case, a
+# FIELD array named LINES, a binary PLY whose last element is empty, an ASCII list count written
+# 3.0, a header keyword PLY does not define.
+file(WRITE "${WORK_DIR}/lower_case.vtk" "# vtk DataFile Version 3.0\nok\nascii\ndataset polydata\npoints 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\npolygons 2 8\n3 0 1 2\n3 0 2 3\n")
+file(WRITE "${WORK_DIR}/field_named_lines.vtk" "# vtk DataFile Version 3.0\nok\nASCII\nDATASET POLYDATA\nPOINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nPOLYGONS 2 8\n3 0 1 2\n3 0 2 3\nPOINT_DATA 4\nFIELD FieldData 1\nLINES 1 4 float\n0.5 1.5 2.5 3.5\n")
+string(REPEAT "A" 48 fourVertices)
+string(ASCII 3 1 2 3 oneFace)
+file(WRITE "${WORK_DIR}/trailing_empty_element.ply" "ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar uchar vertex_indices\nelement edge 0\nproperty int vertex1\nend_header\n${fourVertices}${oneFace}")
+file(WRITE "${WORK_DIR}/float_list_count.ply" "${plyHeader}0 0 0\n1 0 0\n0 1 0\n3.0 0 1 2\n")
+string(REPLACE "end_header" "material gold\nend_header" unknownKeywordHeader "${plyHeader}")
+file(WRITE "${WORK_DIR}/unknown_keyword.ply" "${unknownKeywordHeader}0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
+foreach(good lower_case.vtk field_named_lines.vtk trailing_empty_element.ply float_list_count.ply
+    unknown_keyword.ply)
+  expect_render(${good} "^$")
+endforeach()
 # A reader's warning that only drops a part prints one line and the mesh renders.
 file(WRITE "${WORK_DIR}/mixed_faces.obj" "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nvn 0 0 1\nf 1//1 2//1 3//1\nf 1 3 4\n")
 expect_render(mixed_faces.obj "^tableshade: warning: [^\n]*Skipping poly 2[^\n]*$")
@@ -144,7 +168,8 @@ foreach(bad truncated.ply huge_list.ply truncated.stl truncated_ascii.ply huge_a
     grid_point_out_of_range.vtk truncated_points.vtk huge_image.vti huge_declared.vtp
     huge_declared.vtk huge_image_array.vti no_z.ply no_indices.ply no_last_line_end.ply
     missing_texture_coordinate.obj mixed_references.obj binary_point_out_of_range.ply
-    cell_too_long.vtk)
+    cell_too_long.vtk lower_case_cell_too_long.vtk negative_texture_coordinate.obj
+    items_without_properties.ply long_comment.ply)
   execute_process(COMMAND "${TABLESHADE}" render "${WORK_DIR}/${bad}" -o "${WORK_DIR}/bad.png"
     RESULT_VARIABLE result ERROR_VARIABLE error OUTPUT_QUIET)
   string(STRIP "${error}" error)

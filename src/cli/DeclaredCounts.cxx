@@ -3,9 +3,10 @@
 
 #include "Arguments.h"
 
+#include <cctype>
 #include <cstdint>
 #include <fstream>
-#include <regex>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -15,13 +16,23 @@ namespace
 {
 constexpr double CompressionLimit = 1100.0;
 
+// A count as a message gives it: whole numbers as they are, larger ones in scientific notation.
+std::string CountText(double count)
+{
+  if (count < 1.0e18)
+  {
+    return std::to_string(static_cast<unsigned long long>(count));
+  }
+  std::ostringstream text;
+  text << count;
+  return text.str();
+}
+
 void Refuse(const std::string& path, const std::string& what, double count, double size, bool xml)
 {
   throw UsageError("cannot read '" + path + "': its header declares " + what + " " +
-                   std::to_string(static_cast<unsigned long long>(count)) +
-                   ", more than a file of " +
-                   std::to_string(static_cast<unsigned long long>(size)) + " bytes can hold" +
-                   (xml ? " compressed" : ""));
+                   CountText(count) + ", more than a file of " + CountText(size) +
+                   " bytes can hold" + (xml ? " compressed" : ""));
 }
 
 // The keywords of a legacy file after which come counts of points, cells or values.
@@ -47,6 +58,15 @@ bool CountsFollow(const std::string& keyword)
     }
   }
   return false;
+}
+
+std::string Upper(std::string text)
+{
+  for (char& c : text)
+  {
+    c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  }
+  return text;
 }
 
 // Whether the keyword starts a block of cells in the format before 5.1: "POLYGONS n size", then
@@ -109,12 +129,15 @@ void CheckLegacy(std::ifstream& file, const std::string& path, double size)
   const bool cellBlocks = line.find("Version 5") == std::string::npos;
   std::getline(file, line); // the title
   std::getline(file, line);
-  const bool binary = line.rfind("BINARY", 0) == 0;
+  const bool binary = Upper(line).rfind("BINARY", 0) == 0;
+  // A bit array packs 8 values a byte.
+  const double limit = 8.0 * size;
   while (std::getline(file, line))
   {
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;
+    keyword = Upper(keyword); // VTK's reader takes keywords in any case
     if (!CountsFollow(keyword))
     {
       continue;
@@ -123,14 +146,16 @@ void CheckLegacy(std::ifstream& file, const std::string& path, double size)
     int found = 0;
     for (double count = 0.0; found < 2 && words >> count; ++found)
     {
-      if (count > size)
+      if (count > limit)
       {
         Refuse(path, keyword, count, size, false);
       }
       counts[found] = count;
     }
-    if (cellBlocks && CellBlock(keyword) && found == 2 &&
-        !CellsFit(file, binary, counts[0], counts[1]))
+    // "POLYGONS n size" alone on its line: a FIELD array of that name has a type after it.
+    std::string more;
+    const bool block = found == 2 && !(words >> more);
+    if (cellBlocks && block && CellBlock(keyword) && !CellsFit(file, binary, counts[0], counts[1]))
     {
       throw UsageError(
         "cannot read '" + path + "': its " + keyword + " do not fit the size their header gives");
@@ -158,13 +183,60 @@ double ExtentPoints(const std::string& extent)
 // Whether the element `name` (PointData, CellData) holds a DataArray somewhere in `text`.
 bool HoldsArrays(const std::string& text, const std::string& name)
 {
-  const std::size_t open = text.find("<" + name);
-  if (open == std::string::npos)
+  for (std::size_t open = text.find("<" + name); open != std::string::npos;
+       open = text.find("<" + name, open + 1))
   {
-    return false;
+    const std::size_t close = text.find("</" + name, open);
+    if (text.find("<DataArray", open) < close)
+    {
+      return true;
+    }
   }
-  const std::size_t close = text.find("</" + name, open);
-  return text.find("<DataArray", open) < close;
+  return false;
+}
+
+// The value of the attribute whose name ends at `at` in `text` ("=" and a quoted value after
+// it, spaces allowed), or nothing; at most 256 characters of it are read.
+std::optional<std::string> AttributeValue(const std::string& text, std::size_t at)
+{
+  at = text.find_first_not_of(" \t\r\n", at);
+  if (at == std::string::npos || text[at] != '=')
+  {
+    return std::nullopt;
+  }
+  at = text.find_first_not_of(" \t\r\n", at + 1);
+  if (at == std::string::npos || (text[at] != '"' && text[at] != '\''))
+  {
+    return std::nullopt;
+  }
+  const std::size_t end = text.find(text[at], at + 1);
+  if (end == std::string::npos || end - at > 257)
+  {
+    return std::nullopt;
+  }
+  return text.substr(at + 1, end - at - 1);
+}
+
+// A declared count's value: its digits as a double (inf where there are hundreds), or -1 where
+// it is not a whole number.
+double CountValue(const std::string& value)
+{
+  const std::size_t first = value.find_first_not_of(' ');
+  const std::size_t last = value.find_last_not_of(' ');
+  if (first == std::string::npos)
+  {
+    return -1.0;
+  }
+  double count = 0.0;
+  for (std::size_t k = first; k <= last; ++k)
+  {
+    if (value[k] < '0' || value[k] > '9')
+    {
+      return -1.0;
+    }
+    count = 10.0 * count + (value[k] - '0');
+  }
+  return count;
 }
 
 void CheckXml(std::ifstream& file, const std::string& path, double size)
@@ -178,15 +250,19 @@ void CheckXml(std::ifstream& file, const std::string& path, double size)
     text += '\n';
   }
   const double limit = CompressionLimit * size;
-  static const std::regex count(R"re((NumberOf\w+)\s*=\s*"\s*([0-9]+)\s*")re");
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), count);
-       it != std::sregex_iterator();
-       ++it)
+  for (std::size_t at = text.find("NumberOf"); at != std::string::npos;
+       at = text.find("NumberOf", at + 1))
   {
-    const double value = std::stod((*it)[2].str());
-    if (value > limit)
+    std::size_t end = at + 8;
+    while (end < text.size() && std::isalpha(static_cast<unsigned char>(text[end])))
     {
-      Refuse(path, (*it)[1].str(), value, size, true);
+      ++end;
+    }
+    const std::optional<std::string> value = AttributeValue(text, end);
+    const double count = value ? CountValue(*value) : -1.0;
+    if (count > limit)
+    {
+      Refuse(path, text.substr(at, end - at), count, size, true);
     }
   }
   // A structured piece's arrays hold a value for each point (or cell) of its extent.
@@ -194,12 +270,11 @@ void CheckXml(std::ifstream& file, const std::string& path, double size)
   {
     return;
   }
-  static const std::regex extent(R"re(\b(Whole)?Extent\s*=\s*"([^"]*)")re");
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), extent);
-       it != std::sregex_iterator();
-       ++it)
+  for (std::size_t at = text.find("Extent"); at != std::string::npos;
+       at = text.find("Extent", at + 1))
   {
-    const double points = ExtentPoints((*it)[2].str());
+    const std::optional<std::string> value = AttributeValue(text, at + 6);
+    const double points = value ? ExtentPoints(*value) : 0.0;
     if (points > limit)
     {
       Refuse(path, "an extent with arrays, of points", points, size, true);

@@ -11,8 +11,10 @@ namespace tableshade::cli
  * Refuses a VTK file whose header declares more points, cells or values than its size could
  * hold, with a one-line UsageError: VTK's readers allocate what a header declares before they
  * read, and the process aborts where that fails (1e11 points declared in a 500-byte file).
- * Legacy files hold at least a byte a value; XML ones may be compressed, at most 1032:1 (zlib's
- * limit), so their counts may reach 1100 times the size.
+ * Legacy files hold at least a byte a value (a bit array 8 values a byte), so their counts may
+ * reach 8 times the size; XML ones may be compressed, at most 1032:1 with zlib, so theirs may
+ * reach 1100 times it. Legacy cell blocks before version 5.1 are walked too: each cell's point
+ * count must fit its block.
  */
 void CheckDeclaredCounts(const std::string& path, bool xml);
 

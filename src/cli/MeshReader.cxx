@@ -34,6 +34,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <sstream>
 #include <sys/stat.h>
@@ -186,17 +187,25 @@ void CheckSurfaceSize(vtkDataSet* dataset, const std::string& path)
   {
     return;
   }
+  // A flat dataset's surface is the dataset itself; a solid one's, its six sides.
   double cells[3];
+  double extended[3];
+  int solid = 0;
   for (int i = 0; i < 3; ++i)
   {
-    cells[i] = std::max(1.0, static_cast<double>(dimensions[i]) - 1.0);
+    cells[i] = std::max(0.0, static_cast<double>(dimensions[i]) - 1.0);
+    extended[i] = std::max(1.0, cells[i]);
+    solid += cells[i] > 0.0 ? 1 : 0;
   }
-  const double quads = 2.0 * (cells[0] * cells[1] + cells[1] * cells[2] + cells[0] * cells[2]);
+  const double quads = solid == 3
+                         ? 2.0 * (cells[0] * cells[1] + cells[1] * cells[2] + cells[0] * cells[2])
+                         : extended[0] * extended[1] * extended[2];
   if (quads > MaximumCells)
   {
-    throw UsageError("cannot render '" + path + "': its surface would have " +
-                     std::to_string(static_cast<long long>(quads)) +
-                     " quads, more than the 20000000 cells the command renders");
+    std::ostringstream count;
+    count << std::setprecision(3) << quads;
+    throw UsageError("cannot render '" + path + "': its surface would have " + count.str() +
+                     " cells, more than the 20000000 the command renders");
   }
 }
 

@@ -20,6 +20,13 @@ struct ObjCounts
   long long normals = 0;
 };
 
+void Count(const std::string& keyword, ObjCounts& counts)
+{
+  counts.vertices += keyword == "v" ? 1 : 0;
+  counts.textureCoordinates += keyword == "vt" ? 1 : 0;
+  counts.normals += keyword == "vn" ? 1 : 0;
+}
+
 ObjCounts CountDefinitions(std::ifstream& file)
 {
   ObjCounts counts;
@@ -29,16 +36,15 @@ ObjCounts CountDefinitions(std::ifstream& file)
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;
-    counts.vertices += keyword == "v" ? 1 : 0;
-    counts.textureCoordinates += keyword == "vt" ? 1 : 0;
-    counts.normals += keyword == "vn" ? 1 : 0;
+    Count(keyword, counts);
   }
   return counts;
 }
 
-// Whether `index` (an OBJ reference: 1..count, or -count..-1) names one of `count` items. An empty
-// reference ("1//3" has no texture coordinate) names none and is fine.
-bool Names(const std::string& index, long long count)
+// Whether `index` names an item: 1..total, or -defined..-1 counted back from the last one
+// defined before its line (vtkOBJReader resolves them so: one reaching further crashed it). An
+// empty reference ("1//3" has no texture coordinate) names none and is fine.
+bool Names(const std::string& index, long long total, long long defined)
 {
   if (index.empty())
   {
@@ -47,17 +53,23 @@ bool Names(const std::string& index, long long count)
   char* end = nullptr;
   errno = 0;
   const long long value = std::strtoll(index.c_str(), &end, 10);
-  return *end == '\0' && errno == 0 && value != 0 && value >= -count && value <= count;
+  return *end == '\0' && errno == 0 && value != 0 && value >= -defined && value <= total;
 }
 
 // What is wrong with the vertex references of a face, line or point ("v", "v/vt", "v//vn",
 // "v/vt/vn"), or nothing: each must name what the file has, all in the same form (vtkOBJReader
 // crashed on "f 1/ 2//1 3//1", a face with normals for some of its vertices).
-std::string ReferenceProblem(std::istringstream& words, const ObjCounts& counts)
+std::string ReferenceProblem(std::istringstream& words,
+  const ObjCounts& counts,
+  const ObjCounts& defined)
 {
   int firstForm = -1;
   for (std::string reference; words >> reference;)
   {
+    if (reference[0] == '#')
+    {
+      break; // a comment to the line's end
+    }
     const std::size_t first = reference.find('/');
     const std::size_t second = first == std::string::npos ? first : reference.find('/', first + 1);
     const std::string vertex = reference.substr(0, first);
@@ -71,8 +83,9 @@ std::string ReferenceProblem(std::istringstream& words, const ObjCounts& counts)
     {
       return "mixes the forms v, v/vt, v//vn and v/vt/vn";
     }
-    if (vertex.empty() || !Names(vertex, counts.vertices) ||
-        !Names(texture, counts.textureCoordinates) || !Names(normal, counts.normals))
+    if (vertex.empty() || !Names(vertex, counts.vertices, defined.vertices) ||
+        !Names(texture, counts.textureCoordinates, defined.textureCoordinates) ||
+        !Names(normal, counts.normals, defined.normals))
     {
       return "names a vertex, texture coordinate or normal the file does not have";
     }
@@ -87,17 +100,19 @@ void CheckObjFile(const std::string& path)
   const ObjCounts counts = CountDefinitions(file);
   file.clear();
   file.seekg(0);
+  ObjCounts defined;
   std::string line;
   for (long long number = 1; std::getline(file, line); ++number)
   {
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;
+    Count(keyword, defined);
     if (keyword != "f" && keyword != "l" && keyword != "p")
     {
       continue;
     }
-    const std::string problem = ReferenceProblem(words, counts);
+    const std::string problem = ReferenceProblem(words, counts, defined);
     if (!problem.empty())
     {
       throw UsageError("cannot read '" + path + "': corrupt OBJ (line " + std::to_string(number) +

@@ -3,8 +3,10 @@
 
 #include "Arguments.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -97,6 +99,10 @@ struct PlyLayout
   unsigned long long VertexCount() const { return this->Find("vertex")->count; }
 };
 
+// VTK's reader takes lines in 4,096-byte pieces: a longer line crashed it (header) or aborted it
+// (ASCII body). Lines up to this many characters are left to it.
+constexpr std::size_t LongestLine = 4000;
+
 // A header line as an error message may quote it: printable characters, at most 60.
 std::string Printable(const std::string& line)
 {
@@ -162,7 +168,12 @@ bool ReadHeaderLine(const std::vector<std::string>& words, PlyLayout& layout)
     layout.elements.push_back(element);
     return true;
   }
-  if (keyword != "property" || layout.elements.empty())
+  if (keyword != "property")
+  {
+    // VTK's reader passes over the keywords it does not know.
+    return true;
+  }
+  if (layout.elements.empty())
   {
     return false;
   }
@@ -201,6 +212,15 @@ void CheckReadable(const PlyLayout& layout, const std::string& path)
         "cannot read '" + path + "': the PLY header has no vertex element with x, y and z");
     }
   }
+  for (const PlyLayout::Element& element : layout.elements)
+  {
+    // VTK's reader frees twice where an element has items but no properties.
+    if (element.count > 0 && element.properties.empty())
+    {
+      throw UsageError("cannot read '" + path + "': the PLY element '" + Printable(element.name) +
+                       "' has items but no properties");
+    }
+  }
   const PlyLayout::Property* indices = layout.FaceIndices();
   if (layout.Find("face") != nullptr &&
       (indices == nullptr || indices->itemBytes == 0 || !indices->itemInteger))
@@ -227,7 +247,7 @@ PlyLayout ReadPlyHeader(std::ifstream& file, const std::string& path)
     ++number;
     const std::vector<std::string> words = WordsOf(line);
     ended = words.size() == 1 && words[0] == "end_header";
-    if (!ended && (words.empty() || !ReadHeaderLine(words, layout)))
+    if (!ended && (words.empty() || line.size() > LongestLine || !ReadHeaderLine(words, layout)))
     {
       throw UsageError("cannot read '" + path + "': corrupt PLY header (line " +
                        std::to_string(number) + ": '" + Printable(line) + "')");
@@ -284,54 +304,85 @@ bool IndicesInRange(std::ifstream& file,
 }
 
 // Every element and list of a binary body must fit in the file.
+// Reads past `bytes` bytes through the stream's buffer (a seek would discard it); false where
+// the file ends first.
+bool Skip(std::ifstream& file, unsigned long long bytes)
+{
+  while (bytes > 0)
+  {
+    const auto step = static_cast<std::streamsize>(std::min(bytes, 1ull << 30));
+    if (file.ignore(step).gcount() != step)
+    {
+      return false;
+    }
+    bytes -= static_cast<unsigned long long>(step);
+  }
+  return true;
+}
+
+// The bytes of one item of `element`, where it has no lists; 0 where it has.
+unsigned long long FixedBytes(const PlyLayout::Element& element)
+{
+  unsigned long long bytes = 0;
+  for (const PlyLayout::Property& property : element.properties)
+  {
+    if (property.itemBytes > 0)
+    {
+      return 0;
+    }
+    bytes += static_cast<unsigned long long>(property.bytes);
+  }
+  return bytes;
+}
+
 void WalkBinaryPly(std::ifstream& file, const PlyLayout& layout, const std::string& path)
 {
-  // A seek past the end succeeds: positions are checked against the size.
-  const std::streampos body = file.tellg();
-  file.seekg(0, std::ios::end);
-  const std::streampos size = file.tellg();
-  file.seekg(body);
   const PlyLayout::Property* faceIndices = layout.FaceIndices();
   const unsigned long long points = layout.VertexCount();
+  const UsageError truncated("cannot read '" + path + "': truncated or corrupt binary PLY");
   for (const PlyLayout::Element& element : layout.elements)
   {
+    // An element without properties takes no bytes, however many items it has.
+    const unsigned long long fixed = FixedBytes(element);
+    if (element.properties.empty() || fixed > 0)
+    {
+      if (!Skip(file, element.count * fixed))
+      {
+        throw truncated;
+      }
+      continue;
+    }
     for (unsigned long long e = 0; e < element.count; ++e)
     {
       for (const PlyLayout::Property& property : element.properties)
       {
-        std::streamoff skip = property.bytes;
-        if (property.itemBytes > 0)
+        if (property.itemBytes == 0)
         {
-          const unsigned long long count = ReadPlyCount(file, property.bytes, layout.bigEndian);
-          if (count == ~0ull || count > (1ull << 32))
+          if (!Skip(file, static_cast<unsigned long long>(property.bytes)))
           {
-            throw UsageError("cannot read '" + path + "': truncated or corrupt binary PLY");
+            throw truncated;
           }
-          skip = static_cast<std::streamoff>(
-            count * static_cast<unsigned long long>(property.itemBytes));
-          if (&property == faceIndices)
+          continue;
+        }
+        const unsigned long long count = ReadPlyCount(file, property.bytes, layout.bigEndian);
+        if (count == ~0ull || count > (1ull << 32))
+        {
+          throw truncated;
+        }
+        if (&property != faceIndices)
+        {
+          if (!Skip(file, count * static_cast<unsigned long long>(property.itemBytes)))
           {
-            if (!IndicesInRange(file, property, count, layout.bigEndian, points))
-            {
-              throw UsageError("cannot read '" + path + "': face " + std::to_string(e) +
-                               " names a vertex the file does not have, or the file ends");
-            }
-            skip = 0;
+            throw truncated;
           }
         }
-        if (skip > 0 && (!file.seekg(skip, std::ios::cur) || file.tellg() > size))
+        else if (!IndicesInRange(file, property, count, layout.bigEndian, points))
         {
-          throw UsageError("cannot read '" + path + "': truncated or corrupt binary PLY");
-        }
-        if (file.peek() == std::char_traits<char>::eof() &&
-            !(e + 1 == element.count && &property == &element.properties.back() &&
-              &element == &layout.elements.back()))
-        {
-          throw UsageError("cannot read '" + path + "': truncated binary PLY");
+          throw UsageError("cannot read '" + path + "': face " + std::to_string(e) +
+                           " names a vertex the file does not have, or the file ends");
         }
       }
     }
-    file.clear();
   }
 }
 
@@ -373,6 +424,10 @@ void WalkAsciiPly(std::ifstream& file, const PlyLayout& layout, const std::strin
         // VTK's reader aborts on a last line without its line end.
         throw corrupt(element, item, "the last line has no line end");
       }
+      if (line.size() > LongestLine)
+      {
+        throw corrupt(element, item, "a line longer than 4000 characters");
+      }
       std::istringstream words(line);
       std::string word;
       for (const PlyLayout::Property& property : element.properties)
@@ -385,13 +440,15 @@ void WalkAsciiPly(std::ifstream& file, const PlyLayout& layout, const std::strin
         {
           continue;
         }
+        // VTK converts the count from its text as a number: "3.0" is 3.
         char* end = nullptr;
-        errno = 0;
-        const unsigned long long count = std::strtoull(word.c_str(), &end, 10);
-        if (word[0] == '-' || *end != '\0' || errno != 0 || count > line.size())
+        const double number = std::strtod(word.c_str(), &end);
+        if (*end != '\0' || !(number >= 0.0) || number != std::floor(number) ||
+            number > static_cast<double>(line.size()))
         {
-          throw corrupt(element, item, "a list count of '" + word + "'");
+          throw corrupt(element, item, "a list count of '" + Printable(word) + "'");
         }
+        const auto count = static_cast<unsigned long long>(number);
         for (unsigned long long k = 0; k < count; ++k)
         {
           if (!(words >> word))
