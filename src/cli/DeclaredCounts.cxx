@@ -3,6 +3,7 @@
 
 #include "Arguments.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdint>
 #include <fstream>

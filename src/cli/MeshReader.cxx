@@ -9,7 +9,6 @@
 
 #include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
-#include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkDataSet.h>
 #include <vtkDataSetSurfaceFilter.h>
@@ -238,6 +237,28 @@ void CheckBinaryStl(const std::string& path)
   }
 }
 
+// What VTK's reader for `extension` would crash or abort on, refused before it reads the file.
+void CheckBeforeReading(const std::string& path, const std::string& extension)
+{
+  if (extension == ".ply")
+  {
+    CheckPlyFile(path);
+  }
+  else if (extension == ".obj")
+  {
+    CheckObjFile(path);
+  }
+  else if (extension == ".stl")
+  {
+    CheckBinaryStl(path);
+  }
+  else
+  {
+    // The VTK formats, legacy and XML (ReaderFor knows no others).
+    CheckDeclaredCounts(path, extension != ".vtk");
+  }
+}
+
 // "sphere:N": a UV sphere of about N triangles (theta resolution twice phi's).
 vtkSmartPointer<vtkPolyData> ProceduralSphere(const std::string& spec)
 {
@@ -271,23 +292,7 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
     throw UsageError("cannot read '" + path + "': unknown extension '" + extension +
                      "' (expected .vtp .vtk .ply .stl .obj .vtu .vti .vts .vtr)");
   }
-  if (extension == ".ply")
-  {
-    CheckPlyFile(path);
-  }
-  else if (extension == ".obj")
-  {
-    CheckObjFile(path);
-  }
-  else if (extension == ".vtk" || extension == ".vtp" || extension == ".vtu" ||
-           extension == ".vti" || extension == ".vts" || extension == ".vtr")
-  {
-    CheckDeclaredCounts(path, extension != ".vtk");
-  }
-  else if (extension == ".stl")
-  {
-    CheckBinaryStl(path);
-  }
+  CheckBeforeReading(path, extension);
   ErrorCatcher errors;
   errors.Watch(reader);
   std::vector<std::string> printed;

@@ -303,7 +303,6 @@ bool IndicesInRange(std::ifstream& file,
   return true;
 }
 
-// Every element and list of a binary body must fit in the file.
 // Reads past `bytes` bytes through the stream's buffer (a seek would discard it); false where
 // the file ends first.
 bool Skip(std::ifstream& file, unsigned long long bytes)
@@ -335,6 +334,8 @@ unsigned long long FixedBytes(const PlyLayout::Element& element)
   return bytes;
 }
 
+// Every element and list of a binary body must fit in the file, and every face's indices name
+// vertices it has.
 void WalkBinaryPly(std::ifstream& file, const PlyLayout& layout, const std::string& path)
 {
   const PlyLayout::Property* faceIndices = layout.FaceIndices();
@@ -342,9 +343,10 @@ void WalkBinaryPly(std::ifstream& file, const PlyLayout& layout, const std::stri
   const UsageError truncated("cannot read '" + path + "': truncated or corrupt binary PLY");
   for (const PlyLayout::Element& element : layout.elements)
   {
-    // An element without properties takes no bytes, however many items it has.
+    // Elements without lists are passed over whole (CheckReadable leaves none without
+    // properties but empty ones, which the loop below passes over at once).
     const unsigned long long fixed = FixedBytes(element);
-    if (element.properties.empty() || fixed > 0)
+    if (fixed > 0)
     {
       if (!Skip(file, element.count * fixed))
       {
