@@ -163,13 +163,61 @@ expect_render(mixed_faces.obj "^tableshade: warning: [^\n]*Skipping poly 2[^\n]*
 string(REPLACE "\n" "\r\n" crlfHeader "${plyHeader}")
 file(WRITE "${WORK_DIR}/crlf.ply" "${crlfHeader}0 0 0\r\n1 0 0\r\n0 1 0\r\n3 0 1 2\r\n")
 expect_render(crlf.ply "^$")
+# VTK 5.1 legacy files keep offsets apart from the connectivity, and VTK takes them as they are
+# (vtkPolyData's bounds ran past the connectivity): offsets out of order or past the
+# connectivity, and a binary block cut short (VTK only warns, and keeps what it did not read).
+set(legacy51 "# vtk DataFile Version 5.1\nx\nASCII\nDATASET POLYDATA\nPOINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nPOLYGONS 3 6\nOFFSETS vtktypeint64\n@OFFSETS@\nCONNECTIVITY vtktypeint64\n0 1 2 0 2 3\n")
+string(REPLACE "@OFFSETS@" "0 4 3" legacyOutOfOrder "${legacy51}")
+string(REPLACE "@OFFSETS@" "0 3 60" legacyPastEnd "${legacy51}")
+string(REPLACE "@OFFSETS@" "0 3 6" legacyGood "${legacy51}")
+file(WRITE "${WORK_DIR}/offsets_out_of_order.vtk" "${legacyOutOfOrder}")
+file(WRITE "${WORK_DIR}/offsets_past_connectivity.vtk" "${legacyPastEnd}")
+file(WRITE "${WORK_DIR}/two_triangles_51.vtk" "${legacyGood}")
+expect_render(two_triangles_51.vtk "^$")
+string(REPEAT "A" 36 threePoints)
+file(WRITE "${WORK_DIR}/binary_cut_short.vtk" "# vtk DataFile Version 5.1\nx\nBINARY\nDATASET POLYDATA\nPOINTS 3 float\n${threePoints}\nPOLYGONS 2 3\nOFFSETS vtktypeint64\nAAAA")
+# Unstructured cells with fewer points than their type reads: vtkDataSetSurfaceFilter read past
+# a hexahedron of 3 points, a Lagrange tetrahedron of 3 points failed an assertion. A polyhedron
+# whose face names point 9 of 8, or whose faces start before the face stream, crashed too.
+set(gridStart "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\"><UnstructuredGrid><Piece NumberOfPoints=\"8\" NumberOfCells=\"1\"><Points><DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0 1 1 0 0 1 0 0 0 1 1 0 1 1 1 1 0 1 1</DataArray></Points><Cells>")
+set(gridEnd "</Cells></Piece></UnstructuredGrid></VTKFile>\n")
+function(write_grid name connectivity type faces faceOffsets)
+  set(cells "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">${connectivity}</DataArray>")
+  string(REPLACE " " ";" ids "${connectivity}")
+  list(LENGTH ids count)
+  string(APPEND cells "<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">${count}</DataArray>")
+  string(APPEND cells "<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">${type}</DataArray>")
+  if(faces)
+    string(APPEND cells "<DataArray type=\"Int64\" Name=\"faces\" format=\"ascii\">${faces}</DataArray>")
+    string(APPEND cells "<DataArray type=\"Int64\" Name=\"faceoffsets\" format=\"ascii\">${faceOffsets}</DataArray>")
+  endif()
+  file(WRITE "${WORK_DIR}/${name}" "${gridStart}${cells}${gridEnd}")
+endfunction()
+set(cubeFaces "6 4 0 3 2 1 4 4 5 6 7 4 0 1 5 4 4 1 2 6 5 4 2 3 7 6 4 3 0 4 7")
+string(REPLACE "6 4 0 3 2 1" "6 4 0 9 2 1" farFace "${cubeFaces}")
+write_grid(hexahedron_of_three.vtu "0 1 2" 12 "" "")
+write_grid(lagrange_tetrahedron_of_three.vtu "0 1 2" 71 "" "")
+write_grid(polyhedron_face_out_of_range.vtu "0 1 2 3 4 5 6 7" 42 "${farFace}" 31)
+write_grid(polyhedron_faces_before_stream.vtu "0 1 2 3 4 5 6 7" 42 "${cubeFaces}" -1)
+# Rendered: the cube as a polyhedron, as a hexahedron, as a hexahedron with a ninth point VTK
+# does not read, and as a Lagrange hexahedron of order 1.
+write_grid(polyhedron.vtu "0 1 2 3 4 5 6 7" 42 "${cubeFaces}" 31)
+write_grid(hexahedron.vtu "0 1 2 3 4 5 6 7" 12 "" "")
+write_grid(hexahedron_of_nine.vtu "0 1 2 3 4 5 6 7 0" 12 "" "")
+write_grid(lagrange_hexahedron.vtu "0 1 2 3 4 5 6 7" 72 "" "")
+foreach(good polyhedron.vtu hexahedron.vtu hexahedron_of_nine.vtu lagrange_hexahedron.vtu)
+  expect_render(${good} "^$")
+endforeach()
 foreach(bad truncated.ply huge_list.ply truncated.stl truncated_ascii.ply huge_ascii_list.ply
     point_out_of_range.ply negative_point.ply point_out_of_range.obj point_out_of_range.vtk
     grid_point_out_of_range.vtk truncated_points.vtk huge_image.vti huge_declared.vtp
     huge_declared.vtk huge_image_array.vti no_z.ply no_indices.ply no_last_line_end.ply
     missing_texture_coordinate.obj mixed_references.obj binary_point_out_of_range.ply
     cell_too_long.vtk lower_case_cell_too_long.vtk negative_texture_coordinate.obj
-    items_without_properties.ply long_comment.ply)
+    items_without_properties.ply long_comment.ply offsets_out_of_order.vtk
+    offsets_past_connectivity.vtk binary_cut_short.vtk hexahedron_of_three.vtu
+    lagrange_tetrahedron_of_three.vtu polyhedron_face_out_of_range.vtu
+    polyhedron_faces_before_stream.vtu)
   execute_process(COMMAND "${TABLESHADE}" render "${WORK_DIR}/${bad}" -o "${WORK_DIR}/bad.png"
     RESULT_VARIABLE result ERROR_VARIABLE error OUTPUT_QUIET)
   string(STRIP "${error}" error)

@@ -1,4 +1,5 @@
-add_executable(tableshade main.cxx Arguments.cxx DeclaredCounts.cxx ImageDiff.cxx MeshReader.cxx
+add_executable(tableshade main.cxx Arguments.cxx CellShapes.cxx
+  DeclaredCounts.cxx ImageDiff.cxx MeshReader.cxx
   ObjCheck.cxx PlyCheck.cxx RenderCommand.cxx VtkMessages.cxx)
 target_link_libraries(tableshade PRIVATE TableShade::Rendering
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore

@@ -2,6 +2,7 @@
 #include "MeshReader.h"
 
 #include "Arguments.h"
+#include "CellShapes.h"
 #include "DeclaredCounts.h"
 #include "ObjCheck.h"
 #include "PlyCheck.h"
@@ -142,25 +143,41 @@ bool PointIdsInRange(vtkCellArray* cells, vtkIdType points)
   return range[0] >= 0.0 && range[1] < static_cast<double>(points);
 }
 
-void CheckPointIds(vtkDataObject* data, const std::string& path)
+// VTK's filters trust a dataset's cells: they index with its offsets, point ids and cell types
+// unchecked.
+void CheckCells(vtkDataObject* data, const std::string& path)
 {
-  bool inRange = true;
+  std::vector<vtkCellArray*> arrays;
+  vtkIdType points = 0;
   if (auto* mesh = vtkPolyData::SafeDownCast(data))
   {
-    const vtkIdType points = mesh->GetNumberOfPoints();
-    for (vtkCellArray* cells :
-      { mesh->GetVerts(), mesh->GetLines(), mesh->GetPolys(), mesh->GetStrips() })
-    {
-      inRange = inRange && PointIdsInRange(cells, points);
-    }
+    arrays = { mesh->GetVerts(), mesh->GetLines(), mesh->GetPolys(), mesh->GetStrips() };
+    points = mesh->GetNumberOfPoints();
   }
   else if (auto* grid = vtkUnstructuredGrid::SafeDownCast(data))
   {
-    inRange = PointIdsInRange(grid->GetCells(), grid->GetNumberOfPoints());
+    arrays = { grid->GetCells() };
+    points = grid->GetNumberOfPoints();
   }
-  if (!inRange)
+  for (vtkCellArray* cells : arrays)
   {
-    throw UsageError("cannot read '" + path + "': a cell names a point the file does not have");
+    // A 5.1 legacy file's offsets are taken as they are: vtkPolyData's bounds ran past the
+    // connectivity where one was changed.
+    if (cells != nullptr && !cells->IsValid())
+    {
+      throw UsageError("cannot read '" + path +
+                       "': its cell offsets are out of order or run past the connectivity");
+    }
+    if (!PointIdsInRange(cells, points))
+    {
+      throw UsageError("cannot read '" + path + "': a cell names a point the file does not have");
+    }
+  }
+  auto* grid = vtkUnstructuredGrid::SafeDownCast(data);
+  const std::string problem = grid != nullptr ? CellShapeProblem(grid) : std::string();
+  if (!problem.empty())
+  {
+    throw UsageError("cannot read '" + path + "': " + problem);
   }
 }
 
@@ -276,14 +293,9 @@ vtkSmartPointer<vtkPolyData> ProceduralSphere(const std::string& spec)
   sphere->Update();
   return sphere->GetOutput();
 }
-} // namespace
 
-vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
+vtkSmartPointer<vtkPolyData> ReadMeshFile(const std::string& path)
 {
-  if (path.rfind("sphere:", 0) == 0)
-  {
-    return ProceduralSphere(path);
-  }
   CheckFile(path);
   const std::string extension = Extension(path);
   vtkSmartPointer<vtkAlgorithm> reader = ReaderFor(path, extension);
@@ -308,15 +320,16 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
   for (const std::string& message : printed)
   {
     // vtkDataReader warns so where a file holds less data than it declares, and keeps the
-    // array at the declared size, unfilled.
-    if (message.find("mismatch of datasize") != std::string::npos)
+    // array at the declared size, unfilled (ASCII, then binary).
+    if (message.find("mismatch of datasize") != std::string::npos ||
+        message.find("Error reading binary data") != std::string::npos)
     {
       throw UsageError("cannot read '" + path + "': " + message);
     }
     std::cerr << "tableshade: warning: '" << path << "': " << message << "\n";
   }
   vtkDataObject* output = reader->GetOutputDataObject(0);
-  CheckPointIds(output, path);
+  CheckCells(output, path);
   vtkSmartPointer<vtkPolyData> mesh = vtkPolyData::SafeDownCast(output);
   if (!mesh)
   {
@@ -348,6 +361,16 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
     mesh = normals->GetOutput();
   }
   return mesh;
+}
+} // namespace
+
+vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
+{
+  if (path.rfind("sphere:", 0) == 0)
+  {
+    return ProceduralSphere(path);
+  }
+  return ReadMeshFile(path);
 }
 
 } // namespace tableshade::cli
