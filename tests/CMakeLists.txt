@@ -41,6 +41,7 @@ if(TARGET tableshade)
     COMMAND ${CMAKE_COMMAND} -DTABLESHADE=$<TARGET_FILE:tableshade>
       -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli-check
       -DMESH=${PROJECT_SOURCE_DIR}/data/bunny.ply
+      -DCRASHERS=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/mesh-crashers
       -P ${CMAKE_CURRENT_SOURCE_DIR}/CliCheck.cmake)
   set_tests_properties(cli_default_scene PROPERTIES LABELS "cli")
   # 300 mutants of small files of every format, the same every run (seed 1): each must render

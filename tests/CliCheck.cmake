@@ -163,6 +163,19 @@ expect_render(mixed_faces.obj "^tableshade: warning: [^\n]*Skipping poly 2[^\n]*
 string(REPLACE "\n" "\r\n" crlfHeader "${plyHeader}")
 file(WRITE "${WORK_DIR}/crlf.ply" "${crlfHeader}0 0 0\r\n1 0 0\r\n0 1 0\r\n3 0 1 2\r\n")
 expect_render(crlf.ply "^$")
+# Mutants that crashed VTK (tests/fuzz/mesh-crashers): raw appended XML whose offsets block lost
+# five bytes, so the last offset reads as 3.4e18 and the reader aborts allocating the
+# connectivity (no check before reading sees it: the file is read in a child process, and its
+# abort is reported); a binary 5.1 legacy file with a changed offset and a short block.
+foreach(crasher appended_offsets_shifted.vtp binary_offsets_changed.vtk)
+  execute_process(COMMAND "${TABLESHADE}" render "${CRASHERS}/${crasher}" -o "${WORK_DIR}/bad.png"
+    RESULT_VARIABLE result ERROR_VARIABLE error OUTPUT_QUIET)
+  string(STRIP "${error}" error)
+  if(NOT result EQUAL 2 OR EXISTS "${WORK_DIR}/bad.png" OR
+      NOT error MATCHES "^tableshade: cannot read '[^\n]*${crasher}': [^\n]*$")
+    message(FATAL_ERROR "'${crasher}' should be refused with one line: exit ${result}, '${error}'")
+  endif()
+endforeach()
 # VTK 5.1 legacy files keep offsets apart from the connectivity, and VTK takes them as they are
 # (vtkPolyData's bounds ran past the connectivity): offsets out of order or past the
 # connectivity, and a binary block cut short (VTK only warns, and keeps what it did not read).

@@ -3,6 +3,7 @@
 
 #include "Arguments.h"
 #include "CellShapes.h"
+#include "ChildProcessRead.h"
 #include "DeclaredCounts.h"
 #include "ObjCheck.h"
 #include "PlyCheck.h"
@@ -370,7 +371,7 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
   {
     return ProceduralSphere(path);
   }
-  return ReadMeshFile(path);
+  return ReadInChildProcess(path, [&path] { return ReadMeshFile(path); });
 }
 
 } // namespace tableshade::cli

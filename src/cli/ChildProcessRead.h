@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#ifndef TABLESHADE_CLI_CHILD_PROCESS_READ_H
+#define TABLESHADE_CLI_CHILD_PROCESS_READ_H
+
+#include <vtkSmartPointer.h>
+
+#include <functional>
+#include <string>
+
+class vtkPolyData;
+
+namespace tableshade::cli
+{
+
+/**
+ * Runs `read` in a child process and returns the polydata it made, passed back through a pipe
+ * (PolyDataToBytes). VTK's readers and filters crash or abort on broken files in more ways
+ * than checks made before reading can foresee (a fuzzer kept finding new ones): in a child, such
+ * a crash becomes a one-line UsageError naming `path` and the signal, and the command ends as it
+ * does for any other unreadable file. A UsageError thrown by `read` is rethrown here with its
+ * message; other exceptions become one naming `path`. Where no child can be started, `read`
+ * runs in this process.
+ */
+vtkSmartPointer<vtkPolyData> ReadInChildProcess(const std::string& path,
+  const std::function<vtkSmartPointer<vtkPolyData>()>& read);
+
+} // namespace tableshade::cli
+
+#endif
