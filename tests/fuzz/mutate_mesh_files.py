@@ -41,7 +41,56 @@ def seeds():
         b"vertex 0 1 0\nendloop\nendfacet\nendsolid x\n",
         "binary.stl": b"x" * 80 + struct.pack("<I", 2) + b"".join(
             struct.pack("<12fH", 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, t, 0) for t in range(2)),
+        "ascii51.vtk": b"# vtk DataFile Version 5.1\nok\nASCII\nDATASET POLYDATA\nPOINTS 4 float\n"
+        b"0 0 0 1 0 0 0 1 0 0 0 1\nPOLYGONS 3 6\nOFFSETS vtktypeint64\n0 3 6\n"
+        b"CONNECTIVITY vtktypeint64\n0 1 2 0 2 3\n",
+        "binary51.vtk": b"# vtk DataFile Version 5.1\nok\nBINARY\nDATASET POLYDATA\nPOINTS 4 float\n"
+        + struct.pack(">12f", 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1)
+        + b"\nPOLYGONS 3 6\nOFFSETS vtktypeint64\n" + struct.pack(">3q", 0, 3, 6)
+        + b"\nCONNECTIVITY vtktypeint64\n" + struct.pack(">6q", 0, 1, 2, 0, 2, 3) + b"\n",
+        "appended.vtp": appended_polydata(),
+        "polyhedron.vtu": grid_file("0 1 2 3 4 5 6 7", 42, CUBE_FACES),
+        "lagrange.vtu": grid_file("0 1 2 3 4 5 6 7", 72, None),
     }
+
+
+# A cube's eight points as one cell of `cell_type` (an ASCII unstructured grid); a polyhedron's
+# face stream in `faces`.
+CUBE_FACES = "6 4 0 3 2 1 4 4 5 6 7 4 0 1 5 4 4 1 2 6 5 4 2 3 7 6 4 3 0 4 7"
+
+
+def grid_file(connectivity, cell_type, faces):
+    count = len(connectivity.split())
+    cells = ('<DataArray type="Int64" Name="connectivity" format="ascii">%s</DataArray>'
+             '<DataArray type="Int64" Name="offsets" format="ascii">%d</DataArray>'
+             '<DataArray type="UInt8" Name="types" format="ascii">%d</DataArray>'
+             % (connectivity, count, cell_type))
+    if faces:
+        cells += ('<DataArray type="Int64" Name="faces" format="ascii">%s</DataArray>'
+                  '<DataArray type="Int64" Name="faceoffsets" format="ascii">%d</DataArray>'
+                  % (faces, len(faces.split())))
+    return ('<?xml version="1.0"?>\n<VTKFile type="UnstructuredGrid" version="0.1">'
+            '<UnstructuredGrid><Piece NumberOfPoints="8" NumberOfCells="1"><Points>'
+            '<DataArray type="Float32" NumberOfComponents="3" format="ascii">'
+            '0 0 0 1 0 0 1 1 0 0 1 0 0 0 1 1 0 1 1 1 1 0 1 1</DataArray></Points><Cells>%s'
+            '</Cells></Piece></UnstructuredGrid></VTKFile>\n' % cells).encode()
+
+
+# Two triangles in raw appended XML: each array a block of its byte count (UInt64) and values.
+def appended_polydata():
+    blocks = [struct.pack("<12f", 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1),
+              struct.pack("<6q", 0, 1, 2, 0, 2, 3), struct.pack("<2q", 3, 6)]
+    offsets, data = [], b""
+    for block in blocks:
+        offsets.append(len(data))
+        data += struct.pack("<Q", len(block)) + block
+    return ('<?xml version="1.0"?>\n<VTKFile type="PolyData" version="1.0" header_type="UInt64">'
+            '<PolyData><Piece NumberOfPoints="4" NumberOfPolys="2"><Points><DataArray '
+            'type="Float32" NumberOfComponents="3" format="appended" offset="%d"/></Points><Polys>'
+            '<DataArray type="Int64" Name="connectivity" format="appended" offset="%d"/>'
+            '<DataArray type="Int64" Name="offsets" format="appended" offset="%d"/></Polys>'
+            '</Piece></PolyData><AppendedData encoding="raw">\n_' % tuple(offsets)).encode() \
+        + data + b"\n</AppendedData></VTKFile>\n"
 
 
 INSERTS = [b"9", b"99999999", b"-1", b" ", b"\n", b"0", b"nan", b"1e30", b"4294967295", b"/"]
