@@ -44,6 +44,14 @@ if(TARGET tableshade)
       -DCRASHERS=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/mesh-crashers
       -P ${CMAKE_CURRENT_SOURCE_DIR}/CliCheck.cmake)
   set_tests_properties(cli_default_scene PROPERTIES LABELS "cli")
+  # The command's cell check, and the stream that brings the mesh back from its reading process.
+  add_executable(tableshade_cli_tests CellShapesTest.cxx PolyDataStreamTest.cxx
+    ${PROJECT_SOURCE_DIR}/src/cli/CellShapes.cxx ${PROJECT_SOURCE_DIR}/src/cli/PolyDataStream.cxx
+    ${PROJECT_SOURCE_DIR}/src/cli/DescriptorIo.cxx)
+  target_include_directories(tableshade_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/cli)
+  target_link_libraries(tableshade_cli_tests PRIVATE VTK::CommonCore VTK::CommonDataModel
+    GTest::gtest_main)
+  gtest_discover_tests(tableshade_cli_tests PROPERTIES LABELS "cli")
   # 300 mutants of small files of every format, the same every run (seed 1): each must render
   # or be refused with one line. About 35 s.
   find_package(Python3 COMPONENTS Interpreter)

@@ -1,6 +1,6 @@
 add_executable(tableshade main.cxx Arguments.cxx CellShapes.cxx ChildProcessRead.cxx
-  DeclaredCounts.cxx ImageDiff.cxx MeshReader.cxx
-  ObjCheck.cxx PlyCheck.cxx PolyDataBytes.cxx RenderCommand.cxx VtkMessages.cxx)
+  DeclaredCounts.cxx DescriptorIo.cxx ImageDiff.cxx MeshReader.cxx
+  ObjCheck.cxx PlyCheck.cxx PolyDataStream.cxx RenderCommand.cxx VtkMessages.cxx)
 target_link_libraries(tableshade PRIVATE TableShade::Rendering
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore
   VTK::FiltersGeometry VTK::FiltersSources VTK::IOGeometry VTK::IOImage VTK::IOLegacy VTK::IOPLY

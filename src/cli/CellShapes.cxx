@@ -91,8 +91,9 @@ bool FitsDegrees(int type, vtkIdType points, const double* degrees)
     case VTK_LAGRANGE_HEXAHEDRON:
     case VTK_BEZIER_HEXAHEDRON:
       return points == (p[0] + 1) * (p[1] + 1) * (p[2] + 1);
-    default: // the wedges: one order across the triangle
-      return p[0] == p[1] && points == (p[0] + 1) * (p[0] + 2) / 2 * (p[2] + 1);
+    default: // the wedges: one order across the triangle, and VTK's 21-point quadratic one
+      return p[0] == p[1] && (points == (p[0] + 1) * (p[0] + 2) / 2 * (p[2] + 1) ||
+                               (points == 21 && p[0] == 2 && p[2] == 2));
   }
 }
 
@@ -183,8 +184,10 @@ vtkIdType FixedPointCount(int type)
 
 // Whether polyhedron `cell`'s face stream lies within the grid's faces and every face names
 // three or more of the cell's own points.
-bool PolyhedronFacesFit(vtkUnstructuredGrid* grid, vtkIdType cell, vtkIdList* cellPoints)
+bool PolyhedronFacesFit(vtkUnstructuredGrid* grid, vtkIdType cell)
 {
+  vtkNew<vtkIdList> cellPoints;
+  grid->GetCells()->GetCellAtId(cell, cellPoints);
   vtkIdTypeArray* faces = grid->GetFaces();
   vtkIdTypeArray* locations = grid->GetFaceLocations();
   if (faces == nullptr || locations == nullptr || locations->GetNumberOfValues() <= cell)
@@ -228,16 +231,15 @@ bool PointCountFits(int type, vtkIdType points, const double* degrees)
   }
   switch (type)
   {
+    // The surface filter copies these as they are, as polydata holds them, whatever their size.
     case VTK_EMPTY_CELL:
-      return true;
     case VTK_POLY_VERTEX:
-    case VTK_CONVEX_POINT_SET:
-      return points >= 1;
     case VTK_POLY_LINE:
-      return points >= 2;
     case VTK_TRIANGLE_STRIP:
     case VTK_POLYGON:
-      return points >= 3;
+      return true;
+    case VTK_CONVEX_POINT_SET:
+      return points >= 1;
     case VTK_QUADRATIC_POLYGON: // a quadratic triangle or more; VTK takes odd counts too
       return points >= 6;
     case VTK_POLYHEDRON:
@@ -266,22 +268,21 @@ std::string CellShapeProblem(vtkUnstructuredGrid* grid)
   {
     return "its higher-order degrees are not three for each cell";
   }
-  vtkNew<vtkIdList> points;
   for (vtkIdType cell = 0; cell < count; ++cell)
   {
     const int type = types->GetValue(cell);
-    cells->GetCellAtId(cell, points);
+    const vtkIdType size = cells->GetCellSize(cell);
     double cellDegrees[3];
     if (degrees != nullptr)
     {
       degrees->GetTuple(cell, cellDegrees);
     }
-    if (!PointCountFits(type, points->GetNumberOfIds(), degrees ? cellDegrees : nullptr))
+    if (!PointCountFits(type, size, degrees ? cellDegrees : nullptr))
     {
-      return "cell " + std::to_string(cell) + " has " + std::to_string(points->GetNumberOfIds()) +
+      return "cell " + std::to_string(cell) + " has " + std::to_string(size) +
              " points, which a cell of type " + std::to_string(type) + " cannot have";
     }
-    if (type == VTK_POLYHEDRON && !PolyhedronFacesFit(grid, cell, points))
+    if (type == VTK_POLYHEDRON && !PolyhedronFacesFit(grid, cell))
     {
       return "polyhedron " + std::to_string(cell) +
              "'s faces are missing, run past the face stream or name points not its own";

@@ -2,7 +2,8 @@
 #include "ChildProcessRead.h"
 
 #include "Arguments.h"
-#include "PolyDataBytes.h"
+#include "DescriptorIo.h"
+#include "PolyDataStream.h"
 
 #include <vtkPolyData.h>
 
@@ -12,6 +13,7 @@
 #include <cstring>
 #include <exception>
 #include <iostream>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -26,66 +28,68 @@ constexpr char MeshFollows = 'M';
 constexpr char UsageMessage = 'U';
 constexpr char OtherMessage = 'E';
 
-bool WriteAll(int fd, const char* data, size_t size)
-{
-  while (size > 0)
-  {
-    const ssize_t written = write(fd, data, size);
-    if (written < 0 && errno == EINTR)
-    {
-      continue;
-    }
-    if (written <= 0)
-    {
-      return false;
-    }
-    data += written;
-    size -= static_cast<size_t>(written);
-  }
-  return true;
-}
-
-std::string ReadAll(int fd)
-{
-  std::string received;
-  char buffer[1 << 16];
-  for (;;)
-  {
-    const ssize_t count = read(fd, buffer, sizeof buffer);
-    if (count < 0 && errno == EINTR)
-    {
-      continue;
-    }
-    if (count <= 0)
-    {
-      return received;
-    }
-    received.append(buffer, static_cast<size_t>(count));
-  }
-}
-
 // The child's whole life: read, send, and leave without running the parent's exit handlers.
 [[noreturn]] void RunChild(int fd, const std::function<vtkSmartPointer<vtkPolyData>()>& read)
 {
+  std::string message;
   char kind = OtherMessage;
-  std::string payload;
   try
   {
-    payload = PolyDataToBytes(read());
+    vtkSmartPointer<vtkPolyData> mesh = read();
     kind = MeshFollows;
+    std::cerr.flush();
+    const bool sent = WriteAll(fd, &kind, 1) && WritePolyData(fd, mesh);
+    _exit(sent ? 0 : 1);
   }
   catch (const UsageError& error)
   {
     kind = UsageMessage;
-    payload = error.what();
+    message = error.what();
   }
   catch (const std::exception& error)
   {
-    payload = error.what();
+    message = error.what();
   }
   std::cerr.flush();
-  const bool sent = WriteAll(fd, &kind, 1) && WriteAll(fd, payload.data(), payload.size());
+  const bool sent = WriteAll(fd, &kind, 1) && WriteAll(fd, message.data(), message.size());
   _exit(sent ? 0 : 1);
+}
+
+// What the child sent: its kind, then the mesh or the message.
+struct ChildReply
+{
+  char kind = 0;
+  vtkSmartPointer<vtkPolyData> mesh;
+  std::string message;
+};
+
+ChildReply Receive(int fd)
+{
+  ChildReply reply;
+  if (ReadExactly(fd, &reply.kind, 1) && reply.kind == MeshFollows)
+  {
+    reply.mesh = ReadPolyData(fd);
+  }
+  // To the end, so that the child never waits on a full pipe.
+  reply.message = ReadToEnd(fd);
+  return reply;
+}
+
+// The child's wait status, or -1. SIGCHLD is at its default meanwhile: where this process
+// inherited it ignored, children are reaped unasked and waitpid fails.
+int WaitFor(pid_t child, const struct sigaction& previous)
+{
+  int status = 0;
+  while (waitpid(child, &status, 0) < 0)
+  {
+    if (errno != EINTR)
+    {
+      status = -1;
+      break;
+    }
+  }
+  sigaction(SIGCHLD, &previous, nullptr);
+  return status;
 }
 
 } // namespace
@@ -98,50 +102,51 @@ vtkSmartPointer<vtkPolyData> ReadInChildProcess(const std::string& path,
   {
     return read();
   }
+  struct sigaction defaults
+  {
+  };
+  defaults.sa_handler = SIG_DFL;
+  struct sigaction previous
+  {
+  };
+  sigaction(SIGCHLD, &defaults, &previous);
   // Whatever this process has buffered would otherwise be printed twice.
   std::fflush(nullptr);
   std::cout.flush();
   const pid_t child = fork();
-  if (child < 0)
-  {
-    close(fds[0]);
-    close(fds[1]);
-    return read();
-  }
   if (child == 0)
   {
     close(fds[0]);
     RunChild(fds[1], read);
   }
   close(fds[1]);
-  std::string received = ReadAll(fds[0]);
-  close(fds[0]);
-  int status = 0;
-  while (waitpid(child, &status, 0) < 0 && errno == EINTR)
+  if (child < 0)
   {
+    close(fds[0]);
+    sigaction(SIGCHLD, &previous, nullptr);
+    return read();
   }
-  if (WIFSIGNALED(status))
+  const ChildReply reply = Receive(fds[0]);
+  close(fds[0]);
+  const int status = WaitFor(child, previous);
+  if (status != -1 && WIFSIGNALED(status))
   {
     throw UsageError("cannot read '" + path + "': VTK's reader or filters stopped on it (" +
                      strsignal(WTERMSIG(status)) + ")");
   }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || received.empty())
+  if (reply.mesh != nullptr)
   {
-    throw UsageError("cannot read '" + path + "': the process reading it ended early");
+    return reply.mesh;
   }
-  switch (received[0])
+  if (reply.kind == UsageMessage)
   {
-    case MeshFollows:
-      if (vtkSmartPointer<vtkPolyData> mesh = PolyDataFromBytes(received, 1))
-      {
-        return mesh;
-      }
-      throw UsageError("cannot read '" + path + "': the process reading it sent a cut mesh");
-    case UsageMessage:
-      throw UsageError(received.substr(1));
-    default:
-      throw UsageError("cannot read '" + path + "': " + received.substr(1));
+    throw UsageError(reply.message);
   }
+  if (reply.kind == OtherMessage)
+  {
+    throw UsageError("cannot read '" + path + "': " + reply.message);
+  }
+  throw UsageError("cannot read '" + path + "': the process reading it ended early");
 }
 
 } // namespace tableshade::cli

@@ -14,7 +14,7 @@ namespace tableshade::cli
 
 /**
  * Runs `read` in a child process and returns the polydata it made, passed back through a pipe
- * (PolyDataToBytes). VTK's readers and filters crash or abort on broken files in more ways
+ * (PolyDataStream). VTK's readers and filters crash or abort on broken files in more ways
  * than checks made before reading can foresee (a fuzzer kept finding new ones): in a child, such
  * a crash becomes a one-line UsageError naming `path` and the signal, and the command ends as it
  * does for any other unreadable file. A UsageError thrown by `read` is rethrown here with its
