@@ -20,40 +20,38 @@ namespace tableshade::cli
 namespace
 {
 
-// Whether `points` is the point count of a uniform order >= 1 simplex: (p+1)(p+2)/2 for a
-// triangle, (p+1)(p+2)(p+3)/6 for a tetrahedron.
-bool IsSimplexCount(vtkIdType points, int dimension)
+// The point counts of uniform order p cells.
+vtkIdType TriangleCount(vtkIdType p)
+{
+  return (p + 1) * (p + 2) / 2;
+}
+
+vtkIdType TetrahedronCount(vtkIdType p)
+{
+  return (p + 1) * (p + 2) * (p + 3) / 6;
+}
+
+vtkIdType QuadrilateralCount(vtkIdType p)
+{
+  return (p + 1) * (p + 1);
+}
+
+vtkIdType HexahedronCount(vtkIdType p)
+{
+  return (p + 1) * (p + 1) * (p + 1);
+}
+
+vtkIdType WedgeCount(vtkIdType p)
+{
+  return TriangleCount(p) * (p + 1);
+}
+
+// Whether `points` is countOf(p) for some order p >= 1 (countOf grows with p).
+bool IsCountOfAnOrder(vtkIdType points, vtkIdType (*countOf)(vtkIdType))
 {
   for (vtkIdType p = 1;; ++p)
   {
-    const vtkIdType count =
-      dimension == 2 ? (p + 1) * (p + 2) / 2 : (p + 1) * (p + 2) * (p + 3) / 6;
-    if (count >= points)
-    {
-      return count == points;
-    }
-  }
-}
-
-// Whether `points` is m^power for some m >= 2: a uniform order quadrilateral or hexahedron.
-bool IsPowerCount(vtkIdType points, int power)
-{
-  for (vtkIdType m = 2;; ++m)
-  {
-    const vtkIdType count = power == 2 ? m * m : m * m * m;
-    if (count >= points)
-    {
-      return count == points;
-    }
-  }
-}
-
-// A uniform order wedge: a triangle of order p in each of p + 1 layers.
-bool IsWedgeCount(vtkIdType points)
-{
-  for (vtkIdType p = 1;; ++p)
-  {
-    const vtkIdType count = (p + 1) * (p + 2) / 2 * (p + 1);
+    const vtkIdType count = countOf(p);
     if (count >= points)
     {
       return count == points;
@@ -92,7 +90,7 @@ bool FitsDegrees(int type, vtkIdType points, const double* degrees)
     case VTK_BEZIER_HEXAHEDRON:
       return points == (p[0] + 1) * (p[1] + 1) * (p[2] + 1);
     default: // the wedges: one order across the triangle, and VTK's 21-point quadratic one
-      return p[0] == p[1] && (points == (p[0] + 1) * (p[0] + 2) / 2 * (p[2] + 1) ||
+      return p[0] == p[1] && (points == TriangleCount(p[0]) * (p[2] + 1) ||
                                (points == 21 && p[0] == 2 && p[2] == 2));
   }
 }
@@ -106,20 +104,22 @@ bool FitsHigherOrder(int type, vtkIdType points, const double* degrees)
       return points >= 2;
     case VTK_LAGRANGE_TRIANGLE:
     case VTK_BEZIER_TRIANGLE:
-      return points == 7 || IsSimplexCount(points, 2);
+      return points == 7 || IsCountOfAnOrder(points, TriangleCount);
     case VTK_LAGRANGE_TETRAHEDRON:
     case VTK_BEZIER_TETRAHEDRON:
-      return points == 15 || IsSimplexCount(points, 3);
+      return points == 15 || IsCountOfAnOrder(points, TetrahedronCount);
     case VTK_LAGRANGE_QUADRILATERAL:
     case VTK_BEZIER_QUADRILATERAL:
-      return degrees != nullptr ? FitsDegrees(type, points, degrees) : IsPowerCount(points, 2);
+      return degrees != nullptr ? FitsDegrees(type, points, degrees)
+                                : IsCountOfAnOrder(points, QuadrilateralCount);
     case VTK_LAGRANGE_HEXAHEDRON:
     case VTK_BEZIER_HEXAHEDRON:
-      return degrees != nullptr ? FitsDegrees(type, points, degrees) : IsPowerCount(points, 3);
+      return degrees != nullptr ? FitsDegrees(type, points, degrees)
+                                : IsCountOfAnOrder(points, HexahedronCount);
     case VTK_LAGRANGE_WEDGE:
     case VTK_BEZIER_WEDGE:
       return degrees != nullptr ? FitsDegrees(type, points, degrees)
-                                : points == 21 || IsWedgeCount(points);
+                                : points == 21 || IsCountOfAnOrder(points, WedgeCount);
     default:
       return false;
   }
