@@ -8,7 +8,6 @@
 #include <vtkPolyData.h>
 
 #include <cerrno>
-#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <exception>

@@ -6,33 +6,18 @@
 
 namespace tableshade::cli
 {
-
-bool WriteAll(int fd, const void* data, size_t size)
+namespace
 {
-  const char* bytes = static_cast<const char*>(data);
-  while (size > 0)
-  {
-    const ssize_t written = write(fd, bytes, size);
-    if (written < 0 && errno == EINTR)
-    {
-      continue;
-    }
-    if (written <= 0)
-    {
-      return false;
-    }
-    bytes += written;
-    size -= static_cast<size_t>(written);
-  }
-  return true;
-}
 
-bool ReadExactly(int fd, void* data, size_t size)
+// Calls `step(done)` (a read or a write of what is left after `done` bytes) until `size` bytes
+// have gone, retrying interrupted calls; false where one fails or the other end is closed.
+template<typename Step>
+bool TransferAll(size_t size, const Step& step)
 {
-  char* bytes = static_cast<char*>(data);
-  while (size > 0)
+  size_t done = 0;
+  while (done < size)
   {
-    const ssize_t count = read(fd, bytes, size);
+    const ssize_t count = step(done);
     if (count < 0 && errno == EINTR)
     {
       continue;
@@ -41,10 +26,23 @@ bool ReadExactly(int fd, void* data, size_t size)
     {
       return false;
     }
-    bytes += count;
-    size -= static_cast<size_t>(count);
+    done += static_cast<size_t>(count);
   }
   return true;
+}
+
+} // namespace
+
+bool WriteAll(int fd, const void* data, size_t size)
+{
+  const char* bytes = static_cast<const char*>(data);
+  return TransferAll(size, [&](size_t done) { return write(fd, bytes + done, size - done); });
+}
+
+bool ReadExactly(int fd, void* data, size_t size)
+{
+  char* bytes = static_cast<char*>(data);
+  return TransferAll(size, [&](size_t done) { return read(fd, bytes + done, size - done); });
 }
 
 std::string ReadToEnd(int fd)

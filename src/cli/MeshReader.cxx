@@ -150,12 +150,13 @@ void CheckCells(vtkDataObject* data, const std::string& path)
 {
   std::vector<vtkCellArray*> arrays;
   vtkIdType points = 0;
+  auto* grid = vtkUnstructuredGrid::SafeDownCast(data);
   if (auto* mesh = vtkPolyData::SafeDownCast(data))
   {
     arrays = { mesh->GetVerts(), mesh->GetLines(), mesh->GetPolys(), mesh->GetStrips() };
     points = mesh->GetNumberOfPoints();
   }
-  else if (auto* grid = vtkUnstructuredGrid::SafeDownCast(data))
+  else if (grid != nullptr)
   {
     arrays = { grid->GetCells() };
     points = grid->GetNumberOfPoints();
@@ -174,7 +175,7 @@ void CheckCells(vtkDataObject* data, const std::string& path)
       throw UsageError("cannot read '" + path + "': a cell names a point the file does not have");
     }
   }
-  auto* grid = vtkUnstructuredGrid::SafeDownCast(data);
+  // The shapes last: their check reads each cell through the offsets checked above.
   const std::string problem = grid != nullptr ? CellShapeProblem(grid) : std::string();
   if (!problem.empty())
   {
