@@ -36,6 +36,15 @@ foreach(case IN LISTS cases)
     message(FATAL_ERROR "'${case}' should fail with one line: exit ${result}, '${error}'")
   endif()
 endforeach()
+# Not regular files: VTK's reader would wait on a pipe until a writer came, and seeks.
+execute_process(COMMAND mkfifo "${WORK_DIR}/pipe.vtk")
+foreach(special "${WORK_DIR}/pipe.vtk" /dev/zero)
+  execute_process(COMMAND "${TABLESHADE}" render "${special}" -o "${WORK_DIR}/bad.png" TIMEOUT 60
+    RESULT_VARIABLE result ERROR_VARIABLE error OUTPUT_QUIET)
+  if(NOT result EQUAL 2 OR NOT error MATCHES "^tableshade: cannot read '[^']*': it is not a regular file \\((a pipe|a device)\\)\n$")
+    message(FATAL_ERROR "${special} should be refused: exit ${result}, '${error}'")
+  endif()
+endforeach()
 execute_process(COMMAND "${TABLESHADE}" render "${MESH}" -o "${WORK_DIR}/no/such/dir/x.png"
   RESULT_VARIABLE result ERROR_VARIABLE error)
 if(NOT result OR NOT error MATCHES "cannot write")

@@ -13,6 +13,7 @@
 #include <exception>
 #include <iostream>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -91,6 +92,17 @@ int WaitFor(pid_t child, const struct sigaction& previous)
   return status;
 }
 
+// What a signal that ended the child says of the file. SIGKILL comes from outside: the kernel's
+// out-of-memory killer, or a user; the others are VTK's own crashes and aborts.
+std::string SignalCause(int signal)
+{
+  if (signal == SIGKILL)
+  {
+    return "the process reading it was killed (Killed), as the system does when memory runs out";
+  }
+  return std::string("VTK's reader or filters stopped on it (") + strsignal(signal) + ")";
+}
+
 } // namespace
 
 vtkSmartPointer<vtkPolyData> ReadInChildProcess(const std::string& path,
@@ -112,10 +124,16 @@ vtkSmartPointer<vtkPolyData> ReadInChildProcess(const std::string& path,
   // Whatever this process has buffered would otherwise be printed twice.
   std::fflush(nullptr);
   std::cout.flush();
+  const pid_t parent = getpid();
   const pid_t child = fork();
   if (child == 0)
   {
     close(fds[0]);
+    // A killed parent takes the child with it, instead of leaving it reading a large file.
+    if (prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || getppid() != parent)
+    {
+      _exit(1);
+    }
     RunChild(fds[1], read);
   }
   close(fds[1]);
@@ -130,8 +148,7 @@ vtkSmartPointer<vtkPolyData> ReadInChildProcess(const std::string& path,
   const int status = WaitFor(child, previous);
   if (status != -1 && WIFSIGNALED(status))
   {
-    throw UsageError("cannot read '" + path + "': VTK's reader or filters stopped on it (" +
-                     strsignal(WTERMSIG(status)) + ")");
+    throw UsageError("cannot read '" + path + "': " + SignalCause(WTERMSIG(status)));
   }
   if (reply.mesh != nullptr)
   {

@@ -120,6 +120,15 @@ void CheckFile(const std::string& path)
   {
     throw UsageError("cannot read '" + path + "': it is a directory");
   }
+  // A FIFO would block the reader until a writer comes, and VTK's readers seek.
+  if (!S_ISREG(info.st_mode))
+  {
+    throw UsageError("cannot read '" + path + "': it is not a regular file (" +
+                     (S_ISFIFO(info.st_mode)    ? "a pipe"
+                       : S_ISSOCK(info.st_mode) ? "a socket"
+                                                : "a device") +
+                     ")");
+  }
   if (access(path.c_str(), R_OK) != 0)
   {
     throw UsageError("cannot read '" + path + "': permission denied");
