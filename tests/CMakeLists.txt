@@ -44,10 +44,12 @@ if(TARGET tableshade)
       -DCRASHERS=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/mesh-crashers
       -P ${CMAKE_CURRENT_SOURCE_DIR}/CliCheck.cmake)
   set_tests_properties(cli_default_scene PROPERTIES LABELS "cli")
-  # The command's cell check, and the stream that brings the mesh back from its reading process.
-  add_executable(tableshade_cli_tests CellShapesTest.cxx PolyDataStreamTest.cxx
-    ${PROJECT_SOURCE_DIR}/src/cli/CellShapes.cxx ${PROJECT_SOURCE_DIR}/src/cli/PolyDataStream.cxx
-    ${PROJECT_SOURCE_DIR}/src/cli/DescriptorIo.cxx)
+  # The command's cell check, its check of compressed XML headers, and the stream that brings
+  # the mesh back from its reading process.
+  add_executable(tableshade_cli_tests CellShapesTest.cxx DeclaredCountsTest.cxx
+    PolyDataStreamTest.cxx
+    ${PROJECT_SOURCE_DIR}/src/cli/CellShapes.cxx ${PROJECT_SOURCE_DIR}/src/cli/DeclaredCounts.cxx
+    ${PROJECT_SOURCE_DIR}/src/cli/PolyDataStream.cxx ${PROJECT_SOURCE_DIR}/src/cli/DescriptorIo.cxx)
   target_include_directories(tableshade_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/cli)
   target_link_libraries(tableshade_cli_tests PRIVATE VTK::CommonCore VTK::CommonDataModel
     GTest::gtest_main)

@@ -185,6 +185,15 @@ foreach(crasher appended_offsets_shifted.vtp binary_offsets_changed.vtk)
     message(FATAL_ERROR "'${crasher}' should be refused with one line: exit ${result}, '${error}'")
   endif()
 endforeach()
+# A compressed array whose header declares 4294967295 blocks (inline base64, UInt32): VTK's
+# parser sized the block list from it before reading the list (16.8 GB resident and 80 s for a
+# 28 KB file). The timeout turns a return of that into a failure instead of a long wait.
+file(WRITE "${WORK_DIR}/huge_block_count.vtp" "<VTKFile type=\"PolyData\" version=\"1.0\" header_type=\"UInt32\" compressor=\"vtkZLibDataCompressor\"><PolyData><Piece NumberOfPoints=\"4\" NumberOfPolys=\"0\"><Points><DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"binary\">/////wCAAAAwAAAAFAAAAA==eF5jYGBgAAAABQAB</DataArray></Points></Piece></PolyData></VTKFile>\n")
+execute_process(COMMAND "${TABLESHADE}" render "${WORK_DIR}/huge_block_count.vtp" -o "${WORK_DIR}/bad.png"
+  TIMEOUT 60 RESULT_VARIABLE result ERROR_VARIABLE error OUTPUT_QUIET)
+if(NOT result EQUAL 2 OR NOT error MATCHES "an unnamed array declares 4294967295 compressed blocks, more than the [0-9]+ bytes after it can hold\n$")
+  message(FATAL_ERROR "huge_block_count.vtp should be refused before reading: exit ${result}, '${error}'")
+endif()
 # VTK 5.1 legacy files keep offsets apart from the connectivity, and VTK takes them as they are
 # (vtkPolyData's bounds ran past the connectivity): offsets out of order or past the
 # connectivity, and a binary block cut short (VTK only warns, and keeps what it did not read).

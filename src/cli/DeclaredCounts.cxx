@@ -10,6 +10,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <utility>
 
 namespace tableshade::cli
 {
@@ -240,16 +241,217 @@ double CountValue(const std::string& value)
   return count;
 }
 
+// How an XML file's binary arrays begin: its header_type's word size, its byte order, and
+// whether they are compressed (a header of block count, block size, last block's size, then
+// each block's compressed size).
+struct BinaryLayout
+{
+  int wordSize = 4;
+  bool bigEndian = false;
+  bool compressed = false;
+};
+
+// The value of attribute `name` in the tag that starts at `at` in `text`, or nothing.
+std::optional<std::string> TagAttribute(const std::string& text, std::size_t at, const char* name)
+{
+  const std::size_t end = text.find('>', at);
+  const std::string key = std::string(" ") + name;
+  for (std::size_t found = text.find(key, at); found < end; found = text.find(key, found + 1))
+  {
+    if (std::optional<std::string> value = AttributeValue(text, found + key.size()))
+    {
+      return value;
+    }
+  }
+  return std::nullopt;
+}
+
+BinaryLayout LayoutOf(const std::string& text)
+{
+  BinaryLayout layout;
+  const std::size_t root = text.find("<VTKFile");
+  if (root == std::string::npos)
+  {
+    return layout;
+  }
+  layout.wordSize = TagAttribute(text, root, "header_type").value_or("") == "UInt64" ? 8 : 4;
+  layout.bigEndian = TagAttribute(text, root, "byte_order").value_or("") == "BigEndian";
+  layout.compressed = !TagAttribute(text, root, "compressor").value_or("").empty();
+  return layout;
+}
+
+// The bytes of base64 `chars` (whole groups of four), or nothing where one is not base64.
+std::optional<std::string> Base64Bytes(const std::string& chars)
+{
+  static const std::string alphabet =
+    "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string bytes;
+  for (std::size_t group = 0; group + 4 <= chars.size(); group += 4)
+  {
+    std::uint32_t bits = 0;
+    for (std::size_t k = group; k < group + 4; ++k)
+    {
+      const std::size_t value = alphabet.find(chars[k]);
+      if (value == std::string::npos)
+      {
+        return std::nullopt;
+      }
+      bits = bits << 6 | static_cast<std::uint32_t>(value);
+    }
+    bytes += static_cast<char>(bits >> 16);
+    bytes += static_cast<char>(bits >> 8 & 0xFFu);
+    bytes += static_cast<char>(bits & 0xFFu);
+  }
+  return bytes;
+}
+
+// A header's first word, the block count, from its raw bytes.
+double FirstWord(const std::string& bytes, const BinaryLayout& layout)
+{
+  double value = 0.0;
+  for (int k = 0; k < layout.wordSize; ++k)
+  {
+    const int at = layout.bigEndian ? k : layout.wordSize - 1 - k;
+    value = 256.0 * value + static_cast<unsigned char>(bytes[static_cast<std::size_t>(at)]);
+  }
+  return value;
+}
+
+// A compressed header that starts `bytes` (raw, at least its first word) and has `room` bytes
+// from its start to the end of its data: the block sizes it declares must fit there.
+void CheckBlockHeader(const std::string& path,
+  const std::string& array,
+  const std::string& bytes,
+  double room,
+  const BinaryLayout& layout)
+{
+  if (bytes.size() < static_cast<std::size_t>(layout.wordSize))
+  {
+    return; // too short to say; VTK's parser reports it
+  }
+  const double blocks = FirstWord(bytes, layout);
+  if ((3.0 + blocks) * layout.wordSize > room)
+  {
+    const std::string which = array.empty() ? "an unnamed array" : "its array '" + array + "'";
+    throw UsageError("cannot read '" + path + "': " + which + " declares " + CountText(blocks) +
+                     " compressed blocks, more than the " + CountText(std::max(0.0, room)) +
+                     " bytes after it can hold");
+  }
+}
+
+// `count` bytes of the file from `at`, fewer at its end.
+std::string BytesAt(std::ifstream& file, std::streamoff at, std::size_t count)
+{
+  std::string bytes(count, '\0');
+  file.clear();
+  file.seekg(at);
+  file.read(bytes.data(), static_cast<std::streamsize>(count));
+  bytes.resize(static_cast<std::size_t>(std::max<std::streamsize>(0, file.gcount())));
+  return bytes;
+}
+
+// Where the appended data whose tag starts at `tag` begins (after its '_'), and whether it is
+// base64; -1 where there is none.
+std::pair<std::streamoff, bool> AppendedStart(std::ifstream& file, std::streamoff tag)
+{
+  if (tag < 0)
+  {
+    return { -1, false };
+  }
+  const std::string head = BytesAt(file, tag, 1024);
+  const std::size_t close = head.find('>');
+  const std::size_t marker = close == std::string::npos ? close : head.find('_', close);
+  if (marker == std::string::npos)
+  {
+    return { -1, false };
+  }
+  const bool base64 = TagAttribute(head, 0, "encoding").value_or("") == "base64";
+  return { tag + static_cast<std::streamoff>(marker) + 1, base64 };
+}
+
+// Whether `text` at `at` starts a DataArray or an Array (field data's strings) element.
+bool ArrayTag(const std::string& text, std::size_t at)
+{
+  return text.compare(at, 6, "<Array") == 0 || text.compare(at, 10, "<DataArray") == 0;
+}
+
+// Each compressed array's block count against the bytes that follow its header: VTK's parser
+// sizes the block list from it before reading the list (4294967295 blocks declared in a 28 KB
+// .vtp: 16.8 GB resident and 80 s before VTK gave up). Inline base64 arrays and raw or base64
+// appended ones; a header that cannot be decoded is left to VTK.
+void CheckBlockCounts(std::ifstream& file,
+  const std::string& path,
+  const std::string& text,
+  std::streamoff appendedTag,
+  double size)
+{
+  const BinaryLayout layout = LayoutOf(text);
+  if (!layout.compressed)
+  {
+    return;
+  }
+  const auto [appended, appendedBase64] = AppendedStart(file, appendedTag);
+  const std::size_t headerChars = layout.wordSize == 8 ? 12 : 8; // the first word, in base64
+  for (std::size_t at = text.find('<'); at != std::string::npos; at = text.find('<', at + 1))
+  {
+    const std::size_t tagEnd = text.find('>', at);
+    if (!ArrayTag(text, at) || tagEnd == std::string::npos)
+    {
+      continue;
+    }
+    const std::string format = TagAttribute(text, at, "format").value_or("");
+    const std::string array = TagAttribute(text, at, "Name").value_or("");
+    if (format == "binary")
+    {
+      const std::size_t begin = text.find_first_not_of(" \t\r\n", tagEnd + 1);
+      const std::size_t end = text.find('<', begin);
+      if (begin < end && end != std::string::npos)
+      {
+        if (const auto bytes = Base64Bytes(text.substr(begin, headerChars)))
+        {
+          CheckBlockHeader(path, array, *bytes, 0.75 * static_cast<double>(end - begin), layout);
+        }
+      }
+    }
+    else if (format == "appended" && appended >= 0)
+    {
+      const double offset = CountValue(TagAttribute(text, at, "offset").value_or(""));
+      if (offset < 0.0 || appended + offset >= size)
+      {
+        continue;
+      }
+      const std::streamoff start = appended + static_cast<std::streamoff>(offset);
+      const double room = size - static_cast<double>(start);
+      if (!appendedBase64)
+      {
+        CheckBlockHeader(path, array, BytesAt(file, start, 8), room, layout);
+      }
+      else if (const auto bytes = Base64Bytes(BytesAt(file, start, headerChars)))
+      {
+        CheckBlockHeader(path, array, *bytes, 0.75 * room, layout);
+      }
+    }
+  }
+}
+
 void CheckXml(std::ifstream& file, const std::string& path, double size)
 {
   // The declarations: everything before raw appended data.
   std::string text;
   std::string line;
-  while (std::getline(file, line) && line.find("<AppendedData") == std::string::npos)
+  std::streamoff appendedTag = -1;
+  for (std::streamoff start = 0; std::getline(file, line); start = file.tellg())
   {
-    text += line;
+    const std::size_t tag = line.find("<AppendedData");
+    text.append(line, 0, tag);
+    if (tag != std::string::npos)
+    {
+      appendedTag = start + static_cast<std::streamoff>(tag);
+      break;
+    }
     text += '\n';
   }
+  CheckBlockCounts(file, path, text, appendedTag, size);
   const double limit = CompressionLimit * size;
   for (std::size_t at = text.find("NumberOf"); at != std::string::npos;
        at = text.find("NumberOf", at + 1))

@@ -14,7 +14,8 @@ namespace tableshade::cli
  * Legacy files hold at least a byte a value (a bit array 8 values a byte), so their counts may
  * reach 8 times the size; XML ones may be compressed, at most 1032:1 with zlib, so theirs may
  * reach 1100 times it. Legacy cell blocks before version 5.1 are walked too: each cell's point
- * count must fit its block.
+ * count must fit its block. A compressed XML array's header must not declare more blocks than
+ * the bytes after it could list: VTK's parser sizes the list from it before reading it.
  */
 void CheckDeclaredCounts(const std::string& path, bool xml);
 

@@ -8,11 +8,13 @@ Every mutant must render (exit 0) or be refused with one line (exit 2): a signal
 hang (20 s) or any other exit fails the run, and the file is kept in WORK_DIR. The mutations
 (bytes replaced, inserted, deleted, the file cut) follow SEED, so a run repeats exactly.
 """
+import base64
 import os
 import random
 import struct
 import subprocess
 import sys
+import zlib
 
 
 def seeds():
@@ -49,6 +51,8 @@ def seeds():
         + b"\nPOLYGONS 3 6\nOFFSETS vtktypeint64\n" + struct.pack(">3q", 0, 3, 6)
         + b"\nCONNECTIVITY vtktypeint64\n" + struct.pack(">6q", 0, 1, 2, 0, 2, 3) + b"\n",
         "appended.vtp": appended_polydata(),
+        "zlib.vtp": compressed_polydata(inline=False),
+        "zlib_inline.vtp": compressed_polydata(inline=True),
         "polyhedron.vtu": grid_file("0 1 2 3 4 5 6 7", 42, CUBE_FACES),
         "lagrange.vtu": grid_file("0 1 2 3 4 5 6 7", 72, None),
     }
@@ -91,6 +95,33 @@ def appended_polydata():
             '<DataArray type="Int64" Name="offsets" format="appended" offset="%d"/></Polys>'
             '</Piece></PolyData><AppendedData encoding="raw">\n_' % tuple(offsets)).encode() \
         + data + b"\n</AppendedData></VTKFile>\n"
+
+
+# The same two triangles zlib-compressed (UInt32 headers): each array one block, its header
+# (block count 1, block size, last block's size, compressed size) before it. Raw appended, or
+# inline base64 with header and data encoded apart, as VTK writes them.
+def compressed_polydata(inline):
+    arrays = [struct.pack("<12f", 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1),
+              struct.pack("<6q", 0, 1, 2, 0, 2, 3), struct.pack("<2q", 3, 6)]
+    tags, data = [], b""
+    for values in arrays:
+        packed = zlib.compress(values)
+        header = struct.pack("<4I", 1, 32768, len(values), len(packed))
+        if inline:
+            tags.append('format="binary">%s%s</DataArray>' % (
+                base64.b64encode(header).decode(), base64.b64encode(packed).decode()))
+        else:
+            tags.append('format="appended" offset="%d"/>' % len(data))
+            data += header + packed
+    text = ('<?xml version="1.0"?>\n<VTKFile type="PolyData" version="1.0" header_type="UInt32" '
+            'compressor="vtkZLibDataCompressor"><PolyData><Piece NumberOfPoints="4" '
+            'NumberOfPolys="2"><Points><DataArray type="Float32" NumberOfComponents="3" %s'
+            '</Points><Polys><DataArray type="Int64" Name="connectivity" %s<DataArray '
+            'type="Int64" Name="offsets" %s</Polys></Piece></PolyData>' % tuple(tags))
+    if inline:
+        return (text + "</VTKFile>\n").encode()
+    return (text + '<AppendedData encoding="raw">\n_').encode() + data \
+        + b"\n</AppendedData></VTKFile>\n"
 
 
 INSERTS = [b"9", b"99999999", b"-1", b" ", b"\n", b"0", b"nan", b"1e30", b"4294967295", b"/"]
