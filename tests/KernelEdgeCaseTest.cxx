@@ -203,10 +203,56 @@ TEST(KernelEdgeCases, SpotConeEdgeIsHardAndFalloffUsesTheTable)
   const float outsideAngle = glm::radians(31.0f);
   p.lights[0].direction = { std::sin(outsideAngle), 0.0f, -std::cos(outsideAngle) };
   EXPECT_FLOAT_EQ(p.Shade().x, Ambient);
+  // A negative angle is its opposite, as VTK's shader takes its cosine.
+  p.lights[0].coneAngle = -30.0f;
+  EXPECT_FLOAT_EQ(p.Shade().x, Ambient);
+  p.lights[0].direction = spot.direction;
+  EXPECT_NEAR(p.Shade().x, inside.x, 1e-6f);
   // A cone of 90 degrees or more is no spot (VTK's rule): full light however it points.
   p.lights[0].coneAngle = 90.0f;
   p.lights[0].direction = { 1.0f, 0.0f, 0.0f };
   EXPECT_NEAR(p.Shade().x, Ambient + Diffuse + Specular, 1e-5f);
+}
+
+// VTK's shaders take max(0, s)^n: with a power of 0 the specular term is whole wherever the
+// light reaches, also where the reflection points away from the viewer (R.V < 0).
+TEST(KernelEdgeCases, PowerZeroGivesFullSpecularOnTheWholeLitSide)
+{
+  OnePixel p;
+  p.settings.localViewer = false;
+  p.settings.model = SpecularModel::Reflection;
+  p.pixel.normal = glm::normalize(glm::vec3(2.0f, 0.0f, 1.0f)); // R = (0.8, 0, -0.6)
+  p.pixel.row = p.frame.Table().RowFor(0.0f);
+  const glm::vec3 c = p.Shade();
+  const ReferencePixel reference = ReferenceShade(p.frame, p.lights, p.settings, p.view, 0, 0);
+  const float diffuse = 1.0f / std::sqrt(5.0f);
+  EXPECT_NEAR(c.x, Ambient + Diffuse * diffuse + Specular, 1e-3f);
+  EXPECT_NEAR(reference.color.x, Ambient + Diffuse * diffuse + Specular, 1e-3);
+  // Any positive power gives nothing there.
+  p.pixel.row = p.frame.Table().RowFor(1.0f);
+  EXPECT_NEAR(p.Shade().x, Ambient + Diffuse * diffuse, 1e-3f);
+}
+
+// Lights bright enough to overflow a float sum saturate the image, as VTK's do; a zero
+// specular colour times an infinite sum made NaN, stored as black.
+TEST(KernelEdgeCases, OverbrightLightsSaturateInsteadOfOverflowing)
+{
+  OnePixel p;
+  p.settings.localViewer = false;
+  p.pixel.specular = glm::vec3(0.0f);
+  p.lights[0].color = glm::vec3(3.0e38f, 0.0f, 0.0f);
+  p.lights.push_back(p.lights[0]);
+  glm::vec3 c = p.Shade();
+  ExpectUnitInterval(c);
+  EXPECT_EQ(c.x, 1.0f);
+  EXPECT_FLOAT_EQ(c.y, Ambient);
+  // An infinite component counts as the largest colour; NaN as none.
+  p.lights = { Light{} };
+  p.lights[0].color = { Inf, NaN, 0.5f };
+  c = p.Shade();
+  EXPECT_EQ(c.x, 1.0f);
+  EXPECT_FLOAT_EQ(c.y, Ambient);
+  EXPECT_NEAR(c.z, Ambient + 0.5f * Diffuse, 1e-5f);
 }
 
 TEST(KernelEdgeCases, UncoveredPixelsKeepTheBackgroundTheOutputHolds)

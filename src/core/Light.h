@@ -4,6 +4,8 @@
 
 #include <glm/vec3.hpp>
 
+#include <algorithm>
+
 namespace tableshade
 {
 
@@ -13,6 +15,9 @@ namespace tableshade
  */
 struct Light
 {
+  /// Colour components above this count as it: a light VTK would saturate the image with still
+  /// does, and the sums of up to 3e8 such lights (times AttenuationLimit) stay finite.
+  static constexpr float ColorLimit = 1.0e24f;
   /// Directional lights shine along one direction everywhere; positional ones from a point.
   bool positional = false;
   /// Light colour times intensity (VTK: DiffuseColor * Intensity).
@@ -24,11 +29,23 @@ struct Light
   glm::vec3 position{ 0.0f, 0.0f, 0.0f };
   /// Constant, linear and quadratic coefficients: attenuation = 1 / (a0 + a1 d + a2 d^2).
   glm::vec3 attenuation{ 1.0f, 0.0f, 0.0f };
-  /// Spot half-angle in degrees; VTK treats 90 and more as "no spot".
+  /// Spot half-angle in degrees; VTK treats 90 and more as "no spot", and a negative angle as
+  /// its opposite (its shader takes the cosine).
   float coneAngle = 180.0f;
   /// Spot exponent, looked up in the specular table like s^n (clamped to [0, 128]).
   float spotExponent = 1.0f;
 };
+
+/// The colour the shading uses: each component in [0, Light::ColorLimit], NaN as 0.
+inline glm::vec3 UsableColor(const Light& light)
+{
+  glm::vec3 color(0.0f);
+  for (int i = 0; i < 3; ++i)
+  {
+    color[i] = light.color[i] > 0.0f ? std::min(light.color[i], Light::ColorLimit) : 0.0f;
+  }
+  return color;
+}
 
 } // namespace tableshade
 

@@ -25,15 +25,15 @@ bool Usable(const glm::dvec3& v)
   return std::isfinite(length) && length > 0.0;
 }
 
-// s^n with the table's defined results at the edges.
+// max(0, s)^n, as VTK's shaders take it (0^0 = 1); NaN s gives 0.
 double PowerOf(double s, double n)
 {
   n = std::isnan(n) ? 0.0 : std::clamp(n, 0.0, 128.0);
-  if (!(s >= 0.0))
+  if (std::isnan(s))
   {
     return 0.0;
   }
-  return std::pow(std::min(s, 1.0), n);
+  return std::pow(std::clamp(s, 0.0, 1.0), n);
 }
 
 // The pixel's view-space point, from its window coordinates and depth.
@@ -89,7 +89,7 @@ Illumination PositionalIllumination(const Light& light,
       return result;
     }
     const double coneDot = -glm::dot(result.toLight, axis / glm::length(axis));
-    const double coneCosine = std::cos(std::max(0.0, double(light.coneAngle)) * M_PI / 180.0);
+    const double coneCosine = std::cos(double(light.coneAngle) * M_PI / 180.0);
     nearDiscontinuity = nearDiscontinuity || std::abs(coneDot - coneCosine) < DiscontinuityMargin;
     if (coneDot < coneCosine)
     {
@@ -186,7 +186,7 @@ ReferencePixel ReferenceShade(const FrameBuffer& frame,
     }
     const double s = SpecularBaseOf(settings.model, normal, lit.toLight, toViewer);
     const double power = hasSpecular ? PowerOf(s, exponent) : 0.0;
-    const glm::dvec3 color = glm::max(glm::dvec3(light.color), glm::dvec3(0.0));
+    const glm::dvec3 color(UsableColor(light));
     const glm::dvec3 unspotted =
       lit.attenuation * color * (d * diffuseColor + power * specularColor);
     sum += lit.spotFactor * unspotted;

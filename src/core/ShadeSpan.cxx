@@ -795,7 +795,8 @@ std::size_t ShadeSpanWith(const SpanInputs& in, int row, int xBegin, int xEnd, c
       {
         continue;
       }
-      const VF s = SpecularBase(in, light, surface, toLight, cosine);
+      // VTK's shaders take max(0, s)^n: a power of 0 lights the whole lit side.
+      const VF s = hn::Max(SpecularBase(in, light, surface, toLight, cosine), zero);
       const VF specularWeight = hn::IfThenElseZero(
         hn::And(lit, surface.hasSpecular), hn::Mul(attenuation, power(d, s, surface.specularRows)));
       AddWeighted(specularWeight, light.color, specularSum);

@@ -113,8 +113,7 @@ void ShadingKernel::Prepare(FrameBuffer& frame,
   {
     const Light& light = lights[i];
     detail::PreparedLight prepared{};
-    const glm::vec3 color =
-      IsFinite(light.color) ? glm::max(light.color, glm::vec3(0.0f)) : glm::vec3(0.0f);
+    const glm::vec3 color = UsableColor(light);
     if (color == glm::vec3(0.0f))
     {
       continue;
@@ -139,7 +138,7 @@ void ShadingKernel::Prepare(FrameBuffer& frame,
           continue;
         }
         Copy(axis, prepared.spotAxis);
-        prepared.coneCosine = std::cos(glm::radians(std::max(light.coneAngle, 0.0f)));
+        prepared.coneCosine = std::cos(glm::radians(light.coneAngle));
         prepared.spotRow = table.RowFor(light.spotExponent);
       }
       positionalLights = true;
