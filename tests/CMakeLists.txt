@@ -44,6 +44,15 @@ if(TARGET tableshade)
       -DCRASHERS=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/mesh-crashers
       -P ${CMAKE_CURRENT_SOURCE_DIR}/CliCheck.cmake)
   set_tests_properties(cli_default_scene PROPERTIES LABELS "cli")
+  find_program(TABLESHADE_PRLIMIT prlimit)
+  if(TABLESHADE_PRLIMIT)
+    add_test(NAME cli_out_of_memory
+      COMMAND ${CMAKE_COMMAND} -DTABLESHADE=$<TARGET_FILE:tableshade> -DPRLIMIT=${TABLESHADE_PRLIMIT}
+        -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/OutOfMemoryCheck.cmake)
+    set_tests_properties(cli_out_of_memory PROPERTIES LABELS "cli")
+  else()
+    message(STATUS "TableShade: no prlimit, the out-of-memory test is skipped")
+  endif()
   # The command's cell check, its check of compressed XML headers, and the stream that brings
   # the mesh back from its reading process.
   add_executable(tableshade_cli_tests CellShapesTest.cxx DeclaredCountsTest.cxx

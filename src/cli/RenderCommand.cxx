@@ -3,12 +3,14 @@
 
 #include "Arguments.h"
 #include "MeshReader.h"
+#include "VtkMessages.h"
 
 #include "vtkTableShadingPass.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkElevationFilter.h>
+#include <vtkImageData.h>
 #include <vtkLight.h>
 #include <vtkLightKit.h>
 #include <vtkNew.h>
@@ -20,7 +22,7 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
-#include <vtkWindowToImageFilter.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 #include <chrono>
@@ -168,6 +170,17 @@ vtkSmartPointer<vtkActor> MakeSphere(const double bounds[6], bool inFront, doubl
 
 void WriteWindow(vtkRenderWindow* window, const std::string& path)
 {
+  // The pixels come in a new[] buffer: where the memory runs out that throws std::bad_alloc,
+  // which main reports, where vtkWindowToImageFilter's allocation aborts the process. They are
+  // read before the file is touched, so that no empty file is left then.
+  const int* size = window->GetSize();
+  const vtkIdType values = static_cast<vtkIdType>(size[0]) * size[1] * 3;
+  vtkNew<vtkUnsignedCharArray> pixels;
+  pixels->SetNumberOfComponents(3);
+  pixels->SetArray(window->GetPixelData(0, 0, size[0] - 1, size[1] - 1, 0),
+    values,
+    0,
+    vtkAbstractArray::VTK_DATA_ARRAY_DELETE);
   {
     std::ofstream probe(path, std::ios::binary | std::ios::app);
     if (!probe)
@@ -175,14 +188,12 @@ void WriteWindow(vtkRenderWindow* window, const std::string& path)
       throw UsageError("cannot write '" + path + "'");
     }
   }
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->ReadFrontBufferOff();
-  grab->SetInputBufferTypeToRGB();
-  grab->Update();
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(size[0], size[1], 1);
+  image->GetPointData()->SetScalars(pixels);
   vtkNew<vtkPNGWriter> writer;
   writer->SetFileName(path.c_str());
-  writer->SetInputConnection(grab->GetOutputPort());
+  writer->SetInputData(image);
   writer->Write();
   if (writer->GetErrorCode() != 0)
   {
@@ -528,6 +539,9 @@ int RunRender(const RenderOptions& options)
   pass->SetTableResolution(options.tableResolution);
   vtkSmartPointer<vtkRenderWindow> window =
     MakeWindow(mesh, options, options.native ? nullptr : pass.Get());
+  // The pass reports what keeps it from drawing (a G-buffer it cannot allocate) as an error.
+  ErrorCatcher passErrors;
+  passErrors.Watch(pass.Get());
 
   if (options.compare)
   {
@@ -558,6 +572,14 @@ int RunRender(const RenderOptions& options)
       }
       std::fprintf(stderr, "\n");
     }
+  }
+  // The frame written, rendered apart as vtkWindowToImageFilter did before (its images are the
+  // baselines').
+  window->Render();
+  if (!passErrors.message.empty())
+  {
+    throw UsageError("cannot render at " + std::to_string(options.width) + "x" +
+                     std::to_string(options.height) + ": " + passErrors.message);
   }
   WriteWindow(window, options.output);
   std::printf("%s\n", AbsolutePath(options.output).c_str());

@@ -82,8 +82,13 @@ ErrorCatcher::~ErrorCatcher() = default;
 
 void ErrorCatcher::Watch(vtkAlgorithm* algorithm)
 {
-  algorithm->AddObserver(vtkCommand::ErrorEvent, this->command);
+  this->Watch(static_cast<vtkObject*>(algorithm));
   algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, this->command);
+}
+
+void ErrorCatcher::Watch(vtkObject* object)
+{
+  object->AddObserver(vtkCommand::ErrorEvent, this->command);
 }
 
 } // namespace tableshade::cli

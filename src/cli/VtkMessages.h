@@ -11,6 +11,7 @@
 
 class vtkAlgorithm;
 class vtkCallbackCommand;
+class vtkObject;
 class vtkOutputWindow;
 class vtkStringOutputWindow;
 
@@ -42,7 +43,8 @@ private:
   vtkNew<vtkStringOutputWindow> Capture;
 };
 
-/// Collects the first error an algorithm or its executive reports, instead of printing it.
+/// Collects the first error an algorithm or its executive, or another object, reports,
+/// instead of printing it.
 struct ErrorCatcher
 {
   std::string message;
@@ -51,6 +53,7 @@ struct ErrorCatcher
   ErrorCatcher();
   ~ErrorCatcher();
   void Watch(vtkAlgorithm* algorithm);
+  void Watch(vtkObject* object);
 };
 
 } // namespace tableshade::cli

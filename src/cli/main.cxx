@@ -8,6 +8,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <new>
 #include <string>
 
 #ifndef TABLESHADE_DATA_DIR
@@ -88,6 +89,13 @@ int main(int argc, char* argv[])
   catch (const tableshade::cli::UsageError& error)
   {
     std::fprintf(stderr, "tableshade: %s\n", error.what());
+    return 2;
+  }
+  catch (const std::bad_alloc&)
+  {
+    // VTK's arrays and Mesa's buffers throw it through the render of a window too large for
+    // the memory.
+    std::fprintf(stderr, "tableshade: out of memory\n");
     return 2;
   }
 }

@@ -63,6 +63,7 @@
 #include <chrono>
 #include <cstring>
 #include <memory>
+#include <new>
 #include <optional>
 #include <string>
 #include <vector>
@@ -471,10 +472,12 @@ struct vtkTableShadingPass::Internals
 
   // Creates the GPU targets on first use and resizes them when the viewport's size changes. The
   // depth target takes the window's depth format where a copy can use it (windowDepth >= 0).
-  void PrepareTargets(vtkOpenGLRenderWindow* window, int width, int height, int windowDepth)
+  // Returns why the targets or the CPU frame buffer could not be had (out of memory), or "".
+  std::string PrepareTargets(vtkOpenGLRenderWindow* window, int width, int height, int windowDepth)
   {
     const int depthFormat = windowDepth >= 0 ? windowDepth : this->DepthFormat;
     const bool resized = width != this->Width || height != this->Height;
+    const bool allocated = !this->GBuffer || resized || depthFormat != this->DepthFormat;
     if (!this->GBuffer)
     {
       const int components[TargetCount] = { 4, 1, 1 };
@@ -538,7 +541,41 @@ struct vtkTableShadingPass::Internals
     }
     this->Width = width;
     this->Height = height;
-    this->Frame.Resize(width, height);
+    if (const char* incomplete = allocated ? this->IncompleteTarget(window) : nullptr)
+    {
+      return std::string("its GPU targets are incomplete, ") + incomplete;
+    }
+    try
+    {
+      this->Frame.Resize(width, height);
+    }
+    catch (const std::bad_alloc&)
+    {
+      return "the CPU frame buffer: out of memory";
+    }
+    return "";
+  }
+
+  // What GL says of the first incomplete framebuffer, or null. A texture GL could not allocate
+  // storage for (GL_OUT_OF_MEMORY, which vtkTextureObject only logs) leaves its framebuffer
+  // incomplete.
+  const char* IncompleteTarget(vtkOpenGLRenderWindow* window)
+  {
+    const char* problem = nullptr;
+    window->GetState()->PushFramebufferBindings();
+    for (vtkOpenGLFramebufferObject* framebuffer :
+      { this->GBuffer.Get(), this->CompositeSource.Get() })
+    {
+      framebuffer->Bind(GL_DRAW_FRAMEBUFFER);
+      const char* status = nullptr;
+      if (!vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_DRAW_FRAMEBUFFER, status))
+      {
+        problem = status;
+        break;
+      }
+    }
+    window->GetState()->PopFramebufferBindings();
+    return problem;
   }
 
   bool PrepareFrame(const vtkRenderState* s,
@@ -571,6 +608,8 @@ struct vtkTableShadingPass::Internals
   PropBoundsCache BoundsOfProps;
   // The depth target's vtkTextureObject format.
   int DepthFormat = vtkTextureObject::Float32;
+  // Why this frame's targets could not be had (PrepareTargets), or "".
+  std::string Shortage;
   // False until the flags target has been cleared since it was (re)allocated.
   bool FlagsCleared = false;
   // This frame's: whether the G-buffer draw writes the depth-word target. Whenever the kernel
@@ -684,6 +723,18 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
   // Queried while the window's draw framebuffer (the composite's target) is bound.
   const WindowTarget target = QueryDrawFramebuffer();
   const bool sharedDepth = this->Impl->PrepareFrame(s, window, target, viewport, ownSteps);
+  if (!this->Impl->Shortage.empty())
+  {
+    // Released, so that the next frame (at another size, or with memory freed) tries again.
+    vtkErrorMacro(<< "cannot allocate the G-buffer and frame buffer of a " << viewport.width << "x"
+                  << viewport.height << " viewport (" << this->Impl->Shortage
+                  << "): the frame is not drawn.");
+    this->Impl->Release(window);
+    this->Impl->Frame.Resize(0, 0);
+    this->LastCoveredPixels = 0;
+    std::fill_n(this->LastShadedRegion, 4, 0);
+    return 0;
+  }
   vtkOpenGLState* state = window->GetState();
 
   vtkCamera* camera = renderer->GetActiveCamera();
@@ -879,9 +930,12 @@ bool vtkTableShadingPass::Internals::PrepareFrame(const vtkRenderState* s,
   // straight into the target's colour texture where it has one.
   this->TargetColor =
     sharedDepth != nullptr ? UploadableColor(vtkTarget, target, width, height) : nullptr;
-  this->PrepareTargets(
+  this->Shortage = this->PrepareTargets(
     window, width, height, sharedDepth == nullptr && target.Copyable() ? target.depthFormat : -1);
-  this->AttachDepth(sharedDepth != nullptr ? sharedDepth : this->Depth.Get());
+  if (this->Shortage.empty())
+  {
+    this->AttachDepth(sharedDepth != nullptr ? sharedDepth : this->Depth.Get());
+  }
   return sharedDepth != nullptr;
 }
 
