@@ -527,7 +527,9 @@ int RunRender(const RenderOptions& options)
     vtkNew<vtkElevationFilter> elevation;
     elevation->SetInputData(mesh);
     elevation->SetLowPoint(0.0, bounds[2], 0.0);
-    elevation->SetHighPoint(0.0, bounds[3], 0.0);
+    // A mesh flat in y gets 0 everywhere: vtkElevationFilter reports an error for a zero-length
+    // direction and takes z instead.
+    elevation->SetHighPoint(0.0, bounds[3] > bounds[2] ? bounds[3] : bounds[2] + 1.0, 0.0);
     elevation->Update();
     mesh = vtkPolyData::SafeDownCast(elevation->GetOutput());
   }
