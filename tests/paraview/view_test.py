@@ -13,6 +13,7 @@ import os
 import numpy
 
 from paraview import servermanager
+from vtkmodules.vtkCommonCore import VTK_STRING
 from paraview.simple import (AddLight, ClearSelection, CreateView, ExtractSelection,
                              Render, SelectSurfaceCells)
 
@@ -132,6 +133,35 @@ view.TableShading = 1
 ts.screenshot(view, out("table_on_again.png"))
 ok, worst, _ = same(out("table_on_again.png"), out("table_halfway.png"), limits=False)
 ts.check(worst == 0, "TableShading on again gives the halfway image again")
+
+# FXAA, ambient occlusion, tone mapping and hidden line removal are not applied while table
+# shading is on: a render with any of them on warns once, naming them, and again when they
+# change; with the switch off nothing warns.
+warnings = []
+
+
+def on_warning(_object, _event, message):
+    warnings.append(message)
+
+
+on_warning.CallDataType = VTK_STRING
+view.GetClientSideObject().AddObserver("WarningEvent", on_warning)
+view.UseFXAA = 1
+Render(view)
+Render(view)
+ts.check(len(warnings) == 1 and "FXAA not applied while Table Shading is on" in warnings[0],
+         "FXAA on warns once that it is not applied: %s" % warnings)
+view.HiddenLineRemoval = 1
+Render(view)
+ts.check(len(warnings) == 2 and "FXAA, Hidden Line Removal not applied" in warnings[-1],
+         "hidden line removal added warns again, naming both: %s" % warnings[-1:])
+view.TableShading = 0
+Render(view)
+view.UseFXAA = 0
+view.HiddenLineRemoval = 0
+view.TableShading = 1
+Render(view)
+ts.check(len(warnings) == 2, "no warning with the switch off, nor with the settings off")
 
 # ParaView's headlight and a positional scene light (a spot) shade through the pass as well.
 view.SpecularModel = "Reflection"

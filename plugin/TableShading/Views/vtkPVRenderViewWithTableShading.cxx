@@ -5,6 +5,9 @@
 #include "vtkPVSynchronizedRenderer.h"
 #include "vtkTableShadingPass.h"
 
+#include <string>
+#include <utility>
+
 vtkStandardNewMacro(vtkPVRenderViewWithTableShading);
 
 vtkPVRenderViewWithTableShading::vtkPVRenderViewWithTableShading()
@@ -63,6 +66,51 @@ int vtkPVRenderViewWithTableShading::GetTableResolution()
 int vtkPVRenderViewWithTableShading::GetTableShadedPixels()
 {
   return this->TableShading ? static_cast<int>(this->Pass->GetLastCoveredPixels()) : 0;
+}
+
+void vtkPVRenderViewWithTableShading::StillRender()
+{
+  this->WarnOfUnappliedSettings();
+  this->Superclass::StillRender();
+}
+
+void vtkPVRenderViewWithTableShading::InteractiveRender()
+{
+  this->WarnOfUnappliedSettings();
+  this->Superclass::InteractiveRender();
+}
+
+void vtkPVRenderViewWithTableShading::SetUseHiddenLineRemoval(bool use)
+{
+  this->HiddenLineRemoval = use;
+  this->Superclass::SetUseHiddenLineRemoval(use);
+}
+
+void vtkPVRenderViewWithTableShading::WarnOfUnappliedSettings()
+{
+  std::string unapplied;
+  if (this->TableShading)
+  {
+    const std::pair<bool, const char*> settings[] = { { this->UseFXAA, "FXAA" },
+      { this->UseSSAO, "Ambient Occlusion" },
+      { this->UseToneMapping, "Tone Mapping" },
+      { this->HiddenLineRemoval, "Hidden Line Removal" } };
+    for (const auto& [on, name] : settings)
+    {
+      if (on)
+      {
+        unapplied += (unapplied.empty() ? "" : ", ") + std::string(name);
+      }
+    }
+  }
+  if (!unapplied.empty() && unapplied != this->Unapplied)
+  {
+    vtkWarningMacro(<< unapplied
+                    << " not applied while Table Shading is on: the table-shading "
+                       "pass replaces the geometry pass they work with. Switch "
+                       "Table Shading off to use them.");
+  }
+  this->Unapplied = unapplied;
 }
 
 vtkTableShadingPass* vtkPVRenderViewWithTableShading::GetTableShadingPass()

@@ -27,6 +27,8 @@
 #include "vtkPVRenderView.h"
 #include "vtkTableShadingViewsModule.h" // for export macro
 
+#include <string> // for std::string
+
 class vtkTableShadingPass;
 
 class VTKTABLESHADINGVIEWS_EXPORT vtkPVRenderViewWithTableShading : public vtkPVRenderView
@@ -64,6 +66,23 @@ public:
    */
   int GetTableShadedPixels();
 
+  ///@{
+  /**
+   * While table shading is on, FXAA, ambient occlusion (SSAO), tone mapping and hidden line
+   * removal are not applied: ParaView applies them around its own geometry pass, in the
+   * renderer's path without a pass, which the table-shading pass replaces. A render with any
+   * of them switched on warns once (again when the set changes); switch TableShading off to
+   * use them.
+   */
+  void StillRender() override;
+  void InteractiveRender() override;
+  ///@}
+
+  /**
+   * Kept here too: vtkPVRenderView gives no getter for it.
+   */
+  void SetUseHiddenLineRemoval(bool use) override;
+
 #ifndef __VTK_WRAP__
   /**
    * The pass, for C++ callers that want its timings or frame buffer.
@@ -76,6 +95,12 @@ protected:
   ~vtkPVRenderViewWithTableShading() override;
 
   bool TableShading = true;
+
+private:
+  void WarnOfUnappliedSettings();
+  // The names of the unapplied settings last warned of ("" for none).
+  std::string Unapplied;
+  bool HiddenLineRemoval = false;
 
 private:
   vtkPVRenderViewWithTableShading(const vtkPVRenderViewWithTableShading&) = delete;
