@@ -86,10 +86,11 @@ double WorstError(SpecularTable& table,
   return worst;
 }
 
-// The compact form's last piece, [s0, s0 + (1 - s0) / pieces], at 4,096 points.
+// The compact form's last piece, [s0, s0 + (1 - s0) / pieces], at 4,096 points (from 0 for
+// n = 0, whose form starts at -infinity: s < 0 counts as 0).
 std::vector<float> LastPiece(const SpecularTable& table, tableshade::SpecularRow row, Form form)
 {
-  const double start = table.CompactRows()[row].start;
+  const double start = std::max(0.0, static_cast<double>(table.CompactRows()[row].start));
   const double width = (1.0 - start) / SpecularTable::CompactPieces(
                                          form == Form::Narrow ? Shape::Narrow : Shape::Wide);
   std::vector<float> s;
@@ -243,8 +244,10 @@ TEST(SpecularTable, DefinedResultsAtTheEdgesInBothForms)
     SCOPED_TRACE(NameOf(form));
     for (auto row : { row40, row0, rowHalf })
     {
-      EXPECT_EQ(value(-0.5f, row), 0.0f);
-      EXPECT_EQ(value(-inf, row), 0.0f);
+      // s < 0 counts as 0, as VTK's max(0, s)^n: 0, and 1 for n = 0.
+      const float atZero = row == row0 ? 1.0f : 0.0f;
+      EXPECT_EQ(value(-0.5f, row), atZero);
+      EXPECT_EQ(value(-inf, row), atZero);
       EXPECT_EQ(value(nan, row), 0.0f);
     }
     for (auto row : { row40, rowHalf })

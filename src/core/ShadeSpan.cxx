@@ -94,12 +94,12 @@ HWY_INLINE Vec3 NormalizedOr(DF d, const Vec3& v, const Vec3& fallback)
     hn::IfThenElse(usable, hn::Mul(v.z, inverse), fallback.z) };
 }
 
-// The edges every source shares: s < 0 or NaN gives 0, s >= 1 gives 1.
+// The edges every source shares: NaN gives 0, s >= 1 gives 1. s < 0 is the source's, which
+// takes it as 0 (VTK's max(0, s)^n): 0, or 1 where n = 0.
 HWY_INLINE VF WithEdges(DF d, VF s, VF inside)
 {
-  return hn::IfThenElse(hn::Ge(s, hn::Set(d, 1.0f)),
-    hn::Set(d, 1.0f),
-    hn::IfThenElseZero(hn::Ge(s, hn::Zero(d)), inside));
+  return hn::IfThenElse(
+    hn::Ge(s, hn::Set(d, 1.0f)), hn::Set(d, 1.0f), hn::IfThenElseZero(hn::Eq(s, s), inside));
 }
 
 // The table rows of one vector's lanes. Nearly every vector holds one material: then `uniform`
@@ -240,8 +240,10 @@ struct TablePower
   {
     const DI di;
     const DU du;
-    const MF valid = hn::Ge(s, hn::Zero(d));
-    const VF clamped = hn::Min(hn::IfThenElseZero(valid, s), hn::Set(d, LargestBelowOne));
+    // s < 0 is looked up as 0; NaN lanes are discarded by WithEdges.
+    const MF valid = hn::Eq(s, s);
+    const VF clamped =
+      hn::Min(hn::IfThenElseZero(hn::Gt(s, hn::Zero(d)), s), hn::Set(d, LargestBelowOne));
     // Without the sign bit: -0.0 passes s >= 0 and would index octave 256.
     const auto bits = hn::And(
       hn::BitCast(du, hn::Mul(clamped, hn::Set(d, SubnormalLift))), hn::Set(du, 0x7FFFFFFFu));
@@ -276,7 +278,7 @@ struct TablePower
     const DI di;
     constexpr int Top = SpecularTable::OctaveCount - 1;
     const int lanes = static_cast<int>(hn::Lanes(d));
-    // Lanes with s < 0 or NaN are discarded by WithEdges: any octave will do for them.
+    // NaN lanes are discarded by WithEdges: any octave will do for them.
     const VI wanted = hn::IfThenElse(hn::RebindMask(di, valid), octave, hn::Set(di, Top));
     if (lanes > 1 && rows.uniform >= 0 && hn::AllTrue(di, hn::Gt(wanted, hn::Set(di, Top - lanes))))
     {
@@ -795,8 +797,7 @@ std::size_t ShadeSpanWith(const SpanInputs& in, int row, int xBegin, int xEnd, c
       {
         continue;
       }
-      // VTK's shaders take max(0, s)^n: a power of 0 lights the whole lit side.
-      const VF s = hn::Max(SpecularBase(in, light, surface, toLight, cosine), zero);
+      const VF s = SpecularBase(in, light, surface, toLight, cosine);
       const VF specularWeight = hn::IfThenElseZero(
         hn::And(lit, surface.hasSpecular), hn::Mul(attenuation, power(d, s, surface.specularRows)));
       AddWeighted(specularWeight, light.color, specularSum);

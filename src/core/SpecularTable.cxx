@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 namespace tableshade
 {
@@ -143,9 +144,10 @@ SpecularTable::CompactRow SpecularTable::BuildCompactRow(float n, float* wide, f
   std::fill_n(narrow, CompactFloatsPerRow(Narrow), 0.0f);
   if (n == 0.0f)
   {
+    // 1 for every s but NaN: s < 0 counts as 0, and 0^0 = 1.
     std::fill_n(wide, CompactPieces(Wide), 1.0f);
     std::fill_n(narrow, CompactPieces(Narrow), 1.0f);
-    return { 0.0f, static_cast<float>(CompactPieces(Wide)) };
+    return { -std::numeric_limits<float>::infinity(), static_cast<float>(CompactPieces(Wide)) };
   }
   if (n < 1.0f)
   {
@@ -258,10 +260,11 @@ float SpecularTable::Lookup(float s, SpecularRow row, CompactShape shape) const
 
 float SpecularTable::OctaveLookup(float s, SpecularRow row) const
 {
-  if (!(s >= 0.0f))
+  if (std::isnan(s))
   {
     return 0.0f;
   }
+  s = std::max(s, 0.0f);
   if (s >= 1.0f)
   {
     return 1.0f;

@@ -59,8 +59,9 @@ using SpecularRow = std::uint16_t;
  * compact form's 64 + 48 coefficients and its cut-off and scale, 456 bytes; 5,316 bytes for
  * R = 1024.
  *
- * Defined results: s < 0 and NaN give 0; s > 1 gives 1 (s is clamped to 1); n = 0 gives 1 for
- * every s >= 0 (0^0 = 1, as in the limit); n outside [0, 128] is clamped, NaN n is taken as 0.
+ * Defined results: s < 0 counts as 0, as VTK's shaders take max(0, s)^n, so it gives 0, and 1
+ * where n = 0 (0^0 = 1, as in the limit); NaN gives 0; s > 1 gives 1 (s is clamped to 1); n
+ * outside [0, 128] is clamped, NaN n is taken as 0.
  */
 class SpecularTable
 {
