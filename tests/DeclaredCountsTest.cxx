@@ -109,7 +109,9 @@ std::string InlineArray(const std::string& base64)
 // What CheckDeclaredCounts says of `contents`: empty where it lets the file through.
 std::string Verdict(const std::string& contents)
 {
-  const std::string path = testing::TempDir() + "declared_counts_test.vtp";
+  // One file a test: CTest runs the tests as processes side by side.
+  const std::string path = testing::TempDir() + "declared_counts_" +
+                           testing::UnitTest::GetInstance()->current_test_info()->name() + ".vtp";
   std::ofstream(path, std::ios::binary) << contents;
   try
   {
@@ -166,7 +168,7 @@ TEST(DeclaredCounts, TheBoundIsTheHeadersSize)
   const std::string root = Root(Little32, true);
   const std::string start = PolyDataFile(root, AppendedArray(), "raw", "");
   const std::size_t after = start.size() - start.rfind('_') - 1; // the bytes after '_'
-  const std::size_t fits = 100 / 4;                             // 100 bytes of padding: 25 words
+  const std::size_t fits = 100 / 4;                              // 100 bytes of padding: 25 words
   const auto file = [&](std::uint64_t blocks)
   {
     return PolyDataFile(
