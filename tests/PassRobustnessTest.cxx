@@ -6,8 +6,10 @@
 #include "vtkTableShadingPass.h"
 
 #include <vtkActor.h>
+#include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkCommand.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
 #include <vtkLight.h>
@@ -313,6 +315,41 @@ TEST(PassRobustness, PassRemovedAndAddedAgain)
     rig.window->Render();
   }
   rig.ExpectLikeNative();
+}
+
+// One pass in renderers of two windows: its GPU targets belong to the first window's context,
+// so the second window's frame is refused with one error (a review had seen VTK's state-cache
+// warnings, GL_INVALID_OPERATION and a wrong image in the first window), and the first window
+// renders as before. Released, the pass serves the second window.
+TEST(PassRobustness, OnePassInTwoWindowsIsRefusedInTheSecond)
+{
+  vtkSmartPointer<vtkPolyData> sphere = Sphere();
+  Rig rig(sphere);
+  rig.window->Render();
+  int errors = 0;
+  vtkNew<vtkCallbackCommand> onError;
+  onError->SetClientData(&errors);
+  onError->SetCallback(
+    [](vtkObject*, unsigned long, void* counter, void*) { ++*static_cast<int*>(counter); });
+  rig.pass->AddObserver(vtkCommand::ErrorEvent, onError);
+  vtkNew<vtkRenderer> other;
+  other->AddActor(rig.actor);
+  other->SetPass(rig.pass);
+  vtkNew<vtkRenderWindow> second;
+  second->SetOffScreenRendering(1);
+  second->SetMultiSamples(0);
+  second->SetSize(64, 48);
+  second->AddRenderer(other);
+  other->ResetCamera();
+  second->Render();
+  EXPECT_EQ(errors, 1);
+  rig.ExpectLikeNative();
+  EXPECT_EQ(errors, 1);
+  rig.pass->ReleaseGraphicsResources(rig.window);
+  second->Render();
+  EXPECT_EQ(errors, 1);
+  EXPECT_GT(rig.pass->GetLastCoveredPixels(), 100);
+  second->Finalize();
 }
 
 TEST(PassRobustness, ParallelProjectionAndExtremeClippingRanges)

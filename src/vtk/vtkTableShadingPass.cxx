@@ -444,6 +444,7 @@ struct vtkTableShadingPass::Internals
     this->Width = 0;
     this->Height = 0;
     this->FlagsCleared = false;
+    this->TargetsWindow = nullptr;
   }
 
   // The G-buffer draws against `depth`: its own target, or the one of the framebuffer it is
@@ -497,6 +498,7 @@ struct vtkTableShadingPass::Internals
       this->DepthFormat = depthFormat;
       this->Shaded = this->MakeTexture(window);
       this->Shaded->Allocate2D(width, height, 4, VTK_UNSIGNED_CHAR);
+      this->TargetsWindow = window;
       this->GBuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
       this->GBuffer->SetContext(window);
       window->GetState()->PushFramebufferBindings();
@@ -608,6 +610,8 @@ struct vtkTableShadingPass::Internals
   PropBoundsCache BoundsOfProps;
   // The depth target's vtkTextureObject format.
   int DepthFormat = vtkTextureObject::Float32;
+  // The window whose context holds the targets (not owned: its destruction releases them).
+  vtkOpenGLRenderWindow* TargetsWindow = nullptr;
   // Why this frame's targets could not be had (PrepareTargets), or "".
   std::string Shortage;
   // False until the flags target has been cleared since it was (re)allocated.
@@ -709,6 +713,13 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
   if (window == nullptr)
   {
     vtkErrorMacro("vtkTableShadingPass needs a vtkOpenGLRenderer in a vtkOpenGLRenderWindow.");
+    return 0;
+  }
+  if (this->Impl->GBuffer && this->Impl->TargetsWindow != window)
+  {
+    // Its textures and framebuffers belong to the other window's context.
+    vtkErrorMacro("vtkTableShadingPass holds the GPU targets of another render window: give "
+                  "each render window a pass of its own. Nothing is drawn.");
     return 0;
   }
   const Viewport viewport = ViewportOf(s, renderer);
@@ -1266,7 +1277,12 @@ void vtkTableShadingPass::ReleaseGraphicsResources(vtkWindow* w)
 {
   this->Superclass::ReleaseGraphicsResources(w);
   this->Impl->Camera->ReleaseGraphicsResources(w);
-  this->Impl->Release(w);
+  // Another window whose renderer shares the pass (its first render releases its renderers'
+  // resources) holds none of the targets: they live in the context of TargetsWindow.
+  if (w == nullptr || this->Impl->TargetsWindow == nullptr || w == this->Impl->TargetsWindow)
+  {
+    this->Impl->Release(w);
+  }
 }
 
 bool vtkTableShadingPass::PreReplaceShaderValues(std::string&,
