@@ -352,6 +352,38 @@ TEST(PassRobustness, OnePassInTwoWindowsIsRefusedInTheSecond)
   second->Finalize();
 }
 
+// A pass taken off its renderer, whose window is then destroyed, serves a new window: its
+// targets belonged to a context that is gone, and are made anew (a review found d81bd37
+// refusing every frame of the new window then).
+TEST(PassRobustness, APassOutlivingItsWindowServesANewOne)
+{
+  vtkSmartPointer<vtkPolyData> sphere = Sphere();
+  Rig rig(sphere);
+  {
+    vtkNew<vtkRenderer> renderer;
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(rig.mapper);
+    renderer->AddActor(actor);
+    renderer->SetPass(rig.pass);
+    vtkNew<vtkRenderWindow> first;
+    first->SetOffScreenRendering(1);
+    first->SetMultiSamples(0);
+    first->SetSize(64, 48);
+    first->AddRenderer(renderer);
+    renderer->ResetCamera();
+    first->Render();
+    renderer->SetPass(nullptr);
+  }
+  int errors = 0;
+  vtkNew<vtkCallbackCommand> onError;
+  onError->SetClientData(&errors);
+  onError->SetCallback(
+    [](vtkObject*, unsigned long, void* counter, void*) { ++*static_cast<int*>(counter); });
+  rig.pass->AddObserver(vtkCommand::ErrorEvent, onError);
+  rig.ExpectLikeNative();
+  EXPECT_EQ(errors, 0);
+}
+
 TEST(PassRobustness, ParallelProjectionAndExtremeClippingRanges)
 {
   Rig rig(Sphere());

@@ -53,6 +53,7 @@
 #include "vtkTimeStamp.h"
 #include "vtkTranslucentPass.h"
 #include "vtkVolumetricPass.h"
+#include "vtkWeakPointer.h"
 #include "vtk_glew.h"
 
 #include <glm/mat3x3.hpp>
@@ -610,8 +611,9 @@ struct vtkTableShadingPass::Internals
   PropBoundsCache BoundsOfProps;
   // The depth target's vtkTextureObject format.
   int DepthFormat = vtkTextureObject::Float32;
-  // The window whose context holds the targets (not owned: its destruction releases them).
-  vtkOpenGLRenderWindow* TargetsWindow = nullptr;
+  // The window whose context holds the targets. Weak: a window destroyed while the pass was
+  // not on its renderers leaves targets that belong to no context any more.
+  vtkWeakPointer<vtkOpenGLRenderWindow> TargetsWindow;
   // Why this frame's targets could not be had (PrepareTargets), or "".
   std::string Shortage;
   // False until the flags target has been cleared since it was (re)allocated.
@@ -717,10 +719,17 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
   }
   if (this->Impl->GBuffer && this->Impl->TargetsWindow != window)
   {
-    // Its textures and framebuffers belong to the other window's context.
-    vtkErrorMacro("vtkTableShadingPass holds the GPU targets of another render window: give "
-                  "each render window a pass of its own. Nothing is drawn.");
-    return 0;
+    if (this->Impl->TargetsWindow != nullptr)
+    {
+      // Its textures and framebuffers belong to the other window's context.
+      vtkErrorMacro("vtkTableShadingPass holds the GPU targets of another render window: give "
+                    "each render window a pass of its own. Nothing is drawn.");
+      this->LastCoveredPixels = 0;
+      std::fill_n(this->LastShadedRegion, 4, 0);
+      return 0;
+    }
+    // Their window is gone: made anew in this one.
+    this->Impl->Release(window);
   }
   const Viewport viewport = ViewportOf(s, renderer);
   if (viewport.width <= 0 || viewport.height <= 0)
