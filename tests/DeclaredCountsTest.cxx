@@ -186,6 +186,22 @@ TEST(DeclaredCounts, UncompressedHeadersAreNotBlockCounts)
   EXPECT_EQ(Verdict(PolyDataFile(root, AppendedArray(), "raw", Word(Huge, Little32))), "");
 }
 
+// Attribute values may hold '>' (VTK's writer leaves it unescaped in an array's name) and
+// attributes may follow any white space: the check reads such tags as VTK's parser does.
+TEST(DeclaredCounts, TagsAreReadAsXmlReadsThem)
+{
+  const std::string root = Root(Little32, true);
+  const std::string huge = BlockHeader(Huge, Little32);
+  std::string named = AppendedArray();
+  named.replace(named.find("Name=\"Points\""), 13, "Name=\"N>x\"");
+  std::string tabbed = AppendedArray();
+  tabbed.replace(tabbed.find(" format="), 1, "\t\n");
+  const std::string verdict = Verdict(PolyDataFile(root, named, "raw", huge));
+  EXPECT_NE(verdict.find("its array 'N>x' declares 4294967295"), std::string::npos) << verdict;
+  EXPECT_NE(Verdict(PolyDataFile(root, tabbed, "raw", huge)), "");
+  EXPECT_EQ(Verdict(PolyDataFile(root, named, "raw", BlockHeader(1, Little32))), "");
+}
+
 // A file on one line, the appended data's tag included, is checked as well.
 TEST(DeclaredCounts, OneLineFilesAreChecked)
 {

@@ -251,19 +251,73 @@ struct BinaryLayout
   bool compressed = false;
 };
 
+// Walks the attributes of the tag that starts at `at` in `text`, giving each name and value to
+// `visit` until it returns true; returns where the tag ends (its '>'), or npos. Values may hold
+// '>' (VTK's writer leaves it unescaped in array names) and names follow any white space.
+template<typename Visit>
+std::size_t WalkTag(const std::string& text, std::size_t at, Visit visit)
+{
+  static const char* const space = " \t\r\n";
+  std::size_t i = text.find_first_of(" \t\r\n/>", at);
+  while (i != std::string::npos)
+  {
+    i = text.find_first_not_of(space, i);
+    if (i == std::string::npos || text[i] == '>')
+    {
+      return i;
+    }
+    if (text[i] == '/')
+    {
+      ++i;
+      continue;
+    }
+    const std::size_t nameEnd = text.find_first_of(" \t\r\n=/>", i);
+    const std::size_t equals = text.find_first_not_of(space, nameEnd);
+    if (equals == std::string::npos || text[equals] != '=')
+    {
+      i = equals; // a name without a value: not XML, skipped
+      continue;
+    }
+    const std::size_t open = text.find_first_not_of(space, equals + 1);
+    if (open == std::string::npos || (text[open] != '"' && text[open] != '\''))
+    {
+      return std::string::npos;
+    }
+    const std::size_t close = text.find(text[open], open + 1);
+    if (close == std::string::npos)
+    {
+      return std::string::npos;
+    }
+    if (visit(text.substr(i, nameEnd - i), text.substr(open + 1, close - open - 1)))
+    {
+      return close;
+    }
+    i = close + 1;
+  }
+  return std::string::npos;
+}
+
 // The value of attribute `name` in the tag that starts at `at` in `text`, or nothing.
 std::optional<std::string> TagAttribute(const std::string& text, std::size_t at, const char* name)
 {
-  const std::size_t end = text.find('>', at);
-  const std::string key = std::string(" ") + name;
-  for (std::size_t found = text.find(key, at); found < end; found = text.find(key, found + 1))
-  {
-    if (std::optional<std::string> value = AttributeValue(text, found + key.size()))
+  std::optional<std::string> found;
+  WalkTag(text,
+    at,
+    [&](const std::string& attribute, const std::string& value)
     {
-      return value;
-    }
-  }
-  return std::nullopt;
+      if (attribute == name)
+      {
+        found = value;
+      }
+      return found.has_value();
+    });
+  return found;
+}
+
+// Where the tag that starts at `at` ends (its '>'), or npos.
+std::size_t TagEnd(const std::string& text, std::size_t at)
+{
+  return WalkTag(text, at, [](const std::string&, const std::string&) { return false; });
 }
 
 BinaryLayout LayoutOf(const std::string& text)
@@ -359,7 +413,7 @@ std::pair<std::streamoff, bool> AppendedStart(std::ifstream& file, std::streamof
     return { -1, false };
   }
   const std::string head = BytesAt(file, tag, 1024);
-  const std::size_t close = head.find('>');
+  const std::size_t close = TagEnd(head, 0);
   const std::size_t marker = close == std::string::npos ? close : head.find('_', close);
   if (marker == std::string::npos)
   {
@@ -394,7 +448,7 @@ void CheckBlockCounts(std::ifstream& file,
   const std::size_t headerChars = layout.wordSize == 8 ? 12 : 8; // the first word, in base64
   for (std::size_t at = text.find('<'); at != std::string::npos; at = text.find('<', at + 1))
   {
-    const std::size_t tagEnd = text.find('>', at);
+    const std::size_t tagEnd = TagEnd(text, at);
     if (!ArrayTag(text, at) || tagEnd == std::string::npos)
     {
       continue;
