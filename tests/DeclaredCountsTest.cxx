@@ -202,6 +202,27 @@ TEST(DeclaredCounts, TagsAreReadAsXmlReadsThem)
   EXPECT_EQ(Verdict(PolyDataFile(root, named, "raw", BlockHeader(1, Little32))), "");
 }
 
+// Declared counts against the file's size, per compressor: a bit array packs 8 values a byte,
+// which zlib compresses up to 1032:1 and LZMA about 7000:1 (a review's valid .vti files of
+// constant bits had been refused at 1100:1).
+TEST(DeclaredCounts, DeclaredPointsMayReachTheirCompressorsRatio)
+{
+  const auto verdict = [](const char* compressor, double perByte)
+  {
+    std::string text =
+      PolyDataFile(Root(Little32, true), AppendedArray(), "raw", BlockHeader(1, Little32));
+    text.replace(text.find("vtkZLibDataCompressor"), 21, compressor);
+    const double size = static_cast<double>(text.size()) + 12.0; // the count's digits
+    const std::string count = std::to_string(static_cast<long long>(perByte * size));
+    text.replace(text.find("NumberOfPoints=\"1\""), 18, "NumberOfPoints=\"" + count + "\"");
+    return Verdict(text);
+  };
+  EXPECT_EQ(verdict("vtkZLibDataCompressor", 0.9 * 8320), "");
+  EXPECT_NE(verdict("vtkZLibDataCompressor", 1.1 * 8320), "");
+  EXPECT_EQ(verdict("vtkLZMADataCompressor", 0.9 * 60000), "");
+  EXPECT_NE(verdict("vtkLZMADataCompressor", 1.1 * 60000), "");
+}
+
 // A file on one line, the appended data's tag included, is checked as well.
 TEST(DeclaredCounts, OneLineFilesAreChecked)
 {

@@ -16,7 +16,12 @@ namespace tableshade::cli
 {
 namespace
 {
-constexpr double CompressionLimit = 1100.0;
+// How many values an XML file's byte may hold: bit arrays pack 8 values a byte, which zlib
+// (and LZ4) compress at most 1032:1 and LZMA about 7,000:1 (6,781:1 measured on 64 MB of
+// zeros); unknown compressors are taken as LZMA. Uncompressed, 1100 leaves ample room.
+constexpr double UncompressedLimit = 1100.0;
+constexpr double ZlibLimit = 8.0 * 1040.0;
+constexpr double LzmaLimit = 8.0 * 7500.0;
 
 // A count as a message gives it: whole numbers as they are, larger ones in scientific notation.
 std::string CountText(double count)
@@ -488,6 +493,22 @@ void CheckBlockCounts(std::ifstream& file,
   }
 }
 
+double ValuesPerByteLimit(const std::string& text)
+{
+  const std::size_t root = text.find("<VTKFile");
+  const std::string compressor =
+    root == std::string::npos ? "" : TagAttribute(text, root, "compressor").value_or("");
+  if (compressor.empty())
+  {
+    return UncompressedLimit;
+  }
+  if (compressor == "vtkZLibDataCompressor" || compressor == "vtkLZ4DataCompressor")
+  {
+    return ZlibLimit;
+  }
+  return LzmaLimit;
+}
+
 void CheckXml(std::ifstream& file, const std::string& path, double size)
 {
   // The declarations: everything before raw appended data.
@@ -506,7 +527,7 @@ void CheckXml(std::ifstream& file, const std::string& path, double size)
     text += '\n';
   }
   CheckBlockCounts(file, path, text, appendedTag, size);
-  const double limit = CompressionLimit * size;
+  const double limit = ValuesPerByteLimit(text) * size;
   for (std::size_t at = text.find("NumberOf"); at != std::string::npos;
        at = text.find("NumberOf", at + 1))
   {
