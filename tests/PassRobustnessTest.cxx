@@ -384,6 +384,22 @@ TEST(PassRobustness, APassOutlivingItsWindowServesANewOne)
   EXPECT_EQ(errors, 0);
 }
 
+// The renderer's FXAA, which VTK applies only without a pass, is applied by the pass's own
+// steps where VTK applies it: the edges change, and the image agrees with VTK's own FXAA image.
+TEST(PassRobustness, FXAAIsAppliedAsVtkAppliesIt)
+{
+  Rig rig(Sphere(), 160, 120);
+  rig.window->Render();
+  const std::vector<unsigned char> plain = tableshade::test::GrabRGB(rig.window);
+  rig.renderer->SetUseFXAA(true);
+  rig.window->Render();
+  const std::vector<unsigned char> smoothed = tableshade::test::GrabRGB(rig.window);
+  const tableshade::test::Agreement change = tableshade::test::CompareImages(plain, smoothed);
+  EXPECT_GE(change.maxDifference, 20);
+  EXPECT_LT(change.shareWithin1, 99.0);
+  rig.ExpectLikeNative();
+}
+
 TEST(PassRobustness, ParallelProjectionAndExtremeClippingRanges)
 {
   Rig rig(Sphere());

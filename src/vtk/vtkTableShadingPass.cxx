@@ -26,6 +26,7 @@
 #include "vtkOpaquePass.h"
 #include "vtkOpenGLCamera.h"
 #include "vtkOpenGLError.h"
+#include "vtkOpenGLFXAAFilter.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLPolyDataMapper.h"
 #include "vtkOpenGLQuadHelper.h"
@@ -369,6 +370,49 @@ protected:
 };
 vtkStandardNewMacro(vtkTableShadingTranslucentStep);
 
+// FXAA where the renderer asks for it, where vtkOpenGLRenderer applies it without a pass: after
+// the opaque and translucent geometry, before volumes and overlays (text is already smooth).
+class vtkTableShadingFXAAStep : public vtkRenderPass
+{
+public:
+  static vtkTableShadingFXAAStep* New();
+  vtkTypeMacro(vtkTableShadingFXAAStep, vtkRenderPass);
+
+  void Render(const vtkRenderState* s) override
+  {
+    this->NumberOfRenderedProps = 0;
+    vtkOpenGLRenderer* renderer = vtkOpenGLRenderer::SafeDownCast(s->GetRenderer());
+    if (renderer == nullptr || !renderer->GetUseFXAA() || renderer->GetSelector() != nullptr)
+    {
+      return;
+    }
+    if (!this->Filter)
+    {
+      this->Filter = vtkSmartPointer<vtkOpenGLFXAAFilter>::New();
+    }
+    if (renderer->GetFXAAOptions() != nullptr)
+    {
+      this->Filter->UpdateConfiguration(renderer->GetFXAAOptions());
+    }
+    this->Filter->Execute(renderer);
+  }
+  void ReleaseGraphicsResources(vtkWindow*) override
+  {
+    if (this->Filter)
+    {
+      this->Filter->ReleaseGraphicsResources();
+    }
+  }
+
+protected:
+  vtkTableShadingFXAAStep() = default;
+  ~vtkTableShadingFXAAStep() override = default;
+
+private:
+  vtkSmartPointer<vtkOpenGLFXAAFilter> Filter;
+};
+vtkStandardNewMacro(vtkTableShadingFXAAStep);
+
 struct vtkTableShadingPass::Internals
 {
   tableshade::FrameBuffer Frame;
@@ -409,11 +453,13 @@ struct vtkTableShadingPass::Internals
     vtkNew<vtkRenderPassCollection> passes;
     vtkNew<vtkLightsPass> lights;
     vtkNew<vtkTableShadingTranslucentStep> translucent;
+    vtkNew<vtkTableShadingFXAAStep> antialiasing;
     vtkNew<vtkVolumetricPass> volumes;
     vtkNew<vtkOverlayPass> overlays;
     passes->AddItem(lights);
     passes->AddItem(this->Opaque);
     passes->AddItem(translucent);
+    passes->AddItem(antialiasing);
     passes->AddItem(volumes);
     passes->AddItem(overlays);
     this->Steps->SetPasses(passes);

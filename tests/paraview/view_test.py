@@ -134,9 +134,9 @@ ts.screenshot(view, out("table_on_again.png"))
 ok, worst, _ = same(out("table_on_again.png"), out("table_halfway.png"), limits=False)
 ts.check(worst == 0, "TableShading on again gives the halfway image again")
 
-# FXAA, ambient occlusion, tone mapping and hidden line removal are not applied while table
-# shading is on: a render with any of them on warns once, naming them, and again when they
-# change; with the switch off nothing warns.
+# FXAA is applied as in ParaView's Render View: edges change. Ambient occlusion and hidden
+# line removal are not applied while table shading is on: a render with either on warns once,
+# naming them, and again when they change; with the switch off nothing warns.
 warnings = []
 
 
@@ -146,22 +146,30 @@ def on_warning(_object, _event, message):
 
 on_warning.CallDataType = VTK_STRING
 view.GetClientSideObject().AddObserver("WarningEvent", on_warning)
+fxaa_before = view.UseFXAA
+view.UseFXAA = 0
+ts.screenshot(view, out("table_no_fxaa.png"))
 view.UseFXAA = 1
+ts.screenshot(view, out("table_fxaa.png"))
+ok, worst, _ = same(out("table_fxaa.png"), out("table_no_fxaa.png"), limits=False)
+ts.check(worst >= 20 and not warnings, "FXAA changes the edges (%d/255), without a warning" % worst)
+view.UseAmbientOcclusion = 1
 Render(view)
 Render(view)
-ts.check(len(warnings) == 1 and "FXAA not applied while Table Shading is on" in warnings[0],
-         "FXAA on warns once that it is not applied: %s" % warnings)
+ts.check(len(warnings) == 1 and "Ambient Occlusion not applied while Table Shading is on" in
+         warnings[0], "ambient occlusion on warns once that it is not applied: %s" % warnings)
 view.HiddenLineRemoval = 1
 Render(view)
-ts.check(len(warnings) == 2 and "FXAA, Hidden Line Removal not applied" in warnings[-1],
-         "hidden line removal added warns again, naming both: %s" % warnings[-1:])
+ts.check(len(warnings) == 2 and "Ambient Occlusion, Hidden Line Removal not applied" in
+         warnings[-1], "hidden line removal added warns again, naming both: %s" % warnings[-1:])
 view.TableShading = 0
 Render(view)
-view.UseFXAA = 0
+view.UseAmbientOcclusion = 0
 view.HiddenLineRemoval = 0
 view.TableShading = 1
 Render(view)
 ts.check(len(warnings) == 2, "no warning with the switch off, nor with the settings off")
+view.UseFXAA = fxaa_before
 
 # ParaView's headlight and a positional scene light (a spot) shade through the pass as well.
 view.SpecularModel = "Reflection"

@@ -91,9 +91,7 @@ void vtkPVRenderViewWithTableShading::WarnOfUnappliedSettings()
   std::string unapplied;
   if (this->TableShading)
   {
-    const std::pair<bool, const char*> settings[] = { { this->UseFXAA, "FXAA" },
-      { this->UseSSAO, "Ambient Occlusion" },
-      { this->UseToneMapping, "Tone Mapping" },
+    const std::pair<bool, const char*> settings[] = { { this->UseSSAO, "Ambient Occlusion" },
       { this->HiddenLineRemoval, "Hidden Line Removal" } };
     for (const auto& [on, name] : settings)
     {

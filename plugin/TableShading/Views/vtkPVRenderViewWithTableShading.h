@@ -68,11 +68,11 @@ public:
 
   ///@{
   /**
-   * While table shading is on, FXAA, ambient occlusion (SSAO), tone mapping and hidden line
-   * removal are not applied: ParaView applies them around its own geometry pass, in the
-   * renderer's path without a pass, which the table-shading pass replaces. A render with any
-   * of them switched on warns once (again when the set changes); switch TableShading off to
-   * use them.
+   * While table shading is on, ambient occlusion (SSAO) and hidden line removal are not
+   * applied: ParaView applies them around its own geometry pass, which the table-shading pass
+   * replaces (FXAA and tone mapping are applied: the pass runs FXAA where VTK does). A render
+   * with either switched on warns once (again when the set changes); switch TableShading off
+   * to use them.
    */
   void StillRender() override;
   void InteractiveRender() override;
