@@ -1,6 +1,7 @@
 # Rendering where the memory runs out: the process's address space is held to 2 GB (prlimit),
 # and an 8192x8192 window needs more. The pass must say that it cannot allocate its G-buffer
-# and VTK's own shading that memory ran out, each on its last line with exit 2 and no image:
+# and VTK's own shading that memory ran out, each on its last line with exit 2 and no image (the
+# pass's on its only line):
 # before, the pass drew nothing and the command exited 0, and VTK's image grab aborted.
 foreach(mode pass native)
   set(native_flag)
@@ -18,5 +19,9 @@ foreach(mode pass native)
   string(FIND "${last}" "tableshade: ${expected}" at)
   if(NOT result EQUAL 2 OR NOT at EQUAL 0 OR EXISTS "${WORK_DIR}/oom.png")
     message(FATAL_ERROR "${mode} out of memory: exit ${result}, last line '${last}'")
+  endif()
+  # The pass's error alone: VTK's GL errors on the way are held back.
+  if(mode STREQUAL "pass" AND NOT error STREQUAL last)
+    message(FATAL_ERROR "pass out of memory: more than its one line: '${error}'")
   endif()
 endforeach()

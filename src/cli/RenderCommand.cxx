@@ -529,7 +529,8 @@ int RunRender(const RenderOptions& options)
     elevation->SetLowPoint(0.0, bounds[2], 0.0);
     // A mesh flat in y gets 0 everywhere: vtkElevationFilter reports an error for a zero-length
     // direction and takes z instead.
-    elevation->SetHighPoint(0.0, bounds[3] > bounds[2] ? bounds[3] : bounds[2] + 1.0, 0.0);
+    elevation->SetHighPoint(
+      0.0, bounds[3] > bounds[2] ? bounds[3] : bounds[2] + std::max(1.0, std::abs(bounds[2])), 0.0);
     elevation->Update();
     mesh = vtkPolyData::SafeDownCast(elevation->GetOutput());
   }
@@ -545,43 +546,54 @@ int RunRender(const RenderOptions& options)
   ErrorCatcher passErrors;
   passErrors.Watch(pass.Get());
 
-  if (options.compare)
+  // VTK's messages while rendering are held back: where the pass cannot draw, its error alone
+  // is printed, not the GL errors VTK logged on the way; otherwise they follow as warnings.
+  std::vector<double> frameTimes;
+  StageTimes stages;
+  std::vector<std::string> messages;
   {
-    vtkSmartPointer<vtkRenderWindow> nativeWindow = MakeWindow(mesh, options, nullptr);
-    CompareFrames(window, nativeWindow, pass, options);
-  }
-  else
-  {
-    std::vector<double> frameTimes;
-    StageTimes stages;
-    for (int frame = 0; frame < options.frames; ++frame)
+    ScopedOutputCapture capture;
+    if (options.compare)
     {
-      frameTimes.push_back(TimedFrame(window));
-      stages.Add(pass);
+      vtkSmartPointer<vtkRenderWindow> nativeWindow = MakeWindow(mesh, options, nullptr);
+      CompareFrames(window, nativeWindow, pass, options);
     }
-    if (options.frames > 1)
+    else
     {
-      std::fprintf(stderr,
-        "%s %dx%d, %d frames: median frame %.2f ms",
-        options.native ? "native" : "pass",
-        options.width,
-        options.height,
-        options.frames,
-        Median(frameTimes));
-      if (!options.native)
+      for (int frame = 0; frame < options.frames; ++frame)
       {
-        stages.Print(pass);
+        frameTimes.push_back(TimedFrame(window));
+        stages.Add(pass);
       }
-      std::fprintf(stderr, "\n");
     }
+    // The frame written, rendered apart as vtkWindowToImageFilter did before (its images are
+    // the baselines').
+    window->Render();
+    messages = capture.Messages();
   }
-  // The frame written, rendered apart as vtkWindowToImageFilter did before (its images are the
-  // baselines').
-  window->Render();
   if (!passErrors.message.empty())
   {
     throw UsageError("cannot render at " + std::to_string(options.width) + "x" +
                      std::to_string(options.height) + ": " + passErrors.message);
+  }
+  for (const std::string& message : messages)
+  {
+    std::fprintf(stderr, "tableshade: warning: %s\n", message.c_str());
+  }
+  if (!options.compare && options.frames > 1)
+  {
+    std::fprintf(stderr,
+      "%s %dx%d, %d frames: median frame %.2f ms",
+      options.native ? "native" : "pass",
+      options.width,
+      options.height,
+      options.frames,
+      Median(frameTimes));
+    if (!options.native)
+    {
+      stages.Print(pass);
+    }
+    std::fprintf(stderr, "\n");
   }
   WriteWindow(window, options.output);
   std::printf("%s\n", AbsolutePath(options.output).c_str());
