@@ -166,13 +166,17 @@ foreach(good lower_case.vtk field_named_lines.vtk trailing_empty_element.ply flo
   expect_render(${good} "^$")
 endforeach()
 # --elevation-scalars on a mesh flat in y: no VTK error (vtkElevationFilter's "Bad vector").
+# Also flat at y = 1e17, where y + 1 == y.
 file(WRITE "${WORK_DIR}/flat_in_y.vtk" "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n0 0 0 1 0 0 0 0 1\nPOLYGONS 1 4\n3 0 1 2\n")
-file(REMOVE "${WORK_DIR}/rendered.png")
-execute_process(COMMAND "${TABLESHADE}" render "${WORK_DIR}/flat_in_y.vtk" --elevation-scalars
-  --size 64x64 -o "${WORK_DIR}/rendered.png" RESULT_VARIABLE result ERROR_VARIABLE error OUTPUT_QUIET)
-if(result OR NOT EXISTS "${WORK_DIR}/rendered.png" OR NOT error STREQUAL "")
-  message(FATAL_ERROR "flat_in_y.vtk --elevation-scalars should render quietly: exit ${result}, '${error}'")
-endif()
+file(WRITE "${WORK_DIR}/flat_far_in_y.vtk" "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 double\n0 1e17 0 1 1e17 0 0 1e17 1\nPOLYGONS 1 4\n3 0 1 2\n")
+foreach(flat flat_in_y.vtk flat_far_in_y.vtk)
+  file(REMOVE "${WORK_DIR}/rendered.png")
+  execute_process(COMMAND "${TABLESHADE}" render "${WORK_DIR}/${flat}" --elevation-scalars
+    --size 64x64 -o "${WORK_DIR}/rendered.png" RESULT_VARIABLE result ERROR_VARIABLE error OUTPUT_QUIET)
+  if(result OR NOT EXISTS "${WORK_DIR}/rendered.png" OR NOT error STREQUAL "")
+    message(FATAL_ERROR "${flat} --elevation-scalars should render quietly: exit ${result}, '${error}'")
+  endif()
+endforeach()
 # A reader's warning that only drops a part prints one line and the mesh renders.
 file(WRITE "${WORK_DIR}/mixed_faces.obj" "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nvn 0 0 1\nf 1//1 2//1 3//1\nf 1 3 4\n")
 expect_render(mixed_faces.obj "^tableshade: warning: [^\n]*Skipping poly 2[^\n]*$")
