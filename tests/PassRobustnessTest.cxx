@@ -47,6 +47,21 @@ vtkSmartPointer<vtkPolyData> Sphere()
   return source->GetOutput();
 }
 
+// The errors an object reports while this lives, counted instead of printed.
+struct ErrorCount
+{
+  int count = 0;
+  vtkNew<vtkCallbackCommand> command;
+
+  explicit ErrorCount(vtkObject* object)
+  {
+    this->command->SetClientData(&this->count);
+    this->command->SetCallback(
+      [](vtkObject*, unsigned long, void* count, void*) { ++*static_cast<int*>(count); });
+    object->AddObserver(vtkCommand::ErrorEvent, this->command);
+  }
+};
+
 struct Rig
 {
   vtkNew<vtkRenderer> renderer;
@@ -326,12 +341,7 @@ TEST(PassRobustness, OnePassInTwoWindowsIsRefusedInTheSecond)
   vtkSmartPointer<vtkPolyData> sphere = Sphere();
   Rig rig(sphere);
   rig.window->Render();
-  int errors = 0;
-  vtkNew<vtkCallbackCommand> onError;
-  onError->SetClientData(&errors);
-  onError->SetCallback(
-    [](vtkObject*, unsigned long, void* counter, void*) { ++*static_cast<int*>(counter); });
-  rig.pass->AddObserver(vtkCommand::ErrorEvent, onError);
+  const ErrorCount errors(rig.pass);
   vtkNew<vtkRenderer> other;
   other->AddActor(rig.actor);
   other->SetPass(rig.pass);
@@ -342,12 +352,12 @@ TEST(PassRobustness, OnePassInTwoWindowsIsRefusedInTheSecond)
   second->AddRenderer(other);
   other->ResetCamera();
   second->Render();
-  EXPECT_EQ(errors, 1);
+  EXPECT_EQ(errors.count, 1);
   rig.ExpectLikeNative();
-  EXPECT_EQ(errors, 1);
+  EXPECT_EQ(errors.count, 1);
   rig.pass->ReleaseGraphicsResources(rig.window);
   second->Render();
-  EXPECT_EQ(errors, 1);
+  EXPECT_EQ(errors.count, 1);
   EXPECT_GT(rig.pass->GetLastCoveredPixels(), 100);
   second->Finalize();
 }
@@ -374,14 +384,9 @@ TEST(PassRobustness, APassOutlivingItsWindowServesANewOne)
     first->Render();
     renderer->SetPass(nullptr);
   }
-  int errors = 0;
-  vtkNew<vtkCallbackCommand> onError;
-  onError->SetClientData(&errors);
-  onError->SetCallback(
-    [](vtkObject*, unsigned long, void* counter, void*) { ++*static_cast<int*>(counter); });
-  rig.pass->AddObserver(vtkCommand::ErrorEvent, onError);
+  const ErrorCount errors(rig.pass);
   rig.ExpectLikeNative();
-  EXPECT_EQ(errors, 0);
+  EXPECT_EQ(errors.count, 0);
 }
 
 // The renderer's FXAA, which VTK applies only without a pass, is applied by the pass's own
