@@ -246,14 +246,14 @@ double CountValue(const std::string& value)
   return count;
 }
 
-// How an XML file's binary arrays begin: its header_type's word size, its byte order, and
-// whether they are compressed (a header of block count, block size, last block's size, then
-// each block's compressed size).
+// How an XML file's binary arrays begin: its header_type's word size, its byte order, and its
+// compressor; compressed arrays start with a header of block count, block size, last block's
+// size, then each block's compressed size.
 struct BinaryLayout
 {
   int wordSize = 4;
   bool bigEndian = false;
-  bool compressed = false;
+  std::string compressor; // empty for none
 };
 
 // Walks the attributes of the tag that starts at `at` in `text`, giving each name and value to
@@ -335,7 +335,7 @@ BinaryLayout LayoutOf(const std::string& text)
   }
   layout.wordSize = TagAttribute(text, root, "header_type").value_or("") == "UInt64" ? 8 : 4;
   layout.bigEndian = TagAttribute(text, root, "byte_order").value_or("") == "BigEndian";
-  layout.compressed = !TagAttribute(text, root, "compressor").value_or("").empty();
+  layout.compressor = TagAttribute(text, root, "compressor").value_or("");
   return layout;
 }
 
@@ -434,6 +434,35 @@ bool ArrayTag(const std::string& text, std::size_t at)
   return text.compare(at, 6, "<Array") == 0 || text.compare(at, 10, "<DataArray") == 0;
 }
 
+// What an array's tag says of where its data is, read in one walk of the tag.
+struct ArrayPlace
+{
+  std::string format;
+  std::string name;
+  std::string offset;
+  std::size_t tagEnd = std::string::npos;
+};
+
+ArrayPlace PlaceOf(const std::string& text, std::size_t at)
+{
+  ArrayPlace place;
+  place.tagEnd = WalkTag(text,
+    at,
+    [&](const std::string& attribute, const std::string& value)
+    {
+      std::string* field = attribute == "format"   ? &place.format
+                           : attribute == "Name"   ? &place.name
+                           : attribute == "offset" ? &place.offset
+                                                   : nullptr;
+      if (field != nullptr && field->empty())
+      {
+        *field = value;
+      }
+      return false;
+    });
+  return place;
+}
+
 // Each compressed array's block count against the bytes that follow its header: VTK's parser
 // sizes the block list from it before reading the list (4294967295 blocks declared in a 28 KB
 // .vtp: 16.8 GB resident and 80 s before VTK gave up). Inline base64 arrays and raw or base64
@@ -441,11 +470,11 @@ bool ArrayTag(const std::string& text, std::size_t at)
 void CheckBlockCounts(std::ifstream& file,
   const std::string& path,
   const std::string& text,
+  const BinaryLayout& layout,
   std::streamoff appendedTag,
   double size)
 {
-  const BinaryLayout layout = LayoutOf(text);
-  if (!layout.compressed)
+  if (layout.compressor.empty())
   {
     return;
   }
@@ -453,16 +482,19 @@ void CheckBlockCounts(std::ifstream& file,
   const std::size_t headerChars = layout.wordSize == 8 ? 12 : 8; // the first word, in base64
   for (std::size_t at = text.find('<'); at != std::string::npos; at = text.find('<', at + 1))
   {
-    const std::size_t tagEnd = TagEnd(text, at);
-    if (!ArrayTag(text, at) || tagEnd == std::string::npos)
+    if (!ArrayTag(text, at))
     {
       continue;
     }
-    const std::string format = TagAttribute(text, at, "format").value_or("");
-    const std::string array = TagAttribute(text, at, "Name").value_or("");
-    if (format == "binary")
+    const ArrayPlace place = PlaceOf(text, at);
+    if (place.tagEnd == std::string::npos)
     {
-      const std::size_t begin = text.find_first_not_of(" \t\r\n", tagEnd + 1);
+      continue;
+    }
+    const std::string& array = place.name;
+    if (place.format == "binary")
+    {
+      const std::size_t begin = text.find_first_not_of(" \t\r\n", place.tagEnd + 1);
       const std::size_t end = text.find('<', begin);
       if (begin < end && end != std::string::npos)
       {
@@ -472,9 +504,9 @@ void CheckBlockCounts(std::ifstream& file,
         }
       }
     }
-    else if (format == "appended" && appended >= 0)
+    else if (place.format == "appended" && appended >= 0)
     {
-      const double offset = CountValue(TagAttribute(text, at, "offset").value_or(""));
+      const double offset = CountValue(place.offset);
       if (offset < 0.0 || appended + offset >= size)
       {
         continue;
@@ -493,11 +525,9 @@ void CheckBlockCounts(std::ifstream& file,
   }
 }
 
-double ValuesPerByteLimit(const std::string& text)
+double ValuesPerByteLimit(const BinaryLayout& layout)
 {
-  const std::size_t root = text.find("<VTKFile");
-  const std::string compressor =
-    root == std::string::npos ? "" : TagAttribute(text, root, "compressor").value_or("");
+  const std::string& compressor = layout.compressor;
   if (compressor.empty())
   {
     return UncompressedLimit;
@@ -526,8 +556,9 @@ void CheckXml(std::ifstream& file, const std::string& path, double size)
     }
     text += '\n';
   }
-  CheckBlockCounts(file, path, text, appendedTag, size);
-  const double limit = ValuesPerByteLimit(text) * size;
+  const BinaryLayout layout = LayoutOf(text);
+  CheckBlockCounts(file, path, text, layout, appendedTag, size);
+  const double limit = ValuesPerByteLimit(layout) * size;
   for (std::size_t at = text.find("NumberOf"); at != std::string::npos;
        at = text.find("NumberOf", at + 1))
   {
