@@ -763,6 +763,13 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
     vtkErrorMacro("vtkTableShadingPass needs a vtkOpenGLRenderer in a vtkOpenGLRenderWindow.");
     return 0;
   }
+  // A frame that draws nothing leaves no figures of the one before.
+  const auto nothingDrawn = [this]
+  {
+    this->LastCoveredPixels = 0;
+    std::fill_n(this->LastShadedRegion, 4, 0);
+    return 0;
+  };
   if (this->Impl->GBuffer && this->Impl->TargetsWindow != window)
   {
     if (this->Impl->TargetsWindow != nullptr)
@@ -770,9 +777,7 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
       // Its textures and framebuffers belong to the other window's context.
       vtkErrorMacro("vtkTableShadingPass holds the GPU targets of another render window: give "
                     "each render window a pass of its own. Nothing is drawn.");
-      this->LastCoveredPixels = 0;
-      std::fill_n(this->LastShadedRegion, 4, 0);
-      return 0;
+      return nothingDrawn();
     }
     // Their window is gone: made anew in this one.
     this->Impl->Release(window);
@@ -780,9 +785,7 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
   const Viewport viewport = ViewportOf(s, renderer);
   if (viewport.width <= 0 || viewport.height <= 0)
   {
-    this->LastCoveredPixels = 0;
-    std::fill_n(this->LastShadedRegion, 4, 0);
-    return 0;
+    return nothingDrawn();
   }
   const bool ownSteps = geometry != this->DelegatePass;
   this->Impl->Frame.SetTableResolution(this->TableResolution);
@@ -797,9 +800,7 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
                   << "): the frame is not drawn.");
     this->Impl->Release(window);
     this->Impl->Frame.Resize(0, 0);
-    this->LastCoveredPixels = 0;
-    std::fill_n(this->LastShadedRegion, 4, 0);
-    return 0;
+    return nothingDrawn();
   }
   vtkOpenGLState* state = window->GetState();
 
