@@ -44,6 +44,13 @@ if(TARGET tableshade)
       -DCRASHERS=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/mesh-crashers
       -P ${CMAKE_CURRENT_SOURCE_DIR}/CliCheck.cmake)
   set_tests_properties(cli_default_scene PROPERTIES LABELS "cli")
+  # Byte-identical images run after run, whatever the thread count (about 40 s).
+  add_test(NAME cli_deterministic
+    COMMAND ${CMAKE_COMMAND} -DTABLESHADE=$<TARGET_FILE:tableshade>
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/determinism
+      -DMESH=${PROJECT_SOURCE_DIR}/data/bunny.ply -DRUNS=50
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/DeterminismCheck.cmake)
+  set_tests_properties(cli_deterministic PROPERTIES LABELS "cli" TIMEOUT 600)
   find_program(TABLESHADE_PRLIMIT prlimit)
   if(TABLESHADE_PRLIMIT)
     add_test(NAME cli_out_of_memory

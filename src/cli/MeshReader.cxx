@@ -23,6 +23,7 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataNormals.h>
 #include <vtkRectilinearGrid.h>
+#include <vtkSMPTools.h>
 #include <vtkSTLReader.h>
 #include <vtkSphereSource.h>
 #include <vtkStructuredGrid.h>
@@ -368,7 +369,10 @@ vtkSmartPointer<vtkPolyData> ReadMeshFile(const std::string& path)
     normals->ComputeCellNormalsOff();
     normals->SplittingOff();
     normals->ConsistencyOn();
-    normals->Update();
+    // On one thread: VTK 9.2's filter sums the polygon normals in an order that changes from
+    // run to run on several, so the same file gave images a few pixels apart.
+    vtkSMPTools::LocalScope(
+      vtkSMPTools::Config{ 1, "Sequential", false }, [&normals] { normals->Update(); });
     mesh = normals->GetOutput();
   }
   return mesh;
