@@ -94,15 +94,16 @@ if(TARGET TableShadeRendering)
   gtest_discover_tests(tableshade_pass_tests PROPERTIES LABELS "pass" DISCOVERY_TIMEOUT 60)
 endif()
 
-# Regression images: tableshade_image_test(NAME ARGS args... [NATIVE]) renders data/bunny.ply
-# with the pass at 480x270 and compares with data/baselines/NAME.png, and with NATIVE also
-# with VTK's own rendering of the same scene.
+# Regression images: tableshade_image_test(NAME ARGS args... [NATIVE] [COVERED_SHARE P])
+# renders data/bunny.ply with the pass at 480x270 and compares with data/baselines/NAME.png,
+# and with NATIVE also with VTK's own rendering of the same scene. The pixels the pass shaded
+# must be those VTK's image covers (with translucent geometry, at least P% of them).
 function(tableshade_image_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 image "NATIVE" "" "ARGS")
+  cmake_parse_arguments(PARSE_ARGV 1 image "NATIVE" "COVERED_SHARE" "ARGS")
   string(REPLACE ";" "|" scene "${PROJECT_SOURCE_DIR}/data/bunny.ply;--size;480x270;${image_ARGS}")
   add_test(NAME image_${name}
     COMMAND ${CMAKE_COMMAND} -DTABLESHADE=$<TARGET_FILE:tableshade> -DNAME=${name}
-      "-DSCENE_ARGS=${scene}" -DNATIVE=${image_NATIVE}
+      "-DSCENE_ARGS=${scene}" -DNATIVE=${image_NATIVE} -DCOVERED_SHARE=${image_COVERED_SHARE}
       -DBASELINE=${PROJECT_SOURCE_DIR}/data/baselines/${name}.png
       -DBACKGROUND=0.1,0.12,0.18
       -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/images
@@ -125,7 +126,8 @@ if(TARGET tableshade)
     --elevation-scalars --scalars Elevation --azimuth 40)
   tableshade_image_test(positional_spot NATIVE ARGS --lights spot --model reflection
     --extra-sphere)
-  tableshade_image_test(translucent_over_opaque NATIVE ARGS --lights headlight
+  # The glass sphere reaches beyond the bunny: the bunny is 87% of the pixels VTK covers.
+  tableshade_image_test(translucent_over_opaque NATIVE COVERED_SHARE 80 ARGS --lights headlight
     --viewer infinite --glass 0.4)
   # The patent's own model with several lights: no VTK counterpart, baseline only (the pass's
   # agreement with the double-precision reference is PassGBuffer.MatchesTheReference...).

@@ -19,6 +19,7 @@ set(cases
   "render;${MESH};--model;phong"
   "render;${MESH};--bogus"
   "render;${MESH};--compare;--native"
+  "render;${MESH};--stats;${WORK_DIR}/stats.txt;--native"
   "render;${MESH};-o"
   "render"
   "render;${WORK_DIR}/missing.ply"

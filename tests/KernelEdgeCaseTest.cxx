@@ -286,7 +286,7 @@ TEST(KernelEdgeCases, OnlyCoveredPixelsOfTheRectangleAreWritten)
   kernel.Prepare(p.frame, p.lights, p.settings, p.view);
   ThreadPool pool(2);
   const PixelRect rect{ 2, 1, width - 5, height - 3 };
-  const std::size_t covered = kernel.Shade(p.frame, pool, rect);
+  const std::size_t covered = kernel.Shade(p.frame, pool, rect).covered;
   std::size_t written = 0;
   for (int y = 0; y < height; ++y)
   {

@@ -169,14 +169,17 @@ void ExpectShadingWhileArrivingEqualsSerial(const ShadingKernel& kernel,
   ThreadPool pool(4);
   RowGate gate;
   std::fill_n(complete.Output(), complete.PixelCount(), 0u);
-  const std::size_t covered = kernel.Shade(complete, one, rect);
-  EXPECT_GT(covered, 1000u);
+  const ShadedPixels counts = kernel.Shade(complete, one, rect);
+  EXPECT_GT(counts.covered, 1000u);
   std::fill_n(arriving.Surface(), FrameBuffer::SurfaceWords * arriving.PixelCount(), stale);
   std::fill_n(arriving.Flags(), arriving.PixelCount(), 0u);
   std::fill_n(arriving.Depth(), arriving.PixelCount(), stale);
   std::fill_n(arriving.Output(), arriving.PixelCount(), 0u);
   BandCopy copy{ &complete, &arriving, &gate, rect, opens, coveredColumnsOnly };
-  EXPECT_EQ(kernel.ShadeWhile(arriving, pool, rect, gate, &BandCopy::Lead, &copy), covered);
+  const ShadedPixels arrived =
+    kernel.ShadeWhile(arriving, pool, rect, gate, &BandCopy::Lead, &copy);
+  EXPECT_EQ(arrived.covered, counts.covered);
+  EXPECT_EQ(arrived.lit, counts.lit);
   EXPECT_TRUE(
     std::equal(complete.Output(), complete.Output() + complete.PixelCount(), arriving.Output()))
     << rect.x << "," << rect.y << (opens ? "" : " (a lead that opens nothing)");
@@ -241,15 +244,17 @@ TEST(ShadingKernel, OutputIsTheLinearColourRoundedToEightBits)
   ShadingKernel kernel;
   kernel.Prepare(frame, scene.lights, scene.settings, scene.view);
   LinearImage linear(frame.Width(), frame.Height());
-  const std::size_t reported = kernel.ShadeRect(
+  const ShadedPixels reported = kernel.ShadeRect(
     frame, { 0, 0, frame.Width(), frame.Height() }, ShadingKernel::PowerSource::Table, &linear);
   int background = 0;
+  std::size_t lit = 0;
   for (int y = 0; y < frame.Height(); ++y)
   {
     for (int x = 0; x < frame.Width(); ++x)
     {
       const bool covered = frame.Pixel(x, y).covered;
       background += covered ? 0 : 1;
+      lit += covered && frame.Pixel(x, y).lit ? 1 : 0;
       const std::uint32_t rgba = frame.Output()[static_cast<std::size_t>(y) * frame.Width() + x];
       ASSERT_EQ(rgba >> 24, covered ? 255u : 0u) << x << "," << y;
       for (int c = 0; c < 3; ++c)
@@ -260,7 +265,11 @@ TEST(ShadingKernel, OutputIsTheLinearColourRoundedToEightBits)
     }
   }
   EXPECT_GT(background, 0);
-  EXPECT_EQ(reported, frame.PixelCount() - static_cast<std::size_t>(background));
+  EXPECT_EQ(reported.covered, frame.PixelCount() - static_cast<std::size_t>(background));
+  // The random frame holds unlit surfaces too: lit counts only the others.
+  EXPECT_GT(lit, 0u);
+  EXPECT_LT(lit, reported.covered);
+  EXPECT_EQ(reported.lit, lit);
 }
 
 TEST(ShadingKernel, OneMaterialAmongOtherRowsItDoesNotNeedMatchesTheReference)

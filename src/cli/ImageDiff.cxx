@@ -8,6 +8,7 @@
 #include <vtkPNGReader.h>
 #include <vtkSmartPointer.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -74,12 +75,13 @@ ImageDifference DiffImages(const std::string& a,
     const unsigned char* y = pb + i * cb;
     if (background != nullptr)
     {
-      bool bothBackground = true;
-      for (int c = 0; c < 3; ++c)
-      {
-        bothBackground = bothBackground && x[c] == (*background)[c] && y[c] == (*background)[c];
-      }
-      if (bothBackground)
+      const auto isBackground = [background](const unsigned char* pixel)
+      { return std::equal(background->begin(), background->end(), pixel); };
+      const bool backgroundInA = isBackground(x);
+      const bool backgroundInB = isBackground(y);
+      result.coveredPixels[0] += backgroundInA ? 0 : 1;
+      result.coveredPixels[1] += backgroundInB ? 0 : 1;
+      if (backgroundInA && backgroundInB)
       {
         continue;
       }
@@ -162,6 +164,12 @@ int RunDiff(int argc, char** argv, int first)
     d.shareWithin1,
     d.comparedPixels,
     d.psnr);
+  if (hasBackground)
+  {
+    std::printf("covered (unlike the background): %ld pixels in A, %ld in B\n",
+      d.coveredPixels[0],
+      d.coveredPixels[1]);
+  }
   bool failed = false;
   if (maxAllowed >= 0 && d.maxDifference > maxAllowed)
   {

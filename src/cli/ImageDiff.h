@@ -14,10 +14,12 @@ struct ImageDifference
   double shareWithin1 = 100; // % of compared pixels whose every channel is within 1/255
   double psnr = 0;           // dB over the compared pixels; infinite when identical
   long comparedPixels = 0;
+  long coveredPixels[2] = { 0, 0 }; // with a background: each image's pixels unlike it
 };
 
 /// Compares two RGB(A) PNGs of the same size (alpha ignored). With `background` set, pixels
-/// equal to it in both images are left out: SPEC's "covered pixels".
+/// equal to it in both images are left out: SPEC's "covered pixels"; and each image's pixels
+/// unlike it are counted.
 ImageDifference DiffImages(const std::string& a,
   const std::string& b,
   const std::array<int, 3>* background);

@@ -202,6 +202,21 @@ void WriteWindow(vtkRenderWindow* window, const std::string& path)
   }
 }
 
+// The pass's figures of its last frame, for tests that must know the pass did shade.
+void WriteStats(vtkTableShadingPass* pass, const std::string& path)
+{
+  std::ofstream out(path, std::ios::trunc);
+  const int* region = pass->GetLastShadedRegion();
+  out << "covered " << pass->GetLastCoveredPixels() << "\n"
+      << "lit " << pass->GetLastLitPixels() << "\n"
+      << "region " << region[0] << " " << region[1] << " " << region[2] << " " << region[3] << "\n";
+  out.close();
+  if (!out)
+  {
+    throw UsageError("cannot write '" + path + "'");
+  }
+}
+
 std::string AbsolutePath(const std::string& path)
 {
   if (!path.empty() && path[0] == '/')
@@ -246,6 +261,8 @@ void PrintRenderUsage()
     "  --viewer local|infinite  vector to the viewer (default local)\n"
     "  --table-resolution R     intervals per table row, 16..65536 (default 1024)\n"
     "  --native                 VTK's own shading instead of the pass\n"
+    "  --stats PATH             write what the pass shaded in the written frame: lines\n"
+    "                           'covered N', 'lit N' (pixels) and 'region X Y W H'\n"
     "  --frames N               render N frames and print median times (default 1)\n"
     "  --compare                with --frames N: N frames of the pass and N of VTK's own\n"
     "                           shading in one process, in turn; medians and the median\n"
@@ -362,6 +379,10 @@ RenderOptions ParseRenderOptions(int argc, char** argv, int first)
     {
       options.native = true;
     }
+    else if (argument == "--stats")
+    {
+      options.stats = cursor.Value(argument);
+    }
     else if (argument == "--compare")
     {
       options.compare = true;
@@ -390,6 +411,10 @@ RenderOptions ParseRenderOptions(int argc, char** argv, int first)
   if (options.compare && options.native)
   {
     throw UsageError("--compare already renders VTK's own shading: drop --native");
+  }
+  if (!options.stats.empty() && options.native)
+  {
+    throw UsageError("--stats reports the pass's figures: drop --native");
   }
   return options;
 }
@@ -596,6 +621,10 @@ int RunRender(const RenderOptions& options)
     std::fprintf(stderr, "\n");
   }
   WriteWindow(window, options.output);
+  if (!options.stats.empty())
+  {
+    WriteStats(pass, options.stats);
+  }
   std::printf("%s\n", AbsolutePath(options.output).c_str());
   return 0;
 }

@@ -39,6 +39,8 @@ struct RenderOptions
   bool compare = false;
   int frames = 1;
   int tableResolution = 1024;
+  /// Where to write what the pass shaded in the written frame (WriteStats), or "".
+  std::string stats;
 };
 
 /// Parses `tableshade render` arguments from argv[first]; throws UsageError.

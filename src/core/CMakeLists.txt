@@ -42,6 +42,7 @@ install(FILES
   PixelRect.h
   ReferenceShading.h
   RowGate.h
+  ShadedPixels.h
   ShadingKernel.h
   ShadingSettings.h
   SpanInputs.h

@@ -725,7 +725,7 @@ HWY_INLINE void Combine(MF shaded,
 }
 
 template<typename Power>
-std::size_t ShadeSpanWith(const SpanInputs& in, int row, int xBegin, int xEnd, const Power& power)
+ShadedPixels ShadeSpanWith(const SpanInputs& in, int row, int xBegin, int xEnd, const Power& power)
 {
   const DF d;
   const DU du;
@@ -740,7 +740,7 @@ std::size_t ShadeSpanWith(const SpanInputs& in, int row, int xBegin, int xEnd, c
     hn::Neg(one));
   span.rowLimit = hn::Set(DI(), static_cast<std::int32_t>(in.rowCount));
   span.anySpecular = in.rowCount > 0;
-  std::size_t coveredCount = 0;
+  ShadedPixels counts;
 
   for (int x0 = xBegin; x0 < xEnd; x0 += static_cast<int>(lanes))
   {
@@ -759,7 +759,8 @@ std::size_t ShadeSpanWith(const SpanInputs& in, int row, int xBegin, int xEnd, c
       StoreLinear(in, i, count, nothing, covered);
       continue;
     }
-    coveredCount += hn::CountTrue(d, hn::And(covered, hn::FirstN(d, count)));
+    const MF inSpan = hn::FirstN(d, count);
+    counts.covered += hn::CountTrue(d, hn::And(covered, inSpan));
     hn::Vec<DU> normalWord, ambientWord, diffuseWord, specularWord;
     hn::LoadInterleaved4(
       du, in.surface + 4 * i, normalWord, ambientWord, diffuseWord, specularWord);
@@ -773,6 +774,7 @@ std::size_t ShadeSpanWith(const SpanInputs& in, int row, int xBegin, int xEnd, c
       StoreResult(in, i, count, color, covered);
       continue;
     }
+    counts.lit += hn::CountTrue(d, hn::And(shaded, inSpan));
     const SurfaceLanes surface = DecodeSurface(in, span, i, x0, flags, normalWord, shaded);
     Vec3 diffuseSum{ zero, zero, zero };
     Vec3 specularSum{ zero, zero, zero };
@@ -812,30 +814,30 @@ std::size_t ShadeSpanWith(const SpanInputs& in, int row, int xBegin, int xEnd, c
       color);
     StoreResult(in, i, count, color, covered);
   }
-  return coveredCount;
+  return counts;
 }
 
-std::size_t ShadeSpanTable(const SpanInputs& in, int row, int xBegin, int xEnd)
+ShadedPixels ShadeSpanTable(const SpanInputs& in, int row, int xBegin, int xEnd)
 {
   return ShadeSpanWith(in, row, xBegin, xEnd, TablePower<true>{ in });
 }
-std::size_t ShadeSpanOctaveTable(const SpanInputs& in, int row, int xBegin, int xEnd)
+ShadedPixels ShadeSpanOctaveTable(const SpanInputs& in, int row, int xBegin, int xEnd)
 {
   return ShadeSpanWith(in, row, xBegin, xEnd, TablePower<false>{ in });
 }
-std::size_t ShadeSpanStdPow(const SpanInputs& in, int row, int xBegin, int xEnd)
+ShadedPixels ShadeSpanStdPow(const SpanInputs& in, int row, int xBegin, int xEnd)
 {
   return ShadeSpanWith(in, row, xBegin, xEnd, StdPower{ in });
 }
-std::size_t ShadeSpanExpLog(const SpanInputs& in, int row, int xBegin, int xEnd)
+ShadedPixels ShadeSpanExpLog(const SpanInputs& in, int row, int xBegin, int xEnd)
 {
   return ShadeSpanWith(in, row, xBegin, xEnd, PowBasedPower<ExpLog>{ in });
 }
-std::size_t ShadeSpanPolynomialExpLog(const SpanInputs& in, int row, int xBegin, int xEnd)
+ShadedPixels ShadeSpanPolynomialExpLog(const SpanInputs& in, int row, int xBegin, int xEnd)
 {
   return ShadeSpanWith(in, row, xBegin, xEnd, PowBasedPower<PolynomialExpLog>{ in });
 }
-std::size_t ShadeSpanCompilerPowf(const SpanInputs& in, int row, int xBegin, int xEnd)
+ShadedPixels ShadeSpanCompilerPowf(const SpanInputs& in, int row, int xBegin, int xEnd)
 {
   return ShadeSpanWith(in, row, xBegin, xEnd, PowBasedPower<Libmvec>{ in });
 }
@@ -933,7 +935,7 @@ std::optional<SpecularTable::CompactShape> TablePowersCompactShape()
   return static_cast<SpecularTable::CompactShape>(shape - 1);
 }
 
-std::size_t ShadeSpan(const SpanInputs& inputs, int row, int xBegin, int xEnd, PowerSource power)
+ShadedPixels ShadeSpan(const SpanInputs& inputs, int row, int xBegin, int xEnd, PowerSource power)
 {
   switch (power)
   {

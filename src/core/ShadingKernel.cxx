@@ -45,6 +45,7 @@ struct ShadeTask
   LinearImage* linear;
   RowGate* gate;
   std::atomic<std::size_t> covered;
+  std::atomic<std::size_t> lit;
 
   static void Run(void* context, int index)
   {
@@ -64,7 +65,9 @@ struct ShadeTask
       }
       t->gate->Wait(end);
     }
-    t->covered += t->kernel->ShadeRect(*t->frame, band, t->power, t->linear);
+    const ShadedPixels counts = t->kernel->ShadeRect(*t->frame, band, t->power, t->linear);
+    t->covered += counts.covered;
+    t->lit += counts.lit;
   }
 };
 
@@ -173,7 +176,7 @@ bool ShadingKernel::ReadsDepth(bool positionalLights,
          (perPixelViewer && !EyeIsProjectionCentre(glm::inverse(view.projection)));
 }
 
-std::size_t ShadingKernel::ShadeRect(FrameBuffer& frame,
+ShadedPixels ShadingKernel::ShadeRect(FrameBuffer& frame,
   const PixelRect& rect,
   PowerSource power,
   LinearImage* linear) const
@@ -181,7 +184,7 @@ std::size_t ShadingKernel::ShadeRect(FrameBuffer& frame,
   const PixelRect clipped = rect.ClippedTo(frame.Width(), frame.Height());
   if (clipped.Empty())
   {
-    return 0;
+    return {};
   }
   const SpecularTable& table = frame.Table();
   detail::SpanInputs in{};
@@ -214,15 +217,15 @@ std::size_t ShadingKernel::ShadeRect(FrameBuffer& frame,
       in.inverseProjection[4 * column + row] = this->InverseProjection_[column][row];
     }
   }
-  std::size_t covered = 0;
+  ShadedPixels counts;
   for (int row = clipped.y; row < clipped.y + clipped.height; ++row)
   {
-    covered += detail::ShadeSpan(in, row, clipped.x, clipped.x + clipped.width, power);
+    counts += detail::ShadeSpan(in, row, clipped.x, clipped.x + clipped.width, power);
   }
-  return covered;
+  return counts;
 }
 
-std::size_t ShadingKernel::Shade(FrameBuffer& frame,
+ShadedPixels ShadingKernel::Shade(FrameBuffer& frame,
   TaskRunner& runner,
   const PixelRect& rect,
   PowerSource power,
@@ -231,15 +234,15 @@ std::size_t ShadingKernel::Shade(FrameBuffer& frame,
   const PixelRect clipped = rect.ClippedTo(frame.Width(), frame.Height());
   if (clipped.Empty())
   {
-    return 0;
+    return {};
   }
-  ShadeTask task{ this, &frame, power, clipped, linear, nullptr, { 0 } };
+  ShadeTask task{ this, &frame, power, clipped, linear, nullptr, { 0 }, { 0 } };
   const int taskCount = (clipped.height + RowsPerTask - 1) / RowsPerTask;
   runner.Run(taskCount, &ShadeTask::Run, &task);
-  return task.covered.load();
+  return { task.covered.load(), task.lit.load() };
 }
 
-std::size_t ShadingKernel::ShadeWhile(FrameBuffer& frame,
+ShadedPixels ShadingKernel::ShadeWhile(FrameBuffer& frame,
   TaskRunner& runner,
   const PixelRect& rect,
   RowGate& gate,
@@ -249,10 +252,10 @@ std::size_t ShadingKernel::ShadeWhile(FrameBuffer& frame,
   const PixelRect clipped = rect.ClippedTo(frame.Width(), frame.Height());
   gate.Close();
   GateLead gateLead{ lead, leadContext, &gate };
-  ShadeTask task{ this, &frame, PowerSource::Table, clipped, nullptr, &gate, { 0 } };
+  ShadeTask task{ this, &frame, PowerSource::Table, clipped, nullptr, &gate, { 0 }, { 0 } };
   const int taskCount = clipped.Empty() ? 0 : (clipped.height + RowsPerTask - 1) / RowsPerTask;
   runner.RunWhile(&GateLead::Run, &gateLead, taskCount, &ShadeTask::Run, &task);
-  return task.covered.load();
+  return { task.covered.load(), task.lit.load() };
 }
 
 } // namespace tableshade

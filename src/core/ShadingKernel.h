@@ -7,6 +7,7 @@
 #include "LinearImage.h"
 #include "PixelRect.h"
 #include "RowGate.h"
+#include "ShadedPixels.h"
 #include "ShadingSettings.h"
 #include "SpanInputs.h"
 #include "TaskRunner.h"
@@ -72,13 +73,13 @@ public:
   /// Shades the covered pixels of `rect` (clipped to the frame) into the frame's output, where
   /// the uncovered ones keep their value or take the background word (SetBackground); with
   /// `linear` (sized like the frame), also writes the colours before rounding there, 0 where
-  /// uncovered. Returns how many pixels are covered.
-  std::size_t ShadeRect(FrameBuffer& frame,
+  /// uncovered. Returns how many pixels are covered, and how many of those are lit.
+  ShadedPixels ShadeRect(FrameBuffer& frame,
     const PixelRect& rect,
     PowerSource power = PowerSource::Table,
     LinearImage* linear = nullptr) const;
   /// The same, RowsPerTask rows per task of `runner`.
-  std::size_t Shade(FrameBuffer& frame,
+  ShadedPixels Shade(FrameBuffer& frame,
     TaskRunner& runner,
     const PixelRect& rect,
     PowerSource power = PowerSource::Table,
@@ -87,14 +88,14 @@ public:
   /// makes the frame's rows ready, opening `gate` (closed here first) as it goes: each task
   /// waits for its own rows, so that the runner's other threads shade the bands already there.
   /// Once the lead returns every row counts as ready. The lead must not throw.
-  std::size_t ShadeWhile(FrameBuffer& frame,
+  ShadedPixels ShadeWhile(FrameBuffer& frame,
     TaskRunner& runner,
     const PixelRect& rect,
     RowGate& gate,
     TaskFunction lead,
     void* leadContext) const;
   /// Shades the whole frame.
-  std::size_t Shade(FrameBuffer& frame,
+  ShadedPixels Shade(FrameBuffer& frame,
     TaskRunner& runner,
     PowerSource power = PowerSource::Table,
     LinearImage* linear = nullptr) const

@@ -3,6 +3,7 @@
 #ifndef TABLESHADE_SPAN_INPUTS_H
 #define TABLESHADE_SPAN_INPUTS_H
 
+#include "ShadedPixels.h"
 #include "ShadingSettings.h"
 #include "SpecularTable.h"
 
@@ -74,8 +75,8 @@ struct SpanInputs
 };
 
 /// Shades pixels [xBegin, xEnd) of one row of the frame (rows counted from the bottom);
-/// returns how many of them a surface covers.
-std::size_t ShadeSpan(const SpanInputs& inputs, int row, int xBegin, int xEnd, PowerSource power);
+/// returns how many of them a surface covers, and how many of those the lights shaded.
+ShadedPixels ShadeSpan(const SpanInputs& inputs, int row, int xBegin, int xEnd, PowerSource power);
 
 /// The table's part of `inputs`.
 void SetTableInputs(const SpecularTable& table, SpanInputs& inputs);

@@ -230,7 +230,7 @@ struct Viewport
 // band read and the last shaded.
 struct ShadedFrame
 {
-  vtkIdType coveredPixels = 0;
+  tableshade::ShadedPixels pixels;
   std::chrono::steady_clock::time_point prepared;
   std::chrono::steady_clock::time_point read;
   std::chrono::steady_clock::time_point shaded;
@@ -703,6 +703,7 @@ void vtkTableShadingPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TableResolution: " << this->TableResolution << "\n";
   os << indent << "TableRows: " << this->Impl->Frame.Table().RowCount() << "\n";
   os << indent << "LastCoveredPixels: " << this->LastCoveredPixels << "\n";
+  os << indent << "LastLitPixels: " << this->LastLitPixels << "\n";
   os << indent << "LastShadedRegion: " << this->LastShadedRegion[0] << ", "
      << this->LastShadedRegion[1] << ", " << this->LastShadedRegion[2] << " x "
      << this->LastShadedRegion[3] << "\n";
@@ -733,6 +734,7 @@ void vtkTableShadingPass::Render(const vtkRenderState* s)
   {
     // A hardware selector numbers the props itself; only the renderer's own geometry update
     // does that, so the pass steps aside and renders as a renderer without a pass would.
+    this->ForgetLastFrame();
     this->UpdateCamera(renderer);
     this->UpdateLightGeometry(renderer);
     this->UpdateLights(renderer);
@@ -763,11 +765,9 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
     vtkErrorMacro("vtkTableShadingPass needs a vtkOpenGLRenderer in a vtkOpenGLRenderWindow.");
     return 0;
   }
-  // A frame that draws nothing leaves no figures of the one before.
   const auto nothingDrawn = [this]
   {
-    this->LastCoveredPixels = 0;
-    std::fill_n(this->LastShadedRegion, 4, 0);
+    this->ForgetLastFrame();
     return 0;
   };
   if (this->Impl->GBuffer && this->Impl->TargetsWindow != window)
@@ -884,7 +884,8 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
                       "shades it with the depth words of an earlier frame, the next with its own.");
     }
     this->CheckGLError("reading the G-buffer back");
-    this->LastCoveredPixels = result.coveredPixels;
+    this->LastCoveredPixels = static_cast<vtkIdType>(result.pixels.covered);
+    this->LastLitPixels = static_cast<vtkIdType>(result.pixels.lit);
     this->StageTimes[0] = Milliseconds(start, drawn);
     this->StageTimes[1] = Milliseconds(result.prepared, result.read);
     this->StageTimes[2] =
@@ -909,6 +910,13 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
     rendered += DrawAsVtkDoes(this->Impl->Skyboxes, s);
   }
   return rendered;
+}
+
+void vtkTableShadingPass::ForgetLastFrame()
+{
+  this->LastCoveredPixels = 0;
+  this->LastLitPixels = 0;
+  std::fill_n(this->LastShadedRegion, 4, 0);
 }
 
 tableshade::ShadingSettings vtkTableShadingPass::Settings() const
@@ -1108,8 +1116,8 @@ ShadedFrame vtkTableShadingPass::Internals::ReadBackAndShade(vtkRenderer* render
   this->Kernel.Prepare(this->Frame, this->Lights, settings, view);
   ShadedFrame result;
   result.prepared = std::chrono::steady_clock::now();
-  result.coveredPixels = static_cast<vtkIdType>(this->Kernel.ShadeWhile(
-    this->Frame, this->Runner, this->Covered, this->Gate, &Internals::ReadTargets, this));
+  result.pixels = this->Kernel.ShadeWhile(
+    this->Frame, this->Runner, this->Covered, this->Gate, &Internals::ReadTargets, this);
   result.read = this->ReadDone;
   result.shaded = std::chrono::steady_clock::now();
   return result;

@@ -135,6 +135,12 @@ public:
   vtkGetMacro(LastCoveredPixels, vtkIdType);
 
   /**
+   * Number of the last frame's covered pixels that its lights shaded: those of surfaces drawn
+   * with lighting. The others keep the colour VTK gives unlit surfaces.
+   */
+  vtkGetMacro(LastLitPixels, vtkIdType);
+
+  /**
    * The part of the viewport the last frame read back, shaded and composited: x, y,
    * width and height in viewport pixels, the props' bounding boxes projected (the whole viewport
    * when a prop has no bounds or reaches behind the eye).
@@ -194,6 +200,7 @@ protected:
   int TableResolution = 1024;
   double StageTimes[4] = { -1.0, -1.0, -1.0, -1.0 };
   vtkIdType LastCoveredPixels = 0;
+  vtkIdType LastLitPixels = 0;
   int LastShadedRegion[4] = { 0, 0, 0, 0 };
 
 private:
@@ -201,6 +208,8 @@ private:
   void operator=(const vtkTableShadingPass&) = delete;
 
   void CheckGLError(const char* stage);
+  // A frame that table-shades nothing leaves no figures of the one before.
+  void ForgetLastFrame();
   tableshade::ShadingSettings Settings() const;
   int DrawGBuffer(const vtkRenderState* s,
     vtkRenderPass* geometry,

@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#ifndef TABLESHADE_SHADED_PIXELS_H
+#define TABLESHADE_SHADED_PIXELS_H
+
+#include <cstddef>
+
+namespace tableshade
+{
+
+/// What a shading call did: the pixels a surface covers, and how many of them the lights
+/// shaded (surfaces drawn with lighting); the others kept their ambient colour.
+struct ShadedPixels
+{
+  std::size_t covered = 0;
+  std::size_t lit = 0;
+
+  ShadedPixels& operator+=(const ShadedPixels& other)
+  {
+    this->covered += other.covered;
+    this->lit += other.lit;
+    return *this;
+  }
+};
+
+} // namespace tableshade
+
+#endif
