@@ -103,6 +103,11 @@ struct Scene
   vtkSmartPointer<vtkActor> left = MakeSphereActor(-0.6, 0.9, 0.4, 0.3, 20.0);
   vtkSmartPointer<vtkActor> right = MakeSphereActor(0.6, 0.3, 0.6, 0.9, 90.0);
   static constexpr unsigned char Background[3] = { 26, 51, 77 };
+  // What the pass shades of what VTK's own frame covers (tableshade::test::ShadedWhatVtkCovered),
+  // and whether the window's depth after VTK's frame shows this scene's surfaces (a layer
+  // above that clears the depth hides them).
+  tableshade::test::ExpectedShading expected;
+  bool inWindowDepth = true;
 
   Scene()
   {
@@ -145,6 +150,21 @@ void Keep(vtkRenderWindow* window, const std::string& name)
   writer->Write();
 }
 
+// After VTK's own frame of the scene: the pass's frame before it shaded what VTK covers.
+void ExpectShadedWhatVtkCovered(Scene& scene)
+{
+  EXPECT_TRUE(tableshade::test::ShadedWhatVtkCovered(
+    scene.pass, tableshade::test::CoveredPixels(scene.renderer), scene.expected));
+}
+
+// Where VTK's own frame of the same scene is not at hand to count: the pass shaded at least
+// `least` pixels, all lit.
+void ExpectShadedAtLeast(Scene& scene, vtkIdType least)
+{
+  EXPECT_GE(scene.pass->GetLastCoveredPixels(), least);
+  EXPECT_EQ(scene.pass->GetLastLitPixels(), scene.pass->GetLastCoveredPixels());
+}
+
 // Renders with the passes set, then without, and compares.
 Agreement AgainstNative(vtkRenderWindow* window, const std::vector<Scene*>& scenes)
 {
@@ -160,6 +180,10 @@ Agreement AgainstNative(vtkRenderWindow* window, const std::vector<Scene*>& scen
   Keep(window, "native");
   for (Scene* scene : scenes)
   {
+    if (scene->inWindowDepth)
+    {
+      ExpectShadedWhatVtkCovered(*scene);
+    }
     scene->renderer->SetPass(scene->pass);
   }
   return Compare(shaded, native, Scene::Background);
@@ -388,7 +412,10 @@ TEST(PassBehaviour, PhysicallyBasedActorsKeepVtksShading)
   scene.left->GetProperty()->SetInterpolationToPBR();
   scene.left->GetProperty()->SetMetallic(0.3);
   scene.left->GetProperty()->SetRoughness(0.4);
+  // The spheres are the same size: half the covered pixels are lit, the PBR sphere's are not.
+  scene.expected.lit = 0.45;
   ExpectWithinSpec(AgainstNativeIn(scene, 200, 120));
+  EXPECT_LT(scene.pass->GetLastLitPixels(), 0.55 * scene.pass->GetLastCoveredPixels());
   EXPECT_GT(scene.pass->GetLastCoveredPixels(), 0);
 }
 
@@ -467,9 +494,24 @@ struct TwoLayers
     this->w.window->AddRenderer(this->below.renderer);
     this->w.window->AddRenderer(this->above.renderer);
   }
+  // Both against VTK's own frame; then what each pass shaded against VTK's frame of its layer
+  // alone.
   Agreement BothAgainstNative()
   {
-    return AgainstNative(this->w.window, { &this->below, &this->above });
+    this->below.inWindowDepth = false;
+    this->above.inWindowDepth = false;
+    const Agreement agreement = AgainstNative(this->w.window, { &this->below, &this->above });
+    for (Scene* alone : { &this->below, &this->above })
+    {
+      Scene* other = alone == &this->below ? &this->above : &this->below;
+      this->w.window->RemoveRenderer(other->renderer);
+      alone->renderer->SetPass(nullptr);
+      this->w.window->Render();
+      ExpectShadedWhatVtkCovered(*alone);
+      alone->renderer->SetPass(alone->pass);
+      this->w.window->AddRenderer(other->renderer);
+    }
+    return agreement;
   }
 };
 
@@ -496,6 +538,9 @@ TEST(PassBehaviour, APreservedDepthBufferHidesWhatTheLayerBelowCovers)
   layers.below.renderer->ResetCamera();
   layers.below.renderer->GetActiveCamera()->Zoom(0.8);
   layers.above.renderer->SetActiveCamera(layers.below.renderer->GetActiveCamera());
+  // The upper layer alone keeps the depth the layer below left (it preserves it): of what that
+  // depth holds, the upper sphere's visible part is 18%.
+  layers.above.expected.covered = 0.15;
   ExpectWithinSpec(layers.BothAgainstNative());
   EXPECT_GT(layers.above.pass->GetLastCoveredPixels(), 200);
 }
@@ -517,6 +562,7 @@ TEST(PassBehaviour, GradientBackgroundStaysExactlyAsVtkDrawsIt)
   scene.renderer->SetPass(nullptr);
   w.window->Render();
   const std::vector<unsigned char> native = Grab(w.window);
+  ExpectShadedWhatVtkCovered(scene);
   std::vector<float> depth(160 * 100);
   w.window->GetZbufferData(0, 0, 159, 99, depth.data());
   long background = 0;
@@ -554,6 +600,7 @@ PassAndNative RenderPassAndNative(Scene& scene, vtkRenderWindow* window, bool al
   scene.renderer->SetPass(nullptr);
   window->Render();
   images.native = grab(window);
+  ExpectShadedWhatVtkCovered(scene);
   scene.renderer->SetPass(scene.pass);
   window->Render();
   return images;
@@ -721,6 +768,9 @@ TEST(PassBehaviour, AFloorSkyboxHidesWhatLiesBelowItAsVtkDrawsIt)
     scene.renderer->ResetCamera();
     scene.renderer->GetActiveCamera()->Elevation(25.0);
     scene.renderer->ResetCameraClippingRange();
+    // VTK's depth holds the floor too, which covers the whole viewport: the spheres above it
+    // are 14-19% of that.
+    scene.expected.covered = 0.1;
     const PassAndNative images = RenderPassAndNative(scene, w.window, false);
     SCOPED_TRACE("setting " + std::to_string(setting));
     ExpectWithinSpec(Compare(images.shaded, images.native, nullptr));
@@ -745,6 +795,10 @@ TEST(PassBehaviour, WithoutEraseThePreviousFrameStaysAroundTheSurfaces)
     scene.renderer->EraseOff();
     scene.right->SetPosition(0.35, 0.0, 0.0);
     w.window->Render();
+    if (withPass)
+    {
+      ExpectShadedAtLeast(scene, 1000);
+    }
     return Grab(w.window);
   };
   const std::vector<unsigned char> shaded = twoFrames(true);
@@ -791,6 +845,10 @@ TEST(PassBehaviour, StereoEyesAsVtksOwnRenderStepsDrawThem)
       w.window->StereoRenderOn();
       scene.renderer->ResetCamera();
       w.window->Render();
+      if (withPass)
+      {
+        ExpectShadedAtLeast(scene, 1000);
+      }
       images[withPass ? 0 : 1] = Grab(w.window);
     }
     SCOPED_TRACE("stereo type " + std::to_string(type));
@@ -817,6 +875,7 @@ TEST(PassBehaviour, FollowsTheDepthFormatOfTheFramebufferItDrawsInto)
   scene.renderer->SetPass(nullptr);
   w.window->Render();
   const std::vector<unsigned char> native = Grab(w.window);
+  ExpectShadedWhatVtkCovered(scene);
   ExpectWithinSpec(Compare(shaded, native, Scene::Background));
   framebuffer->ReleaseGraphicsResources(w.window);
 }
@@ -842,6 +901,8 @@ TEST(PassBehaviour, InsideAFramebufferPassWithAViewportOffTheOrigin)
   scene.renderer->SetPass(withVtk);
   w.window->Render();
   const std::vector<unsigned char> native = Grab(w.window);
+  // vtkFramebufferPass copies colour only: the window's depth does not show the surfaces.
+  ExpectShadedAtLeast(scene, 1000);
   ExpectWithinSpec(Compare(shaded, native, Scene::Background));
   withTable->ReleaseGraphicsResources(w.window);
   withVtk->ReleaseGraphicsResources(w.window);

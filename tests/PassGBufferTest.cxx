@@ -518,6 +518,9 @@ TEST(PassGBuffer, MatchesTheReferenceOnTheCapturedGBuffer)
       {
         continue;
       }
+      // The reference reads this very capture, so a capture that lost the lighting would agree
+      // with it: every pixel of the lit sphere must be captured lit.
+      ASSERT_TRUE(frame.Pixel(x, y).lit) << "pixel " << x << "," << y;
       ++compared;
       for (int c = 0; c < 3; ++c)
       {
@@ -535,6 +538,7 @@ TEST(PassGBuffer, MatchesTheReferenceOnTheCapturedGBuffer)
     compared,
     worst * 255.0);
   EXPECT_GT(compared, 128 * 128 / 5);
+  EXPECT_EQ(scene.pass->GetLastLitPixels(), scene.pass->GetLastCoveredPixels());
 }
 
 } // namespace

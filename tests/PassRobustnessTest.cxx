@@ -104,8 +104,9 @@ struct Rig
     }
   }
 
-  // The pass's image against VTK's own, within SPEC's tolerance.
-  void ExpectLikeNative()
+  // The pass's image against VTK's own, within SPEC's tolerance; the pass shaded every pixel
+  // VTK covers, lit as `expected` says.
+  void ExpectLikeNative(tableshade::test::ExpectedShading expected = {})
   {
     this->window->Render();
     this->ExpectFiniteOutput();
@@ -113,6 +114,8 @@ struct Rig
     this->renderer->SetPass(nullptr);
     this->window->Render();
     const std::vector<unsigned char> native = tableshade::test::GrabRGB(this->window);
+    EXPECT_TRUE(tableshade::test::ShadedWhatVtkCovered(
+      this->pass, tableshade::test::CoveredPixels(this->renderer), expected));
     this->renderer->SetPass(this->pass);
     // Every pixel counts here, background included.
     const tableshade::test::Agreement agreement = tableshade::test::CompareImages(shaded, native);
@@ -241,14 +244,15 @@ TEST(PassRobustness, LinesAndVerticesRenderAsVtkRendersThem)
   vtkNew<vtkPolyData> wires;
   wires->SetPoints(sphere->GetPoints());
   wires->SetLines(lines);
+  // Lines and points without normals are drawn without lighting: VTK's colour, none lit.
   Rig lineRig(wires);
-  lineRig.ExpectLikeNative();
+  lineRig.ExpectLikeNative({ 1.0, 0.0 });
   vtkNew<vtkPolyData> dots;
   dots->SetPoints(sphere->GetPoints());
   dots->SetVerts(vertices);
   Rig dotRig(dots);
   dotRig.actor->GetProperty()->SetPointSize(3);
-  dotRig.ExpectLikeNative();
+  dotRig.ExpectLikeNative({ 1.0, 0.0 });
 }
 
 TEST(PassRobustness, SpecularPowerAndCoefficientsAtTheirLimits)
@@ -268,10 +272,12 @@ TEST(PassRobustness, SpecularPowerAndCoefficientsAtTheirLimits)
 TEST(PassRobustness, NoLightsLightsOffAndZeroIntensity)
 {
   {
+    // Without a light switched on VTK draws without lighting (ambient + diffuse colour): so
+    // does the pass, none lit.
     Rig rig(Sphere());
     rig.renderer->AutomaticLightCreationOff();
     rig.renderer->RemoveAllLights();
-    rig.ExpectLikeNative();
+    rig.ExpectLikeNative({ 1.0, 0.0 });
   }
   {
     Rig rig(Sphere());
@@ -279,7 +285,7 @@ TEST(PassRobustness, NoLightsLightsOffAndZeroIntensity)
     vtkNew<vtkLight> off;
     off->SwitchOff();
     rig.renderer->AddLight(off);
-    rig.ExpectLikeNative();
+    rig.ExpectLikeNative({ 1.0, 0.0 });
   }
   {
     Rig rig(Sphere());
@@ -485,8 +491,10 @@ TEST(PassRobustness, PolygonsWithManyVerticesAndTriangleStrips)
   polygon->SetNumberOfSides(500); // one cell, 500 vertices
   polygon->SetNormal(0.3, 0.2, 1.0);
   polygon->Update();
+  // Without point normals the normals come from the fragments' derivatives, which the fan's
+  // slivers leave of zero length at 6% of the pixels: those shade as ambient only, not lit.
   Rig many(polygon->GetOutput());
-  many.ExpectLikeNative();
+  many.ExpectLikeNative({ 1.0, 0.9 });
   EXPECT_GT(many.pass->GetLastCoveredPixels(), 0);
 
   vtkNew<vtkSphereSource> sphere;

@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "WindowImage.h"
 
+#include "vtkTableShadingPass.h"
+
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
 
@@ -77,6 +80,46 @@ Agreement CompareImages(const std::vector<unsigned char>& a,
   }
   result.shareWithin1 = result.compared > 0 ? 100.0 * within / result.compared : 100.0;
   return result;
+}
+
+long CoveredPixels(vtkRenderer* renderer)
+{
+  int width = 0;
+  int height = 0;
+  int x = 0;
+  int y = 0;
+  renderer->GetTiledSizeAndOrigin(&width, &height, &x, &y);
+  if (width <= 0 || height <= 0)
+  {
+    return 0;
+  }
+  std::vector<float> depth(static_cast<std::size_t>(width) * height);
+  renderer->GetRenderWindow()->GetZbufferData(x, y, x + width - 1, y + height - 1, depth.data());
+  return static_cast<long>(
+    std::count_if(depth.begin(), depth.end(), [](float z) { return z < 1.0f; }));
+}
+
+::testing::AssertionResult ShadedWhatVtkCovered(vtkTableShadingPass* pass,
+  long vtkCovered,
+  ExpectedShading expected)
+{
+  const long covered = static_cast<long>(pass->GetLastCoveredPixels());
+  const long lit = static_cast<long>(pass->GetLastLitPixels());
+  const bool coveredAsExpected =
+    expected.covered >= 1.0 ? covered == vtkCovered
+                            : covered <= vtkCovered && covered > 0 &&
+                                static_cast<double>(covered) >= expected.covered * vtkCovered;
+  const bool litAsExpected = expected.lit >= 1.0   ? lit == covered
+                             : expected.lit <= 0.0 ? lit == 0
+                                                   : lit > 0 && lit >= expected.lit * covered;
+  if (coveredAsExpected && litAsExpected)
+  {
+    return ::testing::AssertionSuccess();
+  }
+  return ::testing::AssertionFailure()
+         << "the pass shaded " << covered << " pixels (" << lit << " lit) where VTK covers "
+         << vtkCovered << "; expected shares: " << expected.covered << " covered, " << expected.lit
+         << " lit";
 }
 
 } // namespace tableshade::test

@@ -3,9 +3,13 @@
 #ifndef TABLESHADE_TESTS_WINDOW_IMAGE_H
 #define TABLESHADE_TESTS_WINDOW_IMAGE_H
 
+#include <gtest/gtest.h>
+
 #include <vector>
 
 class vtkRenderWindow;
+class vtkRenderer;
+class vtkTableShadingPass;
 
 namespace tableshade::test
 {
@@ -27,6 +31,27 @@ struct Agreement
 Agreement CompareImages(const std::vector<unsigned char>& a,
   const std::vector<unsigned char>& b,
   const unsigned char* background = nullptr);
+
+/// The pixels of `renderer`'s viewport that the window's last frame covered: its depth there is
+/// nearer than the far plane.
+long CoveredPixels(vtkRenderer* renderer);
+
+/// What a pass-vs-VTK comparison expects the pass to have shaded, as shares: of the pixels VTK
+/// covers, those the pass shades (1: exactly all; less, where VTK also draws what the pass does
+/// not shade, such as a layer below: at least that share), and of those, the lit ones (1: all;
+/// 0: none, for surfaces drawn without lighting; else at least that share).
+struct ExpectedShading
+{
+  double covered = 1.0;
+  double lit = 1.0;
+};
+
+/// Whether the pass's last frame table-shaded what VTK's own frame of the scene covered
+/// (`vtkCovered`, CoveredPixels() after it) as `expected` says. Every pass-vs-VTK comparison
+/// asks it, so that a pass that leaves the drawing to VTK cannot pass one by matching VTK.
+::testing::AssertionResult ShadedWhatVtkCovered(vtkTableShadingPass* pass,
+  long vtkCovered,
+  ExpectedShading expected = {});
 
 } // namespace tableshade::test
 
