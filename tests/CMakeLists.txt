@@ -86,10 +86,13 @@ endif()
 if(TARGET TableShadeRendering)
   # The G-buffer tests query GL state themselves (glGetIntegerv).
   find_package(OpenGL REQUIRED COMPONENTS OpenGL)
-  add_executable(tableshade_pass_tests AllocationCounter.cxx PassBehaviourTest.cxx PassGBufferTest.cxx
-    PassRobustnessTest.cxx VtkStateCheck.cxx WindowImage.cxx)
-  target_link_libraries(tableshade_pass_tests PRIVATE TableShade::Rendering VTK::FiltersSources
-    VTK::RenderingOpenGL2 OpenGL::OpenGL GTest::gtest_main)
+  add_executable(tableshade_pass_tests AllocationCounter.cxx HalfwayOracle.cxx
+    HalfwayOracleTest.cxx PassBehaviourTest.cxx PassGBufferTest.cxx PassRobustnessTest.cxx
+    VtkStateCheck.cxx WindowImage.cxx)
+  target_link_libraries(tableshade_pass_tests PRIVATE TableShade::Rendering VTK::FiltersCore
+    VTK::FiltersSources VTK::IOPLY VTK::RenderingOpenGL2 OpenGL::OpenGL GTest::gtest_main)
+  target_compile_definitions(tableshade_pass_tests PRIVATE
+    TABLESHADE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   vtk_module_autoinit(TARGETS tableshade_pass_tests MODULES VTK::RenderingOpenGL2)
   gtest_discover_tests(tableshade_pass_tests PROPERTIES LABELS "pass" DISCOVERY_TIMEOUT 60)
 endif()
