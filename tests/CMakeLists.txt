@@ -24,7 +24,8 @@ foreach(target AVX2 SSE4 SSSE3 SCALAR)
     COMMAND tableshade_core_tests
       --gtest_filter=ShadingKernel.*:KernelEdgeCases.*:KernelTablePower.*:CoveredColumns.*)
   set_tests_properties(kernel_on_${target} PROPERTIES
-    LABELS "core" ENVIRONMENT "TABLESHADE_TEST_TARGET=${target}")
+    LABELS "core" ENVIRONMENT "TABLESHADE_TEST_TARGET=${target}"
+    SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endforeach()
 
 # cmake --install, then a separate project finds and links the installed package.
@@ -87,7 +88,8 @@ if(TARGET TableShadeRendering)
   # The G-buffer tests query GL state themselves (glGetIntegerv).
   find_package(OpenGL REQUIRED COMPONENTS OpenGL)
   add_executable(tableshade_pass_tests AllocationCounter.cxx HalfwayOracle.cxx
-    HalfwayOracleTest.cxx PassBehaviourTest.cxx PassGBufferTest.cxx PassRobustnessTest.cxx
+    HalfwayOracleTest.cxx PassBehaviourTest.cxx PassCompositeDepthTest.cxx PassGBufferTest.cxx
+    PassRobustnessTest.cxx
     VtkStateCheck.cxx WindowImage.cxx)
   target_link_libraries(tableshade_pass_tests PRIVATE TableShade::Rendering VTK::FiltersCore
     VTK::FiltersSources VTK::IOPLY VTK::RenderingOpenGL2 OpenGL::OpenGL GTest::gtest_main)
