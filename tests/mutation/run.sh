@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# On demand, not in CI: applies deliberate defects, one at a time, to a copy of the sources (a
+# git worktree of HEAD, or of the commit given), builds it, runs the tests of LABELS, and
+# reports which tests catch each defect. Needs what scripts/test.sh installs; about 2 minutes
+# a defect on two cores after a first build of about 5.
+#   bash tests/mutation/run.sh [COMMIT]      (LABELS='pass|image' by default)
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+commit=${1:-HEAD}
+labels=${LABELS:-pass|image}
+work=${MUTATION_DIR:-/tmp/tableshade-mutants}
+source "$root/scripts/common.sh"
+
+# name | file | sed expression: each must change its file, or the defect is reported as stale.
+defects=(
+  "bypass: the pass never table-shades (its picking bypass always)|src/vtk/vtkTableShadingPass.cxx|s/if (s->GetRenderer()->GetSelector() != nullptr || this->Owner == nullptr)/if (true)/"
+  "unlit: the G-buffer marks no surface lit|src/vtk/GBufferShaders.cxx|s/(tableLit ? 8192u : 0u)/0u/"
+  "reflection: the halfway vector replaced by the reflection vector|src/core/ShadeSpan.cxx|s/if (light.fixedHalfway)/if (false)/; s/if (in.model == SpecularModel::Halfway)/if (false)/"
+  "quad depth: the quad composite writes no gl_FragDepth|src/vtk/vtkTableShadingPass.cxx|s/^  gl_FragDepth = depth;$//"
+  "copy depth: the copy composite copies no depth|src/vtk/vtkTableShadingPass.cxx|s/withDepth ? GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT : GL_COLOR_BUFFER_BIT/GL_COLOR_BUFFER_BIT/"
+  "specular colour: the specular colour dropped|src/core/ShadeSpan.cxx|s/hn::MulAdd(specular.\\([xyz]\\), specularSum.[xyz], /(/"
+)
+
+if [ ! -d "$work/src" ]; then
+  git -C "$root" worktree add --detach "$work/src" "$commit" >/dev/null
+else
+  git -C "$work/src" checkout -q --detach "$commit"
+fi
+build="$work/build"
+TABLESHADE_ROOT="$work/src" TABLESHADE_BUILD="$build" tableshade_build >/dev/null
+
+run_tests() { # prints the failing tests' names, one a line
+  (cd "$build" && tableshade_with_display ctest -L "$labels" -j2 --timeout 300 >/dev/null 2>&1) || true
+  if [ -s "$build/Testing/Temporary/LastTestsFailed.log" ]; then
+    cut -d: -f2- "$build/Testing/Temporary/LastTestsFailed.log"
+  fi
+}
+total=$(cd "$build" && ctest -N -L "$labels" | sed -n 's/^Total Tests: //p')
+images=$(cd "$build" && ctest -N -L image | sed -n 's/^Total Tests: //p')
+clean=$(run_tests)
+if [ -n "$clean" ]; then
+  echo "tests fail without any defect: $clean" >&2
+  exit 1
+fi
+echo "| defect | tests failing (of $total, labels $labels) | image tests failing (of $images) | caught by |"
+echo "| --- | ---: | ---: | --- |"
+for defect in "${defects[@]}"; do
+  IFS='|' read -r name file expression <<<"$defect"
+  before=$(sha1sum "$work/src/$file")
+  sed -i "$expression" "$work/src/$file"
+  if [ "$before" = "$(sha1sum "$work/src/$file")" ]; then
+    echo "| $name | stale: the expression no longer matches $file | | |"
+    continue
+  fi
+  if ! (cmake --build "$build" --parallel "$(nproc)" >/dev/null 2>&1); then
+    echo "| $name | does not build | | |"
+  else
+    mapfile -t failing < <(run_tests)
+    image_failing=$(printf '%s\n' "${failing[@]}" | grep -c '^image_' || true)
+    shown=$(printf '%s, ' "${failing[@]:0:6}")
+    [ ${#failing[@]} -le 6 ] || shown="$shown..."
+    echo "| $name | ${#failing[@]} | $image_failing | ${shown%, } |"
+  fi
+  git -C "$work/src" checkout -q -- "$file"
+done
+cmake --build "$build" --parallel "$(nproc)" >/dev/null 2>&1 || true
