@@ -204,13 +204,6 @@ struct OracleScene
   }
 };
 
-void ExpectWithinSpec(const Agreement& agreement)
-{
-  EXPECT_GT(agreement.compared, 5000);
-  EXPECT_LE(agreement.maxDifference, 2);
-  EXPECT_GE(agreement.shareWithin1, 99.5);
-}
-
 TEST(HalfwayOracle, PassMatchesTheOracleWithALocalViewer)
 {
   OracleScene scene;
@@ -220,7 +213,7 @@ TEST(HalfwayOracle, PassMatchesTheOracleWithALocalViewer)
     agreement.maxDifference,
     agreement.shareWithin1,
     agreement.compared);
-  ExpectWithinSpec(agreement);
+  EXPECT_TRUE(tableshade::test::WithinSpec(agreement, 5000));
 }
 
 TEST(HalfwayOracle, PassMatchesTheOracleWithAnInfiniteViewer)
@@ -233,7 +226,7 @@ TEST(HalfwayOracle, PassMatchesTheOracleWithAnInfiniteViewer)
     agreement.maxDifference,
     agreement.shareWithin1,
     agreement.compared);
-  ExpectWithinSpec(agreement);
+  EXPECT_TRUE(tableshade::test::WithinSpec(agreement, 5000));
 }
 
 TEST(HalfwayOracle, TellsTheReflectionModelApart)

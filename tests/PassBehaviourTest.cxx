@@ -200,9 +200,7 @@ Agreement AgainstNativeIn(Scene& scene, int width, int height)
 
 void ExpectWithinSpec(const Agreement& agreement)
 {
-  EXPECT_GT(agreement.compared, 100);
-  EXPECT_LE(agreement.maxDifference, 2);
-  EXPECT_GE(agreement.shareWithin1, 99.5);
+  EXPECT_TRUE(tableshade::test::WithinSpec(agreement, 100));
 }
 
 TEST(PassBehaviour, ImageActorsInTheOpaqueStepStayAsVtkDrawsThem)

@@ -134,9 +134,7 @@ void ExpectLikeVtk(GlassScene& scene,
     agreement.maxDifference,
     agreement.shareWithin1,
     agreement.compared);
-  EXPECT_GT(agreement.compared, 2500);
-  EXPECT_LE(agreement.maxDifference, 2);
-  EXPECT_GE(agreement.shareWithin1, 99.5);
+  EXPECT_TRUE(tableshade::test::WithinSpec(agreement, 2500));
 }
 
 TEST(PassCompositeDepth, UploadIntoTheWindowsOwnTargets)

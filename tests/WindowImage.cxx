@@ -82,6 +82,19 @@ Agreement CompareImages(const std::vector<unsigned char>& a,
   return result;
 }
 
+::testing::AssertionResult WithinSpec(const Agreement& agreement, long leastCompared)
+{
+  if (agreement.compared > leastCompared && agreement.maxDifference <= 2 &&
+      agreement.shareWithin1 >= 99.5)
+  {
+    return ::testing::AssertionSuccess();
+  }
+  return ::testing::AssertionFailure()
+         << "max " << agreement.maxDifference << "/255, " << agreement.shareWithin1 << "% of "
+         << agreement.compared << " pixels within 1/255 (SPEC: 2/255, 99.5%, over more than "
+         << leastCompared << " pixels)";
+}
+
 long CoveredPixels(vtkRenderer* renderer)
 {
   int width = 0;

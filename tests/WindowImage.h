@@ -32,6 +32,10 @@ Agreement CompareImages(const std::vector<unsigned char>& a,
   const std::vector<unsigned char>& b,
   const unsigned char* background = nullptr);
 
+/// SPEC's tolerance: every channel within 2/255, at least 99.5% of the compared pixels within
+/// 1/255, over more than `leastCompared` pixels.
+::testing::AssertionResult WithinSpec(const Agreement& agreement, long leastCompared);
+
 /// The pixels of `renderer`'s viewport that the window's last frame covered: its depth there is
 /// nearer than the far plane.
 long CoveredPixels(vtkRenderer* renderer);
