@@ -3,13 +3,15 @@
 # git worktree of HEAD, or of the commit given), builds it, runs the tests of LABELS, and
 # reports which tests catch each defect. Needs what scripts/test.sh installs; about 2 minutes
 # a defect on two cores after a first build of about 5.
-#   bash tests/mutation/run.sh [COMMIT]      (LABELS='pass|image' by default)
+#   bash tests/mutation/run.sh [COMMIT]      (LABELS='pass|image' by default; ONLY=REGEX picks
+#                                              the defects whose names match)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 commit=${1:-HEAD}
 labels=${LABELS:-pass|image}
-work=${MUTATION_DIR:-/tmp/tableshade-mutants}
 source "$root/scripts/common.sh"
+# One worktree and build a commit: a build switched between commits kept tests of the other.
+work=${MUTATION_DIR:-/tmp/tableshade-mutants}/$(git -C "$root" rev-parse --short "$commit")
 
 # name | file | sed expression: each must change its file, or the defect is reported as stale.
 defects=(
@@ -23,8 +25,6 @@ defects=(
 
 if [ ! -d "$work/src" ]; then
   git -C "$root" worktree add --detach "$work/src" "$commit" >/dev/null
-else
-  git -C "$work/src" checkout -q --detach "$commit"
 fi
 build="$work/build"
 TABLESHADE_ROOT="$work/src" TABLESHADE_BUILD="$build" tableshade_build >/dev/null
@@ -42,10 +42,12 @@ if [ -n "$clean" ]; then
   echo "tests fail without any defect: $clean" >&2
   exit 1
 fi
-echo "| defect | tests failing (of $total, labels $labels) | image tests failing (of $images) | caught by |"
+mapfile -t every < <(cd "$build" && ctest -N -L "$labels" | sed -n 's/^ *Test *#[0-9]*: //p')
+echo "| defect | tests failing (of $total, labels $labels) | image tests failing (of $images) | still passing |"
 echo "| --- | ---: | ---: | --- |"
 for defect in "${defects[@]}"; do
   IFS='|' read -r name file expression <<<"$defect"
+  [[ "$name" =~ ${ONLY:-.} ]] || continue
   before=$(sha1sum "$work/src/$file")
   sed -i "$expression" "$work/src/$file"
   if [ "$before" = "$(sha1sum "$work/src/$file")" ]; then
@@ -57,8 +59,9 @@ for defect in "${defects[@]}"; do
   else
     mapfile -t failing < <(run_tests)
     image_failing=$(printf '%s\n' "${failing[@]}" | grep -c '^image_' || true)
-    shown=$(printf '%s, ' "${failing[@]:0:6}")
-    [ ${#failing[@]} -le 6 ] || shown="$shown..."
+    mapfile -t passing < <(printf '%s\n' "${every[@]}" | grep -vxF -f <(printf '%s\n' "${failing[@]}"))
+    shown=$(printf '%s, ' "${passing[@]:0:12}")
+    [ ${#passing[@]} -le 12 ] || shown="$shown... (${#passing[@]})"
     echo "| $name | ${#failing[@]} | $image_failing | ${shown%, } |"
   fi
   git -C "$work/src" checkout -q -- "$file"
