@@ -8,7 +8,8 @@ TABLESHADE_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 TABLESHADE_BUILD=${TABLESHADE_BUILD:-$TABLESHADE_ROOT/build}
 
 # ParaView 5.11 and its bundled VTK 9.2 (the one VTK of the build), the dev packages its CMake
-# config looks for, the toolchain, GLM, Highway, GoogleTest, Google Benchmark, Xvfb for
+# config looks for, the toolchain, GLM, Highway, GoogleTest, Google Benchmark, zlib (the PNG
+# check), Xvfb for
 # rendering without a display, and ImageMagick for looking at images.
 TABLESHADE_PACKAGES=(
   build-essential cmake ninja-build pkg-config git
@@ -17,7 +18,7 @@ TABLESHADE_PACKAGES=(
   libhdf5-dev libutfcpp-dev libdouble-conversion-dev libgl2ps-dev libglew-dev libnetcdf-dev
   libtheora-dev libgdal-dev liblz4-dev libtiff-dev libopenmpi-dev openmpi-bin libavcodec-dev
   libavformat-dev libswscale-dev libavutil-dev libgl-dev libopengl-dev libx11-dev libeigen3-dev
-  libglm-dev libhwy-dev libgtest-dev libgmock-dev libbenchmark-dev
+  libglm-dev libhwy-dev libgtest-dev libgmock-dev libbenchmark-dev zlib1g-dev
   clang libclang-rt-14-dev gnuplot-nox bc
   xvfb xauth libgl1-mesa-dri imagemagick
 )

@@ -79,8 +79,16 @@ if(TARGET tableshade)
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/mutate_mesh_files.py
         $<TARGET_FILE:tableshade> ${CMAKE_CURRENT_BINARY_DIR}/cli-mutants 300 1)
     set_tests_properties(cli_mutated_files PROPERTIES LABELS "cli;fuzz" TIMEOUT 600)
+    # Image files that crashed or hung diff, no display, outputs that were lost or replaced a
+    # device, links (tests/ROBUSTNESS.md, issue 30).
+    add_test(NAME cli_bad_files_and_outputs
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_robustness.py
+        $<TARGET_FILE:tableshade> ${PROJECT_SOURCE_DIR}/data/bunny.ply
+        ${CMAKE_CURRENT_BINARY_DIR}/cli-robustness)
+    set_tests_properties(cli_bad_files_and_outputs PROPERTIES LABELS "cli" TIMEOUT 300)
   else()
-    message(STATUS "TableShade: no Python 3 interpreter, the mutated-files test is skipped")
+    message(STATUS "TableShade: no Python 3 interpreter, the mutated-files test and "
+                   "cli_bad_files_and_outputs are skipped")
   endif()
 endif()
 

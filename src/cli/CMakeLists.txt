@@ -1,12 +1,20 @@
 add_executable(tableshade main.cxx Arguments.cxx CellShapes.cxx ChildProcessRead.cxx
-  DeclaredCounts.cxx DescriptorIo.cxx ImageDiff.cxx MeshReader.cxx
-  ObjCheck.cxx PlyCheck.cxx PolyDataStream.cxx RenderCommand.cxx VtkMessages.cxx)
+  DeclaredCounts.cxx DescriptorIo.cxx DisplayCheck.cxx ImageDiff.cxx InputFile.cxx MeshReader.cxx
+  ObjCheck.cxx OutputFile.cxx PlyCheck.cxx PngCheck.cxx PolyDataStream.cxx RenderCommand.cxx VtkMessages.cxx)
+# zlib: the PNG check inflates the image data before libpng sees it.
+find_package(ZLIB REQUIRED)
 target_link_libraries(tableshade PRIVATE TableShade::Rendering
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore
   VTK::FiltersGeometry VTK::FiltersSources VTK::IOGeometry VTK::IOImage VTK::IOLegacy VTK::IOPLY
-  VTK::IOXML VTK::RenderingCore VTK::RenderingOpenGL2)
+  VTK::IOXML VTK::RenderingCore VTK::RenderingOpenGL2 ZLIB::ZLIB)
 target_compile_definitions(tableshade PRIVATE
   TABLESHADE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+# Xlib: the command asks for a display itself before VTK, which aborts without one.
+find_package(X11)
+if(X11_FOUND)
+  target_link_libraries(tableshade PRIVATE X11::X11)
+  target_compile_definitions(tableshade PRIVATE TABLESHADE_HAVE_X11)
+endif()
 target_compile_options(tableshade PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 vtk_module_autoinit(TARGETS tableshade MODULES VTK::RenderingOpenGL2 VTK::IOImage)
 install(TARGETS tableshade RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

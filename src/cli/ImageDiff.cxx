@@ -2,6 +2,8 @@
 #include "ImageDiff.h"
 
 #include "Arguments.h"
+#include "InputFile.h"
+#include "PngCheck.h"
 
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -13,7 +15,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
-#include <sys/stat.h>
 
 namespace tableshade::cli
 {
@@ -21,18 +22,10 @@ namespace
 {
 vtkSmartPointer<vtkImageData> ReadPng(const std::string& path)
 {
-  struct stat info
-  {
-  };
-  if (stat(path.c_str(), &info) != 0 || S_ISDIR(info.st_mode))
-  {
-    throw UsageError("cannot read '" + path + "': no such file");
-  }
+  CheckReadableFile(path);
+  // libpng, under VTK's reader, crashed on truncated and corrupt files and aborted on huge ones.
+  CheckPngFile(path);
   vtkNew<vtkPNGReader> reader;
-  if (!reader->CanReadFile(path.c_str()))
-  {
-    throw UsageError("cannot read '" + path + "': not a PNG file");
-  }
   reader->SetFileName(path.c_str());
   reader->Update();
   vtkImageData* image = reader->GetOutput();

@@ -5,6 +5,7 @@
 #include "CellShapes.h"
 #include "ChildProcessRead.h"
 #include "DeclaredCounts.h"
+#include "InputFile.h"
 #include "ObjCheck.h"
 #include "PlyCheck.h"
 #include "VtkMessages.h"
@@ -106,38 +107,6 @@ vtkSmartPointer<vtkAlgorithm> ReaderFor(const std::string& path, const std::stri
     return reader;
   }
   return nullptr;
-}
-
-void CheckFile(const std::string& path)
-{
-  struct stat info
-  {
-  };
-  if (stat(path.c_str(), &info) != 0)
-  {
-    throw UsageError("cannot read '" + path + "': no such file");
-  }
-  if (S_ISDIR(info.st_mode))
-  {
-    throw UsageError("cannot read '" + path + "': it is a directory");
-  }
-  // A FIFO would block the reader until a writer comes, and VTK's readers seek.
-  if (!S_ISREG(info.st_mode))
-  {
-    throw UsageError("cannot read '" + path + "': it is not a regular file (" +
-                     (S_ISFIFO(info.st_mode)    ? "a pipe"
-                       : S_ISSOCK(info.st_mode) ? "a socket"
-                                                : "a device") +
-                     ")");
-  }
-  if (access(path.c_str(), R_OK) != 0)
-  {
-    throw UsageError("cannot read '" + path + "': permission denied");
-  }
-  if (info.st_size == 0)
-  {
-    throw UsageError("cannot read '" + path + "': the file is empty");
-  }
 }
 
 // Whether every point id of `cells` names one of `points` points: VTK's filters index with them
@@ -308,7 +277,7 @@ vtkSmartPointer<vtkPolyData> ProceduralSphere(const std::string& spec)
 
 vtkSmartPointer<vtkPolyData> ReadMeshFile(const std::string& path)
 {
-  CheckFile(path);
+  CheckReadableFile(path);
   const std::string extension = Extension(path);
   vtkSmartPointer<vtkAlgorithm> reader = ReaderFor(path, extension);
   if (!reader)

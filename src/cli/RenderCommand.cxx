@@ -2,7 +2,9 @@
 #include "RenderCommand.h"
 
 #include "Arguments.h"
+#include "DisplayCheck.h"
 #include "MeshReader.h"
+#include "OutputFile.h"
 #include "VtkMessages.h"
 
 #include "vtkTableShadingPass.h"
@@ -28,7 +30,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <unistd.h>
 #include <vector>
 
@@ -168,11 +169,11 @@ vtkSmartPointer<vtkActor> MakeSphere(const double bounds[6], bool inFront, doubl
   return actor;
 }
 
-void WriteWindow(vtkRenderWindow* window, const std::string& path)
+// The window's pixels as a PNG, written to `target` in one piece (WriteFileAtomically). The
+// pixels come in a new[] buffer: where the memory runs out that throws std::bad_alloc, which
+// main reports, where vtkWindowToImageFilter's allocation aborts the process.
+void WriteWindow(vtkRenderWindow* window, const std::string& target, const std::string& shown)
 {
-  // The pixels come in a new[] buffer: where the memory runs out that throws std::bad_alloc,
-  // which main reports, where vtkWindowToImageFilter's allocation aborts the process. They are
-  // read before the file is touched, so that no empty file is left then.
   const int* size = window->GetSize();
   const vtkIdType values = static_cast<vtkIdType>(size[0]) * size[1] * 3;
   vtkNew<vtkUnsignedCharArray> pixels;
@@ -181,40 +182,32 @@ void WriteWindow(vtkRenderWindow* window, const std::string& path)
     values,
     0,
     vtkAbstractArray::VTK_DATA_ARRAY_DELETE);
-  {
-    std::ofstream probe(path, std::ios::binary | std::ios::app);
-    if (!probe)
-    {
-      throw UsageError("cannot write '" + path + "'");
-    }
-  }
   vtkNew<vtkImageData> image;
   image->SetDimensions(size[0], size[1], 1);
   image->GetPointData()->SetScalars(pixels);
+  // Encoded in memory: VTK's writer deletes the file it fails to write, whatever that file was.
   vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(path.c_str());
+  writer->WriteToMemoryOn();
   writer->SetInputData(image);
   writer->Write();
-  if (writer->GetErrorCode() != 0)
+  vtkUnsignedCharArray* png = writer->GetResult();
+  if (writer->GetErrorCode() != 0 || png == nullptr)
   {
-    std::remove(path.c_str());
-    throw UsageError("cannot write '" + path + "'");
+    throw UsageError("cannot write '" + shown + "': the PNG could not be encoded");
   }
+  WriteFileAtomically(
+    target, shown, png->GetPointer(0), static_cast<std::size_t>(png->GetNumberOfValues()));
 }
 
 // The pass's figures of its last frame, for tests that must know the pass did shade.
-void WriteStats(vtkTableShadingPass* pass, const std::string& path)
+void WriteStats(vtkTableShadingPass* pass, const std::string& target, const std::string& shown)
 {
-  std::ofstream out(path, std::ios::trunc);
   const int* region = pass->GetLastShadedRegion();
-  out << "covered " << pass->GetLastCoveredPixels() << "\n"
-      << "lit " << pass->GetLastLitPixels() << "\n"
-      << "region " << region[0] << " " << region[1] << " " << region[2] << " " << region[3] << "\n";
-  out.close();
-  if (!out)
-  {
-    throw UsageError("cannot write '" + path + "'");
-  }
+  const std::string text = "covered " + std::to_string(pass->GetLastCoveredPixels()) + "\nlit " +
+                           std::to_string(pass->GetLastLitPixels()) + "\nregion " +
+                           std::to_string(region[0]) + " " + std::to_string(region[1]) + " " +
+                           std::to_string(region[2]) + " " + std::to_string(region[3]) + "\n";
+  WriteFileAtomically(target, shown, text.data(), text.size());
 }
 
 std::string AbsolutePath(const std::string& path)
@@ -544,6 +537,18 @@ void CompareFrames(vtkRenderWindow* passWindow,
 
 int RunRender(const RenderOptions& options)
 {
+  // Before anything is read: what the outputs would replace.
+  const std::string target = OutputTarget(options.output);
+  const std::string statsTarget = options.stats.empty() ? "" : OutputTarget(options.stats);
+  if (options.mesh.rfind("sphere:", 0) != 0)
+  {
+    RefuseOutputOverInput(options.output, options.mesh);
+    if (!options.stats.empty())
+    {
+      RefuseOutputOverInput(options.stats, options.mesh);
+    }
+  }
+  CheckDisplay();
   vtkSmartPointer<vtkPolyData> mesh = ReadMesh(options.mesh);
   if (options.addElevation)
   {
@@ -620,10 +625,10 @@ int RunRender(const RenderOptions& options)
     }
     std::fprintf(stderr, "\n");
   }
-  WriteWindow(window, options.output);
+  WriteWindow(window, target, options.output);
   if (!options.stats.empty())
   {
-    WriteStats(pass, options.stats);
+    WriteStats(pass, statsTarget, options.stats);
   }
   std::printf("%s\n", AbsolutePath(options.output).c_str());
   return 0;

@@ -6,6 +6,7 @@
 
 #include <vtkSMPTools.h>
 
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <new>
@@ -41,6 +42,8 @@ std::string DefaultMesh()
 
 int main(int argc, char* argv[])
 {
+  // A file size limit then fails the write (EFBIG), which is reported, instead of killing.
+  std::signal(SIGXFSZ, SIG_IGN);
   if (std::getenv("VTK_SMP_BACKEND_IN_USE") == nullptr)
   {
     // ParaView's VTK defaults to the sequential back end.

@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "InputFile.h"
+
+#include "Arguments.h"
+
+#include <cerrno>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace tableshade::cli
+{
+namespace
+{
+long long Nanoseconds(const struct timespec& time)
+{
+  return static_cast<long long>(time.tv_sec) * 1000000000LL + time.tv_nsec;
+}
+} // namespace
+
+bool FileIdentity::operator==(const FileIdentity& other) const
+{
+  return this->device == other.device && this->inode == other.inode && this->size == other.size &&
+         this->modifiedNanoseconds == other.modifiedNanoseconds &&
+         this->changedNanoseconds == other.changedNanoseconds;
+}
+
+FileIdentity CheckReadableFile(const std::string& path)
+{
+  struct stat info
+  {
+  };
+  if (stat(path.c_str(), &info) != 0)
+  {
+    throw UsageError("cannot read '" + path +
+                     "': " + (errno == ELOOP ? "a loop of symbolic links" : "no such file"));
+  }
+  if (S_ISDIR(info.st_mode))
+  {
+    throw UsageError("cannot read '" + path + "': it is a directory");
+  }
+  if (!S_ISREG(info.st_mode))
+  {
+    throw UsageError("cannot read '" + path + "': it is not a regular file (" +
+                     (S_ISFIFO(info.st_mode)    ? "a pipe"
+                       : S_ISSOCK(info.st_mode) ? "a socket"
+                                                : "a device") +
+                     ")");
+  }
+  if (access(path.c_str(), R_OK) != 0)
+  {
+    throw UsageError("cannot read '" + path + "': permission denied");
+  }
+  if (info.st_size == 0)
+  {
+    throw UsageError("cannot read '" + path + "': the file is empty");
+  }
+  FileIdentity identity;
+  identity.device = info.st_dev;
+  identity.inode = info.st_ino;
+  identity.size = info.st_size;
+  identity.modifiedNanoseconds = Nanoseconds(info.st_mtim);
+  identity.changedNanoseconds = Nanoseconds(info.st_ctim);
+  return identity;
+}
+
+} // namespace tableshade::cli

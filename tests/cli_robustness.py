@@ -1,0 +1,140 @@
+#!/usr/bin/env python3
+"""The command line's second round of bad input (issue 30): image files that crashed or hung
+`diff`, no X display, outputs that were lost or replaced a device, links. Each case must end
+with one line on stderr and exit code 2, and leave every file it did not write as it was.
+
+usage: cli_robustness.py TABLESHADE MESH WORK_DIR"""
+import os
+import re
+import shutil
+import stat
+import struct
+import subprocess
+import sys
+import zlib
+
+tableshade, mesh, work = sys.argv[1:4]
+failures = []
+
+
+def chunk(kind, data):
+    return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+
+
+def png(width, height, rows, color_type=2):
+    header = struct.pack(">IIBBBBB", width, height, 8, color_type, 0, 0, 0)
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) + chunk(b"IDAT", zlib.compress(rows))
+            + chunk(b"IEND", b""))
+
+
+def write(name, data):
+    path = os.path.join(work, name)
+    with open(path, "wb") as f:
+        f.write(data)
+    return path
+
+
+def expect(name, arguments, pattern, env=None, code=2):
+    """Runs the command; it must exit with `code` and print one stderr line matching `pattern`."""
+    result = subprocess.run([tableshade] + arguments, cwd=work, env=env, timeout=60,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    error = result.stderr.decode("utf-8", "backslashreplace")
+    lines = error.splitlines()
+    ok = result.returncode == code and len(lines) == 1 and re.search(pattern, lines[0])
+    print("%-28s exit %d: %s" % (name, result.returncode, error.strip()[:300]))
+    if not ok:
+        failures.append("%s: exit %d, stderr %r" % (name, result.returncode, error[:500]))
+
+
+def digest(path):
+    with open(path, "rb") as f:
+        return f.read()
+
+
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
+good = write("good.png", png(4, 4, b"".join(b"\x00" + b"\x80" * 12 for _ in range(4))))
+subprocess.run([tableshade, "render", "sphere:100", "--size", "64x48", "-o", "a.png"], cwd=work,
+               check=True, stdout=subprocess.DEVNULL)
+a = digest(os.path.join(work, "a.png"))
+
+# diff: files libpng crashed, aborted or hung on.
+write("truncated.png", a[:146])
+flipped = bytearray(a)
+flipped[20] ^= 1
+write("ihdr-flipped.png", bytes(flipped))
+write("huge.png", png(100000, 100000, b"\x00" * 10))
+write("bad-zlib.png", b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", 4, 4, 8, 2, 0, 0, 0))
+      + chunk(b"IDAT", b"\x78\x9c\xff\xff\xff\xff") + chunk(b"IEND", b""))
+write("bad-filter.png", png(4, 4, b"".join(b"\x07" + b"\x00" * 12 for _ in range(4))))
+write("short-data.png", png(4, 4, b"\x00" * 13))
+os.mkfifo(os.path.join(work, "pipe.png"))
+os.mkdir(os.path.join(work, "folder.png"))
+expect("diff truncated", ["diff", good, "truncated.png"], r"truncated PNG file")
+expect("diff IHDR byte flipped", ["diff", good, "ihdr-flipped.png"], r"CRC error in its IHDR")
+expect("diff 100000x100000", ["diff", good, "huge.png"], r"100000x100000 image, more than")
+expect("diff corrupt zlib", ["diff", good, "bad-zlib.png"], r"image data is corrupt \(zlib")
+expect("diff bad row filter", ["diff", good, "bad-filter.png"], r"unknown filter \(7\)")
+expect("diff short image data", ["diff", good, "short-data.png"], r"holds 13 of the 52 bytes")
+expect("diff a pipe", ["diff", good, "pipe.png"], r"not a regular file \(a pipe\)")
+expect("diff a directory", ["diff", good, "folder.png"], r"it is a directory")
+
+# No X server: one line naming DISPLAY.
+no_display = dict(os.environ)
+no_display.pop("DISPLAY", None)
+expect("no DISPLAY", ["render", "sphere:100", "-o", "x.png"], r"DISPLAY is not set.*xvfb-run",
+       env=no_display)
+expect("DISPLAY of no server", ["render", "sphere:100", "-o", "x.png"],
+       r"cannot connect to the X display ':97' \(DISPLAY\)", env=dict(os.environ, DISPLAY=":97"))
+
+# Outputs: never the input, never a device or a lost file.
+shutil.copy(mesh, os.path.join(work, "m.ply"))
+os.symlink("m.ply", os.path.join(work, "link.ply"))
+before = digest(os.path.join(work, "m.ply"))
+expect("-o the input", ["render", "m.ply", "-o", "m.ply"], r"the output 'm.ply' is the input")
+expect("-o a link to the input", ["render", "m.ply", "-o", "link.ply"], r"is the input 'm.ply'")
+expect("input through a link", ["render", "link.ply", "-o", "m.ply"], r"is the input 'link.ply'")
+if digest(os.path.join(work, "m.ply")) != before:
+    failures.append("the mesh changed")
+if os.geteuid() == 0:
+    # A private device node (never a shared one): /dev/full's own numbers.
+    node = os.path.join(work, "full")
+    os.mknod(node, 0o600 | stat.S_IFCHR, os.makedev(1, 7))
+    expect("-o a device", ["render", "sphere:100", "-o", "full"], r"not a regular file \(a device\)")
+    if not stat.S_ISCHR(os.lstat(node).st_mode):
+        failures.append("the device node is gone")
+else:
+    print("-o a device: skipped, not root (mknod)")
+os.mkfifo(os.path.join(work, "out-pipe.png"))
+expect("-o a pipe", ["render", "sphere:100", "-o", "out-pipe.png"], r"not a regular file \(a pipe\)")
+# A write that fails half-way (a file size limit, as a full disk would) keeps the old file.
+old = os.path.join(work, "a.png")
+prlimit = shutil.which("prlimit")
+if prlimit:
+    result = subprocess.run([prlimit, "--fsize=2000", tableshade, "render", "sphere:100", "--size",
+                             "200x200", "-o", "a.png"], cwd=work, timeout=60,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    lines = result.stderr.decode().splitlines()
+    print("%-28s exit %d: %s" % ("write past a size limit", result.returncode, " | ".join(lines)))
+    if result.returncode != 2 or len(lines) != 1 or "cannot write 'a.png'" not in lines[0]:
+        failures.append("size limit: exit %d, %r" % (result.returncode, lines))
+    if digest(old) != a:
+        failures.append("the previous a.png was lost")
+    failures.extend("left behind: " + n for n in os.listdir(work) if "tableshade-" in n)
+# A link as -o is written through: the link stays, its target is the image.
+os.symlink("target.png", os.path.join(work, "out-link.png"))
+subprocess.run([tableshade, "render", "sphere:100", "--size", "32x32", "-o", "out-link.png"],
+               cwd=work, check=True, stdout=subprocess.DEVNULL)
+if not os.path.islink(os.path.join(work, "out-link.png")) or not os.path.isfile(
+        os.path.join(work, "target.png")):
+    failures.append("the output link was replaced")
+# Loops of links, input and output.
+os.symlink("loop-b.ply", os.path.join(work, "loop-a.ply"))
+os.symlink("loop-a.ply", os.path.join(work, "loop-b.ply"))
+expect("input link loop", ["render", "loop-a.ply", "-o", "x.png"], r"a loop of symbolic links")
+expect("output link loop", ["render", "sphere:100", "-o", "loop-a.ply"], r"a loop of symbolic links")
+
+print("%d failed" % len(failures))
+for failure in failures:
+    print("FAILED: " + failure)
+sys.exit(1 if failures else 0)
