@@ -11,6 +11,8 @@ import stat
 import struct
 import subprocess
 import sys
+import threading
+import time
 import zlib
 
 tableshade, mesh, work = sys.argv[1:4]
@@ -133,6 +135,74 @@ os.symlink("loop-b.ply", os.path.join(work, "loop-a.ply"))
 os.symlink("loop-a.ply", os.path.join(work, "loop-b.ply"))
 expect("input link loop", ["render", "loop-a.ply", "-o", "x.png"], r"a loop of symbolic links")
 expect("output link loop", ["render", "sphere:100", "-o", "loop-a.ply"], r"a loop of symbolic links")
+
+# Messages never echo raw file bytes: a 300 KB first line with terminal escapes.
+write("escapes.obj", b"v 0 0 0 \x1b[2J\x1b]0;title\x07" + b"x" * 300000 + b"\nf 1 1 1\n")
+result = subprocess.run([tableshade, "render", "escapes.obj", "-o", "x.png"], cwd=work, timeout=60,
+                        stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+print("%-28s exit %d: %s" % ("OBJ line of 300 KB", result.returncode, result.stderr[:200]))
+if (result.returncode != 2 or len(result.stderr.splitlines()) != 1 or b"\x1b" in result.stderr
+        or b"\x07" in result.stderr or len(result.stderr) > 1000):
+    failures.append("escapes: exit %d, %d bytes on stderr" % (result.returncode, len(result.stderr)))
+# A file name with escapes, quoted by the message: escaped there.
+result = subprocess.run([tableshade, "render", "\x1b[2J\x1b]0;x\x07.ply", "-o", "x.png"], cwd=work,
+                        timeout=60, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+print("%-28s exit %d: %s" % ("escapes in a file name", result.returncode, result.stderr.strip()))
+if result.returncode != 2 or b"\x1b" in result.stderr or b"\\x1B[2J" not in result.stderr:
+    failures.append("escapes in a file name: exit %d, %r" % (result.returncode, result.stderr))
+# A binary PLY named .obj.
+vertices = struct.pack("<9f", 0, 0, 0, 1, 0, 0, 0, 1, 0)
+write("binary.obj", b"ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+      b"property float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+      b"end_header\n" + vertices + b"\x03" + struct.pack("<3i", 0, 1, 2))
+expect("binary PLY named .obj", ["render", "binary.obj", "-o", "x.png"],
+       r"not an OBJ file \(line \d+ holds binary data\)")
+# 2 GB sparse files of zeros: refused from their first bytes, at once and in little memory.
+for extension, pattern in [(".ply", "not a PLY file"), (".obj", "holds binary data"),
+                           (".vtp", "not a VTK XML file"), (".vtk", "not a legacy VTK file"),
+                           (".stl", "not a binary STL file"), (".vtu", "not a VTK XML file")]:
+    sparse = os.path.join(work, "sparse" + extension)
+    with open(sparse, "wb") as f:
+        f.truncate(2 << 30)
+    started = time.monotonic()
+    expect("2 GB of zeros " + extension, ["render", sparse, "-o", "x.png"], pattern)
+    elapsed = time.monotonic() - started
+    if elapsed > 10:
+        failures.append("2 GB %s took %.1f s" % (extension, elapsed))
+    os.remove(sparse)
+# A mesh rewritten while it is read: each run renders, or says so on one line.
+shutil.copy(mesh, os.path.join(work, "moving.ply"))
+whole = digest(mesh)
+stop = threading.Event()
+
+
+def rewrite():
+    flip = False
+    while not stop.is_set():
+        with open(os.path.join(work, "moving.ply"), "wb") as f:
+            f.write(whole if flip else whole[: len(whole) // 3])
+        flip = not flip
+        time.sleep(0.002)
+
+
+writer = threading.Thread(target=rewrite)
+writer.start()
+outcomes = {}
+try:
+    for run in range(25):
+        result = subprocess.run([tableshade, "render", "moving.ply", "--size", "64x48", "-o",
+                                 "moving.png"], cwd=work, timeout=60, stdout=subprocess.PIPE,
+                                stderr=subprocess.PIPE)
+        lines = result.stderr.decode("utf-8", "backslashreplace").splitlines()
+        key = "exit %d: %s" % (result.returncode, lines[0][:120] if lines else "")
+        outcomes[key] = outcomes.get(key, 0) + 1
+        if not ((result.returncode == 0 and not lines) or (result.returncode == 2 and len(lines) == 1)):
+            failures.append("rewritten mesh, run %d: exit %d, %r" % (run, result.returncode, lines))
+finally:
+    stop.set()
+    writer.join()
+for key, count in sorted(outcomes.items()):
+    print("%-28s %2d runs, %s" % ("mesh rewritten meanwhile", count, key))
 
 print("%d failed" % len(failures))
 for failure in failures:

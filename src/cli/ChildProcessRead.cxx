@@ -9,6 +9,7 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <iostream>
@@ -106,13 +107,16 @@ std::string SignalCause(int signal)
 } // namespace
 
 vtkSmartPointer<vtkPolyData> ReadInChildProcess(const std::string& path,
-  const std::function<vtkSmartPointer<vtkPolyData>()>& read)
+  const std::function<vtkSmartPointer<vtkPolyData>()>& read,
+  const std::function<void()>& checkUnchanged)
 {
   int fds[2];
   if (pipe(fds) != 0)
   {
     return read();
   }
+  // The child's stderr, held back until it is known how the child ended.
+  std::FILE* log = std::tmpfile();
   struct sigaction defaults
   {
   };
@@ -134,6 +138,12 @@ vtkSmartPointer<vtkPolyData> ReadInChildProcess(const std::string& path,
     {
       _exit(1);
     }
+    if (log != nullptr)
+    {
+      dup2(fileno(log), STDERR_FILENO);
+      // glibc's own last words (a double free) to that stderr too, not to the terminal.
+      setenv("LIBC_FATAL_STDERR_", "1", 1);
+    }
     RunChild(fds[1], read);
   }
   close(fds[1]);
@@ -141,15 +151,28 @@ vtkSmartPointer<vtkPolyData> ReadInChildProcess(const std::string& path,
   {
     close(fds[0]);
     sigaction(SIGCHLD, &previous, nullptr);
+    if (log != nullptr)
+    {
+      std::fclose(log);
+    }
     return read();
   }
   const ChildReply reply = Receive(fds[0]);
   close(fds[0]);
   const int status = WaitFor(child, previous);
+  std::string printed;
+  if (log != nullptr)
+  {
+    lseek(fileno(log), 0, SEEK_SET);
+    printed = ReadToEnd(fileno(log));
+    std::fclose(log);
+  }
+  checkUnchanged();
   if (status != -1 && WIFSIGNALED(status))
   {
     throw UsageError("cannot read '" + path + "': " + SignalCause(WTERMSIG(status)));
   }
+  std::fwrite(printed.data(), 1, printed.size(), stderr);
   if (reply.mesh != nullptr)
   {
     return reply.mesh;

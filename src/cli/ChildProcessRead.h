@@ -19,10 +19,14 @@ namespace tableshade::cli
  * a crash becomes a one-line UsageError naming `path` and the signal, and the command ends as it
  * does for any other unreadable file. A UsageError thrown by `read` is rethrown here with its
  * message; other exceptions become one naming `path`. Where no child can be started, `read`
- * runs in this process.
+ * runs in this process. What the child prints on stderr is passed on only when it ends as it
+ * should: a crash gives the one line. `checkUnchanged` runs once the child has ended, before
+ * anything is passed on or thrown: a file that changed while it was read makes it throw its
+ * own line, whatever the child hit.
  */
 vtkSmartPointer<vtkPolyData> ReadInChildProcess(const std::string& path,
-  const std::function<vtkSmartPointer<vtkPolyData>()>& read);
+  const std::function<vtkSmartPointer<vtkPolyData>()>& read,
+  const std::function<void()>& checkUnchanged);
 
 } // namespace tableshade::cli
 

@@ -54,6 +54,11 @@ FileIdentity CheckReadableFile(const std::string& path)
   {
     throw UsageError("cannot read '" + path + "': the file is empty");
   }
+  return IdentityOf(info);
+}
+
+FileIdentity IdentityOf(const struct stat& info)
+{
   FileIdentity identity;
   identity.device = info.st_dev;
   identity.inode = info.st_ino;

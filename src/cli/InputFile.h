@@ -3,6 +3,7 @@
 #define TABLESHADE_CLI_INPUT_FILE_H
 
 #include <string>
+#include <sys/stat.h>
 #include <sys/types.h>
 
 namespace tableshade::cli
@@ -20,6 +21,9 @@ struct FileIdentity
   bool operator==(const FileIdentity& other) const;
   bool operator!=(const FileIdentity& other) const { return !(*this == other); }
 };
+
+/// What stat says of a file.
+FileIdentity IdentityOf(const struct stat& info);
 
 /// Throws UsageError with one line unless `path` names a non-empty regular file this process may
 /// read: no such file, a loop of symbolic links, a directory, a pipe, a socket or a device

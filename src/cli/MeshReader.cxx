@@ -8,6 +8,7 @@
 #include "InputFile.h"
 #include "ObjCheck.h"
 #include "PlyCheck.h"
+#include "PrintableText.h"
 #include "VtkMessages.h"
 
 #include <vtkAlgorithm.h>
@@ -233,11 +234,49 @@ void CheckBinaryStl(const std::string& path)
     throw UsageError("cannot read '" + path + "': truncated binary STL (" +
                      std::to_string(triangles) + " triangles announced)");
   }
+  // Some writers pad a binary STL; none by more than a triangle count's worth of nothing.
+  if (start != "solid" && size > 84 + 50 * triangles + 4096)
+  {
+    throw UsageError("cannot read '" + path + "': not a binary STL file (" +
+                     std::to_string(triangles) + " triangles announced in " + std::to_string(size) +
+                     " bytes)");
+  }
+}
+
+// The first bytes of a text format must be its own, checked before any line is read whole: a
+// 2 GB file of zeros (one "line") took the line checks 30-60 s and 4-8 GB of memory.
+void CheckFormatStart(const std::string& path, const std::string& extension)
+{
+  std::ifstream file(path, std::ios::binary);
+  std::string start(512, '\0');
+  file.read(&start[0], static_cast<std::streamsize>(start.size()));
+  start.resize(static_cast<std::size_t>(file.gcount()));
+  const auto refuse = [&path](const std::string& what)
+  { throw UsageError("cannot read '" + path + "': not " + what + " file (it starts otherwise)"); };
+  if (extension == ".ply" && start.rfind("ply\n", 0) != 0 && start.rfind("ply\r\n", 0) != 0)
+  {
+    refuse("a PLY");
+  }
+  if (extension == ".vtk" && start.rfind("# vtk DataFile Version", 0) != 0)
+  {
+    refuse("a legacy VTK");
+  }
+  if (extension != ".ply" && extension != ".vtk" && extension != ".stl" && extension != ".obj")
+  {
+    // XML: a byte-order mark and blanks, then markup; no binary data before it.
+    const std::size_t first =
+      start.find_first_not_of(" \t\r\n", start.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0);
+    if (first == std::string::npos || start[first] != '<' || start.find('\0') < start.find('>'))
+    {
+      refuse("a VTK XML");
+    }
+  }
 }
 
 // What VTK's reader for `extension` would crash or abort on, refused before it reads the file.
 void CheckBeforeReading(const std::string& path, const std::string& extension)
 {
+  CheckFormatStart(path, extension);
   if (extension == ".ply")
   {
     CheckPlyFile(path);
@@ -307,7 +346,7 @@ vtkSmartPointer<vtkPolyData> ReadMeshFile(const std::string& path)
     {
       throw UsageError("cannot read '" + path + "': " + message);
     }
-    std::cerr << "tableshade: warning: '" << path << "': " << message << "\n";
+    std::cerr << "tableshade: warning: " << PrintableLine("'" + path + "': " + message) << "\n";
   }
   vtkDataObject* output = reader->GetOutputDataObject(0);
   CheckCells(output, path);
@@ -354,7 +393,24 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
   {
     return ProceduralSphere(path);
   }
-  return ReadInChildProcess(path, [&path] { return ReadMeshFile(path); });
+  const FileIdentity before = CheckReadableFile(path);
+  const auto checkUnchanged = [&path, &before]
+  {
+    struct stat info
+    {
+    };
+    FileIdentity now;
+    if (stat(path.c_str(), &info) == 0)
+    {
+      now = IdentityOf(info);
+    }
+    if (now != before)
+    {
+      throw UsageError("cannot read '" + path + "': the file changed while it was read");
+    }
+  };
+  return ReadInChildProcess(
+    path, [&path] { return ReadMeshFile(path); }, checkUnchanged);
 }
 
 } // namespace tableshade::cli

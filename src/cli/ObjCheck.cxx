@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <string>
 
 namespace tableshade::cli
 {
@@ -27,11 +28,38 @@ void Count(const std::string& keyword, ObjCounts& counts)
   counts.normals += keyword == "vn" ? 1 : 0;
 }
 
-ObjCounts CountDefinitions(std::ifstream& file)
+// vtkOBJReader's longest line.
+constexpr std::size_t LongestLine = 262144;
+
+// The next line of an OBJ file into `line`; false at the end. Refuses what no OBJ line can be,
+// before it is held whole: longer than vtkOBJReader reads, or with a NUL byte (binary data, as
+// of a binary file named .obj; a sparse file's zeros).
+bool NextLine(std::streambuf& file, std::string& line, long long number, const std::string& path)
+{
+  line.clear();
+  int c = file.sbumpc();
+  if (c == std::char_traits<char>::eof())
+  {
+    return false;
+  }
+  for (; c != std::char_traits<char>::eof() && c != '\n'; c = file.sbumpc())
+  {
+    if (c == '\0' || line.size() == LongestLine)
+    {
+      throw UsageError("cannot read '" + path + "': not an OBJ file (line " +
+                       std::to_string(number) +
+                       (c == '\0' ? " holds binary data)" : " is longer than 262144 bytes)"));
+    }
+    line.push_back(static_cast<char>(c));
+  }
+  return true;
+}
+
+ObjCounts CountDefinitions(std::ifstream& file, const std::string& path)
 {
   ObjCounts counts;
   std::string line;
-  while (std::getline(file, line))
+  for (long long number = 1; NextLine(*file.rdbuf(), line, number, path); ++number)
   {
     std::istringstream words(line);
     std::string keyword;
@@ -97,12 +125,12 @@ std::string ReferenceProblem(std::istringstream& words,
 void CheckObjFile(const std::string& path)
 {
   std::ifstream file(path, std::ios::binary);
-  const ObjCounts counts = CountDefinitions(file);
+  const ObjCounts counts = CountDefinitions(file, path);
   file.clear();
   file.seekg(0);
   ObjCounts defined;
   std::string line;
-  for (long long number = 1; std::getline(file, line); ++number)
+  for (long long number = 1; NextLine(*file.rdbuf(), line, number, path); ++number)
   {
     std::istringstream words(line);
     std::string keyword;

@@ -2,6 +2,7 @@
 #include "OutputFile.h"
 
 #include "Arguments.h"
+#include "DescriptorIo.h"
 
 #include <cerrno>
 #include <climits>
@@ -41,24 +42,6 @@ std::string LinkTarget(const std::string& link)
   return target[0] == '/' ? target : Directory(link) + "/" + target;
 }
 
-bool WriteAll(int fd, const unsigned char* data, std::size_t size)
-{
-  while (size > 0)
-  {
-    const ssize_t written = write(fd, data, size);
-    if (written < 0 && errno == EINTR)
-    {
-      continue;
-    }
-    if (written <= 0)
-    {
-      return false;
-    }
-    data += written;
-    size -= static_cast<std::size_t>(written);
-  }
-  return true;
-}
 } // namespace
 
 std::string OutputTarget(const std::string& path)
@@ -133,8 +116,7 @@ void WriteFileAtomically(const std::string& target,
   umask(mask);
   const mode_t mode =
     stat(target.c_str(), &existing) == 0 ? existing.st_mode & 07777 : 0666 & ~mask;
-  const bool written =
-    fchmod(fd, mode) == 0 && WriteAll(fd, static_cast<const unsigned char*>(data), size);
+  const bool written = fchmod(fd, mode) == 0 && WriteAll(fd, data, size);
   const int writeError = errno;
   const bool closed = close(fd) == 0;
   if (!written || !closed || rename(temporary.c_str(), target.c_str()) != 0)

@@ -5,6 +5,7 @@
 #include "DisplayCheck.h"
 #include "MeshReader.h"
 #include "OutputFile.h"
+#include "PrintableText.h"
 #include "VtkMessages.h"
 
 #include "vtkTableShadingPass.h"
@@ -608,7 +609,7 @@ int RunRender(const RenderOptions& options)
   }
   for (const std::string& message : messages)
   {
-    std::fprintf(stderr, "tableshade: warning: %s\n", message.c_str());
+    std::fprintf(stderr, "tableshade: warning: %s\n", PrintableLine(message).c_str());
   }
   if (!options.compare && options.frames > 1)
   {
