@@ -8,6 +8,7 @@
 #include <vtkActor.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
+#include <vtkCameraPass.h>
 #include <vtkCellArray.h>
 #include <vtkCommand.h>
 #include <vtkFloatArray.h>
@@ -19,8 +20,10 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
+#include <vtkRenderStepsPass.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkSSAOPass.h>
 #include <vtkSphereSource.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
@@ -366,6 +369,85 @@ TEST(PassRobustness, OnePassInTwoWindowsIsRefusedInTheSecond)
   EXPECT_EQ(errors.count, 1);
   EXPECT_GT(rig.pass->GetLastCoveredPixels(), 100);
   second->Finalize();
+}
+
+// The pass's image against VTK's own, when the pass is not expected to shade: an arrangement of
+// passes it refuses draws as VTK draws.
+void ExpectImagesAlike(Rig& rig, vtkRenderPass* withTable, vtkRenderPass* withVtk)
+{
+  rig.renderer->SetPass(withTable);
+  rig.window->Render();
+  rig.window->Render();
+  const std::vector<unsigned char> shaded = tableshade::test::GrabRGB(rig.window);
+  rig.renderer->SetPass(withVtk);
+  rig.window->Render();
+  const std::vector<unsigned char> native = tableshade::test::GrabRGB(rig.window);
+  EXPECT_TRUE(tableshade::test::WithinSpec(tableshade::test::CompareImages(shaded, native), 1000));
+}
+
+TEST(PassRobustness, APassThatWouldBeItsOwnDelegateIsRefused)
+{
+  Rig rig(Sphere());
+  const ErrorCount errors(rig.pass);
+  rig.pass->SetDelegatePass(rig.pass);
+  EXPECT_EQ(errors.count, 1);
+  vtkNew<vtkCameraPass> camera;
+  camera->SetDelegatePass(rig.pass);
+  rig.pass->SetDelegatePass(camera); // back through another pass
+  EXPECT_EQ(errors.count, 2);
+  EXPECT_EQ(rig.pass->GetDelegatePass(), nullptr);
+  rig.ExpectLikeNative();
+  // A cycle that another pass closes, which the pass cannot refuse when it is made: its frames
+  // draw as VTK draws without a delegate, with one error, and releasing does not recurse.
+  camera->SetDelegatePass(nullptr);
+  rig.pass->SetDelegatePass(camera);
+  camera->SetDelegatePass(rig.pass);
+  ExpectImagesAlike(rig, rig.pass, nullptr);
+  EXPECT_EQ(errors.count, 3);
+  rig.pass->ReleaseGraphicsResources(rig.window);
+  camera->SetDelegatePass(nullptr);
+  rig.renderer->SetPass(rig.pass);
+  rig.pass->SetDelegatePass(nullptr);
+  rig.ExpectLikeNative();
+  EXPECT_EQ(errors.count, 3);
+}
+
+TEST(PassRobustness, PassesWithShaderHooksOfTheirOwnAroundOrInsideDrawAsVtkDraws)
+{
+  // Their hooks and the G-buffer's cannot both rewrite a mapper's shaders (compile errors, then
+  // a crash): the arrangement is refused with one error and drawn as without the table pass.
+  Rig rig(Sphere(), 160, 120);
+  const ErrorCount errors(rig.pass);
+  vtkNew<vtkRenderStepsPass> steps;
+  vtkNew<vtkSSAOPass> ssaoOverSteps;
+  ssaoOverSteps->SetDelegatePass(steps);
+  {
+    SCOPED_TRACE("SSAO around the table pass");
+    vtkNew<vtkSSAOPass> ssao;
+    ssao->SetDelegatePass(rig.pass);
+    ExpectImagesAlike(rig, ssao, ssaoOverSteps);
+    EXPECT_EQ(errors.count, 1);
+  }
+  {
+    SCOPED_TRACE("SSAO as the table pass's delegate");
+    rig.pass->SetDelegatePass(ssaoOverSteps);
+    ExpectImagesAlike(rig, rig.pass, ssaoOverSteps);
+    EXPECT_EQ(errors.count, 2);
+  }
+  {
+    SCOPED_TRACE("a table pass as another's delegate");
+    vtkNew<vtkTableShadingPass> inner;
+    inner->SetLocalViewer(false);
+    rig.pass->SetDelegatePass(inner);
+    ExpectImagesAlike(rig, rig.pass, nullptr);
+    EXPECT_EQ(errors.count, 3);
+    // The inner pass is the one that shades.
+    EXPECT_GT(inner->GetLastCoveredPixels(), 1000);
+  }
+  rig.pass->SetDelegatePass(nullptr);
+  rig.renderer->SetPass(rig.pass);
+  rig.ExpectLikeNative();
+  EXPECT_EQ(errors.count, 3);
 }
 
 // A pass taken off its renderer, whose window is then destroyed, serves a new window: its

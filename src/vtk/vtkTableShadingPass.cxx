@@ -6,6 +6,7 @@
 #include "FrameBuffer.h"
 #include "GBufferShaders.h"
 #include "GlmConversions.h"
+#include "PassNesting.h"
 #include "PixelRowLayout.h"
 #include "ProjectedBounds.h"
 #include "PropBoundsCache.h"
@@ -70,9 +71,12 @@
 #include <string>
 #include <vector>
 
+using tableshade::rendering::DelegatesTo;
 using tableshade::rendering::DepthWordTarget;
+using tableshade::rendering::EnclosingHookPass;
 using tableshade::rendering::FlagsTarget;
 using tableshade::rendering::GBufferShaderOptions;
+using tableshade::rendering::GeometryHookPassIn;
 using tableshade::rendering::MarkGBufferSites;
 using tableshade::rendering::ProjectedBounds;
 using tableshade::rendering::PropBoundsCache;
@@ -672,7 +676,29 @@ struct vtkTableShadingPass::Internals
   // opaque. ShaderStage changes with it, so that the mappers rebuild their shaders.
   bool DropAlphaTest = false;
   vtkTimeStamp ShaderStage;
+  // Re-entry guards: a cycle of delegates that the nesting checks cannot see must not recurse.
+  bool Rendering = false;
+  bool Releasing = false;
+  // The arrangement of passes last refused (NestingRefusal), reported once.
+  std::string Refused;
 };
+
+namespace
+{
+// Sets a flag for the life of a scope.
+struct ScopedFlag
+{
+  bool& flag;
+  explicit ScopedFlag(bool& f)
+    : flag(f)
+  {
+    this->flag = true;
+  }
+  ~ScopedFlag() { this->flag = false; }
+  ScopedFlag(const ScopedFlag&) = delete;
+  ScopedFlag& operator=(const ScopedFlag&) = delete;
+};
+} // namespace
 
 vtkStandardNewMacro(vtkTableShadingPass);
 
@@ -725,10 +751,65 @@ void vtkTableShadingPass::CheckGLError(const char* stage)
 #endif
 }
 
+void vtkTableShadingPass::SetDelegatePass(vtkRenderPass* delegatePass)
+{
+  if (delegatePass == this || DelegatesTo(delegatePass, this))
+  {
+    vtkErrorMacro("vtkTableShadingPass cannot be its own delegate, directly or through other "
+                  "passes: the delegate is left as it was.");
+    return;
+  }
+  this->Superclass::SetDelegatePass(delegatePass);
+}
+
+std::string vtkTableShadingPass::NestingRefusal(const vtkRenderState* s)
+{
+  if (DelegatesTo(this->DelegatePass, this))
+  {
+    return "vtkTableShadingPass is its own delegate through other passes: the frame is drawn "
+           "as VTK draws without a delegate, not table-shaded.";
+  }
+  if (vtkRenderPass* hooks = GeometryHookPassIn(this->DelegatePass))
+  {
+    return std::string("vtkTableShadingPass hands the drawing to a ") + hooks->GetClassName() +
+           ", whose shader hooks the G-buffer's cannot share: the delegate draws the frame, not "
+           "table-shaded.";
+  }
+  if (vtkRenderPass* enclosing = EnclosingHookPass(s, this))
+  {
+    return std::string("vtkTableShadingPass is drawn inside a ") + enclosing->GetClassName() +
+           ", whose shader hooks the G-buffer's cannot share: the frame is drawn as VTK draws "
+           "it, not table-shaded.";
+  }
+  return "";
+}
+
+void vtkTableShadingPass::RenderUnshaded(const vtkRenderState* s)
+{
+  this->ForgetLastFrame();
+  if (this->DelegatePass != nullptr && !DelegatesTo(this->DelegatePass, this))
+  {
+    this->DelegatePass->Render(s);
+    this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
+    return;
+  }
+  this->Impl->Opaque->Owner = nullptr;
+  this->Impl->Camera->Render(s);
+  this->Impl->Opaque->Owner = this;
+  this->NumberOfRenderedProps = this->Impl->Camera->GetNumberOfRenderedProps();
+}
+
 void vtkTableShadingPass::Render(const vtkRenderState* s)
 {
   vtkOpenGLClearErrorMacro();
   this->NumberOfRenderedProps = 0;
+  if (this->Impl->Rendering)
+  {
+    vtkErrorMacro("vtkTableShadingPass was asked to render inside its own frame (a cycle of "
+                  "delegates): nothing more is drawn there.");
+    return;
+  }
+  const ScopedFlag rendering(this->Impl->Rendering);
   vtkRenderer* renderer = s->GetRenderer();
   if (renderer->GetSelector() != nullptr)
   {
@@ -742,6 +823,18 @@ void vtkTableShadingPass::Render(const vtkRenderState* s)
     this->NumberOfRenderedProps = renderer->GetNumberOfPropsRendered();
     return;
   }
+  const std::string refusal = this->NestingRefusal(s);
+  if (!refusal.empty())
+  {
+    if (refusal != this->Impl->Refused)
+    {
+      vtkErrorMacro(<< refusal);
+      this->Impl->Refused = refusal;
+    }
+    this->RenderUnshaded(s);
+    return;
+  }
+  this->Impl->Refused.clear();
   if (this->DelegatePass == nullptr)
   {
     this->Impl->Camera->Render(s);
@@ -1339,6 +1432,11 @@ void vtkTableShadingPass::Internals::DrawInto(vtkOpenGLRenderWindow* window)
 
 void vtkTableShadingPass::ReleaseGraphicsResources(vtkWindow* w)
 {
+  if (this->Impl->Releasing)
+  {
+    return; // reached again through a cycle of delegates
+  }
+  const ScopedFlag releasing(this->Impl->Releasing);
   this->Superclass::ReleaseGraphicsResources(w);
   this->Impl->Camera->ReleaseGraphicsResources(w);
   // Another window whose renderer shares the pass (its first render releases its renderers'

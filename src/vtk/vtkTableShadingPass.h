@@ -47,6 +47,7 @@
 #include "vtkTableShadeRenderingModule.h" // for export macro
 
 #include <memory> // for std::unique_ptr
+#include <string> // for std::string
 
 class vtkCameraPass;
 class vtkLightsPass;
@@ -150,6 +151,16 @@ public:
   void Render(const vtkRenderState* s) override;
   void ReleaseGraphicsResources(vtkWindow* w) override;
 
+  /**
+   * The pass that draws what is table-shaded (see the class description). The pass itself, or
+   * one that hands the drawing back to it, is refused with an error. A delegate that draws the
+   * geometry through shader hooks of its own (vtkSSAOPass, vtkValuePass,
+   * vtkHiddenLineRemovalPass, vtkLightingMapPass, another table pass), and such a pass around
+   * this one, cannot share the G-buffer's hooks: the frame is then drawn as without the table
+   * pass, with one error for the arrangement.
+   */
+  void SetDelegatePass(vtkRenderPass* delegatePass) override;
+
   ///@{
   /**
    * Shader hooks through which the mappers write the G-buffer.
@@ -210,6 +221,10 @@ private:
   void CheckGLError(const char* stage);
   // A frame that table-shades nothing leaves no figures of the one before.
   void ForgetLastFrame();
+  // Why the frame of `s` cannot be table-shaded in this arrangement of passes, or "".
+  std::string NestingRefusal(const vtkRenderState* s);
+  // The frame of `s` as VTK draws it without the table pass.
+  void RenderUnshaded(const vtkRenderState* s);
   tableshade::ShadingSettings Settings() const;
   int DrawGBuffer(const vtkRenderState* s,
     vtkRenderPass* geometry,

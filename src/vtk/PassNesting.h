@@ -1,0 +1,28 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Internal to TableShade::Rendering.
+#ifndef TABLESHADE_PASS_NESTING_H
+#define TABLESHADE_PASS_NESTING_H
+
+class vtkRenderPass;
+class vtkRenderState;
+
+namespace tableshade::rendering
+{
+
+/// Whether `from`, or a pass it hands the drawing to (through image-processing, camera and
+/// sequence passes, however deep), is `target`. A cycle among those passes ends the walk.
+bool DelegatesTo(vtkRenderPass* from, vtkRenderPass* target);
+
+/// The first pass that `from` is or hands the drawing to which draws the geometry through shader
+/// hooks of its own, as the table pass does (VTK's SSAO, value, hidden-line and lighting-map
+/// passes, a table pass), or null: its hooks and the G-buffer's cannot both rewrite a mapper's
+/// shaders.
+vtkRenderPass* GeometryHookPassIn(vtkRenderPass* from);
+
+/// The render pass other than `self` whose shader hooks the props of `s` carry now (it drew
+/// them, through `self`, inside its own PreRender and PostRender), or null.
+vtkRenderPass* EnclosingHookPass(const vtkRenderState* s, vtkRenderPass* self);
+
+} // namespace tableshade::rendering
+
+#endif
