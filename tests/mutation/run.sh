@@ -31,6 +31,8 @@ build="$work/build"
 TABLESHADE_ROOT="$work/src" TABLESHADE_BUILD="$build" tableshade_build >/dev/null
 
 run_tests() { # prints the failing tests' names, one a line
+  # CTest leaves the last failures' list in place when every test passes.
+  rm -f "$build/Testing/Temporary/LastTestsFailed.log"
   (cd "$build" && tableshade_with_display ctest -L "$labels" -j2 --timeout 300 >/dev/null 2>&1) || true
   if [ -s "$build/Testing/Temporary/LastTestsFailed.log" ]; then
     cut -d: -f2- "$build/Testing/Temporary/LastTestsFailed.log"
