@@ -170,5 +170,17 @@ if(TARGET TableShadeRendering)
     COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/longrun
       -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/longrun -DVTK_DIR=${VTK_DIR} -DFRAMES=2000
       -P ${CMAKE_CURRENT_SOURCE_DIR}/LongRunCheck.cmake)
-  set_tests_properties(long_run_sanitized PROPERTIES LABELS "sanitize" TIMEOUT 900)
+  set_tests_properties(long_run_sanitized PROPERTIES LABELS "sanitize" TIMEOUT 900
+    FIXTURES_SETUP sanitized_build)
+  # The command line's second round of bad input, built with AddressSanitizer in the same
+  # build: each case still one line and exit 2, nothing the sanitizer reports.
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME cli_bad_files_sanitized
+      COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0
+        ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_robustness.py
+        ${CMAKE_CURRENT_BINARY_DIR}/longrun/tableshade_sanitized
+        ${PROJECT_SOURCE_DIR}/data/bunny.ply ${CMAKE_CURRENT_BINARY_DIR}/cli-robustness-sanitized)
+    set_tests_properties(cli_bad_files_sanitized PROPERTIES LABELS "sanitize;cli" TIMEOUT 600
+      FIXTURES_REQUIRED sanitized_build)
+  endif()
 endif()

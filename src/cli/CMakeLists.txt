@@ -1,6 +1,5 @@
-add_executable(tableshade main.cxx Arguments.cxx CellShapes.cxx ChildProcessRead.cxx
-  DeclaredCounts.cxx DescriptorIo.cxx DisplayCheck.cxx ImageDiff.cxx InputFile.cxx MeshReader.cxx
-  ObjCheck.cxx OutputFile.cxx PlyCheck.cxx PngCheck.cxx PrintableText.cxx PolyDataStream.cxx RenderCommand.cxx VtkMessages.cxx)
+include(${CMAKE_CURRENT_SOURCE_DIR}/Sources.cmake)
+add_executable(tableshade ${TABLESHADE_CLI_SOURCES})
 # zlib: the PNG check inflates the image data before libpng sees it.
 find_package(ZLIB REQUIRED)
 target_link_libraries(tableshade PRIVATE TableShade::Rendering

@@ -1,11 +1,16 @@
 # The long run, built on its own with AddressSanitizer/LeakSanitizer and OpenGL error checks,
-# from the same sources as the project (tests/LongRunCheck.cmake drives it).
+# from the same sources as the project (tests/LongRunCheck.cmake drives it); and the command
+# line, for its bad-input checks under the sanitizer (cli_bad_files_sanitized).
 cmake_minimum_required(VERSION 3.16)
 project(TableShadeLongRun LANGUAGES C CXX)
 set(CMAKE_CXX_STANDARD 17)
 find_package(glm REQUIRED)
 find_package(hwy REQUIRED)
-find_package(VTK REQUIRED COMPONENTS CommonCore FiltersSources RenderingCore RenderingOpenGL2 glew)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel FiltersCore
+  FiltersGeometry FiltersSources IOGeometry IOImage IOLegacy IOPLY IOXML RenderingCore
+  RenderingOpenGL2 glew)
+find_package(ZLIB REQUIRED)
+find_package(X11)
 find_package(OpenGL REQUIRED)
 set(src ${CMAKE_CURRENT_SOURCE_DIR}/../../src)
 add_compile_options(-fsanitize=address -fno-omit-frame-pointer -g)
@@ -30,3 +35,18 @@ add_executable(long_run LongRun.cxx)
 target_compile_definitions(long_run PRIVATE VTKTABLESHADERENDERING_STATIC_DEFINE)
 target_link_libraries(long_run PRIVATE rendering VTK::FiltersSources)
 vtk_module_autoinit(TARGETS long_run MODULES VTK::RenderingOpenGL2)
+
+include(${src}/cli/Sources.cmake)
+list(TRANSFORM TABLESHADE_CLI_SOURCES PREPEND ${src}/cli/)
+add_executable(tableshade_sanitized ${TABLESHADE_CLI_SOURCES})
+target_compile_definitions(tableshade_sanitized PRIVATE VTKTABLESHADERENDERING_STATIC_DEFINE
+  TABLESHADE_DATA_DIR="${src}/../data")
+target_link_libraries(tableshade_sanitized PRIVATE rendering VTK::CommonCore VTK::CommonDataModel
+  VTK::CommonExecutionModel VTK::FiltersCore VTK::FiltersGeometry VTK::FiltersSources
+  VTK::IOGeometry VTK::IOImage VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::RenderingCore
+  VTK::RenderingOpenGL2 ZLIB::ZLIB)
+if(X11_FOUND)
+  target_link_libraries(tableshade_sanitized PRIVATE X11::X11)
+  target_compile_definitions(tableshade_sanitized PRIVATE TABLESHADE_HAVE_X11)
+endif()
+vtk_module_autoinit(TARGETS tableshade_sanitized MODULES VTK::RenderingOpenGL2 VTK::IOImage)
