@@ -25,6 +25,7 @@
 #include <vtkRenderer.h>
 #include <vtkSSAOPass.h>
 #include <vtkSphereSource.h>
+#include <vtkToneMappingPass.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
 
@@ -444,10 +445,36 @@ TEST(PassRobustness, PassesWithShaderHooksOfTheirOwnAroundOrInsideDrawAsVtkDraws
     // The inner pass is the one that shades.
     EXPECT_GT(inner->GetLastCoveredPixels(), 1000);
   }
+  {
+    SCOPED_TRACE("tone mapping as the table pass's delegate: it draws an image, not surfaces");
+    vtkNew<vtkToneMappingPass> toneMapping;
+    toneMapping->SetDelegatePass(steps);
+    rig.pass->SetDelegatePass(toneMapping);
+    ExpectImagesAlike(rig, rig.pass, toneMapping);
+    EXPECT_EQ(errors.count, 4);
+    toneMapping->ReleaseGraphicsResources(rig.window);
+  }
+  {
+    // Around the pass, tone mapping (no hooks) maps what the pass shaded. Here every lit colour
+    // stays within [0, 1]: the pass clamps its output there, where VTK's shading into tone
+    // mapping's float target does not (tests/ROBUSTNESS.md: 20/255 with this sphere's specular).
+    SCOPED_TRACE("tone mapping around the table pass");
+    rig.pass->SetDelegatePass(nullptr);
+    rig.actor->GetProperty()->SetSpecular(0.0);
+    rig.actor->GetProperty()->SetDiffuse(0.9);
+    vtkNew<vtkToneMappingPass> toneMapping;
+    toneMapping->SetDelegatePass(rig.pass);
+    vtkNew<vtkToneMappingPass> toneMappingOverSteps;
+    toneMappingOverSteps->SetDelegatePass(steps);
+    ExpectImagesAlike(rig, toneMapping, toneMappingOverSteps);
+    EXPECT_EQ(errors.count, 4);
+    EXPECT_GT(rig.pass->GetLastCoveredPixels(), 1000);
+    toneMapping->ReleaseGraphicsResources(rig.window);
+    toneMappingOverSteps->ReleaseGraphicsResources(rig.window);
+  }
   rig.pass->SetDelegatePass(nullptr);
   rig.renderer->SetPass(rig.pass);
   rig.ExpectLikeNative();
-  EXPECT_EQ(errors.count, 3);
 }
 
 // A pass taken off its renderer, whose window is then destroyed, serves a new window: its

@@ -67,6 +67,8 @@ bool AnyInDelegation(vtkRenderPass* pass, const Found& found, int depth)
                           { return AnyInDelegation(next, found, depth + 1); });
 }
 
+} // namespace
+
 bool DrawsThroughHooks(vtkRenderPass* pass)
 {
   return vtkSSAOPass::SafeDownCast(pass) != nullptr ||
@@ -75,7 +77,6 @@ bool DrawsThroughHooks(vtkRenderPass* pass)
          vtkLightingMapPass::SafeDownCast(pass) != nullptr ||
          (pass != nullptr && pass->IsA("vtkTableShadingPass"));
 }
-} // namespace
 
 bool DelegatesTo(vtkRenderPass* from, vtkRenderPass* target)
 {
@@ -83,18 +84,19 @@ bool DelegatesTo(vtkRenderPass* from, vtkRenderPass* target)
     from, [target](vtkRenderPass* pass) { return pass == target; }, 0);
 }
 
-vtkRenderPass* GeometryHookPassIn(vtkRenderPass* from)
+vtkRenderPass* UnsuitableDelegateIn(vtkRenderPass* from)
 {
-  vtkRenderPass* hooks = nullptr;
+  vtkRenderPass* unsuitable = nullptr;
   AnyInDelegation(
     from,
-    [&hooks](vtkRenderPass* pass)
+    [&unsuitable](vtkRenderPass* pass)
     {
-      hooks = DrawsThroughHooks(pass) ? pass : nullptr;
-      return hooks != nullptr;
+      const bool drawsAnImage = vtkImageProcessingPass::SafeDownCast(pass) != nullptr;
+      unsuitable = DrawsThroughHooks(pass) || drawsAnImage ? pass : nullptr;
+      return unsuitable != nullptr;
     },
     0);
-  return hooks;
+  return unsuitable;
 }
 
 vtkRenderPass* EnclosingHookPass(const vtkRenderState* s, vtkRenderPass* self)
@@ -110,7 +112,7 @@ vtkRenderPass* EnclosingHookPass(const vtkRenderState* s, vtkRenderPass* self)
     for (int j = 0; j < key->Length(keys); ++j)
     {
       auto* pass = vtkRenderPass::SafeDownCast(key->Get(keys, j));
-      if (pass != nullptr && pass != self)
+      if (pass != nullptr && pass != self && DrawsThroughHooks(pass))
       {
         return pass;
       }

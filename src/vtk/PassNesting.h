@@ -13,11 +13,15 @@ namespace tableshade::rendering
 /// sequence passes, however deep), is `target`. A cycle among those passes ends the walk.
 bool DelegatesTo(vtkRenderPass* from, vtkRenderPass* target);
 
-/// The first pass that `from` is or hands the drawing to which draws the geometry through shader
-/// hooks of its own, as the table pass does (VTK's SSAO, value, hidden-line and lighting-map
-/// passes, a table pass), or null: its hooks and the G-buffer's cannot both rewrite a mapper's
-/// shaders.
-vtkRenderPass* GeometryHookPassIn(vtkRenderPass* from);
+/// Whether `pass` draws the geometry through shader hooks of its own, as the table pass does
+/// (VTK's SSAO, value, hidden-line and lighting-map passes, a table pass): its hooks and the
+/// G-buffer's cannot both rewrite a mapper's shaders.
+bool DrawsThroughHooks(vtkRenderPass* pass);
+
+/// The first pass that `from` is or hands the drawing to that cannot fill a G-buffer, or null:
+/// one that draws through hooks of its own, or an image-processing pass (tone mapping, a
+/// framebuffer pass, ...), which draws an image of its delegate instead of its surfaces.
+vtkRenderPass* UnsuitableDelegateIn(vtkRenderPass* from);
 
 /// The render pass other than `self` whose shader hooks the props of `s` carry now (it drew
 /// them, through `self`, inside its own PreRender and PostRender), or null.

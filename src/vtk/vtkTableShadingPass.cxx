@@ -76,7 +76,6 @@ using tableshade::rendering::DepthWordTarget;
 using tableshade::rendering::EnclosingHookPass;
 using tableshade::rendering::FlagsTarget;
 using tableshade::rendering::GBufferShaderOptions;
-using tableshade::rendering::GeometryHookPassIn;
 using tableshade::rendering::MarkGBufferSites;
 using tableshade::rendering::ProjectedBounds;
 using tableshade::rendering::PropBoundsCache;
@@ -88,6 +87,7 @@ using tableshade::rendering::SurfaceTarget;
 using tableshade::rendering::TargetCount;
 using tableshade::rendering::ToGlm;
 using tableshade::rendering::ToVec3;
+using tableshade::rendering::UnsuitableDelegateIn;
 using tableshade::rendering::UploadableColor;
 using tableshade::rendering::VtkTarget;
 using tableshade::rendering::WindowColorBands;
@@ -769,11 +769,11 @@ std::string vtkTableShadingPass::NestingRefusal(const vtkRenderState* s)
     return "vtkTableShadingPass is its own delegate through other passes: the frame is drawn "
            "as VTK draws without a delegate, not table-shaded.";
   }
-  if (vtkRenderPass* hooks = GeometryHookPassIn(this->DelegatePass))
+  if (vtkRenderPass* unsuitable = UnsuitableDelegateIn(this->DelegatePass))
   {
-    return std::string("vtkTableShadingPass hands the drawing to a ") + hooks->GetClassName() +
-           ", whose shader hooks the G-buffer's cannot share: the delegate draws the frame, not "
-           "table-shaded.";
+    return std::string("vtkTableShadingPass hands the drawing to a ") + unsuitable->GetClassName() +
+           ", which draws an image of what it renders, or through shader hooks of its own, not "
+           "the surfaces the G-buffer captures: the delegate draws the frame, not table-shaded.";
   }
   if (vtkRenderPass* enclosing = EnclosingHookPass(s, this))
   {

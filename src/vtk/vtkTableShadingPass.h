@@ -155,9 +155,10 @@ public:
    * The pass that draws what is table-shaded (see the class description). The pass itself, or
    * one that hands the drawing back to it, is refused with an error. A delegate that draws the
    * geometry through shader hooks of its own (vtkSSAOPass, vtkValuePass,
-   * vtkHiddenLineRemovalPass, vtkLightingMapPass, another table pass), and such a pass around
-   * this one, cannot share the G-buffer's hooks: the frame is then drawn as without the table
-   * pass, with one error for the arrangement.
+   * vtkHiddenLineRemovalPass, vtkLightingMapPass, another table pass), or an image of it (any
+   * vtkImageProcessingPass: tone mapping, a framebuffer pass), cannot fill the G-buffer, nor can
+   * the pass work inside such a hook pass: the frame is then drawn as without the table pass,
+   * with one error for the arrangement.
    */
   void SetDelegatePass(vtkRenderPass* delegatePass) override;
 
