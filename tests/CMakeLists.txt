@@ -133,6 +133,10 @@ if(TARGET tableshade)
   # Several lights: VTK's light-kit path is the reflection model with a local viewer.
   tableshade_image_test(kit_two_actors NATIVE ARGS --lights kit --model reflection
     --extra-sphere --azimuth 20 --elevation 10)
+  # Parallel projection under the kit, as VTK shades it (SetSpecularModelToAsVTK): its viewer
+  # vector is normalize(-position) there too.
+  tableshade_image_test(kit_parallel NATIVE ARGS --lights kit --model vtk --parallel
+    --azimuth 30 --elevation 15)
   tableshade_image_test(eight_lights NATIVE ARGS --lights 8 --model reflection
     --specular-power 80 --specular 0.8)
   tableshade_image_test(scalars NATIVE ARGS --lights kit --model reflection

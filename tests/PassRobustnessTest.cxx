@@ -14,7 +14,9 @@
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
 #include <vtkLight.h>
+#include <vtkLightKit.h>
 #include <vtkNew.h>
+#include <vtkOpenGLRenderer.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -529,6 +531,111 @@ TEST(PassRobustness, ParallelProjectionAndExtremeClippingRanges)
   rig.renderer->GetActiveCamera()->ParallelProjectionOff();
   rig.renderer->GetActiveCamera()->SetClippingRange(1e-4, 1e5);
   rig.ExpectLikeNative();
+}
+
+// VTK 9's light-kit shader takes V = normalize(-vertexVC) in parallel projection too: spheres
+// of different powers under one scene light, and a light kit, in both projections, against
+// VTK's own image (the pass used the view direction in parallel projection: 158/255 off).
+TEST(PassRobustness, TheViewerVectorAsVtkTakesItInBothProjections)
+{
+  for (const bool parallel : { false, true })
+  {
+    for (const bool kit : { false, true })
+    {
+      SCOPED_TRACE(
+        std::string(parallel ? "parallel" : "perspective") + (kit ? ", kit" : ", scene light"));
+      Rig rig(Sphere(), 160, 96);
+      rig.pass->SetSpecularModelToReflection();
+      rig.pass->SetLocalViewer(true);
+      rig.actor->SetPosition(-0.6, 0.0, 0.0);
+      rig.actor->GetProperty()->SetSpecularPower(10.0);
+      vtkNew<vtkPolyDataMapper> mapper;
+      mapper->SetInputData(Sphere());
+      vtkNew<vtkActor> glossy;
+      glossy->SetMapper(mapper);
+      glossy->SetPosition(0.6, 0.0, 0.0);
+      glossy->GetProperty()->SetSpecular(0.8);
+      glossy->GetProperty()->SetSpecularPower(100.0);
+      rig.renderer->AddActor(glossy);
+      rig.renderer->AutomaticLightCreationOff();
+      if (kit)
+      {
+        vtkNew<vtkLightKit> lights;
+        lights->AddLightsToRenderer(rig.renderer);
+      }
+      else
+      {
+        vtkNew<vtkLight> light;
+        light->SetLightTypeToSceneLight();
+        light->SetPosition(1.0, 1.5, 2.0);
+        light->SetFocalPoint(0.0, 0.0, 0.0);
+        rig.renderer->AddLight(light);
+      }
+      rig.renderer->GetActiveCamera()->SetParallelProjection(parallel);
+      rig.renderer->ResetCamera();
+      rig.ExpectLikeNative();
+    }
+  }
+}
+
+// SetSpecularModelToAsVTK follows VTK's choice of path frame by frame: the pass's image is
+// VTK's for every light set-up, and its choice is VTK's lighting complexity (1: the headlight).
+TEST(PassRobustness, AsVtkFollowsVtksChoiceOfPath)
+{
+  const auto headlight = []
+  {
+    auto light = vtkSmartPointer<vtkLight>::New();
+    light->SetLightTypeToHeadlight();
+    return light;
+  };
+  const auto sceneLight = [](bool positional)
+  {
+    auto light = vtkSmartPointer<vtkLight>::New();
+    light->SetLightTypeToSceneLight();
+    light->SetPosition(1.0, 1.0, 2.0);
+    light->SetPositional(positional);
+    light->SetConeAngle(90.0);
+    return light;
+  };
+  struct Setup
+  {
+    const char* name;
+    std::vector<vtkSmartPointer<vtkLight>> lights;
+    bool switchSecondOff;
+    int complexity; // VTK's: 1 the headlight path, 2 directional, 3 positional
+  };
+  const Setup setups[] = { { "a headlight", { headlight() }, false, 1 },
+    { "two headlights", { headlight(), headlight() }, false, 2 },
+    { "a headlight and a scene light switched off", { headlight(), sceneLight(false) }, true, 2 },
+    { "a scene light", { sceneLight(false) }, false, 2 },
+    { "a headlight and a positional light switched off",
+      { headlight(), sceneLight(true) },
+      true,
+      3 } };
+  for (const Setup& setup : setups)
+  {
+    for (const bool parallel : { false, true })
+    {
+      SCOPED_TRACE(std::string(setup.name) + (parallel ? ", parallel" : ""));
+      Rig rig(Sphere());
+      rig.pass->SetSpecularModelToAsVTK();
+      rig.renderer->AutomaticLightCreationOff();
+      for (const auto& light : setup.lights)
+      {
+        rig.renderer->AddLight(light);
+      }
+      if (setup.switchSecondOff)
+      {
+        setup.lights[1]->SwitchOff();
+      }
+      rig.renderer->GetActiveCamera()->SetParallelProjection(parallel);
+      rig.renderer->ResetCamera();
+      rig.ExpectLikeNative();
+      // The path VTK took for the same lights, which the pass's image above matched.
+      EXPECT_EQ(
+        vtkOpenGLRenderer::SafeDownCast(rig.renderer)->GetLightingComplexity(), setup.complexity);
+    }
+  }
 }
 
 TEST(PassRobustness, CameraInsideTheMesh)

@@ -32,7 +32,6 @@ RandomFrame MakeRandomFrame(FrameBuffer& frame, std::mt19937& random, int maxLig
 {
   RandomFrame result;
   const bool parallel = Uniform(random, 0.0f, 1.0f) < 0.3f;
-  result.view.parallel = parallel;
   result.view.projection =
     parallel
       ? glm::ortho(-4.0f, 4.0f, -3.0f, 3.0f, 0.5f, 40.0f)

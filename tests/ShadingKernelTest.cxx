@@ -346,8 +346,7 @@ TEST(ShadingKernel, DepthWordsMatterExactlyWhenItSaysItReadsThem)
   FrameBuffer frame;
   frame.Resize(97, 61);
   test::RandomFrame scene = test::MakeRandomFrame(frame, random, 4);
-  // A perspective camera: a parallel one has its viewer at infinity.
-  scene.view.parallel = false;
+  // A perspective camera.
   scene.view.projection = glm::perspective(glm::radians(40.0f), 97.0f / 61.0f, 0.5f, 40.0f);
   const auto changedPixels = [&frame](const ShadingKernel& kernel)
   {
@@ -413,7 +412,6 @@ TEST(ShadingKernel, ALocalViewerOffTheProjectionCentreReadsTheDepth)
     light.positional = false;
   }
   scene.settings.localViewer = true;
-  scene.view.parallel = false;
   glm::mat4 shear(1.0f);
   shear[2][0] = 0.05f;
   shear[3][0] = 0.05f * 10.0f;
@@ -451,32 +449,32 @@ TEST(ShadingKernel, ReadsDepthIsKnownBeforeTheLightsPositions)
   }
   int readsDepth = 0;
   ShadingKernel kernel;
-  for (const glm::mat4& projection : { perspective, perspective * shear })
+  // A local viewer in parallel projection looks from the view-space origin as VTK's shaders do:
+  // normalize(-position), which differs along a pixel's ray, so it reads the depth too.
+  const glm::mat4 parallel = glm::ortho(-4.0f, 4.0f, -3.0f, 3.0f, 0.5f, 40.0f);
+  for (const glm::mat4& projection : { perspective, perspective * shear, parallel })
   {
-    for (const bool parallel : { false, true })
+    for (const bool local : { false, true })
     {
-      for (const bool local : { false, true })
-      {
-        scene.settings.localViewer = local;
-        scene.view.projection = projection;
-        scene.view.parallel = parallel;
-        const bool withoutPositional = ShadingKernel::ReadsDepth(false, scene.settings, scene.view);
-        EXPECT_TRUE(ShadingKernel::ReadsDepth(true, scene.settings, scene.view));
-        kernel.Prepare(frame, directional, scene.settings, scene.view);
-        EXPECT_EQ(kernel.ReadsDepth(), withoutPositional) << parallel << local;
-        std::vector<Light> lights = directional;
-        lights.push_back(dropped);
-        kernel.Prepare(frame, lights, scene.settings, scene.view);
-        EXPECT_EQ(kernel.ReadsDepth(), withoutPositional) << parallel << local;
-        lights.push_back(kept);
-        kernel.Prepare(frame, lights, scene.settings, scene.view);
-        EXPECT_TRUE(kernel.ReadsDepth()) << parallel << local;
-        readsDepth += withoutPositional ? 1 : 0;
-      }
+      scene.settings.localViewer = local;
+      scene.view.projection = projection;
+      const bool withoutPositional = ShadingKernel::ReadsDepth(false, scene.settings, scene.view);
+      EXPECT_TRUE(ShadingKernel::ReadsDepth(true, scene.settings, scene.view));
+      kernel.Prepare(frame, directional, scene.settings, scene.view);
+      EXPECT_EQ(kernel.ReadsDepth(), withoutPositional) << local;
+      std::vector<Light> lights = directional;
+      lights.push_back(dropped);
+      kernel.Prepare(frame, lights, scene.settings, scene.view);
+      EXPECT_EQ(kernel.ReadsDepth(), withoutPositional) << local;
+      lights.push_back(kept);
+      kernel.Prepare(frame, lights, scene.settings, scene.view);
+      EXPECT_TRUE(kernel.ReadsDepth()) << local;
+      readsDepth += withoutPositional ? 1 : 0;
     }
   }
-  // Only the sheared perspective with a local viewer reads the depth for directional lights.
-  EXPECT_EQ(readsDepth, 1);
+  // For directional lights only a local viewer off the projection's centre reads the depth:
+  // the sheared perspective's, and the parallel projection's, whose eye is at infinity.
+  EXPECT_EQ(readsDepth, 2);
 }
 
 } // namespace

@@ -251,7 +251,9 @@ void PrintRenderUsage()
     "  --elevation-scalars      add an 'Elevation' point array (vtkElevationFilter, along y)\n"
     "  --extra-sphere           a second actor, a sphere beside the mesh\n"
     "  --glass OPACITY          a translucent sphere in front of the mesh (0 < OPACITY < 1)\n"
-    "  --model halfway|reflection   specular vector (default halfway, the patent's)\n"
+    "  --model halfway|reflection|vtk   specular vector (default halfway, the patent's;\n"
+    "                           vtk: as VTK shades, halfway and infinite viewer with a lone\n"
+    "                           headlight, reflection and local viewer otherwise)\n"
     "  --viewer local|infinite  vector to the viewer (default local)\n"
     "  --table-resolution R     intervals per table row, 16..65536 (default 1024)\n"
     "  --native                 VTK's own shading instead of the pass\n"
@@ -352,9 +354,10 @@ RenderOptions ParseRenderOptions(int argc, char** argv, int first)
     else if (argument == "--model")
     {
       options.model = cursor.Value(argument);
-      if (options.model != "halfway" && options.model != "reflection")
+      if (options.model != "halfway" && options.model != "reflection" && options.model != "vtk")
       {
-        throw UsageError("bad --model '" + options.model + "': expected halfway or reflection");
+        throw UsageError(
+          "bad --model '" + options.model + "': expected halfway, reflection or vtk");
       }
     }
     else if (argument == "--viewer")
@@ -567,8 +570,9 @@ int RunRender(const RenderOptions& options)
   }
 
   vtkNew<vtkTableShadingPass> pass;
-  pass->SetSpecularModel(
-    options.model == "reflection" ? vtkTableShadingPass::REFLECTION : vtkTableShadingPass::HALFWAY);
+  pass->SetSpecularModel(options.model == "reflection" ? vtkTableShadingPass::REFLECTION
+                         : options.model == "vtk"      ? vtkTableShadingPass::AS_VTK
+                                                       : vtkTableShadingPass::HALFWAY);
   pass->SetLocalViewer(options.viewer == "local");
   pass->SetTableResolution(options.tableResolution);
   vtkSmartPointer<vtkRenderWindow> window =

@@ -163,7 +163,7 @@ ReferencePixel ReferenceShade(const FrameBuffer& frame,
     hasSpecular ? frame.Table().RowExponent(static_cast<SpecularRow>(pixel.row)) : 0.0;
   const glm::dvec3 position = ViewPoint(frame, view, x, y, pixel.depth);
   glm::dvec3 toViewer(0.0, 0.0, 1.0);
-  if (settings.localViewer && !view.parallel && Usable(position))
+  if (settings.localViewer && Usable(position))
   {
     toViewer = -position / glm::length(position);
   }

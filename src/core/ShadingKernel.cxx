@@ -108,7 +108,7 @@ void ShadingKernel::Prepare(FrameBuffer& frame,
   this->Settings_ = settings;
   this->Lights_.clear();
   bool positionalLights = false;
-  this->PerPixelViewer_ = settings.localViewer && !view.parallel;
+  this->PerPixelViewer_ = settings.localViewer;
   // The viewer looks down -z from infinity: a directional light's H is its own, not the pixel's.
   const bool halfwayPerLight = !this->PerPixelViewer_ && settings.model == SpecularModel::Halfway;
   SpecularTable& table = frame.Table();
@@ -171,9 +171,8 @@ bool ShadingKernel::ReadsDepth(bool positionalLights,
   const ShadingSettings& settings,
   const ViewProjection& view)
 {
-  const bool perPixelViewer = settings.localViewer && !view.parallel;
   return positionalLights ||
-         (perPixelViewer && !EyeIsProjectionCentre(glm::inverse(view.projection)));
+         (settings.localViewer && !EyeIsProjectionCentre(glm::inverse(view.projection)));
 }
 
 ShadedPixels ShadingKernel::ShadeRect(FrameBuffer& frame,

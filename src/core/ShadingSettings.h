@@ -20,18 +20,18 @@ enum class SpecularModel
 struct ShadingSettings
 {
   SpecularModel model = SpecularModel::Halfway;
-  /// Local viewer: V points from each surface point to the eye. Infinite viewer: V is the view
-  /// direction for every pixel (OpenGL's default, VTK's headlight path). A parallel projection
-  /// has its eye at infinity, so it always uses the view direction.
+  /// Local viewer: V = normalize(-position) from each surface point to the view-space origin,
+  /// in parallel projection too, as VTK 9's shaders take it. Infinite viewer: V is the view
+  /// direction for every pixel (OpenGL's default, VTK's headlight path).
   bool localViewer = true;
 };
 
 /// What the kernel needs of the camera to rebuild view-space positions from depth.
 struct ViewProjection
 {
-  /// View to clip coordinates (VTK: the camera's projection transform, VC -> DC).
+  /// View to clip coordinates (VTK: the camera's projection transform, VC -> DC), perspective
+  /// or parallel.
   glm::mat4 projection{ 1.0f };
-  bool parallel = false;
 };
 
 } // namespace tableshade

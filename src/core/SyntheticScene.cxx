@@ -53,7 +53,6 @@ SyntheticScene MakeSphereScene(FrameBuffer& frame)
                          ? static_cast<float>(frame.Width()) / static_cast<float>(frame.Height())
                          : 1.0f;
   scene.view.projection = glm::perspective(glm::radians(30.0f), aspect, 1.0f, 100.0f);
-  scene.view.parallel = false;
 
   Light key;
   key.direction = { -0.4f, 0.5f, 1.0f };

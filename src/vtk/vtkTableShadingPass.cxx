@@ -177,6 +177,36 @@ bool AnyPositionalLight(vtkRenderer* renderer)
   return false;
 }
 
+// Whether VTK 9's mappers take their headlight path for `renderer`'s lights (its lighting
+// complexity 1, as vtkOpenGLRenderer::UpdateLights counts it): a light switched on, a
+// headlight, and no other light switched on, no light of another type met before it, and no
+// positional light at all.
+bool VtkShadesWithTheHeadlightAlone(vtkRenderer* renderer)
+{
+  int complexity = 0;
+  int count = 0;
+  vtkLightCollection* lights = renderer->GetLights();
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  while (vtkLight* light = lights->GetNextLight(it))
+  {
+    if (light->GetSwitch())
+    {
+      ++count;
+      complexity = std::max(complexity, 1);
+    }
+    if (complexity == 1 && (count > 1 || !light->LightTypeIsHeadlight()))
+    {
+      complexity = 2;
+    }
+    if (light->GetPositional())
+    {
+      return false;
+    }
+  }
+  return complexity == 1;
+}
+
 // The shader rewrites read VTK's own generated code; code an application adds through the
 // prop's shader property (ParaView's Shader Replacements too) can change colours or alpha in
 // ways they cannot see, so they stand aside for it.
@@ -723,8 +753,8 @@ const tableshade::FrameBuffer& vtkTableShadingPass::GetFrameBuffer() const
 void vtkTableShadingPass::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "SpecularModel: " << (this->SpecularModel == HALFWAY ? "Halfway" : "Reflection")
-     << "\n";
+  const char* const models[] = { "Halfway", "Reflection", "AsVTK" };
+  os << indent << "SpecularModel: " << models[this->SpecularModel] << "\n";
   os << indent << "LocalViewer: " << (this->LocalViewer ? "On" : "Off") << "\n";
   os << indent << "TableResolution: " << this->TableResolution << "\n";
   os << indent << "TableRows: " << this->Impl->Frame.Table().RowCount() << "\n";
@@ -932,10 +962,9 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
   {
     rendered += DrawAsVtkDoes(this->Impl->Skyboxes, s);
   }
-  const tableshade::ShadingSettings settings = this->Settings();
+  const tableshade::ShadingSettings settings = this->Settings(renderer);
   tableshade::ViewProjection view;
   view.projection = glm::transpose(ToGlm(viewToDisplay));
-  view.parallel = camera->GetParallelProjection() != 0;
   // The depth words are drawn only for a frame whose shading reads them: decided before the
   // draw, in which a delegate's lights pass may still move the lights (and an observer switch
   // one on), by which lights are positional.
@@ -1012,9 +1041,17 @@ void vtkTableShadingPass::ForgetLastFrame()
   std::fill_n(this->LastShadedRegion, 4, 0);
 }
 
-tableshade::ShadingSettings vtkTableShadingPass::Settings() const
+tableshade::ShadingSettings vtkTableShadingPass::Settings(vtkRenderer* renderer) const
 {
   tableshade::ShadingSettings settings;
+  if (this->SpecularModel == AS_VTK)
+  {
+    const bool headlightPath = VtkShadesWithTheHeadlightAlone(renderer);
+    settings.model =
+      headlightPath ? tableshade::SpecularModel::Halfway : tableshade::SpecularModel::Reflection;
+    settings.localViewer = !headlightPath;
+    return settings;
+  }
   settings.model = this->SpecularModel == REFLECTION ? tableshade::SpecularModel::Reflection
                                                      : tableshade::SpecularModel::Halfway;
   settings.localViewer = this->LocalViewer;

@@ -78,25 +78,29 @@ public:
     /// The patent's halfway vector between the light and the viewer (default).
     HALFWAY = 0,
     /// The reflection vector, as VTK 9 shades light kits; still through the table.
-    REFLECTION = 1
+    REFLECTION = 1,
+    /// As VTK 9 shades each frame: with a lone headlight the halfway vector and an infinite
+    /// viewer, otherwise the reflection vector and a local viewer (LocalViewer is not used).
+    AS_VTK = 2
   };
 
   ///@{
   /**
    * How the specular look-up's s is formed. Default HALFWAY.
    */
-  vtkSetClampMacro(SpecularModel, int, HALFWAY, REFLECTION);
+  vtkSetClampMacro(SpecularModel, int, HALFWAY, AS_VTK);
   vtkGetMacro(SpecularModel, int);
   void SetSpecularModelToHalfway() { this->SetSpecularModel(HALFWAY); }
   void SetSpecularModelToReflection() { this->SetSpecularModel(REFLECTION); }
+  void SetSpecularModelToAsVTK() { this->SetSpecularModel(AS_VTK); }
   ///@}
 
   ///@{
   /**
-   * Local viewer (default on): the vector to the viewer goes from each surface point to the
-   * eye, as VTK's light-kit shading does. Off: the view direction everywhere, as VTK's
-   * headlight-only shading and OpenGL's default. Parallel projections always use the view
-   * direction.
+   * Local viewer (default on): the vector to the viewer is normalize(-position) from each
+   * surface point in view coordinates, as VTK's light-kit shading takes it, in parallel
+   * projection too. Off: the view direction everywhere, as VTK's headlight-only shading and
+   * OpenGL's default.
    */
   vtkSetMacro(LocalViewer, bool);
   vtkGetMacro(LocalViewer, bool);
@@ -226,7 +230,7 @@ private:
   std::string NestingRefusal(const vtkRenderState* s);
   // The frame of `s` as VTK draws it without the table pass.
   void RenderUnshaded(const vtkRenderState* s);
-  tableshade::ShadingSettings Settings() const;
+  tableshade::ShadingSettings Settings(vtkRenderer* renderer) const;
   int DrawGBuffer(const vtkRenderState* s,
     vtkRenderPass* geometry,
     int width,

@@ -89,7 +89,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     in.Next() > 0.0f ? tableshade::SpecularModel::Reflection : tableshade::SpecularModel::Halfway;
   settings.localViewer = in.Next() > 0.0f;
   tableshade::ViewProjection view;
-  view.parallel = in.Next() > 0.0f;
+  in.Next(); // once the projection's kind, which the matrix now tells; kept for the corpus
   for (int c = 0; c < 4; ++c)
   {
     for (int r = 0; r < 4; ++r)

@@ -54,8 +54,8 @@ for inherited in ("UseLight", "KeyLightIntensity", "AdditionalLights",
 ts.check(view.TableShading == 1, "TableShading is on by default")
 ts.check(view.SpecularModel == "Halfway", "the default specular model is Halfway")
 ts.check(view.TableResolution == 1024, "the default table resolution is 1024")
-ts.check(list(view.GetProperty("SpecularModel").Available) == ["Halfway", "Reflection"],
-         "the specular model offers Halfway and Reflection")
+ts.check(list(view.GetProperty("SpecularModel").Available) == ["Halfway", "Reflection", "As VTK"],
+         "the specular model offers Halfway, Reflection and As VTK")
 
 # The scene, in the table-shading view and in ParaView's standard view.
 bunny = ts.bunny_pipeline(args.bunny)
@@ -77,6 +77,11 @@ ts.check(ok, "reflection model = ParaView's RenderView (light kit) within SPEC t
 ok, _, _ = same(out("table_reflection.png"), os.path.join(args.baselines,
                                                           "paraview_reflection.png"))
 ts.check(ok, "reflection model = data/baselines/paraview_reflection.png")
+# As VTK chooses VTK's path for the light kit: the reflection model with a local viewer.
+view.SpecularModel = "As VTK"
+ts.screenshot(view, out("table_as_vtk.png"))
+ok, _, _ = same(out("table_as_vtk.png"), out("standard.png"))
+ts.check(ok, "As VTK = ParaView's RenderView (light kit) within SPEC tolerance")
 
 # Halfway vs reflection: the same diffuse term, different highlights.
 view.SpecularModel = "Halfway"

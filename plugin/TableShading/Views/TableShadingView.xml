@@ -33,11 +33,14 @@
         <EnumerationDomain name="enum">
           <Entry text="Halfway" value="0" />
           <Entry text="Reflection" value="1" />
+          <Entry text="As VTK" value="2" />
         </EnumerationDomain>
         <Documentation>
           Halfway: s = N.H with H halfway between the light and the viewer, the patent's
           model. Reflection: s = R.V with R the light reflected about the normal, the model
-          VTK and ParaView use with the light kit or several lights.
+          VTK and ParaView use with the light kit or several lights. As VTK: as VTK shades
+          each frame, the halfway vector with an infinite viewer for a lone headlight, the
+          reflection vector with a local viewer otherwise (Local Viewer is then not used).
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="TableResolution"
