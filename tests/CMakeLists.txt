@@ -86,6 +86,11 @@ if(TARGET tableshade)
         $<TARGET_FILE:tableshade> ${PROJECT_SOURCE_DIR}/data/bunny.ply
         ${CMAKE_CURRENT_BINARY_DIR}/cli-robustness)
     set_tests_properties(cli_bad_files_and_outputs PROPERTIES LABELS "cli" TIMEOUT 300)
+    # tableshade diff --heatmap and --side-by-side.
+    add_test(NAME cli_diff_pictures
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_diff_pictures.py
+        $<TARGET_FILE:tableshade> ${CMAKE_CURRENT_BINARY_DIR}/cli-diff-pictures)
+    set_tests_properties(cli_diff_pictures PROPERTIES LABELS "cli" TIMEOUT 120)
   else()
     message(STATUS "TableShade: no Python 3 interpreter, the mutated-files test and "
                    "cli_bad_files_and_outputs are skipped")

@@ -2,13 +2,8 @@
 #include "ImageDiff.h"
 
 #include "Arguments.h"
-#include "InputFile.h"
-#include "PngCheck.h"
-
-#include <vtkImageData.h>
-#include <vtkNew.h>
-#include <vtkPNGReader.h>
-#include <vtkSmartPointer.h>
+#include "DiffPictures.h"
+#include "OutputFile.h"
 
 #include <algorithm>
 #include <cmath>
@@ -18,54 +13,24 @@
 
 namespace tableshade::cli
 {
-namespace
-{
-vtkSmartPointer<vtkImageData> ReadPng(const std::string& path)
-{
-  CheckReadableFile(path);
-  // libpng, under VTK's reader, crashed on truncated and corrupt files and aborted on huge ones.
-  CheckPngFile(path);
-  vtkNew<vtkPNGReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  vtkImageData* image = reader->GetOutput();
-  if (image == nullptr || image->GetNumberOfPoints() == 0 ||
-      image->GetScalarType() != VTK_UNSIGNED_CHAR || image->GetNumberOfScalarComponents() < 3)
-  {
-    throw UsageError("cannot read '" + path + "': expected an 8-bit RGB or RGBA PNG");
-  }
-  return image;
-}
-} // namespace
-
-ImageDifference DiffImages(const std::string& a,
-  const std::string& b,
+ImageDifference DiffImages(const RgbImage& first,
+  const RgbImage& second,
   const std::array<int, 3>* background)
 {
-  vtkSmartPointer<vtkImageData> first = ReadPng(a);
-  vtkSmartPointer<vtkImageData> second = ReadPng(b);
-  int da[3];
-  int db[3];
-  first->GetDimensions(da);
-  second->GetDimensions(db);
-  if (da[0] != db[0] || da[1] != db[1])
+  if (first.width != second.width || first.height != second.height)
   {
-    throw UsageError("images differ in size: " + std::to_string(da[0]) + "x" +
-                     std::to_string(da[1]) + " and " + std::to_string(db[0]) + "x" +
-                     std::to_string(db[1]));
+    throw UsageError("images differ in size: " + std::to_string(first.width) + "x" +
+                     std::to_string(first.height) + " and " + std::to_string(second.width) + "x" +
+                     std::to_string(second.height));
   }
-  const int ca = first->GetNumberOfScalarComponents();
-  const int cb = second->GetNumberOfScalarComponents();
-  const auto* pa = static_cast<const unsigned char*>(first->GetScalarPointer());
-  const auto* pb = static_cast<const unsigned char*>(second->GetScalarPointer());
   ImageDifference result;
   long within = 0;
   double squared = 0.0;
-  const long pixels = static_cast<long>(da[0]) * da[1];
+  const long pixels = static_cast<long>(first.width) * first.height;
   for (long i = 0; i < pixels; ++i)
   {
-    const unsigned char* x = pa + i * ca;
-    const unsigned char* y = pb + i * cb;
+    const unsigned char* x = first.pixels.data() + 3 * i;
+    const unsigned char* y = second.pixels.data() + 3 * i;
     if (background != nullptr)
     {
       const auto isBackground = [background](const unsigned char* pixel)
@@ -111,6 +76,8 @@ int RunDiff(int argc, char** argv, int first)
   int count = 0;
   int maxAllowed = -1;
   double minWithin = -1.0;
+  std::string heatmapPath;
+  std::string sideBySidePath;
   bool hasBackground = false;
   std::array<int, 3> background{};
   ArgumentCursor cursor(argc, argv, first);
@@ -124,6 +91,14 @@ int RunDiff(int argc, char** argv, int first)
     else if (argument == "--within1")
     {
       minWithin = ParseNumber(argument, cursor.Value(argument), 0.0, 100.0);
+    }
+    else if (argument == "--heatmap")
+    {
+      heatmapPath = cursor.Value(argument);
+    }
+    else if (argument == "--side-by-side")
+    {
+      sideBySidePath = cursor.Value(argument);
     }
     else if (argument == "--background")
     {
@@ -151,7 +126,32 @@ int RunDiff(int argc, char** argv, int first)
   {
     throw UsageError("diff takes two images: tableshade diff A.png B.png");
   }
-  const ImageDifference d = DiffImages(images[0], images[1], hasBackground ? &background : nullptr);
+  // Before anything is read: outputs that must not be replaced, or would replace an input.
+  for (const std::string& output : { heatmapPath, sideBySidePath })
+  {
+    if (!output.empty())
+    {
+      OutputTarget(output);
+      RefuseOutputOverInput(output, images[0]);
+      RefuseOutputOverInput(output, images[1]);
+    }
+  }
+  const RgbImage image = ReadRgbPng(images[0]);
+  const RgbImage reference = ReadRgbPng(images[1]);
+  const ImageDifference d = DiffImages(image, reference, hasBackground ? &background : nullptr);
+  // The pictures are written whether or not the limits pass: a failure is when they are wanted.
+  if (!heatmapPath.empty() || !sideBySidePath.empty())
+  {
+    const RgbImage heatmap = DifferenceHeatmap(image, reference);
+    if (!heatmapPath.empty())
+    {
+      WriteRgbPng(heatmap, heatmapPath);
+    }
+    if (!sideBySidePath.empty())
+    {
+      WriteRgbPng(SideBySide(image, reference, heatmap), sideBySidePath);
+    }
+  }
   std::printf("max difference %d/255, %.3f%% of %ld pixels within 1/255, PSNR %.2f dB\n",
     d.maxDifference,
     d.shareWithin1,

@@ -2,6 +2,8 @@
 #ifndef TABLESHADE_CLI_IMAGE_DIFF_H
 #define TABLESHADE_CLI_IMAGE_DIFF_H
 
+#include "RgbImage.h"
+
 #include <array>
 #include <string>
 
@@ -17,14 +19,14 @@ struct ImageDifference
   long coveredPixels[2] = { 0, 0 }; // with a background: each image's pixels unlike it
 };
 
-/// Compares two RGB(A) PNGs of the same size (alpha ignored). With `background` set, pixels
-/// equal to it in both images are left out: SPEC's "covered pixels"; and each image's pixels
-/// unlike it are counted.
-ImageDifference DiffImages(const std::string& a,
-  const std::string& b,
+/// Compares two images of the same size. With `background` set, pixels equal to it in both
+/// images are left out: SPEC's "covered pixels"; and each image's pixels unlike it are counted.
+ImageDifference DiffImages(const RgbImage& a,
+  const RgbImage& b,
   const std::array<int, 3>* background);
 
-/// `tableshade diff A.png B.png [--max D] [--within1 P] [--background R,G,B]`.
+/// `tableshade diff A.png B.png [--max D] [--within1 P] [--background R,G,B]
+/// [--heatmap OUT.png] [--side-by-side OUT.png]` (B the reference).
 int RunDiff(int argc, char** argv, int first);
 
 } // namespace tableshade::cli

@@ -93,7 +93,8 @@ void RefuseOutputOverInput(const std::string& output, const std::string& input)
   if (stat(output.c_str(), &out) == 0 && stat(input.c_str(), &in) == 0 && out.st_dev == in.st_dev &&
       out.st_ino == in.st_ino)
   {
-    throw UsageError("the output '" + output + "' is the input '" + input + "': choose another -o");
+    throw UsageError(
+      "the output '" + output + "' is the input '" + input + "': choose another output");
   }
 }
 

@@ -6,6 +6,7 @@
 #include "MeshReader.h"
 #include "OutputFile.h"
 #include "PrintableText.h"
+#include "RgbImage.h"
 #include "VtkMessages.h"
 
 #include "vtkTableShadingPass.h"
@@ -17,7 +18,6 @@
 #include <vtkLight.h>
 #include <vtkLightKit.h>
 #include <vtkNew.h>
-#include <vtkPNGWriter.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -170,10 +170,10 @@ vtkSmartPointer<vtkActor> MakeSphere(const double bounds[6], bool inFront, doubl
   return actor;
 }
 
-// The window's pixels as a PNG, written to `target` in one piece (WriteFileAtomically). The
-// pixels come in a new[] buffer: where the memory runs out that throws std::bad_alloc, which
-// main reports, where vtkWindowToImageFilter's allocation aborts the process.
-void WriteWindow(vtkRenderWindow* window, const std::string& target, const std::string& shown)
+// The window's pixels as a PNG (WritePng). They come in a new[] buffer: where the memory runs
+// out that throws std::bad_alloc, which main reports, where vtkWindowToImageFilter's
+// allocation aborts the process.
+void WriteWindow(vtkRenderWindow* window, const std::string& path)
 {
   const int* size = window->GetSize();
   const vtkIdType values = static_cast<vtkIdType>(size[0]) * size[1] * 3;
@@ -186,29 +186,18 @@ void WriteWindow(vtkRenderWindow* window, const std::string& target, const std::
   vtkNew<vtkImageData> image;
   image->SetDimensions(size[0], size[1], 1);
   image->GetPointData()->SetScalars(pixels);
-  // Encoded in memory: VTK's writer deletes the file it fails to write, whatever that file was.
-  vtkNew<vtkPNGWriter> writer;
-  writer->WriteToMemoryOn();
-  writer->SetInputData(image);
-  writer->Write();
-  vtkUnsignedCharArray* png = writer->GetResult();
-  if (writer->GetErrorCode() != 0 || png == nullptr)
-  {
-    throw UsageError("cannot write '" + shown + "': the PNG could not be encoded");
-  }
-  WriteFileAtomically(
-    target, shown, png->GetPointer(0), static_cast<std::size_t>(png->GetNumberOfValues()));
+  WritePng(image, path);
 }
 
 // The pass's figures of its last frame, for tests that must know the pass did shade.
-void WriteStats(vtkTableShadingPass* pass, const std::string& target, const std::string& shown)
+void WriteStats(vtkTableShadingPass* pass, const std::string& path)
 {
   const int* region = pass->GetLastShadedRegion();
   const std::string text = "covered " + std::to_string(pass->GetLastCoveredPixels()) + "\nlit " +
                            std::to_string(pass->GetLastLitPixels()) + "\nregion " +
                            std::to_string(region[0]) + " " + std::to_string(region[1]) + " " +
                            std::to_string(region[2]) + " " + std::to_string(region[3]) + "\n";
-  WriteFileAtomically(target, shown, text.data(), text.size());
+  WriteFileAtomically(OutputTarget(path), path, text.data(), text.size());
 }
 
 std::string AbsolutePath(const std::string& path)
@@ -541,9 +530,12 @@ void CompareFrames(vtkRenderWindow* passWindow,
 
 int RunRender(const RenderOptions& options)
 {
-  // Before anything is read: what the outputs would replace.
-  const std::string target = OutputTarget(options.output);
-  const std::string statsTarget = options.stats.empty() ? "" : OutputTarget(options.stats);
+  // Before anything is read: outputs that must not be replaced are refused (OutputTarget).
+  OutputTarget(options.output);
+  if (!options.stats.empty())
+  {
+    OutputTarget(options.stats);
+  }
   if (options.mesh.rfind("sphere:", 0) != 0)
   {
     RefuseOutputOverInput(options.output, options.mesh);
@@ -630,10 +622,10 @@ int RunRender(const RenderOptions& options)
     }
     std::fprintf(stderr, "\n");
   }
-  WriteWindow(window, target, options.output);
+  WriteWindow(window, options.output);
   if (!options.stats.empty())
   {
-    WriteStats(pass, statsTarget, options.stats);
+    WriteStats(pass, options.stats);
   }
   std::printf("%s\n", AbsolutePath(options.output).c_str());
   return 0;

@@ -7,6 +7,7 @@ set(TABLESHADE_CLI_SOURCES
   ChildProcessRead.cxx
   DeclaredCounts.cxx
   DescriptorIo.cxx
+  DiffPictures.cxx
   DisplayCheck.cxx
   ImageDiff.cxx
   InputFile.cxx
@@ -18,4 +19,5 @@ set(TABLESHADE_CLI_SOURCES
   PrintableText.cxx
   PolyDataStream.cxx
   RenderCommand.cxx
+  RgbImage.cxx
   VtkMessages.cxx)

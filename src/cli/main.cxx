@@ -25,8 +25,11 @@ void PrintUsage()
     "usage: tableshade                       render the default scene to tableshade-default.png\n"
     "       tableshade render MESH [options] render a mesh (tableshade render --help)\n"
     "       tableshade diff A.png B.png [--max D] [--within1 P] [--background R,G,B]\n"
+    "                       [--heatmap OUT.png] [--side-by-side OUT.png]\n"
     "                                        compare images: max channel difference (1/255),\n"
-    "                                        %% of pixels within 1/255, PSNR; exit 1 past a limit\n"
+    "                                        %% of pixels within 1/255, PSNR; exit 1 past a "
+    "limit;\n"
+    "                                        pictures of where they differ (B the reference)\n"
     "\n"
     "Shading threads come from vtkSMPTools: VTK_SMP_BACKEND_IN_USE and VTK_SMP_MAX_THREADS\n"
     "(STDThread over all cores unless set).\n");
