@@ -73,4 +73,6 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/TableShadeConfigVer
 install(FILES
   ${CMAKE_CURRENT_BINARY_DIR}/TableShadeConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/TableShadeConfigVersion.cmake
+  cmake/TableShadeImageTest.cmake
+  cmake/TableShadeImageCheck.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/TableShade)

@@ -35,7 +35,20 @@ add_test(NAME install_and_find_package
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-check
     -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
     -P ${CMAKE_CURRENT_SOURCE_DIR}/InstallCheck.cmake)
-set_tests_properties(install_and_find_package PROPERTIES LABELS "install")
+set_tests_properties(install_and_find_package PROPERTIES LABELS "install"
+  FIXTURES_SETUP installed_prefix)
+if(TARGET tableshade)
+  # Another project's regression images, through the installed package's
+  # tableshade_add_image_test (tests/downstream).
+  add_test(NAME downstream_image_tests
+    COMMAND ${CMAKE_COMMAND} -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install-check/prefix
+      -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/downstream
+      -DBUNNY=${PROJECT_SOURCE_DIR}/data/bunny.ply
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/DownstreamImageCheck.cmake)
+  set_tests_properties(downstream_image_tests PROPERTIES LABELS "install;image" TIMEOUT 600
+    FIXTURES_REQUIRED installed_prefix)
+endif()
 
 if(TARGET tableshade)
   add_test(NAME cli_default_scene

@@ -16,4 +16,7 @@ if(X11_FOUND)
 endif()
 target_compile_options(tableshade PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 vtk_module_autoinit(TARGETS tableshade MODULES VTK::RenderingOpenGL2 VTK::IOImage)
-install(TARGETS tableshade RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Exported as TableShade::tableshade: other projects' image tests run it
+# (tableshade_add_image_test, cmake/TableShadeImageTest.cmake).
+install(TARGETS tableshade EXPORT TableShadeTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+add_executable(TableShade::tableshade ALIAS tableshade)

@@ -1,0 +1,64 @@
+# One test of tableshade_add_image_test (TableShadeImageTest.cmake): run the command, compare
+# its image with the baseline and its alternatives, leave pictures when none matches.
+if(NOT MAX)
+  set(MAX 2)
+endif()
+if(NOT WITHIN1)
+  set(WITHIN1 99.5)
+endif()
+set(out "${WORK_DIR}/${NAME}.png")
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}")
+string(REPLACE "|" ";" command "${RUN}")
+string(REPLACE "@OUTPUT@" "${out}" command "${command}")
+execute_process(COMMAND ${command} RESULT_VARIABLE result OUTPUT_VARIABLE output
+  ERROR_VARIABLE output)
+if(result OR NOT EXISTS "${out}")
+  message(FATAL_ERROR "${NAME}: the command failed (${result}) or wrote no ${out}:\n${output}")
+endif()
+
+if("$ENV{TABLESHADE_WRITE_BASELINES}" STREQUAL "1")
+  configure_file("${out}" "${BASELINE}" COPYONLY)
+  message("${NAME}: wrote the baseline ${BASELINE} (TABLESHADE_WRITE_BASELINES=1)")
+  return()
+endif()
+
+# The baseline and its alternatives: NAME.png, NAME_1.png, NAME_2.png, ...
+get_filename_component(directory "${BASELINE}" DIRECTORY)
+get_filename_component(stem "${BASELINE}" NAME_WE)
+set(candidates "")
+if(EXISTS "${BASELINE}")
+  list(APPEND candidates "${BASELINE}")
+endif()
+foreach(index RANGE 1 9)
+  if(EXISTS "${directory}/${stem}_${index}.png")
+    list(APPEND candidates "${directory}/${stem}_${index}.png")
+  endif()
+endforeach()
+if(NOT candidates)
+  message(FATAL_ERROR "${NAME}: no baseline ${BASELINE}; the new image is ${out}. To accept "
+    "it after looking at it: TABLESHADE_WRITE_BASELINES=1 ctest -R '^${NAME}$'")
+endif()
+set(limits --max ${MAX} --within1 ${WITHIN1})
+if(BACKGROUND)
+  list(APPEND limits --background ${BACKGROUND})
+endif()
+set(report "")
+foreach(candidate IN LISTS candidates)
+  execute_process(COMMAND "${TABLESHADE}" diff "${out}" "${candidate}" ${limits}
+    RESULT_VARIABLE result OUTPUT_VARIABLE output ERROR_VARIABLE output)
+  string(APPEND report "  against ${candidate}: ${output}")
+  if(result EQUAL 0)
+    message("${NAME}: matches ${candidate}:\n${output}")
+    return()
+  endif()
+endforeach()
+# No match: pictures against the first candidate, beside the image.
+list(GET candidates 0 reference)
+execute_process(COMMAND "${TABLESHADE}" diff "${out}" "${reference}"
+  --heatmap "${WORK_DIR}/${NAME}-heatmap.png" --side-by-side "${WORK_DIR}/${NAME}-side-by-side.png"
+  OUTPUT_QUIET ERROR_QUIET)
+message(FATAL_ERROR "${NAME}: no baseline within --max ${MAX} --within1 ${WITHIN1}:\n${report}"
+  "the image:        ${out}\n"
+  "the heatmap:      ${WORK_DIR}/${NAME}-heatmap.png\n"
+  "the side-by-side: ${WORK_DIR}/${NAME}-side-by-side.png")
