@@ -194,6 +194,12 @@ if(TARGET TableShadeRendering)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/LongRunCheck.cmake)
   set_tests_properties(long_run_sanitized PROPERTIES LABELS "sanitize" TIMEOUT 900
     FIXTURES_SETUP sanitized_build)
+  # The arrangements of passes the pass refuses, in the same AddressSanitizer build.
+  add_test(NAME pass_nesting_sanitized
+    COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0
+      ${CMAKE_CURRENT_BINARY_DIR}/longrun/nested_passes)
+  set_tests_properties(pass_nesting_sanitized PROPERTIES LABELS "sanitize;pass" TIMEOUT 300
+    FIXTURES_REQUIRED sanitized_build)
   # The command line's second round of bad input, built with AddressSanitizer in the same
   # build: each case still one line and exit 2, nothing the sanitizer reports.
   if(Python3_Interpreter_FOUND)

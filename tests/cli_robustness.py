@@ -150,6 +150,66 @@ result = subprocess.run([tableshade, "render", "\x1b[2J\x1b]0;x\x07.ply", "-o", 
 print("%-28s exit %d: %s" % ("escapes in a file name", result.returncode, result.stderr.strip()))
 if result.returncode != 2 or b"\x1b" in result.stderr or b"\\x1B[2J" not in result.stderr:
     failures.append("escapes in a file name: exit %d, %r" % (result.returncode, result.stderr))
+# PNGs libpng stopped on although every chunk's CRC was right.
+def raw_chunks(*parts):
+    return b"\x89PNG\r\n\x1a\n" + b"".join(chunk(kind, data) for kind, data in parts)
+
+
+header = struct.pack(">IIBBBBB", 4, 4, 8, 2, 0, 0, 0)
+pixels = zlib.compress(b"".join(b"\x00" + b"\x80" * 12 for _ in range(4)))
+write("idat-gap.png", raw_chunks((b"IHDR", header), (b"IDAT", pixels[:5]), (b"tEXt", b"a\0b"),
+                                 (b"IDAT", pixels[5:]), (b"IEND", b"")))
+write("critical.png", raw_chunks((b"IHDR", header), (b"ABCD", b"x"), (b"IDAT", pixels),
+                                 (b"IEND", b"")))
+write("two-ihdr.png", raw_chunks((b"IHDR", header), (b"IHDR", header), (b"IDAT", pixels),
+                                 (b"IEND", b"")))
+write("bad-type.png", raw_chunks((b"IHDR", header), (b"a\x1f(\x17", b""), (b"IDAT", pixels),
+                                 (b"IEND", b"")))
+expect("diff IDATs not consecutive", ["diff", good, "idat-gap.png"], r"IDAT chunks are not consecutive")
+expect("diff unknown critical chunk", ["diff", good, "critical.png"], r"unknown critical chunk 'ABCD'")
+expect("diff a second IHDR", ["diff", good, "two-ihdr.png"], r"a second IHDR chunk")
+expect("diff a chunk type not letters", ["diff", good, "bad-type.png"], r"not four letters")
+# A palette PNG is read as its colours.
+palette = write("palette.png", raw_chunks(
+    (b"IHDR", struct.pack(">IIBBBBB", 4, 4, 8, 3, 0, 0, 0)), (b"PLTE", b"\x80\x80\x80"),
+    (b"IDAT", zlib.compress(b"\x00\x00\x00\x00\x00" * 4)), (b"IEND", b"")))
+result = subprocess.run([tableshade, "diff", good, palette, "--max", "0"], cwd=work, timeout=60,
+                        stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+print("%-28s exit %d: %s" % ("diff a palette PNG", result.returncode, result.stdout.strip()))
+if result.returncode != 0 or result.stderr:
+    failures.append("palette PNG: exit %d, %r" % (result.returncode, result.stderr))
+# Two outputs that are one file.
+expect("-o and --stats one file", ["render", "sphere:100", "-o", "same.png", "--stats", "./same.png"],
+       r"the outputs 'same.png' and './same.png' are the same file")
+expect("--heatmap and --side-by-side one file",
+       ["diff", good, good, "--heatmap", "h.png", "--side-by-side", "h.png"], r"are the same file")
+# Line breaks and terminal controls that are well-formed UTF-8 are escaped too.
+result = subprocess.run([tableshade, "diff", good, "x\u0085y\u2028z\u202e.png"], cwd=work,
+                        timeout=60, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+print("%-28s exit %d: %s" % ("C1 and separators in a name", result.returncode, result.stderr.strip()))
+if (result.returncode != 2 or len(result.stderr.decode().splitlines()) != 1
+        or "\\xC2\\x85" not in result.stderr.decode()):
+    failures.append("C1 controls in a name: %r" % result.stderr)
+# Valid meshes the first checks refused: a binary STL with a bogus triangle count (VTK trusts
+# the length), a PLY whose first line has blanks and a carriage return.
+triangle = struct.pack("<12fH", 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0)
+for name, count in (("count0.stl", 0), ("count1.stl", 1)):
+    write(name, b"\0" * 80 + struct.pack("<I", count) + triangle * 3)
+    expect_renders = subprocess.run([tableshade, "render", name, "--size", "32x32", "-o", "x.png"],
+                                    cwd=work, timeout=60, stdout=subprocess.PIPE,
+                                    stderr=subprocess.PIPE)
+    print("%-28s exit %d %s" % ("STL counting %d of 3" % count, expect_renders.returncode,
+                                expect_renders.stderr.strip()))
+    if expect_renders.returncode != 0:
+        failures.append("%s: %r" % (name, expect_renders.stderr))
+with open(mesh, "rb") as f:
+    body = f.read()
+write("blank-ply.ply", b"ply \t\r\n" + body[body.index(b"\n") + 1:])
+result = subprocess.run([tableshade, "render", "blank-ply.ply", "--size", "32x32", "-o", "x.png"],
+                        cwd=work, timeout=60, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+print("%-28s exit %d %s" % ("'ply \\t\\r' first line", result.returncode, result.stderr.strip()))
+if result.returncode != 0:
+    failures.append("a PLY first line with blanks: %r" % result.stderr)
 # A binary PLY named .obj.
 vertices = struct.pack("<9f", 0, 0, 0, 1, 0, 0, 0, 1, 0)
 write("binary.obj", b"ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
@@ -160,7 +220,7 @@ expect("binary PLY named .obj", ["render", "binary.obj", "-o", "x.png"],
 # 2 GB sparse files of zeros: refused from their first bytes, at once and in little memory.
 for extension, pattern in [(".ply", "not a PLY file"), (".obj", "holds binary data"),
                            (".vtp", "not a VTK XML file"), (".vtk", "not a legacy VTK file"),
-                           (".stl", "not a binary STL file"), (".vtu", "not a VTK XML file")]:
+                           (".stl", "a binary STL of 42949671 triangles"), (".vtu", "not a VTK XML file")]:
     sparse = os.path.join(work, "sparse" + extension)
     with open(sparse, "wb") as f:
         f.truncate(2 << 30)

@@ -126,7 +126,12 @@ int RunDiff(int argc, char** argv, int first)
   {
     throw UsageError("diff takes two images: tableshade diff A.png B.png");
   }
-  // Before anything is read: outputs that must not be replaced, or would replace an input.
+  // Before anything is read: outputs that must not be replaced, or would replace an input or
+  // each other.
+  if (!heatmapPath.empty() && !sideBySidePath.empty())
+  {
+    RefuseSameOutputs(heatmapPath, sideBySidePath);
+  }
   for (const std::string& output : { heatmapPath, sideBySidePath })
   {
     if (!output.empty())

@@ -4,6 +4,7 @@
 #include "Arguments.h"
 
 #include <cerrno>
+#include <cstring>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -31,8 +32,12 @@ FileIdentity CheckReadableFile(const std::string& path)
   };
   if (stat(path.c_str(), &info) != 0)
   {
-    throw UsageError("cannot read '" + path +
-                     "': " + (errno == ELOOP ? "a loop of symbolic links" : "no such file"));
+    const int error = errno;
+    throw UsageError("cannot read '" + path + "': " +
+                     (error == ELOOP     ? std::string("a loop of symbolic links")
+                       : error == ENOENT ? std::string("no such file")
+                       : error == EACCES ? std::string("permission denied")
+                                         : std::string(std::strerror(error))));
   }
   if (S_ISDIR(info.st_mode))
   {

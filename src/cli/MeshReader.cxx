@@ -234,12 +234,14 @@ void CheckBinaryStl(const std::string& path)
     throw UsageError("cannot read '" + path + "': truncated binary STL (" +
                      std::to_string(triangles) + " triangles announced)");
   }
-  // Some writers pad a binary STL; none by more than a triangle count's worth of nothing.
-  if (start != "solid" && size > 84 + 50 * triangles + 4096)
+  // vtkSTLReader trusts a binary file's length over its count (many files hold a bogus one) and
+  // reads every triangle the length implies: a sparse 2 GB file of zeros held 43 million.
+  const unsigned long long implied = size >= 84 ? (size - 84) / 50 : 0;
+  if (start != "solid" && static_cast<double>(std::max(implied, triangles)) > MaximumCells)
   {
-    throw UsageError("cannot read '" + path + "': not a binary STL file (" +
-                     std::to_string(triangles) + " triangles announced in " + std::to_string(size) +
-                     " bytes)");
+    throw UsageError("cannot read '" + path + "': a binary STL of " +
+                     std::to_string(std::max(implied, triangles)) +
+                     " triangles, more than the 20000000 the command renders");
   }
 }
 
@@ -253,9 +255,18 @@ void CheckFormatStart(const std::string& path, const std::string& extension)
   start.resize(static_cast<std::size_t>(file.gcount()));
   const auto refuse = [&path](const std::string& what)
   { throw UsageError("cannot read '" + path + "': not " + what + " file (it starts otherwise)"); };
-  if (extension == ".ply" && start.rfind("ply\n", 0) != 0 && start.rfind("ply\r\n", 0) != 0)
+  // PLY's first line is the word "ply", with blanks and a carriage return around it as VTK
+  // reads it.
+  if (extension == ".ply")
   {
-    refuse("a PLY");
+    const std::string first = start.substr(0, start.find('\n'));
+    const std::size_t word = first.find_first_not_of(" \t\r");
+    if (first.size() == start.size() || word == std::string::npos ||
+        first.compare(word, 3, "ply") != 0 ||
+        first.find_first_not_of(" \t\r", word + 3) != std::string::npos)
+    {
+      refuse("a PLY");
+    }
   }
   if (extension == ".vtk" && start.rfind("# vtk DataFile Version", 0) != 0)
   {

@@ -98,6 +98,22 @@ void RefuseOutputOverInput(const std::string& output, const std::string& input)
   }
 }
 
+void RefuseSameOutputs(const std::string& a, const std::string& b)
+{
+  // Where each would be written: its target's directory resolved, and its name.
+  const auto place = [](const std::string& path)
+  {
+    const std::string target = OutputTarget(path);
+    std::vector<char> buffer(PATH_MAX + 1);
+    const char* directory = realpath(Directory(target).c_str(), buffer.data());
+    return (directory != nullptr ? std::string(directory) : Directory(target)) + "/" + Base(target);
+  };
+  if (place(a) == place(b))
+  {
+    throw UsageError("the outputs '" + a + "' and '" + b + "' are the same file: choose two");
+  }
+}
+
 void WriteFileAtomically(const std::string& target,
   const std::string& shown,
   const void* data,
@@ -117,14 +133,23 @@ void WriteFileAtomically(const std::string& target,
   umask(mask);
   const mode_t mode =
     stat(target.c_str(), &existing) == 0 ? existing.st_mode & 07777 : 0666 & ~mask;
-  const bool written = fchmod(fd, mode) == 0 && WriteAll(fd, data, size);
+  // On disk before the rename, so that the name never points at a file cut short.
+  const bool written = fchmod(fd, mode) == 0 && WriteAll(fd, data, size) && fsync(fd) == 0;
   const int writeError = errno;
   const bool closed = close(fd) == 0;
-  if (!written || !closed || rename(temporary.c_str(), target.c_str()) != 0)
+  // What the target became meanwhile (a device moved there) is refused, not replaced.
+  struct stat now
+  {
+  };
+  const bool replaceable = lstat(target.c_str(), &now) != 0 || S_ISREG(now.st_mode);
+  if (!written || !closed || !replaceable || rename(temporary.c_str(), target.c_str()) != 0)
   {
     const int error = !written ? writeError : errno;
     unlink(temporary.c_str());
-    throw UsageError("cannot write '" + shown + "': " + std::strerror(error));
+    throw UsageError(
+      "cannot write '" + shown + "': " +
+      (written && closed && !replaceable ? std::string("it is no longer a regular file")
+                                         : std::string(std::strerror(error))));
   }
 }
 

@@ -17,6 +17,10 @@ std::string OutputTarget(const std::string& path);
 /// file through any links), before anything is read.
 void RefuseOutputOverInput(const std::string& output, const std::string& input);
 
+/// Throws a one-line UsageError when outputs `a` and `b` would write the same file (through
+/// links too): the second would silently replace the first.
+void RefuseSameOutputs(const std::string& a, const std::string& b);
+
 /// Writes `size` bytes to a new file beside `target` and renames it over `target`, so that a
 /// failed write (a full disk, a file size limit) leaves what `target` held as it was, and
 /// removes only the file it made. Throws a one-line UsageError "cannot write 'shown': reason".

@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -33,14 +32,20 @@ struct RowRun
   std::uint64_t bytes;
 };
 
+// The bytes of a row of `columns` pixels of `bits` each, its filter byte included.
+std::uint64_t RowBytes(std::uint64_t columns, int bits)
+{
+  return 1 + (columns * static_cast<std::uint64_t>(bits) + 7) / 8;
+}
+
 std::vector<RowRun> DeclaredRows(std::uint64_t width,
   std::uint64_t height,
-  int channels,
+  int bits,
   bool interlaced)
 {
   if (!interlaced)
   {
-    return { { height, 1 + width * channels } };
+    return { { height, RowBytes(width, bits) } };
   }
   // Adam7: each pass's first column and row, and its steps.
   const int passes[7][4] = { { 0, 0, 8, 8 },
@@ -59,7 +64,7 @@ std::vector<RowRun> DeclaredRows(std::uint64_t width,
       height > static_cast<std::uint64_t>(pass[1]) ? (height - pass[1] + pass[3] - 1) / pass[3] : 0;
     if (columns > 0 && rows > 0)
     {
-      runs.push_back({ rows, 1 + columns * channels });
+      runs.push_back({ rows, RowBytes(columns, bits) });
     }
   }
   return runs;
@@ -169,83 +174,86 @@ private:
 };
 } // namespace
 
-void CheckPngFile(const std::string& path)
+void CheckPngBytes(const std::string& path, const unsigned char* bytes, std::size_t size)
 {
   const auto refuse = [&path](const std::string& why)
   { throw UsageError("cannot read '" + path + "': " + why); };
-  std::ifstream file(path, std::ios::binary | std::ios::ate);
-  const std::uint64_t fileSize = static_cast<std::uint64_t>(file.tellg());
-  file.seekg(0);
   static const unsigned char Signature[8] = { 0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n' };
-  unsigned char head[8] = {};
-  if (!file.read(reinterpret_cast<char*>(head), 8) || std::memcmp(head, Signature, 8) != 0)
+  if (size < 8 || std::memcmp(bytes, Signature, 8) != 0)
   {
     refuse("not a PNG file");
   }
-  std::uint64_t offset = 8;
+  std::size_t offset = 8;
   std::unique_ptr<ImageDataCheck> data;
+  int colorType = -1;
+  bool sawPalette = false;
   bool sawData = false;
-  std::vector<unsigned char> piece(PieceBytes);
+  bool dataEnded = false;
   for (int chunk = 0;; ++chunk)
   {
-    unsigned char header[8];
-    if (offset + 12 > fileSize || !file.read(reinterpret_cast<char*>(header), 8))
+    if (offset + 12 > size)
     {
       refuse("truncated PNG file (no IEND chunk)");
     }
-    const std::uint64_t length = BigEndian(header);
-    const std::string type(reinterpret_cast<const char*>(header + 4), 4);
-    if (length > 0x7FFFFFFFu || offset + 12 + length > fileSize)
+    const std::uint64_t length = BigEndian(bytes + offset);
+    const unsigned char* kind = bytes + offset + 4;
+    const std::string type(reinterpret_cast<const char*>(kind), 4);
+    const bool letters = std::all_of(kind,
+      kind + 4,
+      [](unsigned char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); });
+    if (!letters)
+    {
+      refuse("corrupt PNG file (a chunk type that is not four letters)");
+    }
+    if (length > 0x7FFFFFFFu || offset + 12 + length > size)
     {
       refuse("truncated PNG file (its " + type + " chunk runs past the end)");
     }
-    if (chunk == 0 && (type != "IHDR" || length != 13))
-    {
-      refuse("corrupt PNG file (it does not start with a 13-byte IHDR chunk)");
-    }
-    std::uint32_t crc = static_cast<std::uint32_t>(crc32(0L, header + 4, 4));
-    unsigned char ihdr[13] = {};
-    for (std::uint64_t left = length; left > 0;)
-    {
-      const std::size_t part =
-        static_cast<std::size_t>(std::min<std::uint64_t>(left, piece.size()));
-      file.read(reinterpret_cast<char*>(piece.data()), static_cast<std::streamsize>(part));
-      crc = static_cast<std::uint32_t>(crc32(crc, piece.data(), static_cast<uInt>(part)));
-      if (type == "IHDR")
-      {
-        std::memcpy(ihdr, piece.data(), 13);
-      }
-      else if (type == "IDAT" && data)
-      {
-        const std::string problem = data->Feed(piece.data(), part);
-        if (!problem.empty())
-        {
-          refuse(problem);
-        }
-      }
-      left -= part;
-    }
-    unsigned char stored[4];
-    file.read(reinterpret_cast<char*>(stored), 4);
-    if (!file || BigEndian(stored) != crc)
+    const unsigned char* body = kind + 4;
+    const auto crc =
+      static_cast<std::uint32_t>(crc32(crc32(0L, kind, 4), body, static_cast<uInt>(length)));
+    if (BigEndian(body + length) != crc)
     {
       refuse("corrupt PNG file (CRC error in its " + type + " chunk)");
     }
     offset += 12 + length;
+    if ((chunk == 0) != (type == "IHDR"))
+    {
+      refuse(chunk == 0 ? "corrupt PNG file (it does not start with an IHDR chunk)"
+                        : "corrupt PNG file (a second IHDR chunk)");
+    }
+    // What libpng stops on besides: image data in pieces with other chunks between them,
+    // critical chunks (an upper-case first letter) it does not know, a misplaced palette.
+    if (type == "IDAT" && dataEnded)
+    {
+      refuse("corrupt PNG file (its IDAT chunks are not consecutive)");
+    }
+    dataEnded = sawData && type != "IDAT";
+    const bool critical = kind[0] >= 'A' && kind[0] <= 'Z';
+    if (critical && type != "IHDR" && type != "PLTE" && type != "IDAT" && type != "IEND")
+    {
+      refuse("corrupt PNG file (an unknown critical chunk '" + type + "')");
+    }
     if (type == "IHDR")
     {
-      const std::uint64_t width = BigEndian(ihdr);
-      const std::uint64_t height = BigEndian(ihdr + 4);
-      const int depth = ihdr[8];
-      const int colorType = ihdr[9];
+      if (length != 13)
+      {
+        refuse("corrupt PNG file (its IHDR chunk is not 13 bytes)");
+      }
+      const std::uint64_t width = BigEndian(body);
+      const std::uint64_t height = BigEndian(body + 4);
+      const int depth = body[8];
+      colorType = body[9];
       if (width == 0 || height == 0 || width > 0x7FFFFFFFu || height > 0x7FFFFFFFu)
       {
         refuse("corrupt PNG file (an image of " + std::to_string(width) + "x" +
                std::to_string(height) + " pixels)");
       }
-      if (depth != 8 || (colorType != 2 && colorType != 6))
+      // VTK's reader expands a palette to RGB; the comparisons take 8-bit RGB(A).
+      const bool palette = colorType == 3 && (depth == 1 || depth == 2 || depth == 4 || depth == 8);
+      if (!palette && (depth != 8 || (colorType != 2 && colorType != 6)))
       {
-        refuse("expected an 8-bit RGB or RGBA PNG");
+        refuse("expected an 8-bit RGB or RGBA PNG, or one with a palette");
       }
       if (width * height > static_cast<std::uint64_t>(MaximumPngPixels))
       {
@@ -253,16 +261,34 @@ void CheckPngFile(const std::string& path)
                " image, more than the " + std::to_string(MaximumPngPixels) +
                " pixels the command reads");
       }
-      if (ihdr[10] != 0 || ihdr[11] != 0 || ihdr[12] > 1)
+      if (body[10] != 0 || body[11] != 0 || body[12] > 1)
       {
         refuse("corrupt PNG file (unknown compression, filter or interlace method)");
       }
-      data = std::make_unique<ImageDataCheck>(
-        DeclaredRows(width, height, colorType == 6 ? 4 : 3, ihdr[12] == 1));
+      // Bits a pixel: 24, 32, or the palette index's depth.
+      const int bits = colorType == 6 ? 32 : colorType == 2 ? 24 : depth;
+      data = std::make_unique<ImageDataCheck>(DeclaredRows(width, height, bits, body[12] == 1));
+    }
+    else if (type == "PLTE")
+    {
+      if (sawData || sawPalette || length == 0 || length % 3 != 0 || length > 768)
+      {
+        refuse("corrupt PNG file (a palette out of place or of a wrong size)");
+      }
+      sawPalette = true;
     }
     else if (type == "IDAT")
     {
+      if (colorType == 3 && !sawPalette)
+      {
+        refuse("corrupt PNG file (image data before its palette)");
+      }
       sawData = true;
+      const std::string problem = data->Feed(body, static_cast<std::size_t>(length));
+      if (!problem.empty())
+      {
+        refuse(problem);
+      }
     }
     else if (type == "IEND")
     {

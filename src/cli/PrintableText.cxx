@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "PrintableText.h"
 
+#include <cstdint>
 #include <cstdio>
 
 namespace tableshade::cli
@@ -29,6 +30,24 @@ std::size_t Utf8Length(const std::string& text, std::size_t at)
   }
   return length;
 }
+std::uint32_t CodePoint(const std::string& text, std::size_t at, std::size_t length)
+{
+  const auto byte = [&text](std::size_t i) { return static_cast<unsigned char>(text[i]); };
+  std::uint32_t code = byte(at) & (0x7F >> length);
+  for (std::size_t i = 1; i < length; ++i)
+  {
+    code = code << 6 | (byte(at + i) & 0x3F);
+  }
+  return code;
+}
+
+// Characters that break a line or steer a terminal though well-formed: C1 controls (NEL and
+// CSI among them), the line and paragraph separators, and the bidirectional overrides.
+bool Unsafe(std::uint32_t code)
+{
+  return (code >= 0x80 && code <= 0x9F) || code == 0x2028 || code == 0x2029 ||
+         (code >= 0x202A && code <= 0x202E) || (code >= 0x2066 && code <= 0x2069);
+}
 } // namespace
 
 std::string PrintableLine(const std::string& text, std::size_t limit)
@@ -44,7 +63,7 @@ std::string PrintableLine(const std::string& text, std::size_t limit)
       continue;
     }
     const std::size_t length = c >= 0x80 ? Utf8Length(text, at) : 0;
-    if (length > 0)
+    if (length > 0 && !Unsafe(CodePoint(text, at, length)))
     {
       line.append(text, at, length);
       at += length - 1;

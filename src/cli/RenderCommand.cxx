@@ -534,7 +534,7 @@ int RunRender(const RenderOptions& options)
   OutputTarget(options.output);
   if (!options.stats.empty())
   {
-    OutputTarget(options.stats);
+    RefuseSameOutputs(options.output, options.stats);
   }
   if (options.mesh.rfind("sphere:", 0) != 0)
   {

@@ -13,22 +13,80 @@
 #include <vtkPointData.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <cstdint>
+#include <cstdio>
+#include <fcntl.h>
+#include <fstream>
+#include <unistd.h>
+
 namespace tableshade::cli
 {
+namespace
+{
+// Sends this process's stderr to /dev/null for the life of a scope.
+class ScopedStderrToNull
+{
+public:
+  ScopedStderrToNull()
+    : Saved(dup(STDERR_FILENO))
+  {
+    std::fflush(stderr);
+    const int null = open("/dev/null", O_WRONLY);
+    if (null >= 0)
+    {
+      dup2(null, STDERR_FILENO);
+      close(null);
+    }
+  }
+  ~ScopedStderrToNull()
+  {
+    std::fflush(stderr);
+    if (this->Saved >= 0)
+    {
+      dup2(this->Saved, STDERR_FILENO);
+      close(this->Saved);
+    }
+  }
+  ScopedStderrToNull(const ScopedStderrToNull&) = delete;
+  ScopedStderrToNull& operator=(const ScopedStderrToNull&) = delete;
+
+private:
+  int Saved;
+};
+} // namespace
 
 RgbImage ReadRgbPng(const std::string& path)
 {
-  CheckReadableFile(path);
-  // libpng, under VTK's reader, crashed on truncated and corrupt files and aborted on huge ones.
-  CheckPngFile(path);
+  const FileIdentity file = CheckReadableFile(path);
+  if (static_cast<std::uint64_t>(file.size) > MaximumPngBytes)
+  {
+    throw UsageError("cannot read '" + path + "': a PNG file of " + std::to_string(file.size) +
+                     " bytes, more than the " + std::to_string(MaximumPngBytes) +
+                     " the command reads");
+  }
+  // The bytes are read once, then checked and decoded: libpng, under VTK's reader, crashed on
+  // truncated and corrupt files and aborted on huge ones, also on a file that changed between
+  // a check and the read.
+  std::vector<unsigned char> bytes(static_cast<std::size_t>(file.size));
+  std::ifstream in(path, std::ios::binary);
+  in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  bytes.resize(static_cast<std::size_t>(in.gcount()));
+  CheckPngBytes(path, bytes.data(), bytes.size());
   vtkNew<vtkPNGReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
+  reader->SetMemoryBuffer(bytes.data());
+  reader->SetMemoryBufferLength(static_cast<vtkIdType>(bytes.size()));
+  {
+    // libpng prints warnings of its own about files that decode well (interlaced, bytes after
+    // the image data): they are not the command's one line. What failed shows below.
+    const ScopedStderrToNull quiet;
+    reader->Update();
+  }
   vtkImageData* data = reader->GetOutput();
   if (data == nullptr || data->GetNumberOfPoints() == 0 ||
       data->GetScalarType() != VTK_UNSIGNED_CHAR || data->GetNumberOfScalarComponents() < 3)
   {
-    throw UsageError("cannot read '" + path + "': expected an 8-bit RGB or RGBA PNG");
+    throw UsageError(
+      "cannot read '" + path + "': expected an 8-bit RGB or RGBA PNG, or one with a palette");
   }
   int dimensions[3];
   data->GetDimensions(dimensions);

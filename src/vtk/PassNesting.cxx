@@ -11,28 +11,73 @@
 #include "vtkProp.h"
 #include "vtkRenderPassCollection.h"
 #include "vtkRenderState.h"
+#include "vtkRenderStepsPass.h"
+#include "vtkSSAAPass.h"
 #include "vtkSSAOPass.h"
 #include "vtkSequencePass.h"
 #include "vtkValuePass.h"
+
+#include <algorithm>
+#include <array>
+#include <initializer_list>
 
 namespace tableshade::rendering
 {
 namespace
 {
-// Deeper delegation than this is taken for a cycle: no VTK or ParaView arrangement nests so.
-constexpr int DeepestDelegation = 32;
+// The passes met in one walk: each is looked into once, so a cycle ends the walk and a pass
+// listed many times costs one visit. More passes than this end it too: no VTK or ParaView
+// arrangement holds so many.
+struct Walk
+{
+  std::array<vtkRenderPass*, 64> seen{};
+  std::size_t count = 0;
+
+  // False for a pass met before, or past the limit.
+  bool Enter(vtkRenderPass* pass)
+  {
+    if (this->count == this->seen.size() ||
+        std::find(this->seen.begin(), this->seen.begin() + this->count, pass) !=
+          this->seen.begin() + this->count)
+    {
+      return false;
+    }
+    this->seen[this->count++] = pass;
+    return true;
+  }
+};
 
 // The passes `pass` hands the drawing to, each given to `visit` until it returns true.
 template<typename Visit>
 bool AnyDelegate(vtkRenderPass* pass, const Visit& visit)
 {
+  const auto any = [&visit](std::initializer_list<vtkRenderPass*> passes)
+  {
+    return std::any_of(passes.begin(),
+      passes.end(),
+      [&visit](vtkRenderPass* next) { return next != nullptr && visit(next); });
+  };
   if (auto* processing = vtkImageProcessingPass::SafeDownCast(pass))
   {
-    return processing->GetDelegatePass() != nullptr && visit(processing->GetDelegatePass());
+    return any({ processing->GetDelegatePass() });
   }
   if (auto* camera = vtkCameraPass::SafeDownCast(pass))
   {
-    return camera->GetDelegatePass() != nullptr && visit(camera->GetDelegatePass());
+    return any({ camera->GetDelegatePass() });
+  }
+  if (auto* supersampling = vtkSSAAPass::SafeDownCast(pass))
+  {
+    return any({ supersampling->GetDelegatePass() });
+  }
+  if (auto* steps = vtkRenderStepsPass::SafeDownCast(pass))
+  {
+    return any({ steps->GetCameraPass(),
+      steps->GetLightsPass(),
+      steps->GetOpaquePass(),
+      steps->GetTranslucentPass(),
+      steps->GetVolumetricPass(),
+      steps->GetOverlayPass(),
+      steps->GetPostProcessPass() });
   }
   if (auto* sequence = vtkSequencePass::SafeDownCast(pass))
   {
@@ -56,15 +101,15 @@ bool AnyDelegate(vtkRenderPass* pass, const Visit& visit)
 
 // Whether `pass`, or one it hands the drawing to, satisfies `found`.
 template<typename Found>
-bool AnyInDelegation(vtkRenderPass* pass, const Found& found, int depth)
+bool AnyInDelegation(vtkRenderPass* pass, const Found& found, Walk& walk)
 {
-  if (pass == nullptr || depth > DeepestDelegation)
+  if (pass == nullptr || !walk.Enter(pass))
   {
     return false;
   }
-  return found(pass) || AnyDelegate(pass,
-                          [&found, depth](vtkRenderPass* next)
-                          { return AnyInDelegation(next, found, depth + 1); });
+  return found(pass) ||
+         AnyDelegate(pass,
+           [&found, &walk](vtkRenderPass* next) { return AnyInDelegation(next, found, walk); });
 }
 
 } // namespace
@@ -80,13 +125,15 @@ bool DrawsThroughHooks(vtkRenderPass* pass)
 
 bool DelegatesTo(vtkRenderPass* from, vtkRenderPass* target)
 {
+  Walk walk;
   return AnyInDelegation(
-    from, [target](vtkRenderPass* pass) { return pass == target; }, 0);
+    from, [target](vtkRenderPass* pass) { return pass == target; }, walk);
 }
 
 vtkRenderPass* UnsuitableDelegateIn(vtkRenderPass* from)
 {
   vtkRenderPass* unsuitable = nullptr;
+  Walk walk;
   AnyInDelegation(
     from,
     [&unsuitable](vtkRenderPass* pass)
@@ -95,7 +142,7 @@ vtkRenderPass* UnsuitableDelegateIn(vtkRenderPass* from)
       unsuitable = DrawsThroughHooks(pass) || drawsAnImage ? pass : nullptr;
       return unsuitable != nullptr;
     },
-    0);
+    walk);
   return unsuitable;
 }
 

@@ -9,8 +9,9 @@ class vtkRenderState;
 namespace tableshade::rendering
 {
 
-/// Whether `from`, or a pass it hands the drawing to (through image-processing, camera and
-/// sequence passes, however deep), is `target`. A cycle among those passes ends the walk.
+/// Whether `from`, or a pass it hands the drawing to (through image-processing, camera, SSAA,
+/// render-steps and sequence passes, however deep), is `target`. Each pass is looked into once:
+/// a cycle among them ends the walk.
 bool DelegatesTo(vtkRenderPass* from, vtkRenderPass* target);
 
 /// Whether `pass` draws the geometry through shader hooks of its own, as the table pass does

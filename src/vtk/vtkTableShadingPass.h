@@ -140,8 +140,9 @@ public:
   vtkGetMacro(LastCoveredPixels, vtkIdType);
 
   /**
-   * Number of the last frame's covered pixels that its lights shaded: those of surfaces drawn
-   * with lighting. The others keep the colour VTK gives unlit surfaces.
+   * Number of the last frame's covered pixels of surfaces drawn with lighting, which the
+   * kernel shaded with the lights (whether or not one reaches them). The others keep the
+   * colour VTK gives unlit surfaces.
    */
   vtkGetMacro(LastLitPixels, vtkIdType);
 
