@@ -44,21 +44,40 @@ if(BACKGROUND)
   list(APPEND limits --background ${BACKGROUND})
 endif()
 set(report "")
+set(matched "")
 foreach(candidate IN LISTS candidates)
   execute_process(COMMAND "${TABLESHADE}" diff "${out}" "${candidate}" ${limits}
     RESULT_VARIABLE result OUTPUT_VARIABLE output ERROR_VARIABLE output)
   string(APPEND report "  against ${candidate}: ${output}")
   if(result EQUAL 0)
-    message("${NAME}: matches ${candidate}:\n${output}")
-    return()
+    set(matched "${candidate}")
+    break()
   endif()
 endforeach()
-# No match: pictures against the first candidate, beside the image.
-list(GET candidates 0 reference)
-execute_process(COMMAND "${TABLESHADE}" diff "${out}" "${reference}"
-  --heatmap "${WORK_DIR}/${NAME}-heatmap.png" --side-by-side "${WORK_DIR}/${NAME}-side-by-side.png"
-  OUTPUT_QUIET ERROR_QUIET)
+# The pictures against the baseline that matched, or else the first; and what a report of
+# the run reads (tableshade report).
+set(reference "${matched}")
+if(NOT reference)
+  list(GET candidates 0 reference)
+endif()
+set(heatmap "${WORK_DIR}/${NAME}-heatmap.png")
+set(sheet "${WORK_DIR}/${NAME}-side-by-side.png")
+execute_process(COMMAND "${TABLESHADE}" diff "${out}" "${reference}" ${limits}
+  --heatmap "${heatmap}" --side-by-side "${sheet}" OUTPUT_VARIABLE figures ERROR_QUIET)
+string(REGEX REPLACE "\n.*" "" figures "${figures}")
+if(matched)
+  set(status pass)
+else()
+  set(status fail)
+endif()
+file(WRITE "${WORK_DIR}/${NAME}.result" "name ${NAME}\nstatus ${status}\nimage ${out}\n"
+  "baseline ${reference}\nheatmap ${heatmap}\nlimits --max ${MAX} --within1 ${WITHIN1}\n"
+  "figures ${figures}\n")
+if(matched)
+  message("${NAME}: matches ${matched}:\n${report}")
+  return()
+endif()
 message(FATAL_ERROR "${NAME}: no baseline within --max ${MAX} --within1 ${WITHIN1}:\n${report}"
   "the image:        ${out}\n"
-  "the heatmap:      ${WORK_DIR}/${NAME}-heatmap.png\n"
-  "the side-by-side: ${WORK_DIR}/${NAME}-side-by-side.png")
+  "the heatmap:      ${heatmap}\n"
+  "the side-by-side: ${sheet}")

@@ -9,7 +9,7 @@ TABLESHADE_BUILD=${TABLESHADE_BUILD:-$TABLESHADE_ROOT/build}
 
 # ParaView 5.11 and its bundled VTK 9.2 (the one VTK of the build), the dev packages its CMake
 # config looks for, the toolchain, GLM, Highway, GoogleTest, Google Benchmark, zlib (the PNG
-# check), Xvfb for
+# check), Chromium (the image report's test looks at the page in it), Xvfb for
 # rendering without a display, and ImageMagick for looking at images.
 TABLESHADE_PACKAGES=(
   build-essential cmake ninja-build pkg-config git
@@ -21,6 +21,7 @@ TABLESHADE_PACKAGES=(
   libglm-dev libhwy-dev libgtest-dev libgmock-dev libbenchmark-dev zlib1g-dev
   clang libclang-rt-14-dev gnuplot-nox bc
   xvfb xauth libgl1-mesa-dri imagemagick
+  chromium
 )
 
 tableshade_install_packages() {

@@ -1,5 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# The scripts of several tests (mutated files, bad inputs, pictures, the report in a browser).
+find_package(Python3 COMPONENTS Interpreter)
 
 add_executable(tableshade_core_tests
   AllocationCounter.cxx
@@ -44,10 +46,22 @@ if(TARGET tableshade)
     COMMAND ${CMAKE_COMMAND} -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install-check/prefix
       -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/downstream
       -DBUNNY=${PROJECT_SOURCE_DIR}/data/bunny.ply
-      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream -DTABLESHADE=$<TARGET_FILE:tableshade>
       -P ${CMAKE_CURRENT_SOURCE_DIR}/DownstreamImageCheck.cmake)
   set_tests_properties(downstream_image_tests PROPERTIES LABELS "install;image" TIMEOUT 600
-    FIXTURES_REQUIRED installed_prefix)
+    FIXTURES_REQUIRED installed_prefix FIXTURES_SETUP image_report)
+  # That run's HTML report in headless Chromium (Debian's chromium package).
+  find_program(TABLESHADE_CHROMIUM NAMES chromium chromium-browser)
+  if(TABLESHADE_CHROMIUM AND Python3_Interpreter_FOUND)
+    add_test(NAME report_in_a_browser
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/report_in_a_browser.py
+        ${TABLESHADE_CHROMIUM} ${CMAKE_CURRENT_BINARY_DIR}/downstream/report.html
+        ${CMAKE_CURRENT_BINARY_DIR}/report-screenshot)
+    set_tests_properties(report_in_a_browser PROPERTIES LABELS "image" TIMEOUT 300
+      FIXTURES_REQUIRED image_report)
+  else()
+    message(STATUS "TableShade: no chromium (or Python), report_in_a_browser is skipped")
+  endif()
 endif()
 
 if(TARGET tableshade)
@@ -86,7 +100,6 @@ if(TARGET tableshade)
   gtest_discover_tests(tableshade_cli_tests PROPERTIES LABELS "cli")
   # 300 mutants of small files of every format, the same every run (seed 1): each must render
   # or be refused with one line. About 35 s.
-  find_package(Python3 COMPONENTS Interpreter)
   if(Python3_Interpreter_FOUND)
     add_test(NAME cli_mutated_files
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/mutate_mesh_files.py

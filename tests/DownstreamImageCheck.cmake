@@ -57,6 +57,20 @@ foreach(test bunny_kit sphere_spot)
   endif()
 endforeach()
 
+# The report of that run: failures first, the figures and the pictures inlined.
+run("${TABLESHADE}" report "${build}/tableshade-images" -o "${WORK_DIR}/report.html")
+message("tableshade report: ${output}")
+file(READ "${WORK_DIR}/report.html" page)
+if(result OR NOT output MATCHES "2 of 3 tests failed" OR NOT page MATCHES
+    "<h1>Image tests: 2 of 3 failed</h1>.*(bunny_kit|sphere_spot) <span class=\"status\">FAILED.*cone_program <span class=\"status\">passed")
+  message(FATAL_ERROR "the report does not list the two failures first")
+endif()
+string(REGEX MATCHALL "<img alt=" inlined "${page}")
+list(LENGTH inlined pictures)
+if(NOT pictures EQUAL 9)
+  message(FATAL_ERROR "the report inlines ${pictures} pictures, not 3 for each of 3 tests")
+endif()
+
 # An alternative baseline that matches is enough.
 configure_file("${SOURCE_DIR}/baselines/bunny_kit.png" "${perturbed}/bunny_kit_1.png" COPYONLY)
 expect_ctest(pass -R "^bunny_kit$")

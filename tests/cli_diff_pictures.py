@@ -5,57 +5,25 @@ differ, are written whether or not the limits pass, and bad requests are one lin
 usage: cli_diff_pictures.py TABLESHADE WORK_DIR"""
 import os
 import shutil
-import struct
 import subprocess
 import sys
-import zlib
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import pngtools  # noqa: E402
 
 tableshade, work = sys.argv[1:3]
 failures = []
 
 
-def chunk(kind, data):
-    return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
-
-
 def write_png(name, width, height, rgb):
     """rgb: rows top first, 3 bytes a pixel."""
-    rows = b"".join(b"\x00" + bytes(rgb[3 * width * y: 3 * width * (y + 1)]) for y in range(height))
-    data = (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0))
-            + chunk(b"IDAT", zlib.compress(rows)) + chunk(b"IEND", b""))
     path = os.path.join(work, name)
     with open(path, "wb") as f:
-        f.write(data)
+        f.write(pngtools.encode(width, height, rgb))
     return path
 
 
-def read_png(path):
-    """(width, height, rows top first of RGB bytes) of an 8-bit RGB PNG, any filters."""
-    with open(path, "rb") as f:
-        data = f.read()
-    at, idat = 8, b""
-    while at < len(data):
-        length, kind = struct.unpack(">I4s", data[at:at + 8])
-        body = data[at + 8:at + 8 + length]
-        if kind == b"IHDR":
-            width, height, _, color = struct.unpack(">IIBB", body[:10])
-        elif kind == b"IDAT":
-            idat += body
-        at += 12 + length
-    channels = {2: 3, 6: 4}[color]
-    raw, stride, previous, rows = zlib.decompress(idat), width * channels, None, []
-    for y in range(height):
-        kind, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
-        previous = previous or bytearray(stride)
-        for x in range(stride):
-            a = line[x - channels] if x >= channels else 0
-            b, c = previous[x], previous[x - channels] if x >= channels else 0
-            predictor = [0, a, b, (a + b) // 2, a if abs(b - c) <= min(abs(a - c), abs(a + b - 2 * c))
-                         else (b if abs(a - c) <= abs(a + b - 2 * c) else c)][kind]
-            line[x] = (line[x] + predictor) & 255
-        rows.append(bytes(line[i] for i in range(stride) if i % channels < 3))
-        previous = line
-    return width, height, rows
+read_png = pngtools.decode
 
 
 def run(name, arguments, code):

@@ -19,5 +19,6 @@ set(TABLESHADE_CLI_SOURCES
   PrintableText.cxx
   PolyDataStream.cxx
   RenderCommand.cxx
+  ReportCommand.cxx
   RgbImage.cxx
   VtkMessages.cxx)

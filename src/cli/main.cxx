@@ -4,6 +4,7 @@
 #include "ImageDiff.h"
 #include "PrintableText.h"
 #include "RenderCommand.h"
+#include "ReportCommand.h"
 
 #include <vtkSMPTools.h>
 
@@ -30,6 +31,9 @@ void PrintUsage()
     "                                        %% of pixels within 1/255, PSNR; exit 1 past a "
     "limit;\n"
     "                                        pictures of where they differ (B the reference)\n"
+    "       tableshade report DIR -o report.html\n"
+    "                                        one HTML page of the image tests under DIR\n"
+    "                                        (tableshade_add_image_test's results)\n"
     "\n"
     "Shading threads come from vtkSMPTools: VTK_SMP_BACKEND_IN_USE and VTK_SMP_MAX_THREADS\n"
     "(STDThread over all cores unless set).\n");
@@ -64,6 +68,10 @@ int main(int argc, char* argv[])
     if (command == "diff")
     {
       return tableshade::cli::RunDiff(argc, argv, 2);
+    }
+    if (command == "report")
+    {
+      return tableshade::cli::RunReport(argc, argv, 2);
     }
     if (command == "render")
     {
