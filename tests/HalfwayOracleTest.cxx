@@ -204,29 +204,28 @@ struct OracleScene
   }
 };
 
-TEST(HalfwayOracle, PassMatchesTheOracleWithALocalViewer)
+// The pass's halfway model against the oracle of the same viewer, within SPEC's tolerance.
+void ExpectHalfwayLikeTheOracle(bool localViewer)
 {
   OracleScene scene;
   scene.pass->SetSpecularModelToHalfway();
-  const Agreement agreement = scene.PassAgainstOracle(true);
-  std::printf("halfway, local viewer, against the oracle: max %d/255, %.3f%% of %ld within 1/255\n",
+  const Agreement agreement = scene.PassAgainstOracle(localViewer);
+  std::printf("halfway, %s viewer, against the oracle: max %d/255, %.3f%% of %ld within 1/255\n",
+    localViewer ? "local" : "infinite",
     agreement.maxDifference,
     agreement.shareWithin1,
     agreement.compared);
   EXPECT_TRUE(tableshade::test::WithinSpec(agreement, 5000));
 }
 
+TEST(HalfwayOracle, PassMatchesTheOracleWithALocalViewer)
+{
+  ExpectHalfwayLikeTheOracle(true);
+}
+
 TEST(HalfwayOracle, PassMatchesTheOracleWithAnInfiniteViewer)
 {
-  OracleScene scene;
-  scene.pass->SetSpecularModelToHalfway();
-  const Agreement agreement = scene.PassAgainstOracle(false);
-  std::printf(
-    "halfway, infinite viewer, against the oracle: max %d/255, %.3f%% of %ld within 1/255\n",
-    agreement.maxDifference,
-    agreement.shareWithin1,
-    agreement.compared);
-  EXPECT_TRUE(tableshade::test::WithinSpec(agreement, 5000));
+  ExpectHalfwayLikeTheOracle(false);
 }
 
 TEST(HalfwayOracle, TellsTheReflectionModelApart)

@@ -46,10 +46,7 @@ FileIdentity CheckReadableFile(const std::string& path)
   if (!S_ISREG(info.st_mode))
   {
     throw UsageError("cannot read '" + path + "': it is not a regular file (" +
-                     (S_ISFIFO(info.st_mode)    ? "a pipe"
-                       : S_ISSOCK(info.st_mode) ? "a socket"
-                                                : "a device") +
-                     ")");
+                     NonRegularKind(info.st_mode) + ")");
   }
   if (access(path.c_str(), R_OK) != 0)
   {
@@ -60,6 +57,14 @@ FileIdentity CheckReadableFile(const std::string& path)
     throw UsageError("cannot read '" + path + "': the file is empty");
   }
   return IdentityOf(info);
+}
+
+const char* NonRegularKind(mode_t mode)
+{
+  return S_ISDIR(mode)    ? "a directory"
+         : S_ISFIFO(mode) ? "a pipe"
+         : S_ISSOCK(mode) ? "a socket"
+                          : "a device";
 }
 
 FileIdentity IdentityOf(const struct stat& info)

@@ -22,6 +22,10 @@ struct FileIdentity
   bool operator!=(const FileIdentity& other) const { return !(*this == other); }
 };
 
+/// What a file that is not a regular one is, for messages: "a directory", "a pipe", "a socket"
+/// or "a device".
+const char* NonRegularKind(mode_t mode);
+
 /// What stat says of a file.
 FileIdentity IdentityOf(const struct stat& info);
 

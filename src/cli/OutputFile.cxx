@@ -3,6 +3,7 @@
 
 #include "Arguments.h"
 #include "DescriptorIo.h"
+#include "InputFile.h"
 
 #include <cerrno>
 #include <climits>
@@ -73,10 +74,7 @@ std::string OutputTarget(const std::string& path)
     if (!S_ISREG(info.st_mode))
     {
       throw UsageError("cannot write '" + path + "': it is not a regular file (" +
-                       (S_ISFIFO(info.st_mode)    ? "a pipe"
-                         : S_ISSOCK(info.st_mode) ? "a socket"
-                                                  : "a device") +
-                       "), and the command does not replace one");
+                       NonRegularKind(info.st_mode) + "), and the command does not replace one");
     }
     return target;
   }
