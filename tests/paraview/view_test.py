@@ -80,6 +80,9 @@ ts.check(ok, "reflection model = data/baselines/paraview_reflection.png")
 # As VTK chooses VTK's path for the light kit: the reflection model with a local viewer.
 view.SpecularModel = "As VTK"
 ts.screenshot(view, out("table_as_vtk.png"))
+# Each comparison with ParaView's own view also requires that the pass did the shading: the
+# same scene and camera cover the same pixels.
+ts.check(ts.table_shaded_pixels(view) == shaded, "As VTK: the pass table-shaded the same pixels")
 ok, _, _ = same(out("table_as_vtk.png"), out("standard.png"))
 ts.check(ok, "As VTK = ParaView's RenderView (light kit) within SPEC tolerance")
 
@@ -191,6 +194,7 @@ for v in (view, standard):
     spot.DiffuseColor = [1.0, 0.9, 0.7]
     spot.Intensity = 0.6
 ts.screenshot(view, out("table_lights.png"))
+ts.check(ts.table_shaded_pixels(view) == shaded, "with more lights the pass shaded the same pixels")
 ts.screenshot(standard, out("standard_lights.png"))
 ok, worst, _ = same(out("table_lights.png"), out("table_reflection.png"), limits=False)
 ts.check(worst >= 10, "the headlight and the spot change the table-shaded image (%d/255)" % worst)
