@@ -16,6 +16,7 @@ work=${MUTATION_DIR:-/tmp/tableshade-mutants}/$(git -C "$root" rev-parse --short
 # name | file | sed expression: each must change its file, or the defect is reported as stale.
 defects=(
   "bypass: the pass never table-shades (its picking bypass always)|src/vtk/vtkTableShadingPass.cxx|s/if (s->GetRenderer()->GetSelector() != nullptr || this->Owner == nullptr)/if (true)/"
+  "unshaded: every frame drawn as without the table pass, delegates included (its refusal path always)|src/vtk/vtkTableShadingPass.cxx|s/  if (!refusal.empty())/  if (true)/"
   "unlit: the G-buffer marks no surface lit|src/vtk/GBufferShaders.cxx|s/(tableLit ? 8192u : 0u)/0u/"
   "VTK's colour: every surface keeps VTK's own colour (the G-buffer's unlit path for all)|src/vtk/GBufferShaders.cxx|s/const bool lit = !physicallyBased \&\&/const bool lit = false \&\&/"
   "reflection: the halfway vector replaced by the reflection vector|src/core/ShadeSpan.cxx|s/if (light.fixedHalfway)/if (false)/; s/if (in.model == SpecularModel::Halfway)/if (false)/"
