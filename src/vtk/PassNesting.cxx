@@ -146,6 +146,25 @@ vtkRenderPass* UnsuitableDelegateIn(vtkRenderPass* from)
   return unsuitable;
 }
 
+NestingProblem FindNestingProblem(vtkRenderPass* self,
+  vtkRenderPass* delegate,
+  const vtkRenderState* s)
+{
+  if (DelegatesTo(delegate, self))
+  {
+    return { NestingProblem::OwnDelegate, delegate };
+  }
+  if (vtkRenderPass* unsuitable = UnsuitableDelegateIn(delegate))
+  {
+    return { NestingProblem::UnsuitableDelegate, unsuitable };
+  }
+  if (vtkRenderPass* enclosing = EnclosingHookPass(s, self))
+  {
+    return { NestingProblem::InsideHookPass, enclosing };
+  }
+  return {};
+}
+
 vtkRenderPass* EnclosingHookPass(const vtkRenderState* s, vtkRenderPass* self)
 {
   vtkInformationObjectBaseVectorKey* key = vtkOpenGLRenderPass::RenderPasses();

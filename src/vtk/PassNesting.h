@@ -28,6 +28,34 @@ vtkRenderPass* UnsuitableDelegateIn(vtkRenderPass* from);
 /// them, through `self`, inside its own PreRender and PostRender), or null.
 vtkRenderPass* EnclosingHookPass(const vtkRenderState* s, vtkRenderPass* self);
 
+/// Why a frame of a pass with G-buffer hooks (`self`, handing the drawing to `delegate`)
+/// cannot be table-shaded in its arrangement of passes: a value, compared from frame to frame
+/// so that each arrangement is reported once.
+struct NestingProblem
+{
+  enum Kind
+  {
+    None,
+    OwnDelegate,        // `delegate` hands the drawing back to `self`
+    UnsuitableDelegate, // `other`, among the delegates, cannot fill a G-buffer
+    InsideHookPass      // `other`, around `self`, has hooks of its own
+  };
+  Kind kind = None;
+  // The pass concerned: usable in the frame it was found in; later frames only compare it.
+  vtkRenderPass* other = nullptr;
+
+  bool operator==(const NestingProblem& o) const
+  {
+    return this->kind == o.kind && this->other == o.other;
+  }
+  bool operator!=(const NestingProblem& o) const { return !(*this == o); }
+};
+
+/// The first problem of the three, in that order, or none.
+NestingProblem FindNestingProblem(vtkRenderPass* self,
+  vtkRenderPass* delegate,
+  const vtkRenderState* s);
+
 } // namespace tableshade::rendering
 
 #endif

@@ -73,10 +73,11 @@
 
 using tableshade::rendering::DelegatesTo;
 using tableshade::rendering::DepthWordTarget;
-using tableshade::rendering::EnclosingHookPass;
+using tableshade::rendering::FindNestingProblem;
 using tableshade::rendering::FlagsTarget;
 using tableshade::rendering::GBufferShaderOptions;
 using tableshade::rendering::MarkGBufferSites;
+using tableshade::rendering::NestingProblem;
 using tableshade::rendering::ProjectedBounds;
 using tableshade::rendering::PropBoundsCache;
 using tableshade::rendering::QueryDrawFramebuffer;
@@ -87,7 +88,6 @@ using tableshade::rendering::SurfaceTarget;
 using tableshade::rendering::TargetCount;
 using tableshade::rendering::ToGlm;
 using tableshade::rendering::ToVec3;
-using tableshade::rendering::UnsuitableDelegateIn;
 using tableshade::rendering::UploadableColor;
 using tableshade::rendering::VtkTarget;
 using tableshade::rendering::WindowColorBands;
@@ -205,6 +205,29 @@ bool VtkShadesWithTheHeadlightAlone(vtkRenderer* renderer)
     }
   }
   return complexity == 1;
+}
+
+// What the error says of a refused arrangement of passes.
+std::string NestingMessage(const tableshade::rendering::NestingProblem& problem)
+{
+  using tableshade::rendering::NestingProblem;
+  switch (problem.kind)
+  {
+    case NestingProblem::OwnDelegate:
+      return "vtkTableShadingPass is its own delegate through other passes: the frame is drawn "
+             "as VTK draws without a delegate, not table-shaded.";
+    case NestingProblem::UnsuitableDelegate:
+      return std::string("vtkTableShadingPass hands the drawing to a ") +
+             problem.other->GetClassName() +
+             ", which draws an image of what it renders, or through shader hooks of its own, "
+             "not the surfaces the G-buffer captures: the delegate draws the frame, not "
+             "table-shaded.";
+    case NestingProblem::InsideHookPass:
+    default:
+      return std::string("vtkTableShadingPass is drawn inside a ") + problem.other->GetClassName() +
+             ", whose shader hooks the G-buffer's cannot share: the frame is drawn as VTK draws "
+             "it, not table-shaded.";
+  }
 }
 
 // The shader rewrites read VTK's own generated code; code an application adds through the
@@ -709,8 +732,8 @@ struct vtkTableShadingPass::Internals
   // Re-entry guards: a cycle of delegates that the nesting checks cannot see must not recurse.
   bool Rendering = false;
   bool Releasing = false;
-  // The arrangement of passes last refused (NestingRefusal), reported once.
-  std::string Refused;
+  // The arrangement of passes last refused, reported once.
+  tableshade::rendering::NestingProblem Refused;
 };
 
 namespace
@@ -792,32 +815,10 @@ void vtkTableShadingPass::SetDelegatePass(vtkRenderPass* delegatePass)
   this->Superclass::SetDelegatePass(delegatePass);
 }
 
-std::string vtkTableShadingPass::NestingRefusal(const vtkRenderState* s)
-{
-  if (DelegatesTo(this->DelegatePass, this))
-  {
-    return "vtkTableShadingPass is its own delegate through other passes: the frame is drawn "
-           "as VTK draws without a delegate, not table-shaded.";
-  }
-  if (vtkRenderPass* unsuitable = UnsuitableDelegateIn(this->DelegatePass))
-  {
-    return std::string("vtkTableShadingPass hands the drawing to a ") + unsuitable->GetClassName() +
-           ", which draws an image of what it renders, or through shader hooks of its own, not "
-           "the surfaces the G-buffer captures: the delegate draws the frame, not table-shaded.";
-  }
-  if (vtkRenderPass* enclosing = EnclosingHookPass(s, this))
-  {
-    return std::string("vtkTableShadingPass is drawn inside a ") + enclosing->GetClassName() +
-           ", whose shader hooks the G-buffer's cannot share: the frame is drawn as VTK draws "
-           "it, not table-shaded.";
-  }
-  return "";
-}
-
-void vtkTableShadingPass::RenderUnshaded(const vtkRenderState* s)
+void vtkTableShadingPass::RenderUnshaded(const vtkRenderState* s, bool ownSteps)
 {
   this->ForgetLastFrame();
-  if (this->DelegatePass != nullptr && !DelegatesTo(this->DelegatePass, this))
+  if (this->DelegatePass != nullptr && !ownSteps)
   {
     this->DelegatePass->Render(s);
     this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
@@ -853,18 +854,18 @@ void vtkTableShadingPass::Render(const vtkRenderState* s)
     this->NumberOfRenderedProps = renderer->GetNumberOfPropsRendered();
     return;
   }
-  const std::string refusal = this->NestingRefusal(s);
-  if (!refusal.empty())
+  const NestingProblem problem = FindNestingProblem(this, this->DelegatePass, s);
+  if (problem.kind != NestingProblem::None)
   {
-    if (refusal != this->Impl->Refused)
+    if (problem != this->Impl->Refused)
     {
-      vtkErrorMacro(<< refusal);
-      this->Impl->Refused = refusal;
+      vtkErrorMacro(<< NestingMessage(problem));
+      this->Impl->Refused = problem;
     }
-    this->RenderUnshaded(s);
+    this->RenderUnshaded(s, problem.kind == NestingProblem::OwnDelegate);
     return;
   }
-  this->Impl->Refused.clear();
+  this->Impl->Refused = {};
   if (this->DelegatePass == nullptr)
   {
     this->Impl->Camera->Render(s);

@@ -227,10 +227,9 @@ private:
   void CheckGLError(const char* stage);
   // A frame that table-shades nothing leaves no figures of the one before.
   void ForgetLastFrame();
-  // Why the frame of `s` cannot be table-shaded in this arrangement of passes, or "".
-  std::string NestingRefusal(const vtkRenderState* s);
-  // The frame of `s` as VTK draws it without the table pass.
-  void RenderUnshaded(const vtkRenderState* s);
+  // The frame of `s` as VTK draws it without the table pass: through the delegate, or, with
+  // `ownSteps`, the pass's standard steps unshaded.
+  void RenderUnshaded(const vtkRenderState* s, bool ownSteps);
   tableshade::ShadingSettings Settings(vtkRenderer* renderer) const;
   int DrawGBuffer(const vtkRenderState* s,
     vtkRenderPass* geometry,
