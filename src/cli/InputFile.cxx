@@ -16,6 +16,16 @@ long long Nanoseconds(const struct timespec& time)
 {
   return static_cast<long long>(time.tv_sec) * 1000000000LL + time.tv_nsec;
 }
+FileIdentity IdentityOf(const struct stat& info)
+{
+  FileIdentity identity;
+  identity.device = info.st_dev;
+  identity.inode = info.st_ino;
+  identity.size = info.st_size;
+  identity.modifiedNanoseconds = Nanoseconds(info.st_mtim);
+  identity.changedNanoseconds = Nanoseconds(info.st_ctim);
+  return identity;
+}
 } // namespace
 
 bool FileIdentity::operator==(const FileIdentity& other) const
@@ -67,15 +77,12 @@ const char* NonRegularKind(mode_t mode)
                           : "a device";
 }
 
-FileIdentity IdentityOf(const struct stat& info)
+FileIdentity CurrentIdentity(const std::string& path)
 {
-  FileIdentity identity;
-  identity.device = info.st_dev;
-  identity.inode = info.st_ino;
-  identity.size = info.st_size;
-  identity.modifiedNanoseconds = Nanoseconds(info.st_mtim);
-  identity.changedNanoseconds = Nanoseconds(info.st_ctim);
-  return identity;
+  struct stat info
+  {
+  };
+  return stat(path.c_str(), &info) == 0 ? IdentityOf(info) : FileIdentity{};
 }
 
 } // namespace tableshade::cli

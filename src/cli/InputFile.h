@@ -3,7 +3,6 @@
 #define TABLESHADE_CLI_INPUT_FILE_H
 
 #include <string>
-#include <sys/stat.h>
 #include <sys/types.h>
 
 namespace tableshade::cli
@@ -26,8 +25,8 @@ struct FileIdentity
 /// or "a device".
 const char* NonRegularKind(mode_t mode);
 
-/// What stat says of a file.
-FileIdentity IdentityOf(const struct stat& info);
+/// What `path` is now: its identity, or an empty one where it is gone.
+FileIdentity CurrentIdentity(const std::string& path);
 
 /// Throws UsageError with one line unless `path` names a non-empty regular file this process may
 /// read: no such file, a loop of symbolic links, a directory, a pipe, a socket or a device

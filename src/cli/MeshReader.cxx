@@ -407,15 +407,7 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
   const FileIdentity before = CheckReadableFile(path);
   const auto checkUnchanged = [&path, &before]
   {
-    struct stat info
-    {
-    };
-    FileIdentity now;
-    if (stat(path.c_str(), &info) == 0)
-    {
-      now = IdentityOf(info);
-    }
-    if (now != before)
+    if (CurrentIdentity(path) != before)
     {
       throw UsageError("cannot read '" + path + "': the file changed while it was read");
     }
