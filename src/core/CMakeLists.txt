@@ -2,6 +2,7 @@
 add_library(TableShadeCore
   CompilerPowf.cxx
   CoveredColumns.cxx
+  ExtraRecordSlots.cxx
   FrameBuffer.cxx
   GBufferPacking.cxx
   ReferenceShading.cxx

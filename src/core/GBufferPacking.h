@@ -42,6 +42,7 @@ struct GBufferPixel
  *   surface.z  diffuse   r | g << 12 | (b >> 4) << 24
  *   surface.w  specular  r | g << 12 | (b >> 4) << 24
  *   flags      row field (12 bits: table row + 1, 0 = no specular) | LitBit
+ *              | the extra surfaces of a multisampled pixel (2 bits at ExtraRecordsShift)
  *              | the low 4 bits of the three blues at BlueLowShift[0..2]
  *              | the frame tag (4 bits at FrameTagShift)
  *   depth      window depth as an unsigned fraction of DepthScale
@@ -66,6 +67,11 @@ constexpr std::uint32_t RowFieldMask = 0xFFFu;
 constexpr int MaximumRows = SpecularTable::MaximumRows;
 static_assert(MaximumRows + 1 <= static_cast<int>(RowFieldMask), "row field too narrow");
 constexpr std::uint32_t LitBit = 1u << 13;
+/// In a multisampled frame, how many surfaces other than its first sample's a pixel's samples
+/// hold: 0 to 2, or ManyExtraRecords for 3 or more (the GPU's classification writes it).
+constexpr int ExtraRecordsShift = 14;
+constexpr std::uint32_t ExtraRecordsMask = 3u;
+constexpr std::uint32_t ManyExtraRecords = 3u;
 constexpr int FrameTagShift = 28;
 constexpr std::uint32_t MaximumFrameTag = 15u;
 constexpr int BlueLowShift[3] = { 16, 20, 24 };

@@ -549,6 +549,7 @@ HWY_INLINE void StoreResult(const SpanInputs& in,
 struct SpanConstants
 {
   VF xScale; // pixel x to ndc x
+  VF yScale; // pixel y to ndc y
   VF ndcY;   // the row's
   VI rowLimit;
   bool anySpecular;
@@ -566,7 +567,15 @@ HWY_INLINE Vec3 ViewPosition(const SpanInputs& in, const SpanConstants& span, st
   const VF zero = hn::Zero(d);
   const VF half = hn::Set(d, 0.5f);
   const float* m = in.inverseProjection;
-  const VF x = hn::Add(hn::Set(d, static_cast<float>(x0)), hn::Iota(d, 0.0f));
+  VF x = hn::Add(hn::Set(d, static_cast<float>(x0)), hn::Iota(d, 0.0f));
+  VF ndcY = span.ndcY;
+  if (in.pixels != nullptr)
+  {
+    const hn::Vec<DU> at = hn::LoadU(du, in.pixels + i);
+    x = hn::ConvertTo(d, hn::BitCast(DI(), hn::And(at, hn::Set(du, 0xFFFFu))));
+    const VF y = hn::ConvertTo(d, hn::BitCast(DI(), hn::ShiftRight<16>(at)));
+    ndcY = hn::MulAdd(hn::Add(y, half), span.yScale, hn::Neg(one));
+  }
   const VF ndcX = hn::MulAdd(hn::Add(x, half), span.xScale, hn::Neg(one));
   const VF ndcZ =
     in.needDepth
@@ -576,9 +585,8 @@ HWY_INLINE Vec3 ViewPosition(const SpanInputs& in, const SpanConstants& span, st
   {
     return hn::MulAdd(hn::Set(d, m[r]),
       ndcX,
-      hn::MulAdd(hn::Set(d, m[4 + r]),
-        span.ndcY,
-        hn::MulAdd(hn::Set(d, m[8 + r]), ndcZ, hn::Set(d, m[12 + r]))));
+      hn::MulAdd(
+        hn::Set(d, m[4 + r]), ndcY, hn::MulAdd(hn::Set(d, m[8 + r]), ndcZ, hn::Set(d, m[12 + r]))));
   };
   const VF w = transformed(3);
   const MF usable = hn::Ne(w, zero);
@@ -734,10 +742,10 @@ ShadedPixels ShadeSpanWith(const SpanInputs& in, int row, int xBegin, int xEnd, 
   const std::size_t rowStart = static_cast<std::size_t>(row) * static_cast<std::size_t>(in.width);
   const VF one = hn::Set(d, 1.0f);
   SpanConstants span;
-  span.xScale = hn::Set(d, 2.0f / static_cast<float>(in.width));
-  span.ndcY = hn::MulAdd(hn::Add(hn::Set(d, static_cast<float>(row)), hn::Set(d, 0.5f)),
-    hn::Set(d, 2.0f / static_cast<float>(in.height)),
-    hn::Neg(one));
+  span.xScale = hn::Set(d, 2.0f / static_cast<float>(in.viewWidth));
+  span.yScale = hn::Set(d, 2.0f / static_cast<float>(in.viewHeight));
+  span.ndcY = hn::MulAdd(
+    hn::Add(hn::Set(d, static_cast<float>(row)), hn::Set(d, 0.5f)), span.yScale, hn::Neg(one));
   span.rowLimit = hn::Set(DI(), static_cast<std::int32_t>(in.rowCount));
   span.anySpecular = in.rowCount > 0;
   ShadedPixels counts;

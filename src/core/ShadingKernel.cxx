@@ -36,6 +36,10 @@ void Copy(const glm::vec3& from, float to[3])
   to[2] = from.z;
 }
 
+} // namespace
+
+namespace detail
+{
 struct ShadeTask
 {
   const ShadingKernel* kernel;
@@ -44,6 +48,7 @@ struct ShadeTask
   PixelRect rect;
   LinearImage* linear;
   RowGate* gate;
+  ShadingKernel::RecordPlacement placement;
   std::atomic<std::size_t> covered;
   std::atomic<std::size_t> lit;
 
@@ -65,11 +70,17 @@ struct ShadeTask
       }
       t->gate->Wait(end);
     }
-    const ShadedPixels counts = t->kernel->ShadeRect(*t->frame, band, t->power, t->linear);
+    const ShadedPixels counts =
+      t->kernel->ShadeRectPlaced(*t->frame, band, t->power, t->linear, t->placement);
     t->covered += counts.covered;
     t->lit += counts.lit;
   }
 };
+} // namespace detail
+
+namespace
+{
+using detail::ShadeTask;
 
 // The lead of ShadeWhile, after which no task may wait any longer.
 struct GateLead
@@ -180,12 +191,21 @@ ShadedPixels ShadingKernel::ShadeRect(FrameBuffer& frame,
   PowerSource power,
   LinearImage* linear) const
 {
+  return this->ShadeRectPlaced(frame, rect, power, linear, {});
+}
+
+ShadedPixels ShadingKernel::ShadeRectPlaced(FrameBuffer& frame,
+  const PixelRect& rect,
+  PowerSource power,
+  LinearImage* linear,
+  const RecordPlacement& placement) const
+{
   const PixelRect clipped = rect.ClippedTo(frame.Width(), frame.Height());
   if (clipped.Empty())
   {
     return {};
   }
-  const SpecularTable& table = frame.Table();
+  const SpecularTable& table = placement.table != nullptr ? *placement.table : frame.Table();
   detail::SpanInputs in{};
   in.surface = frame.Surface();
   in.flags = frame.Flags();
@@ -202,6 +222,9 @@ ShadedPixels ShadingKernel::ShadeRect(FrameBuffer& frame,
   }
   in.width = frame.Width();
   in.height = frame.Height();
+  in.pixels = placement.pixels;
+  in.viewWidth = placement.pixels != nullptr ? placement.viewWidth : in.width;
+  in.viewHeight = placement.pixels != nullptr ? placement.viewHeight : in.height;
   detail::SetTableInputs(table, in);
   in.lights = this->Lights_.data();
   in.lightCount = static_cast<int>(this->Lights_.size());
@@ -235,7 +258,7 @@ ShadedPixels ShadingKernel::Shade(FrameBuffer& frame,
   {
     return {};
   }
-  ShadeTask task{ this, &frame, power, clipped, linear, nullptr, { 0 }, { 0 } };
+  ShadeTask task{ this, &frame, power, clipped, linear, nullptr, {}, { 0 }, { 0 } };
   const int taskCount = (clipped.height + RowsPerTask - 1) / RowsPerTask;
   runner.Run(taskCount, &ShadeTask::Run, &task);
   return { task.covered.load(), task.lit.load() };
@@ -251,9 +274,37 @@ ShadedPixels ShadingKernel::ShadeWhile(FrameBuffer& frame,
   const PixelRect clipped = rect.ClippedTo(frame.Width(), frame.Height());
   gate.Close();
   GateLead gateLead{ lead, leadContext, &gate };
-  ShadeTask task{ this, &frame, PowerSource::Table, clipped, nullptr, &gate, { 0 }, { 0 } };
+  ShadeTask task{ this, &frame, PowerSource::Table, clipped, nullptr, &gate, {}, { 0 }, { 0 } };
   const int taskCount = clipped.Empty() ? 0 : (clipped.height + RowsPerTask - 1) / RowsPerTask;
   runner.RunWhile(&GateLead::Run, &gateLead, taskCount, &ShadeTask::Run, &task);
+  return { task.covered.load(), task.lit.load() };
+}
+
+ShadedPixels ShadingKernel::ShadeRecords(FrameBuffer& records,
+  int rows,
+  const SpecularTable& table,
+  const std::uint32_t* pixels,
+  int viewWidth,
+  int viewHeight,
+  TaskRunner& runner) const
+{
+  const PixelRect all =
+    PixelRect{ 0, 0, records.Width(), rows }.ClippedTo(records.Width(), records.Height());
+  if (all.Empty() || pixels == nullptr || viewWidth <= 0 || viewHeight <= 0)
+  {
+    return {};
+  }
+  ShadeTask task{ this,
+    &records,
+    PowerSource::Table,
+    all,
+    nullptr,
+    nullptr,
+    { &table, pixels, viewWidth, viewHeight },
+    { 0 },
+    { 0 } };
+  const int taskCount = (all.height + RowsPerTask - 1) / RowsPerTask;
+  runner.Run(taskCount, &ShadeTask::Run, &task);
   return { task.covered.load(), task.lit.load() };
 }
 

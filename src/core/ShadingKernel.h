@@ -21,6 +21,10 @@
 
 namespace tableshade
 {
+namespace detail
+{
+struct ShadeTask;
+}
 
 /**
  * Elements 5 to 7 of the method: for every covered pixel of a FrameBuffer and every light, the
@@ -103,6 +107,21 @@ public:
     return this->Shade(frame, runner, { 0, 0, frame.Width(), frame.Height() }, power, linear);
   }
 
+  /// Shades records that do not lie at their own pixel: the first `rows` rows of `records`,
+  /// record k (row by row from the bottom, as a frame's pixels) at view pixel `pixels[k]`
+  /// (x | y << 16) of a view of `viewWidth` x `viewHeight`, with the rows of `table` (the table
+  /// the kernel was prepared with). The records' tag is `records.FrameTag()`. `pixels` holds a
+  /// word for each record of those rows and RecordPadding more. Used for the further surfaces
+  /// of multisampled pixels, packed apart from the frame.
+  ShadedPixels ShadeRecords(FrameBuffer& records,
+    int rows,
+    const SpecularTable& table,
+    const std::uint32_t* pixels,
+    int viewWidth,
+    int viewHeight,
+    TaskRunner& runner) const;
+  /// The words a record pixel array holds past the records (a vector's reach).
+  static constexpr std::size_t RecordPadding = 64;
   /// Whether the prepared frame's shading reads the depth words: positional lights need the
   /// surfaces' positions, and so does a local viewer off the projection's centre (a sheared
   /// projection, as VTK's stereo makes); a local viewer at the centre needs only each pixel's
@@ -118,6 +137,20 @@ public:
   std::size_t ActiveLightCount() const { return this->Lights_.size(); }
 
 private:
+  struct RecordPlacement
+  {
+    const SpecularTable* table = nullptr;
+    const std::uint32_t* pixels = nullptr;
+    int viewWidth = 0;
+    int viewHeight = 0;
+  };
+  ShadedPixels ShadeRectPlaced(FrameBuffer& frame,
+    const PixelRect& rect,
+    PowerSource power,
+    LinearImage* linear,
+    const RecordPlacement& placement) const;
+  friend struct detail::ShadeTask;
+
   std::vector<detail::PreparedLight> Lights_;
   ShadingSettings Settings_;
   glm::mat4 InverseProjection_{ 1.0f };

@@ -54,6 +54,12 @@ struct SpanInputs
   std::uint32_t background;
   int width;
   int height;
+  // The view the pixels' rays are taken in: the frame's own size, unless `pixels` is set.
+  int viewWidth;
+  int viewHeight;
+  // When not null, one word per record, `x | y << 16`: the view pixel each record lies at, for
+  // records packed in a frame of their own (a multisampled pixel's other surfaces).
+  const std::uint32_t* pixels;
   // The table: every row's interpolation pairs and octave factors, contiguous.
   const std::uint32_t* mantissaPairs; // 16-bit sample pairs, one word per interval
   const float* octave;

@@ -17,7 +17,7 @@ add_compile_options(-fsanitize=address -fno-omit-frame-pointer -g)
 add_link_options(-fsanitize=address)
 add_library(core STATIC ${src}/core/CompilerPowf.cxx ${src}/core/FrameBuffer.cxx
   ${src}/core/GBufferPacking.cxx ${src}/core/ShadeSpan.cxx ${src}/core/ShadingKernel.cxx
-  ${src}/core/CoveredColumns.cxx ${src}/core/RowGate.cxx ${src}/core/SpecularTable.cxx ${src}/core/TaskRunner.cxx)
+  ${src}/core/CoveredColumns.cxx ${src}/core/ExtraRecordSlots.cxx ${src}/core/RowGate.cxx ${src}/core/SpecularTable.cxx ${src}/core/TaskRunner.cxx)
 target_include_directories(core PUBLIC ${src}/core)
 target_compile_definitions(core PRIVATE HWY_COMPILE_ONLY_STATIC=1)
 target_link_libraries(core PUBLIC glm::glm PRIVATE hwy::hwy)

@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#ifndef TABLESHADE_EXTRA_RECORD_SLOTS_H
+#define TABLESHADE_EXTRA_RECORD_SLOTS_H
+
+#include "FrameBuffer.h"
+#include "PixelRect.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace tableshade
+{
+
+/**
+ * The surfaces of a multisampled frame that its pixels' first samples do not show: one slot
+ * for each, as the flags words count them (packing::ExtraRecordsShift), holding its pixel
+ * (`x | y << 16`) and its record number (1 and up). Slots follow the pixels in the frame's order
+ * (rows from the bottom, left to right), so a pixel's slots are contiguous and sorted by pixel
+ * word, which the GPU searches. Storage only grows: steady frames allocate nothing.
+ */
+class ExtraRecordSlots
+{
+public:
+  /// The pixel word of the padding slots, after every real one; their record number is 0.
+  static constexpr std::uint32_t NoPixel = 0xFFFFFFFFu;
+
+  /// Starts a frame of `samples` samples a pixel.
+  void Clear(int samples);
+  /// Appends the slots of the pixels of `rect` (rows in increasing order across calls).
+  void Add(const FrameBuffer& frame, const PixelRect& rect);
+  std::size_t Count() const { return this->Count_; }
+  /// Rows of `width` slots that hold them all.
+  int Rows(int width) const
+  {
+    return static_cast<int>(
+      (this->Count_ + static_cast<std::size_t>(width) - 1) / static_cast<std::size_t>(width));
+  }
+  /// Pads the slots with NoPixel to whole rows of `width`, and `extra` words more.
+  void Pad(int width, std::size_t extra);
+  const std::uint32_t* Pixels() const { return this->Pixels_.data(); }
+  const std::uint32_t* Records() const { return this->Records_.data(); }
+  /// The slots of pixels whose first sample shows no surface: their record 1 is all they are.
+  const std::vector<std::uint32_t>& UncoveredFirstSamples() const { return this->Uncovered_; }
+
+private:
+  int Samples_ = 0;
+  std::size_t Count_ = 0;
+  std::vector<std::uint32_t> Pixels_;
+  std::vector<std::uint32_t> Records_;
+  std::vector<std::uint32_t> Uncovered_;
+};
+
+} // namespace tableshade
+
+#endif
