@@ -6,6 +6,7 @@ find_package(Python3 COMPONENTS Interpreter)
 add_executable(tableshade_core_tests
   AllocationCounter.cxx
   CoveredColumnsTest.cxx
+  MultisampleRecordsTest.cxx
   FrameBufferTest.cxx
   GBufferPackingTest.cxx
   HighwayTarget.cxx
@@ -128,10 +129,10 @@ if(TARGET TableShadeRendering)
   find_package(OpenGL REQUIRED COMPONENTS OpenGL)
   add_executable(tableshade_pass_tests AllocationCounter.cxx HalfwayOracle.cxx
     HalfwayOracleTest.cxx PassBehaviourTest.cxx PassCompositeDepthTest.cxx PassGBufferTest.cxx
-    PassRobustnessTest.cxx
+    PassMultisampleTest.cxx PassRobustnessTest.cxx
     VtkStateCheck.cxx WindowImage.cxx)
   target_link_libraries(tableshade_pass_tests PRIVATE TableShade::Rendering VTK::FiltersCore
-    VTK::FiltersSources VTK::IOPLY VTK::RenderingOpenGL2 OpenGL::OpenGL GTest::gtest_main)
+    VTK::FiltersSources VTK::IOPLY VTK::RenderingOpenGL2 VTK::RenderingOpenGL2 OpenGL::OpenGL GTest::gtest_main)
   target_compile_definitions(tableshade_pass_tests PRIVATE
     TABLESHADE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   vtk_module_autoinit(TARGETS tableshade_pass_tests MODULES VTK::RenderingOpenGL2)
@@ -141,18 +142,36 @@ endif()
 # Regression images: tableshade_image_test(NAME ARGS args... [NATIVE] [COVERED_SHARE P])
 # renders data/bunny.ply with the pass at 480x270 and compares with data/baselines/NAME.png,
 # and with NATIVE also with VTK's own rendering of the same scene. The pixels the pass shaded
-# must be those VTK's image covers (with translucent geometry, at least P% of them).
+# must be those VTK's image covers (with translucent geometry, at least P% of them). Each scene
+# is drawn single-sampled (image_NAME), in VTK's default window, which multisamples
+# (image_NAME_msaa, baseline NAME_msaa.png), and with NATIVE at 4 samples against VTK only
+# (image_NAME_msaa4).
 function(tableshade_image_test name)
   cmake_parse_arguments(PARSE_ARGV 1 image "NATIVE" "COVERED_SHARE" "ARGS")
-  string(REPLACE ";" "|" scene "${PROJECT_SOURCE_DIR}/data/bunny.ply;--size;480x270;${image_ARGS}")
-  add_test(NAME image_${name}
-    COMMAND ${CMAKE_COMMAND} -DTABLESHADE=$<TARGET_FILE:tableshade> -DNAME=${name}
-      "-DSCENE_ARGS=${scene}" -DNATIVE=${image_NATIVE} -DCOVERED_SHARE=${image_COVERED_SHARE}
-      -DBASELINE=${PROJECT_SOURCE_DIR}/data/baselines/${name}.png
-      -DBACKGROUND=0.1,0.12,0.18
-      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/images
-      -P ${CMAKE_CURRENT_SOURCE_DIR}/ImageCheck.cmake)
-  set_tests_properties(image_${name} PROPERTIES LABELS "image")
+  set(variants "${name}|--multisamples|0|${name}" "${name}_msaa||${name}_msaa")
+  if(image_NATIVE)
+    list(APPEND variants "${name}_msaa4|--multisamples|4|")
+  endif()
+  foreach(variant IN LISTS variants)
+    string(REPLACE "|" ";" parts "${variant}")
+    list(GET parts 0 test)
+    list(SUBLIST parts 1 -1 rest)
+    list(POP_BACK rest baseline)
+    list(FILTER rest EXCLUDE REGEX "^$")
+    set(scene "${PROJECT_SOURCE_DIR}/data/bunny.ply;--size;480x270;${image_ARGS};${rest}")
+    string(REPLACE ";" "|" scene "${scene}")
+    if(baseline)
+      set(baseline "${PROJECT_SOURCE_DIR}/data/baselines/${baseline}.png")
+    endif()
+    add_test(NAME image_${test}
+      COMMAND ${CMAKE_COMMAND} -DTABLESHADE=$<TARGET_FILE:tableshade> -DNAME=${test}
+        "-DSCENE_ARGS=${scene}" -DNATIVE=${image_NATIVE} -DCOVERED_SHARE=${image_COVERED_SHARE}
+        -DBASELINE=${baseline}
+        -DBACKGROUND=0.1,0.12,0.18
+        -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/images
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/ImageCheck.cmake)
+    set_tests_properties(image_${test} PROPERTIES LABELS "image")
+  endforeach()
 endfunction()
 
 if(TARGET tableshade)

@@ -4,6 +4,8 @@
 // must leave it as VTK's record says; a VTK that checks its state after every call (Debian's
 // ParaView build does: VTK_REPORT_OPENGL_ERRORS) reports a mismatch only as a warning, which a
 // test would otherwise pass over.
+#include "VtkStateCheck.h"
+
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
 #include <vtkSmartPointer.h>
@@ -14,6 +16,9 @@
 
 namespace
 {
+// What ScopedVtkOwnGlErrors says the OpenGL errors come from, or null.
+const char* VtkOwnErrorOrigin = nullptr;
+
 class vtkStateCheckOutputWindow : public vtkOutputWindow
 {
 public:
@@ -24,8 +29,9 @@ public:
 
   void DisplayText(const char* text) override
   {
-    if (text != nullptr && (std::strstr(text, "Error in cache state") != nullptr ||
-                             std::strstr(text, "OpenGL errors detected") != nullptr))
+    if (text != nullptr &&
+        (std::strstr(text, "Error in cache state") != nullptr ||
+          (VtkOwnErrorOrigin == nullptr && std::strstr(text, "OpenGL errors detected") != nullptr)))
     {
       ADD_FAILURE() << "VTK reported: " << text;
     }
@@ -53,3 +59,17 @@ public:
 
 const auto* const Registered = ::testing::AddGlobalTestEnvironment(new VtkStateCheckEnvironment);
 } // namespace
+
+namespace tableshade::test
+{
+ScopedVtkOwnGlErrors::ScopedVtkOwnGlErrors(const char* origin)
+  : Previous(VtkOwnErrorOrigin)
+{
+  VtkOwnErrorOrigin = origin;
+}
+
+ScopedVtkOwnGlErrors::~ScopedVtkOwnGlErrors()
+{
+  VtkOwnErrorOrigin = this->Previous;
+}
+} // namespace tableshade::test

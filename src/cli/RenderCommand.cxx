@@ -245,6 +245,8 @@ void PrintRenderUsage()
     "                           headlight, reflection and local viewer otherwise)\n"
     "  --viewer local|infinite  vector to the viewer (default local)\n"
     "  --table-resolution R     intervals per table row, 16..65536 (default 1024)\n"
+    "  --multisamples N         the window's multisamples, 0..16 (default: VTK's, 8 where\n"
+    "                           the GL offers them)\n"
     "  --native                 VTK's own shading instead of the pass\n"
     "  --stats PATH             write what the pass shaded in the written frame: lines\n"
     "                           'covered N', 'lit N' (pixels) and 'region X Y W H'\n"
@@ -361,6 +363,10 @@ RenderOptions ParseRenderOptions(int argc, char** argv, int first)
     {
       options.tableResolution = ParseInteger(argument, cursor.Value(argument), 16, 65536);
     }
+    else if (argument == "--multisamples")
+    {
+      options.multiSamples = ParseInteger(argument, cursor.Value(argument), 0, 16);
+    }
     else if (argument == "--native")
     {
       options.native = true;
@@ -433,7 +439,10 @@ vtkSmartPointer<vtkRenderWindow> MakeWindow(vtkPolyData* mesh,
 
   auto window = vtkSmartPointer<vtkRenderWindow>::New();
   window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
+  if (options.multiSamples >= 0)
+  {
+    window->SetMultiSamples(options.multiSamples);
+  }
   window->SetSize(options.width, options.height);
   window->AddRenderer(renderer);
 

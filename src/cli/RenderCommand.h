@@ -39,6 +39,8 @@ struct RenderOptions
   bool compare = false;
   int frames = 1;
   int tableResolution = 1024;
+  /// The window's multisamples; -1 leaves VTK's default (8 where the GL offers them).
+  int multiSamples = -1;
   /// Where to write what the pass shaded in the written frame (WriteStats), or "".
   std::string stats;
 };

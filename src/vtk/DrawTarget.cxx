@@ -106,6 +106,7 @@ WindowTarget QueryDrawFramebuffer()
   glGetIntegerv(GL_DRAW_BUFFER1, &second);
   // VTK draws into framebuffer objects of its own; the default framebuffer, and multisampled
   // ones (a single-sampled source cannot be blitted into them), get the drawn composite.
+  target.samples = samples;
   if (framebuffer == 0 || samples != 0)
   {
     return target;

@@ -4,6 +4,7 @@ set(TABLESHADE_RENDERING_SOURCES
   vtkTableShadingPass.cxx
   DrawTarget.cxx
   GBufferShaders.cxx
+  MultisampledGBuffer.cxx
   PassNesting.cxx
   PixelRowLayout.cxx
   ProjectedBounds.cxx

@@ -6,6 +6,7 @@
 #include "FrameBuffer.h"
 #include "GBufferShaders.h"
 #include "GlmConversions.h"
+#include "MultisampledGBuffer.h"
 #include "PassNesting.h"
 #include "PixelRowLayout.h"
 #include "ProjectedBounds.h"
@@ -77,6 +78,7 @@ using tableshade::rendering::FindNestingProblem;
 using tableshade::rendering::FlagsTarget;
 using tableshade::rendering::GBufferShaderOptions;
 using tableshade::rendering::MarkGBufferSites;
+using tableshade::rendering::MultisampledGBuffer;
 using tableshade::rendering::NestingProblem;
 using tableshade::rendering::ProjectedBounds;
 using tableshade::rendering::PropBoundsCache;
@@ -483,6 +485,8 @@ struct vtkTableShadingPass::Internals
   // The G-buffer's rows read back so far this frame, and when ReadTargets read the last.
   tableshade::RowGate Gate;
   std::chrono::steady_clock::time_point ReadDone;
+  // The G-buffer words ReadTargets read this frame, in bytes.
+  std::size_t BytesRead = 0;
   // This frame's: whether ReadTargets reads the window's colour too, from where.
   bool ReadWindowColor = false;
   WindowTarget Window;
@@ -499,6 +503,22 @@ struct vtkTableShadingPass::Internals
   vtkOpenGLQuadHelper* Quad = nullptr; // the drawn composite
   int Width = 0;
   int Height = 0;
+  // The G-buffer of a multisampled target, drawn in this frame when Samples > 0.
+  MultisampledGBuffer Multisampled;
+  int Samples = 0;
+  // The sample count last found unsupported, reported once.
+  int UnsupportedSamples = 0;
+
+  // The framebuffer this frame's geometry draws into.
+  vtkOpenGLFramebufferObject* DrawnGBuffer() const
+  {
+    return this->Samples > 0 ? this->Multisampled.DrawFramebuffer() : this->GBuffer.Get();
+  }
+  // The one its single-sampled words are read back from.
+  vtkOpenGLFramebufferObject* ReadGBuffer() const
+  {
+    return this->Samples > 0 ? this->Multisampled.ReadFramebuffer() : this->GBuffer.Get();
+  }
 
   // The standard render steps, run when the pass has no delegate.
   vtkNew<vtkCameraPass> Camera;
@@ -527,6 +547,8 @@ struct vtkTableShadingPass::Internals
   {
     delete this->Quad;
     this->Quad = nullptr;
+    this->Multisampled.Release(w);
+    this->Samples = 0;
     static_assert(TargetCount == 3, "every G-buffer target is released below");
     for (auto* texture :
       { &this->Targets[0], &this->Targets[1], &this->Targets[2], &this->Depth, &this->Shaded })
@@ -690,6 +712,7 @@ struct vtkTableShadingPass::Internals
     const Viewport& viewport,
     bool ownSteps);
   void SortProps(const vtkRenderState* s);
+  void PrepareSamples(vtkOpenGLRenderWindow* window, int targetSamples, int width, int height);
   bool NextFrameClearsFlags();
   void ChooseAlphaTest(const vtkRenderState* s, bool ownSteps);
   const tableshade::PixelRect& FindCovered(const glm::mat4& worldToDisplay, int width, int height);
@@ -986,11 +1009,17 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
     // 1. The ambient pass and the G-buffer, in one draw of the geometry.
     rendered +=
       this->DrawGBuffer(s, geometry, viewport.width, viewport.height, !sharedDepth, clearFlags);
-    const Clock::time_point drawn = Clock::now();
     // The props' rectangle, from bounds the draw has brought up to date. The key matrices (the
     // very ones the mappers use) are stored transposed for OpenGL.
     const tableshade::PixelRect& covered = this->Impl->FindCovered(
       glm::transpose(ToGlm(worldToDisplay)), viewport.width, viewport.height);
+    if (this->Impl->Samples > 0)
+    {
+      this->Impl->Multisampled.Classify(
+        window, covered, this->Impl->Frame.FrameTag(), this->Impl->DrawsDepthWords);
+      this->CheckGLError("classifying the G-buffer's samples");
+    }
+    const Clock::time_point drawn = Clock::now();
     this->LastShadedRegion[0] = covered.x;
     this->LastShadedRegion[1] = covered.y;
     this->LastShadedRegion[2] = covered.width;
@@ -1000,13 +1029,29 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
     // 2. and 3. Read-back into the CPU frame buffer, band by band, and diffuse and
     // table-driven specular for every light on the CPU: the runner's other threads shade each
     // band while this one reads the next.
-    const ShadedFrame result = this->Impl->ReadBackAndShade(renderer, camera, settings, view);
+    ShadedFrame result = this->Impl->ReadBackAndShade(renderer, camera, settings, view);
+    if (this->Impl->Samples > 0)
+    {
+      result.pixels += this->Impl->Multisampled.ShadeExtraRecords(window,
+        this->Impl->Kernel,
+        this->Impl->Frame.Table(),
+        this->Impl->Runner,
+        this->Impl->Kernel.ReadsDepth());
+      result.shaded = Clock::now();
+      this->CheckGLError("shading the G-buffer's other samples");
+    }
     if (this->Impl->Kernel.ReadsDepth() && !this->Impl->DrawsDepthWords)
     {
       vtkWarningMacro("A light became positional while the G-buffer was drawn: this frame "
                       "shades it with the depth words of an earlier frame, the next with its own.");
     }
     this->CheckGLError("reading the G-buffer back");
+    this->LastMultisamples = this->Impl->Samples;
+    this->LastEdgeReadBackBytes =
+      this->Impl->Samples > 0 ? static_cast<vtkIdType>(this->Impl->Multisampled.LastSlotBytesRead())
+                              : 0;
+    this->LastReadBackBytes =
+      static_cast<vtkIdType>(this->Impl->BytesRead) + this->LastEdgeReadBackBytes;
     this->LastCoveredPixels = static_cast<vtkIdType>(result.pixels.covered);
     this->LastLitPixels = static_cast<vtkIdType>(result.pixels.lit);
     this->StageTimes[0] = Milliseconds(start, drawn);
@@ -1039,6 +1084,9 @@ void vtkTableShadingPass::ForgetLastFrame()
 {
   this->LastCoveredPixels = 0;
   this->LastLitPixels = 0;
+  this->LastMultisamples = 0;
+  this->LastReadBackBytes = 0;
+  this->LastEdgeReadBackBytes = 0;
   std::fill_n(this->LastShadedRegion, 4, 0);
 }
 
@@ -1069,7 +1117,7 @@ int vtkTableShadingPass::DrawGBuffer(const vtkRenderState* s,
   bool clearDepth,
   bool clearFlags)
 {
-  vtkOpenGLFramebufferObject* gbuffer = this->Impl->GBuffer;
+  vtkOpenGLFramebufferObject* gbuffer = this->Impl->DrawnGBuffer();
   vtkOpenGLState* state = gbuffer->GetContext()->GetState();
   gbuffer->Bind();
   // StartNonOrtho records the targets' size, which a delegate's camera pass reads
@@ -1141,8 +1189,49 @@ bool vtkTableShadingPass::Internals::PrepareFrame(const vtkRenderState* s,
   if (this->Shortage.empty())
   {
     this->AttachDepth(sharedDepth != nullptr ? sharedDepth : this->Depth.Get());
+    this->PrepareSamples(window, target.samples, width, height);
   }
   return sharedDepth != nullptr;
+}
+
+// A multisampled target gets a multisampled G-buffer of as many samples, where the GL has them;
+// otherwise the single-sampled one, whose composite writes all samples of a pixel alike.
+void vtkTableShadingPass::Internals::PrepareSamples(vtkOpenGLRenderWindow* window,
+  int targetSamples,
+  int width,
+  int height)
+{
+  this->Samples = MultisampledGBuffer::SupportedSamples(targetSamples);
+  if (targetSamples > 1 && this->Samples == 0)
+  {
+    if (this->UnsupportedSamples != targetSamples)
+    {
+      vtkGenericWarningMacro(
+        "vtkTableShadingPass: a target of "
+        << targetSamples
+        << " samples is shaded single-sampled (the GL holds fewer samples in integer or depth "
+           "textures, or more than 8 are asked): its edges are not antialiased.");
+      this->UnsupportedSamples = targetSamples;
+    }
+    return;
+  }
+  if (this->Samples == 0)
+  {
+    return;
+  }
+  vtkTextureObject* const targets[TargetCount] = {
+    this->Targets[0], this->Targets[1], this->Targets[2]
+  };
+  std::string problem;
+  if (this->Multisampled.Prepare(window, width, height, this->Samples, targets, problem))
+  {
+    // A new multisampled flags target holds no tags yet.
+    this->FlagsCleared = false;
+  }
+  if (!problem.empty())
+  {
+    this->Shortage = problem;
+  }
 }
 
 // A skybox draws through an actor and mapper of its own, which a render pass's shader hooks do
@@ -1262,6 +1351,8 @@ ShadedFrame vtkTableShadingPass::Internals::ReadBackAndShade(vtkRenderer* render
 void vtkTableShadingPass::Internals::ReadTargets(void* context, int)
 {
   auto* self = static_cast<Internals*>(context);
+  self->Multisampled.Slots().Clear(self->Samples);
+  self->BytesRead = 0;
   const tableshade::PixelRect& r = self->Covered;
   if (!r.Empty())
   {
@@ -1271,7 +1362,7 @@ void vtkTableShadingPass::Internals::ReadTargets(void* context, int)
     // set it, so VTK's record of it (the state's and the framebuffer's) stays true without a
     // state call per band: VTK builds that check the state after every call (Debian's do)
     // allocate in each.
-    self->GBuffer->ActivateReadBuffer(SurfaceTarget);
+    self->ReadGBuffer()->ActivateReadBuffer(SurfaceTarget);
     const WindowColorBands windowColor(
       self->ReadWindowColor, self->Window, self->WindowOrigin[0], self->WindowOrigin[1]);
     const bool readDepth = self->Kernel.ReadsDepth();
@@ -1289,6 +1380,7 @@ void vtkTableShadingPass::Internals::ReadTargets(void* context, int)
       glReadBuffer(GL_COLOR_ATTACHMENT0 + target);
       if (!part.Empty())
       {
+        self->BytesRead += static_cast<std::size_t>(part.Area()) * words * sizeof(std::uint32_t);
         const std::size_t first = static_cast<std::size_t>(part.y) * self->Width + part.x;
         glReadPixels(
           part.x, part.y, part.width, part.height, format, GL_UNSIGNED_INT, plane + words * first);
@@ -1300,6 +1392,10 @@ void vtkTableShadingPass::Internals::ReadTargets(void* context, int)
       const tableshade::PixelRect band{ r.x, y, r.width, rows };
       windowColor.Read(band, self->Frame.Output(), self->Width);
       readTarget(FlagsTarget, band, GL_RED_INTEGER, 1, self->Frame.Flags());
+      if (self->Samples > 0)
+      {
+        self->Multisampled.Slots().Add(self->Frame, band);
+      }
       // The other words are read only between the band's outermost covered columns, which its
       // flags show: the kernel uses no other pixel's.
       const tableshade::PixelRect columns = tableshade::CoveredColumns(self->Frame, band);
@@ -1388,7 +1484,11 @@ void vtkTableShadingPass::Internals::CompositeInto(vtkOpenGLRenderWindow* window
       this->Frame.Output() + static_cast<std::size_t>(r.y) * this->Width + r.x);
   }
   destination->Deactivate();
-  if (!copy)
+  if (this->Samples > 0)
+  {
+    this->Multisampled.Composite(window, this->Shaded, r);
+  }
+  else if (!copy)
   {
     this->DrawInto(window);
   }
@@ -1544,7 +1644,7 @@ bool vtkTableShadingPass::SetShaderParameters(vtkShaderProgram* program,
   }
   const bool polyData = vtkOpenGLPolyDataMapper::SafeDownCast(mapper) != nullptr;
   vtkOpenGLState* state = this->Impl->GBuffer->GetContext()->GetState();
-  if (IsDrawFramebuffer(state, this->Impl->GBuffer))
+  if (IsDrawFramebuffer(state, this->Impl->DrawnGBuffer()))
   {
     const unsigned int targets = this->Impl->DrawsDepthWords ? TargetCount : DepthWordTarget;
     // Other mappers (volumes, images) only know one colour output.

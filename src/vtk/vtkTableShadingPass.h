@@ -147,6 +147,20 @@ public:
   vtkGetMacro(LastLitPixels, vtkIdType);
 
   /**
+   * The samples a pixel of the last frame's G-buffer held: those of a multisampled target
+   * (VTK's default window), or 0 for a single-sampled one.
+   */
+  vtkGetMacro(LastMultisamples, int);
+
+  /**
+   * Bytes the last frame read back from the GPU: the G-buffer's words of the shaded region
+   * and, multisampled, the other surfaces of its edge pixels, of which
+   * GetLastEdgeReadBackBytes() is the part.
+   */
+  vtkGetMacro(LastReadBackBytes, vtkIdType);
+  vtkGetMacro(LastEdgeReadBackBytes, vtkIdType);
+
+  /**
    * The part of the viewport the last frame read back, shaded and composited: x, y,
    * width and height in viewport pixels, the props' bounding boxes projected (the whole viewport
    * when a prop has no bounds or reaches behind the eye).
@@ -218,6 +232,9 @@ protected:
   double StageTimes[4] = { -1.0, -1.0, -1.0, -1.0 };
   vtkIdType LastCoveredPixels = 0;
   vtkIdType LastLitPixels = 0;
+  int LastMultisamples = 0;
+  vtkIdType LastReadBackBytes = 0;
+  vtkIdType LastEdgeReadBackBytes = 0;
   int LastShadedRegion[4] = { 0, 0, 0, 0 };
 
 private:

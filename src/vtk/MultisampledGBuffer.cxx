@@ -1,0 +1,705 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "MultisampledGBuffer.h"
+
+#include "GBufferPacking.h"
+#include "PixelRowLayout.h"
+#include "ShadingKernel.h"
+
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderUtilities.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+
+namespace tableshade::rendering
+{
+namespace
+{
+constexpr int MaximumSamples = 8;
+
+// GLSL 1.50 has integer outputs but no layout locations (as in GBufferShaders.cxx).
+const char* const IntegerOutputs = R"(//VTK::System::Dec
+#if __VERSION__ < 330 && !defined(GL_ES)
+#extension GL_ARB_explicit_attrib_location : require
+#endif
+#ifdef GL_ES
+precision highp int;
+#endif
+)";
+
+// Each sample's surface: 0 for the first sample's, 1 and up for the others in the order they
+// first appear, 15 for none (a sample with another frame's tag). The first sample's words go
+// to the single-sampled targets as they are, with the count of the other surfaces.
+const char* const ClassifyShader = R"(
+uniform highp usampler2DMS surfaceSamples;
+uniform highp usampler2DMS flagsSamples;
+uniform highp usampler2DMS depthWordSamples;
+in vec2 texCoord;
+uniform ivec2 size;
+uniform int sampleCount;
+uniform int frameTag;
+uniform int compareDepthWords;
+layout(location = 0) out uvec4 surfaceOut;
+layout(location = 1) out uint flagsOut;
+layout(location = 2) out uint depthWordOut;
+layout(location = 3) out uint sampleMapOut;
+void main()
+{
+  ivec2 p = ivec2(texCoord * vec2(size));
+  uvec4 surface[8];
+  uint flags[8];
+  uint depthWord[8];
+  uint record[8];
+  uint next = 1u;
+  uint map = 0xFFFFFFFFu;
+  for (int i = 0; i < 8; ++i)
+  {
+    record[i] = 15u;
+    if (i >= sampleCount)
+    {
+      continue;
+    }
+    flags[i] = texelFetch(flagsSamples, p, i).r;
+    if ((flags[i] >> 28u) != uint(frameTag))
+    {
+      continue;
+    }
+    surface[i] = texelFetch(surfaceSamples, p, i);
+    depthWord[i] = compareDepthWords != 0 ? texelFetch(depthWordSamples, p, i).r : 0u;
+    uint r = i == 0 ? 0u : 15u;
+    for (int j = 0; j < i && r == 15u; ++j)
+    {
+      if (record[j] != 15u && flags[j] == flags[i] && all(equal(surface[j], surface[i])) &&
+        depthWord[j] == depthWord[i])
+      {
+        r = record[j];
+      }
+    }
+    if (r == 15u)
+    {
+      r = next;
+      next += 1u;
+    }
+    record[i] = r;
+    map = (map & ~(15u << (4u * uint(i)))) | (r << (4u * uint(i)));
+  }
+  uint extra = min(next - 1u, 3u) << 14u;
+  if (record[0] == 0u)
+  {
+    surfaceOut = surface[0];
+    flagsOut = flags[0] | extra;
+    depthWordOut = compareDepthWords != 0 ? depthWord[0] : texelFetch(depthWordSamples, p, 0).r;
+  }
+  else
+  {
+    surfaceOut = uvec4(0u);
+    flagsOut = extra;
+    depthWordOut = 0u;
+  }
+  sampleMapOut = map;
+}
+)";
+
+// A slot's surface: the words of the first sample that shows its record, tagged 1 (the record
+// frame's own tag), or none.
+const char* const GatherShader = R"(
+uniform highp usampler2DMS surfaceSamples;
+uniform highp usampler2DMS flagsSamples;
+uniform highp usampler2DMS depthWordSamples;
+uniform highp usampler2D sampleMap;
+uniform highp usampler2D slotPixels;
+uniform highp usampler2D slotRecords;
+in vec2 texCoord;
+uniform ivec2 size;
+uniform int sampleCount;
+layout(location = 0) out uvec4 surfaceOut;
+layout(location = 1) out uint flagsOut;
+layout(location = 2) out uint depthWordOut;
+void main()
+{
+  ivec2 t = ivec2(texCoord * vec2(size));
+  uint record = texelFetch(slotRecords, t, 0).r;
+  surfaceOut = uvec4(0u);
+  flagsOut = 0u;
+  depthWordOut = 0u;
+  if (record == 0u)
+  {
+    return;
+  }
+  uint pixel = texelFetch(slotPixels, t, 0).r;
+  ivec2 p = ivec2(int(pixel & 0xFFFFu), int(pixel >> 16u));
+  uint map = texelFetch(sampleMap, p, 0).r;
+  for (int i = 0; i < 8; ++i)
+  {
+    if (i < sampleCount && ((map >> (4u * uint(i))) & 15u) == record)
+    {
+      surfaceOut = texelFetch(surfaceSamples, p, i);
+      flagsOut = (texelFetch(flagsSamples, p, i).r & 0x0FFFFFFFu) | (1u << 28u);
+      depthWordOut = texelFetch(depthWordSamples, p, i).r;
+      return;
+    }
+  }
+}
+)";
+
+// One sample of every pixel (the sample mask picks which): its surface's colour, the first
+// sample's from the frame, the others' from the compact list, found by a binary search of the
+// slots' pixel words; its depth from the G-buffer's sample.
+const char* const CompositeShader = R"(//VTK::System::Dec
+uniform sampler2D shadedColor;
+uniform highp usampler2D sampleMap;
+uniform sampler2DMS sampleDepth;
+uniform highp usampler2D slotPixels;
+uniform sampler2D slotColors;
+uniform int slotCount;
+uniform int slotWidth;
+uniform int sampleIndex;
+uniform ivec2 coveredFrom;
+uniform ivec2 coveredTo;
+in vec2 texCoord;
+//VTK::Output::Dec
+vec4 slotColor(ivec2 p, uint record)
+{
+  uint key = uint(p.x) | (uint(p.y) << 16u);
+  int low = 0;
+  int high = slotCount;
+  while (low < high)
+  {
+    int middle = (low + high) / 2;
+    if (texelFetch(slotPixels, ivec2(middle % slotWidth, middle / slotWidth), 0).r < key)
+    {
+      low = middle + 1;
+    }
+    else
+    {
+      high = middle;
+    }
+  }
+  int at = low + int(record) - 1;
+  return texelFetch(slotColors, ivec2(at % slotWidth, at / slotWidth), 0);
+}
+void main()
+{
+  ivec2 p = ivec2(texCoord * vec2(textureSize(sampleMap, 0)));
+  // The scissor as well: llvmpipe lets samples of the pixels just left of and below a
+  // multisampled scissor box through.
+  if (any(lessThan(p, coveredFrom)) || any(greaterThanEqual(p, coveredTo)))
+  {
+    discard;
+  }
+  uint record = (texelFetch(sampleMap, p, 0).r >> (4u * uint(sampleIndex))) & 15u;
+  if (record == 15u)
+  {
+    discard;
+  }
+  gl_FragData[0] = record == 0u ? texelFetch(shadedColor, p, 0) : slotColor(p, record);
+  gl_FragDepth = texelFetch(sampleDepth, p, sampleIndex).r;
+}
+)";
+
+vtkSmartPointer<vtkTextureObject> MakeTexture(vtkOpenGLRenderWindow* window, int samples)
+{
+  auto texture = vtkSmartPointer<vtkTextureObject>::New();
+  texture->SetContext(window);
+  texture->SetSamples(static_cast<unsigned int>(samples));
+  if (samples == 0)
+  {
+    texture->SetMinificationFilter(vtkTextureObject::Nearest);
+    texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+    texture->SetWrapS(vtkTextureObject::ClampToEdge);
+    texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  }
+  return texture;
+}
+
+void AllocateUnsigned(vtkTextureObject* texture, int width, int height, bool four)
+{
+  texture->SetInternalFormat(four ? GL_RGBA32UI : GL_R32UI);
+  texture->SetFormat(four ? GL_RGBA_INTEGER : GL_RED_INTEGER);
+  texture->SetDataType(GL_UNSIGNED_INT);
+  texture->Allocate2D(width, height, four ? 4 : 1, VTK_UNSIGNED_INT);
+}
+
+void ReleaseTexture(vtkSmartPointer<vtkTextureObject>& texture, vtkWindow* window)
+{
+  if (texture)
+  {
+    texture->ReleaseGraphicsResources(window);
+  }
+  texture = nullptr;
+}
+
+void ReleaseFramebuffer(vtkSmartPointer<vtkOpenGLFramebufferObject>& framebuffer, vtkWindow* window)
+{
+  if (framebuffer)
+  {
+    framebuffer->ReleaseGraphicsResources(window);
+  }
+  framebuffer = nullptr;
+}
+
+// The program of `quad`, made on first use from `fragment`, ready to draw; null where it did
+// not compile.
+vtkShaderProgram* ReadyQuad(vtkOpenGLRenderWindow* window,
+  vtkOpenGLQuadHelper*& quad,
+  const std::string& fragment)
+{
+  if (quad == nullptr)
+  {
+    quad = new vtkOpenGLQuadHelper(window,
+      vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(),
+      fragment.c_str(),
+      "");
+  }
+  else
+  {
+    window->GetShaderCache()->ReadyShaderProgram(quad->Program);
+  }
+  if (quad->Program == nullptr || !quad->Program->GetCompiled())
+  {
+    return nullptr;
+  }
+  return quad->Program;
+}
+
+const char* Incomplete(vtkOpenGLFramebufferObject* framebuffer)
+{
+  framebuffer->Bind(GL_DRAW_FRAMEBUFFER);
+  const char* status = nullptr;
+  return vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_DRAW_FRAMEBUFFER, status) ? nullptr
+                                                                                       : status;
+}
+
+void DrawBuffers(unsigned int count)
+{
+  const GLenum buffers[4] = {
+    GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2, GL_COLOR_ATTACHMENT3
+  };
+  glDrawBuffers(static_cast<GLsizei>(count), buffers);
+}
+} // namespace
+
+MultisampledGBuffer::MultisampledGBuffer() = default;
+
+MultisampledGBuffer::~MultisampledGBuffer()
+{
+  delete this->ClassifyQuad;
+  delete this->GatherQuad;
+  delete this->CompositeQuad;
+}
+
+int MultisampledGBuffer::SupportedSamples(int samples)
+{
+  if (samples < 2 || samples > MaximumSamples)
+  {
+    return 0;
+  }
+  GLint integerSamples = 0;
+  GLint depthSamples = 0;
+  glGetIntegerv(GL_MAX_INTEGER_SAMPLES, &integerSamples);
+  glGetIntegerv(GL_MAX_DEPTH_TEXTURE_SAMPLES, &depthSamples);
+  return samples <= integerSamples && samples <= depthSamples ? samples : 0;
+}
+
+bool MultisampledGBuffer::Prepare(vtkOpenGLRenderWindow* window,
+  int width,
+  int height,
+  int samples,
+  vtkTextureObject* const targets[TargetCount],
+  std::string& problem)
+{
+  problem.clear();
+  const bool sameTargets =
+    this->Classified && this->Classified->GetColorAttachmentAsTextureObject(0) == targets[0];
+  if (this->Multisampled && sameTargets && width == this->Width && height == this->Height &&
+      samples == this->Samples_)
+  {
+    return false;
+  }
+  // Multisampled textures cannot be resized: all are made anew.
+  for (auto& target : this->SampleTargets)
+  {
+    ReleaseTexture(target, window);
+  }
+  ReleaseTexture(this->SampleDepth, window);
+  ReleaseTexture(this->SampleMap, window);
+  ReleaseFramebuffer(this->Multisampled, window);
+  ReleaseFramebuffer(this->Classified, window);
+  for (unsigned int i = 0; i < TargetCount; ++i)
+  {
+    this->SampleTargets[i] = MakeTexture(window, samples);
+    AllocateUnsigned(this->SampleTargets[i], width, height, i == SurfaceTarget);
+  }
+  this->SampleDepth = MakeTexture(window, samples);
+  this->SampleDepth->AllocateDepth(width, height, vtkTextureObject::Float32);
+  this->SampleMap = MakeTexture(window, 0);
+  AllocateUnsigned(this->SampleMap, width, height, false);
+
+  vtkOpenGLState* state = window->GetState();
+  state->PushFramebufferBindings();
+  this->Multisampled = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+  this->Multisampled->SetContext(window);
+  this->Multisampled->Bind();
+  for (unsigned int i = 0; i < TargetCount; ++i)
+  {
+    this->Multisampled->AddColorAttachment(i, this->SampleTargets[i]);
+  }
+  this->Multisampled->AddDepthAttachment(this->SampleDepth);
+  this->Classified = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+  this->Classified->SetContext(window);
+  this->Classified->Bind();
+  for (unsigned int i = 0; i < TargetCount; ++i)
+  {
+    this->Classified->AddColorAttachment(i, targets[i]);
+  }
+  this->Classified->AddColorAttachment(TargetCount, this->SampleMap);
+  for (vtkOpenGLFramebufferObject* framebuffer :
+    { this->Multisampled.Get(), this->Classified.Get() })
+  {
+    if (const char* status = Incomplete(framebuffer))
+    {
+      problem = std::string("its multisampled targets are incomplete, ") + status;
+      break;
+    }
+  }
+  state->PopFramebufferBindings();
+  this->Width = width;
+  this->Height = height;
+  this->Samples_ = samples;
+  return true;
+}
+
+void MultisampledGBuffer::Classify(vtkOpenGLRenderWindow* window,
+  const PixelRect& covered,
+  std::uint32_t frameTag,
+  bool compareDepthWords)
+{
+  vtkOpenGLState* state = window->GetState();
+  this->Classified->Bind();
+  if (covered.Empty())
+  {
+    return;
+  }
+  vtkShaderProgram* program =
+    ReadyQuad(window, this->ClassifyQuad, std::string(IntegerOutputs) + ClassifyShader);
+  if (program == nullptr)
+  {
+    vtkGenericWarningMacro("vtkTableShadingPass: the sample classification did not compile.");
+    return;
+  }
+  vtkOpenGLState::ScopedglEnableDisable savedDepthTest(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable savedBlend(state, GL_BLEND);
+  state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglDisable(GL_BLEND);
+  state->vtkglViewport(0, 0, this->Width, this->Height);
+  state->vtkglScissor(covered.x, covered.y, covered.width, covered.height);
+  state->vtkglEnable(GL_SCISSOR_TEST);
+  DrawBuffers(TargetCount + 1);
+  for (unsigned int i = 0; i < TargetCount; ++i)
+  {
+    this->SampleTargets[i]->Activate();
+  }
+  program->SetUniformi("surfaceSamples", this->SampleTargets[SurfaceTarget]->GetTextureUnit());
+  program->SetUniformi("flagsSamples", this->SampleTargets[FlagsTarget]->GetTextureUnit());
+  program->SetUniformi("depthWordSamples", this->SampleTargets[DepthWordTarget]->GetTextureUnit());
+  program->SetUniformi("sampleCount", this->Samples_);
+  program->SetUniformi("frameTag", static_cast<int>(frameTag));
+  program->SetUniformi("compareDepthWords", compareDepthWords ? 1 : 0);
+  const int size[2] = { this->Width, this->Height };
+  program->SetUniform2i("size", size);
+  this->ClassifyQuad->Render();
+  for (auto& target : this->SampleTargets)
+  {
+    target->Deactivate();
+  }
+  // The read-back reads the single-sampled targets one by one; the draw buffers are the
+  // framebuffer's own state, told to VTK's record too.
+  this->Classified->ActivateDrawBuffers(TargetCount + 1);
+}
+
+bool MultisampledGBuffer::PrepareSlotTargets(vtkOpenGLRenderWindow* window, int rows)
+{
+  if (rows <= this->SlotRows && this->Gathered)
+  {
+    return true;
+  }
+  int capacity = std::max(this->SlotRows, 1);
+  while (capacity < rows)
+  {
+    capacity *= 2;
+  }
+  const auto allocate = [&](vtkSmartPointer<vtkTextureObject>& texture, bool four)
+  {
+    if (!texture)
+    {
+      texture = MakeTexture(window, 0);
+      AllocateUnsigned(texture, SlotWidth, capacity, four);
+    }
+    else
+    {
+      texture->Resize(SlotWidth, capacity);
+    }
+  };
+  allocate(this->SlotPixels, false);
+  allocate(this->SlotRecords, false);
+  for (unsigned int i = 0; i < TargetCount; ++i)
+  {
+    allocate(this->SlotTargets[i], i == SurfaceTarget);
+  }
+  if (!this->SlotColors)
+  {
+    this->SlotColors = MakeTexture(window, 0);
+    this->SlotColors->Allocate2D(SlotWidth, capacity, 4, VTK_UNSIGNED_CHAR);
+  }
+  else
+  {
+    this->SlotColors->Resize(SlotWidth, capacity);
+  }
+  if (!this->Gathered)
+  {
+    vtkOpenGLState* state = window->GetState();
+    state->PushFramebufferBindings();
+    this->Gathered = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+    this->Gathered->SetContext(window);
+    this->Gathered->Bind();
+    for (unsigned int i = 0; i < TargetCount; ++i)
+    {
+      this->Gathered->AddColorAttachment(i, this->SlotTargets[i]);
+    }
+    state->PopFramebufferBindings();
+  }
+  this->SlotRows = capacity;
+  this->Records.Resize(SlotWidth, capacity);
+  return true;
+}
+
+ShadedPixels MultisampledGBuffer::ShadeExtraRecords(vtkOpenGLRenderWindow* window,
+  const ShadingKernel& kernel,
+  const SpecularTable& table,
+  TaskRunner& runner,
+  bool readDepth)
+{
+  this->SlotBytesRead = 0;
+  const int rows = this->Slots_.Rows(SlotWidth);
+  if (rows == 0)
+  {
+    return {};
+  }
+  vtkShaderProgram* program =
+    ReadyQuad(window, this->GatherQuad, std::string(IntegerOutputs) + GatherShader);
+  if (program == nullptr || !this->PrepareSlotTargets(window, rows))
+  {
+    vtkGenericWarningMacro("vtkTableShadingPass: the sample gathering did not compile.");
+    return {};
+  }
+  this->Slots_.Pad(SlotWidth, ShadingKernel::RecordPadding);
+  vtkOpenGLState* state = window->GetState();
+  {
+    const ScopedRowLayout layout(state, ScopedRowLayout::Upload, SlotWidth);
+    for (const auto& upload : { std::make_pair(this->SlotPixels.Get(), this->Slots_.Pixels()),
+           std::make_pair(this->SlotRecords.Get(), this->Slots_.Records()) })
+    {
+      upload.first->Activate();
+      glTexSubImage2D(
+        GL_TEXTURE_2D, 0, 0, 0, SlotWidth, rows, GL_RED_INTEGER, GL_UNSIGNED_INT, upload.second);
+      upload.first->Deactivate();
+    }
+  }
+  state->PushFramebufferBindings();
+  this->Gathered->Bind();
+  {
+    vtkOpenGLState::ScopedglEnableDisable savedDepthTest(state, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglEnableDisable savedBlend(state, GL_BLEND);
+    vtkOpenGLState::ScopedglViewport savedViewport(state);
+    vtkOpenGLState::ScopedglScissor savedScissor(state);
+    state->vtkglDisable(GL_DEPTH_TEST);
+    state->vtkglDisable(GL_BLEND);
+    state->vtkglViewport(0, 0, SlotWidth, rows);
+    state->vtkglScissor(0, 0, SlotWidth, rows);
+    DrawBuffers(TargetCount);
+    for (auto& target : this->SampleTargets)
+    {
+      target->Activate();
+    }
+    this->SampleMap->Activate();
+    this->SlotPixels->Activate();
+    this->SlotRecords->Activate();
+    program->SetUniformi("surfaceSamples", this->SampleTargets[SurfaceTarget]->GetTextureUnit());
+    program->SetUniformi("flagsSamples", this->SampleTargets[FlagsTarget]->GetTextureUnit());
+    program->SetUniformi(
+      "depthWordSamples", this->SampleTargets[DepthWordTarget]->GetTextureUnit());
+    program->SetUniformi("sampleMap", this->SampleMap->GetTextureUnit());
+    program->SetUniformi("slotPixels", this->SlotPixels->GetTextureUnit());
+    program->SetUniformi("slotRecords", this->SlotRecords->GetTextureUnit());
+    program->SetUniformi("sampleCount", this->Samples_);
+    const int size[2] = { SlotWidth, rows };
+    program->SetUniform2i("size", size);
+    this->GatherQuad->Render();
+    this->SlotRecords->Deactivate();
+    this->SlotPixels->Deactivate();
+    this->SampleMap->Deactivate();
+    for (auto& target : this->SampleTargets)
+    {
+      target->Deactivate();
+    }
+    this->Gathered->ActivateDrawBuffers(TargetCount);
+
+    // As in the frame's read-back: VTK's record says the surface target, where it ends.
+    this->Gathered->ActivateReadBuffer(SurfaceTarget);
+    const ScopedRowLayout layout(state, ScopedRowLayout::Read, SlotWidth);
+    const auto read = [rows](unsigned int target, GLenum format, std::uint32_t* into)
+    {
+      glReadBuffer(GL_COLOR_ATTACHMENT0 + target);
+      glReadPixels(0, 0, SlotWidth, rows, format, GL_UNSIGNED_INT, into);
+    };
+    read(FlagsTarget, GL_RED_INTEGER, this->Records.Flags());
+    std::size_t words = FrameBuffer::SurfaceWords + 1;
+    if (readDepth)
+    {
+      read(DepthWordTarget, GL_RED_INTEGER, this->Records.Depth());
+      ++words;
+    }
+    read(SurfaceTarget, GL_RGBA_INTEGER, this->Records.Surface());
+    this->SlotBytesRead =
+      static_cast<std::size_t>(rows) * SlotWidth * words * sizeof(std::uint32_t);
+  }
+  state->PopFramebufferBindings();
+
+  kernel.ShadeRecords(
+    this->Records, rows, table, this->Slots_.Pixels(), this->Width, this->Height, runner);
+  ShadedPixels firstUncovered;
+  for (std::uint32_t slot : this->Slots_.UncoveredFirstSamples())
+  {
+    const std::uint32_t flags = this->Records.Flags()[slot];
+    if ((flags >> packing::FrameTagShift) == this->Records.FrameTag())
+    {
+      ++firstUncovered.covered;
+      firstUncovered.lit += (flags & packing::LitBit) != 0 ? 1 : 0;
+    }
+  }
+  {
+    const ScopedRowLayout layout(state, ScopedRowLayout::Upload, SlotWidth);
+    this->SlotColors->Activate();
+    glTexSubImage2D(GL_TEXTURE_2D,
+      0,
+      0,
+      0,
+      SlotWidth,
+      rows,
+      GL_RGBA,
+      GL_UNSIGNED_INT_8_8_8_8_REV,
+      this->Records.Output());
+    this->SlotColors->Deactivate();
+  }
+  return firstUncovered;
+}
+
+void MultisampledGBuffer::Composite(vtkOpenGLRenderWindow* window,
+  vtkTextureObject* shadedColor,
+  const PixelRect& covered)
+{
+  vtkShaderProgram* program = ReadyQuad(window, this->CompositeQuad, CompositeShader);
+  if (program == nullptr)
+  {
+    vtkGenericWarningMacro("vtkTableShadingPass: the multisampled composite did not compile.");
+    return;
+  }
+  vtkOpenGLState* state = window->GetState();
+  vtkOpenGLState::ScopedglEnableDisable savedBlend(state, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable savedDepthTest(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable savedMultisample(state, GL_MULTISAMPLE);
+  vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(state);
+  vtkOpenGLState::ScopedglDepthMask savedDepthMask(state);
+  vtkOpenGLState::ScopedglColorMask savedColorMask(state);
+  state->vtkglDisable(GL_BLEND);
+  state->vtkglEnable(GL_DEPTH_TEST);
+  state->vtkglEnable(GL_MULTISAMPLE);
+  state->vtkglDepthFunc(GL_ALWAYS);
+  state->vtkglDepthMask(GL_TRUE);
+  state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  const bool slots = this->Slots_.Count() > 0 && this->SlotColors;
+  shadedColor->Activate();
+  this->SampleMap->Activate();
+  this->SampleDepth->Activate();
+  if (slots)
+  {
+    this->SlotPixels->Activate();
+    this->SlotColors->Activate();
+    program->SetUniformi("slotPixels", this->SlotPixels->GetTextureUnit());
+    program->SetUniformi("slotColors", this->SlotColors->GetTextureUnit());
+  }
+  else
+  {
+    // Never read: no sample shows another surface than its pixel's first.
+    program->SetUniformi("slotPixels", this->SampleMap->GetTextureUnit());
+    program->SetUniformi("slotColors", shadedColor->GetTextureUnit());
+  }
+  program->SetUniformi("shadedColor", shadedColor->GetTextureUnit());
+  program->SetUniformi("sampleMap", this->SampleMap->GetTextureUnit());
+  program->SetUniformi("sampleDepth", this->SampleDepth->GetTextureUnit());
+  program->SetUniformi("slotCount", static_cast<int>(this->Slots_.Count()));
+  program->SetUniformi("slotWidth", SlotWidth);
+  const int from[2] = { covered.x, covered.y };
+  const int to[2] = { covered.x + covered.width, covered.y + covered.height };
+  program->SetUniform2i("coveredFrom", from);
+  program->SetUniform2i("coveredTo", to);
+  // GL 3.2's sample mask writes one sample at a time; the depth comes with it.
+  glEnable(GL_SAMPLE_MASK);
+  for (int sample = 0; sample < this->Samples_; ++sample)
+  {
+    glSampleMaski(0, 1u << sample);
+    program->SetUniformi("sampleIndex", sample);
+    this->CompositeQuad->Render();
+  }
+  glSampleMaski(0, ~0u);
+  glDisable(GL_SAMPLE_MASK);
+  if (slots)
+  {
+    this->SlotColors->Deactivate();
+    this->SlotPixels->Deactivate();
+  }
+  this->SampleDepth->Deactivate();
+  this->SampleMap->Deactivate();
+  shadedColor->Deactivate();
+}
+
+void MultisampledGBuffer::Release(vtkWindow* window)
+{
+  static_assert(TargetCount == 3, "every target is released below");
+  delete this->ClassifyQuad;
+  delete this->GatherQuad;
+  delete this->CompositeQuad;
+  this->ClassifyQuad = nullptr;
+  this->GatherQuad = nullptr;
+  this->CompositeQuad = nullptr;
+  for (auto* texture : { &this->SampleTargets[0],
+         &this->SampleTargets[1],
+         &this->SampleTargets[2],
+         &this->SampleDepth,
+         &this->SampleMap,
+         &this->SlotPixels,
+         &this->SlotRecords,
+         &this->SlotTargets[0],
+         &this->SlotTargets[1],
+         &this->SlotTargets[2],
+         &this->SlotColors })
+  {
+    ReleaseTexture(*texture, window);
+  }
+  for (auto* framebuffer : { &this->Multisampled, &this->Classified, &this->Gathered })
+  {
+    ReleaseFramebuffer(*framebuffer, window);
+  }
+  this->Width = 0;
+  this->Height = 0;
+  this->Samples_ = 0;
+  this->SlotRows = 0;
+}
+
+} // namespace tableshade::rendering

@@ -1,0 +1,134 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Internal to TableShade::Rendering: the G-buffer of a multisampled target, and the stages that
+// take its samples to the CPU and back.
+#ifndef TABLESHADE_MULTISAMPLED_GBUFFER_H
+#define TABLESHADE_MULTISAMPLED_GBUFFER_H
+
+#include "ExtraRecordSlots.h"
+#include "FrameBuffer.h"
+#include "GBufferShaders.h"
+#include "PixelRect.h"
+#include "ShadedPixels.h"
+
+#include "vtkSmartPointer.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+class vtkOpenGLFramebufferObject;
+class vtkOpenGLQuadHelper;
+class vtkOpenGLRenderWindow;
+class vtkTextureObject;
+class vtkWindow;
+
+namespace tableshade
+{
+class ShadingKernel;
+class SpecularTable;
+class TaskRunner;
+}
+
+namespace tableshade::rendering
+{
+
+/**
+ * Under MSAA a fragment shader runs once a pixel and primitive and writes the same words to
+ * every sample the primitive covers, so a pixel's samples hold a few distinct surfaces. The
+ * geometry draws the G-buffer words into multisampled targets; Classify() writes each pixel's
+ * first sample into the pass's single-sampled targets, which are read back and shaded as
+ * without MSAA, with the count of its other surfaces in the flags word and a map of which
+ * sample shows which surface. Only those other surfaces (the edge pixels') are then gathered
+ * into a compact list, read back and shaded (ShadeExtraRecords()), and Composite() writes every
+ * sample its own surface's colour and depth, so that VTK's resolve averages them as it averages
+ * its own. At most 8 samples (the map has 4 bits a sample).
+ */
+class MultisampledGBuffer
+{
+public:
+  /// Slots a row of the compact list.
+  static constexpr int SlotWidth = 1024;
+
+  MultisampledGBuffer();
+  ~MultisampledGBuffer();
+  MultisampledGBuffer(const MultisampledGBuffer&) = delete;
+  MultisampledGBuffer& operator=(const MultisampledGBuffer&) = delete;
+
+  /// The samples a multisampled G-buffer takes for a target of `samples` in this context: the
+  /// same, or 0 where the GL cannot hold that many in integer and depth textures (or more than
+  /// 8 are asked).
+  static int SupportedSamples(int samples);
+
+  /// Creates the targets on first use, anew when the size or the sample count changes.
+  /// `targets` are the pass's single-sampled ones, which Classify() writes. Returns whether
+  /// they were (re)allocated; `problem` says why they are incomplete, or stays empty.
+  bool Prepare(vtkOpenGLRenderWindow* window,
+    int width,
+    int height,
+    int samples,
+    vtkTextureObject* const targets[TargetCount],
+    std::string& problem);
+  int Samples() const { return this->Samples_; }
+  /// What the geometry draws into.
+  vtkOpenGLFramebufferObject* DrawFramebuffer() const { return this->Multisampled; }
+  /// The single-sampled targets after Classify(), bound for reading there.
+  vtkOpenGLFramebufferObject* ReadFramebuffer() const { return this->Classified; }
+
+  /// Classifies the pixels of `covered` (G-buffer coordinates): binds ReadFramebuffer().
+  void Classify(vtkOpenGLRenderWindow* window,
+    const PixelRect& covered,
+    std::uint32_t frameTag,
+    bool compareDepthWords);
+  /// The edge pixels' slots, filled from the read-back flags.
+  ExtraRecordSlots& Slots() { return this->Slots_; }
+  /// Gathers the slots' surfaces on the GPU, reads them back, shades them with `kernel` (as
+  /// prepared for the frame, whose table is `table`) and uploads their colours. Returns how
+  /// many pixels whose first sample shows no surface they covered, and lit.
+  ShadedPixels ShadeExtraRecords(vtkOpenGLRenderWindow* window,
+    const ShadingKernel& kernel,
+    const SpecularTable& table,
+    TaskRunner& runner,
+    bool readDepth);
+  /// Writes every sample of `covered` its surface's colour (the single-sampled `shadedColor`
+  /// for the first sample's surface) and depth into the draw framebuffer, whose viewport is the
+  /// G-buffer's; samples no surface covers are left as they are.
+  void Composite(vtkOpenGLRenderWindow* window,
+    vtkTextureObject* shadedColor,
+    const PixelRect& covered);
+  /// Bytes the last frame read back of the compact list.
+  std::size_t LastSlotBytesRead() const { return this->SlotBytesRead; }
+
+  void Release(vtkWindow* window);
+
+private:
+  bool PrepareSlotTargets(vtkOpenGLRenderWindow* window, int rows);
+
+  int Width = 0;
+  int Height = 0;
+  int Samples_ = 0;
+  int SlotRows = 0; // rows the slot targets hold
+  std::size_t SlotBytesRead = 0;
+  ExtraRecordSlots Slots_;
+  // The shaded records of the compact list (its own frame tag, 1, which the gather writes).
+  FrameBuffer Records{ 16 };
+
+  vtkSmartPointer<vtkTextureObject> SampleTargets[TargetCount];
+  vtkSmartPointer<vtkTextureObject> SampleDepth;
+  vtkSmartPointer<vtkTextureObject> SampleMap; // R32UI: a sample's surface, 4 bits each
+  vtkSmartPointer<vtkOpenGLFramebufferObject> Multisampled;
+  vtkSmartPointer<vtkOpenGLFramebufferObject> Classified;
+  // The compact list: its slots' pixels and record numbers (uploaded), their gathered words
+  // and their shaded colours (uploaded).
+  vtkSmartPointer<vtkTextureObject> SlotPixels;
+  vtkSmartPointer<vtkTextureObject> SlotRecords;
+  vtkSmartPointer<vtkTextureObject> SlotTargets[TargetCount];
+  vtkSmartPointer<vtkTextureObject> SlotColors;
+  vtkSmartPointer<vtkOpenGLFramebufferObject> Gathered;
+  vtkOpenGLQuadHelper* ClassifyQuad = nullptr;
+  vtkOpenGLQuadHelper* GatherQuad = nullptr;
+  vtkOpenGLQuadHelper* CompositeQuad = nullptr;
+};
+
+} // namespace tableshade::rendering
+
+#endif
