@@ -27,15 +27,19 @@ TEST(ExtraRecordSlots, OneSlotPerOtherSurfaceInPixelOrder)
   FrameBuffer frame;
   frame.Resize(8, 4);
   const std::uint32_t covered = frame.FrameTag() << packing::FrameTagShift;
-  frame.Flags()[1 * 8 + 5] = covered | Extra(2);
-  frame.Flags()[0 * 8 + 6] = covered | Extra(1);
-  frame.Flags()[3 * 8 + 0] = Extra(packing::ManyExtraRecords); // first sample shows nothing
-  frame.Flags()[2 * 8 + 2] = covered;                          // an interior pixel
+  const std::uint32_t mixed = packing::MixedBit;
+  frame.Flags()[1 * 8 + 5] = covered | mixed | Extra(2);
+  frame.Flags()[0 * 8 + 6] = covered | mixed | Extra(1);
+  // The first sample shows nothing, the others all of 4 surfaces or more.
+  frame.Flags()[3 * 8 + 0] = mixed | Extra(packing::ManyExtraRecords);
+  frame.Flags()[2 * 8 + 2] = covered;         // an interior pixel
+  frame.Flags()[2 * 8 + 3] = covered | mixed; // a silhouette: other samples show nothing
   ExtraRecordSlots slots;
   slots.Clear(8);
   slots.Add(frame, { 0, 0, 8, 2 });
   slots.Add(frame, { 0, 2, 8, 2 });
   ASSERT_EQ(slots.Count(), 1u + 2u + 7u);
+  EXPECT_EQ(slots.MixedCount(), 4u);
   const std::vector<std::uint32_t> pixels(slots.Pixels(), slots.Pixels() + slots.Count());
   const std::vector<std::uint32_t> records(slots.Records(), slots.Records() + slots.Count());
   const std::uint32_t first = 6u;
@@ -57,6 +61,7 @@ TEST(ExtraRecordSlots, OneSlotPerOtherSurfaceInPixelOrder)
   slots.Clear(4);
   slots.Add(frame, { 0, 3, 8, 1 });
   EXPECT_EQ(slots.Count(), 3u);
+  EXPECT_EQ(slots.MixedCount(), 1u);
 }
 
 TEST(ShadingKernel, RecordsApartFromTheirPixelsShadeAsThePixelsDo)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The pass in multisampled windows, VTK's default: every edge antialiased as VTK's own image
 // of the same scene, within SPEC's tolerance, on scenes with many edges.
+#include "AllocationCounter.h"
 #include "VtkStateCheck.h"
 #include "WindowImage.h"
 #include "vtkTableShadingPass.h"
@@ -25,6 +26,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -316,6 +318,43 @@ TEST(PassMultisample, InteriorPixelsAreShadedOnceAndEdgesReadBackApart)
   const vtkIdType edges = scene.pass->GetLastEdgeReadBackBytes();
   EXPECT_GT(edges, 0);
   EXPECT_LT(edges, scene.pass->GetLastReadBackBytes() / 4);
+}
+
+// The multisampled stages allocate nothing of their own in steady state: the slots and the
+// compact list only grow, and frames whose edges change (the camera turns) allocate no more
+// per frame over 5 frames than over 20. The counts are printed next to VTK's own.
+TEST(PassMultisample, SteadyStateAllocationsDoNotGrowWithFrames)
+{
+  Scene scene(8, false, Lights::Kit);
+  scene.renderer->AddActor(Glyphs(1.0));
+  scene.Frame();
+  vtkCamera* camera = scene.renderer->GetActiveCamera();
+  const auto perFrame = [&](int frames)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      camera->Azimuth(i % 2 == 0 ? 7.0 : -7.0);
+      scene.window->Render(); // warm-up: shaders, targets, the slots' capacity
+    }
+    const std::size_t before = tableshade::test::AllocationCount();
+    for (int i = 0; i < frames; ++i)
+    {
+      camera->Azimuth(i % 2 == 0 ? 7.0 : -7.0);
+      scene.window->Render();
+    }
+    return (tableshade::test::AllocationCount() - before) / frames;
+  };
+  const std::size_t few = perFrame(5);
+  const std::size_t many = perFrame(20);
+  EXPECT_GT(scene.pass->GetLastEdgePixels(), 0);
+  scene.renderer->SetPass(nullptr);
+  const std::size_t native = perFrame(5);
+  std::printf("heap allocations per multisampled frame: pass %zu (5 frames), %zu (20 frames); "
+              "no pass %zu\n",
+    few,
+    many,
+    native);
+  EXPECT_LE(many, few + 2);
 }
 
 } // namespace

@@ -193,10 +193,14 @@ void WriteWindow(vtkRenderWindow* window, const std::string& path)
 void WriteStats(vtkTableShadingPass* pass, const std::string& path)
 {
   const int* region = pass->GetLastShadedRegion();
-  const std::string text = "covered " + std::to_string(pass->GetLastCoveredPixels()) + "\nlit " +
-                           std::to_string(pass->GetLastLitPixels()) + "\nregion " +
-                           std::to_string(region[0]) + " " + std::to_string(region[1]) + " " +
-                           std::to_string(region[2]) + " " + std::to_string(region[3]) + "\n";
+  const std::string text =
+    "covered " + std::to_string(pass->GetLastCoveredPixels()) + "\nlit " +
+    std::to_string(pass->GetLastLitPixels()) + "\nregion " + std::to_string(region[0]) + " " +
+    std::to_string(region[1]) + " " + std::to_string(region[2]) + " " + std::to_string(region[3]) +
+    "\nmultisamples " + std::to_string(pass->GetLastMultisamples()) + "\nread_back_bytes " +
+    std::to_string(pass->GetLastReadBackBytes()) + "\nedge_read_back_bytes " +
+    std::to_string(pass->GetLastEdgeReadBackBytes()) + "\nedge_pixels " +
+    std::to_string(pass->GetLastEdgePixels()) + "\n";
   WriteFileAtomically(OutputTarget(path), path, text.data(), text.size());
 }
 
@@ -249,7 +253,9 @@ void PrintRenderUsage()
     "                           the GL offers them)\n"
     "  --native                 VTK's own shading instead of the pass\n"
     "  --stats PATH             write what the pass shaded in the written frame: lines\n"
-    "                           'covered N', 'lit N' (pixels) and 'region X Y W H'\n"
+    "                           'covered N', 'lit N' (pixels), 'region X Y W H',\n"
+    "                           'multisamples N', 'read_back_bytes N',\n"
+    "                           'edge_read_back_bytes N' and 'edge_pixels N'\n"
     "  --frames N               render N frames and print median times (default 1)\n"
     "  --compare                with --frames N: N frames of the pass and N of VTK's own\n"
     "                           shading in one process, in turn; medians and the median\n"

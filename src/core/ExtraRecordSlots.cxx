@@ -12,6 +12,7 @@ void ExtraRecordSlots::Clear(int samples)
 {
   this->Samples_ = samples;
   this->Count_ = 0;
+  this->MixedCount_ = 0;
   this->Uncovered_.clear();
 }
 
@@ -27,6 +28,13 @@ void ExtraRecordSlots::Add(const FrameBuffer& frame, const PixelRect& rect)
       frame.Flags() + static_cast<std::size_t>(y) * static_cast<std::size_t>(frame.Width());
     for (int x = r.x; x < r.x + r.width; ++x)
     {
+      if ((flags[x] & packing::MixedBit) == 0)
+      {
+        continue;
+      }
+      ++this->MixedCount_;
+      const std::uint32_t pixel =
+        static_cast<std::uint32_t>(x) | (static_cast<std::uint32_t>(y) << 16);
       const std::uint32_t extra =
         (flags[x] >> packing::ExtraRecordsShift) & packing::ExtraRecordsMask;
       if (extra == 0)
@@ -34,8 +42,6 @@ void ExtraRecordSlots::Add(const FrameBuffer& frame, const PixelRect& rect)
         continue;
       }
       const std::uint32_t slots = extra == packing::ManyExtraRecords ? many : extra;
-      const std::uint32_t pixel =
-        static_cast<std::uint32_t>(x) | (static_cast<std::uint32_t>(y) << 16);
       if ((flags[x] >> packing::FrameTagShift) != tag)
       {
         this->Uncovered_.push_back(static_cast<std::uint32_t>(this->Count_));

@@ -30,6 +30,8 @@ public:
   /// Appends the slots of the pixels of `rect` (rows in increasing order across calls).
   void Add(const FrameBuffer& frame, const PixelRect& rect);
   std::size_t Count() const { return this->Count_; }
+  /// The pixels whose samples differ (packing::MixedBit): the edge pixels.
+  std::size_t MixedCount() const { return this->MixedCount_; }
   /// Rows of `width` slots that hold them all.
   int Rows(int width) const
   {
@@ -46,6 +48,7 @@ public:
 private:
   int Samples_ = 0;
   std::size_t Count_ = 0;
+  std::size_t MixedCount_ = 0;
   std::vector<std::uint32_t> Pixels_;
   std::vector<std::uint32_t> Records_;
   std::vector<std::uint32_t> Uncovered_;

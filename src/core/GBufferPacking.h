@@ -42,7 +42,8 @@ struct GBufferPixel
  *   surface.z  diffuse   r | g << 12 | (b >> 4) << 24
  *   surface.w  specular  r | g << 12 | (b >> 4) << 24
  *   flags      row field (12 bits: table row + 1, 0 = no specular) | LitBit
- *              | the extra surfaces of a multisampled pixel (2 bits at ExtraRecordsShift)
+ *              | of a multisampled pixel: MixedBit, and its other surfaces (2 bits at
+ *                ExtraRecordsShift)
  *              | the low 4 bits of the three blues at BlueLowShift[0..2]
  *              | the frame tag (4 bits at FrameTagShift)
  *   depth      window depth as an unsigned fraction of DepthScale
@@ -67,6 +68,9 @@ constexpr std::uint32_t RowFieldMask = 0xFFFu;
 constexpr int MaximumRows = SpecularTable::MaximumRows;
 static_assert(MaximumRows + 1 <= static_cast<int>(RowFieldMask), "row field too narrow");
 constexpr std::uint32_t LitBit = 1u << 13;
+/// In a multisampled frame, a pixel whose samples do not all show its first sample's surface
+/// (the GPU's classification writes it).
+constexpr std::uint32_t MixedBit = 1u << 12;
 /// In a multisampled frame, how many surfaces other than its first sample's a pixel's samples
 /// hold: 0 to 2, or ManyExtraRecords for 3 or more (the GPU's classification writes it).
 constexpr int ExtraRecordsShift = 14;

@@ -107,8 +107,14 @@ WindowTarget QueryDrawFramebuffer()
   // VTK draws into framebuffer objects of its own; the default framebuffer, and multisampled
   // ones (a single-sampled source cannot be blitted into them), get the drawn composite.
   target.samples = samples;
-  if (framebuffer == 0 || samples != 0)
+  if (framebuffer == 0)
   {
+    return target;
+  }
+  if (samples != 0)
+  {
+    // A multisampled G-buffer of this depth format can have its depth copied in.
+    target.depthFormat = DepthFormatOf(GL_DEPTH_ATTACHMENT);
     return target;
   }
   target.framebuffer = static_cast<unsigned int>(framebuffer);

@@ -28,7 +28,7 @@ struct WindowTarget
 
 /// The framebuffer bound for drawing now: a handful of state queries, no synchronisation with
 /// the driver. The default framebuffer and multisampled ones are no copy targets (a zero
-/// `framebuffer`).
+/// `framebuffer`); a multisampled one's `depthFormat` is still given.
 WindowTarget QueryDrawFramebuffer();
 
 /// VTK's framebuffer object that the composite draws into (the window's render framebuffer or

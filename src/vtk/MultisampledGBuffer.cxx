@@ -35,14 +35,15 @@ precision highp int;
 
 // Each sample's surface: 0 for the first sample's, 1 and up for the others in the order they
 // first appear, 15 for none (a sample with another frame's tag). The first sample's words go
-// to the single-sampled targets as they are, with the count of the other surfaces.
+// to the single-sampled targets as they are, with the count of the other surfaces. SAMPLES is
+// a constant, so that the loops unroll: an interior pixel costs its samples' fetches and one
+// comparison each with the first.
 const char* const ClassifyShader = R"(
 uniform highp usampler2DMS surfaceSamples;
 uniform highp usampler2DMS flagsSamples;
 uniform highp usampler2DMS depthWordSamples;
 in vec2 texCoord;
 uniform ivec2 size;
-uniform int sampleCount;
 uniform int frameTag;
 uniform int compareDepthWords;
 layout(location = 0) out uvec4 surfaceOut;
@@ -52,56 +53,55 @@ layout(location = 3) out uint sampleMapOut;
 void main()
 {
   ivec2 p = ivec2(texCoord * vec2(size));
-  uvec4 surface[8];
-  uint flags[8];
-  uint depthWord[8];
-  uint record[8];
-  uint next = 1u;
-  uint map = 0xFFFFFFFFu;
-  for (int i = 0; i < 8; ++i)
+  uvec4 surface[SAMPLES];
+  uint flags[SAMPLES];
+  uint depthWord[SAMPLES];
+  bool covered[SAMPLES];
+  bool alike = true;
+  for (int i = 0; i < SAMPLES; ++i)
   {
-    record[i] = 15u;
-    if (i >= sampleCount)
-    {
-      continue;
-    }
     flags[i] = texelFetch(flagsSamples, p, i).r;
-    if ((flags[i] >> 28u) != uint(frameTag))
+    covered[i] = (flags[i] >> 28u) == uint(frameTag);
+    surface[i] = covered[i] ? texelFetch(surfaceSamples, p, i) : uvec4(0u);
+    depthWord[i] = compareDepthWords != 0 || i == 0 ? texelFetch(depthWordSamples, p, i).r : 0u;
+    alike = alike && flags[i] == flags[0] && surface[i] == surface[0] &&
+      (compareDepthWords == 0 || depthWord[i] == depthWord[0]);
+  }
+  uint map = 0u;
+  uint next = 1u;
+  if (!alike || !covered[0])
+  {
+    uint record[SAMPLES];
+    map = 0xFFFFFFFFu;
+    for (int i = 0; i < SAMPLES; ++i)
     {
-      continue;
-    }
-    surface[i] = texelFetch(surfaceSamples, p, i);
-    depthWord[i] = compareDepthWords != 0 ? texelFetch(depthWordSamples, p, i).r : 0u;
-    uint r = i == 0 ? 0u : 15u;
-    for (int j = 0; j < i && r == 15u; ++j)
-    {
-      if (record[j] != 15u && flags[j] == flags[i] && all(equal(surface[j], surface[i])) &&
-        depthWord[j] == depthWord[i])
+      uint r = 15u;
+      if (covered[i])
       {
-        r = record[j];
+        r = i == 0 ? 0u : 15u;
+        for (int j = 0; j < i; ++j)
+        {
+          if (r == 15u && record[j] != 15u && flags[j] == flags[i] && surface[j] == surface[i] &&
+            (compareDepthWords == 0 || depthWord[j] == depthWord[i]))
+          {
+            r = record[j];
+          }
+        }
+        if (r == 15u)
+        {
+          r = next;
+          next += 1u;
+        }
       }
+      record[i] = r;
+      map = (map & ~(15u << (4u * uint(i)))) | (r << (4u * uint(i)));
     }
-    if (r == 15u)
-    {
-      r = next;
-      next += 1u;
-    }
-    record[i] = r;
-    map = (map & ~(15u << (4u * uint(i)))) | (r << (4u * uint(i)));
   }
   uint extra = min(next - 1u, 3u) << 14u;
-  if (record[0] == 0u)
-  {
-    surfaceOut = surface[0];
-    flagsOut = flags[0] | extra;
-    depthWordOut = compareDepthWords != 0 ? depthWord[0] : texelFetch(depthWordSamples, p, 0).r;
-  }
-  else
-  {
-    surfaceOut = uvec4(0u);
-    flagsOut = extra;
-    depthWordOut = 0u;
-  }
+  uint mixed = map != 0u && map != 0xFFFFFFFFu ? 4096u : 0u;
+  surfaceOut = surface[0];
+  flagsOut = (covered[0] ? flags[0] : 0u) | extra | mixed;
+  depthWordOut = depthWord[0];
   sampleMapOut = map;
 }
 )";
@@ -117,7 +117,6 @@ uniform highp usampler2D slotPixels;
 uniform highp usampler2D slotRecords;
 in vec2 texCoord;
 uniform ivec2 size;
-uniform int sampleCount;
 layout(location = 0) out uvec4 surfaceOut;
 layout(location = 1) out uint flagsOut;
 layout(location = 2) out uint depthWordOut;
@@ -135,9 +134,9 @@ void main()
   uint pixel = texelFetch(slotPixels, t, 0).r;
   ivec2 p = ivec2(int(pixel & 0xFFFFu), int(pixel >> 16u));
   uint map = texelFetch(sampleMap, p, 0).r;
-  for (int i = 0; i < 8; ++i)
+  for (int i = 0; i < SAMPLES; ++i)
   {
-    if (i < sampleCount && ((map >> (4u * uint(i))) & 15u) == record)
+    if (((map >> (4u * uint(i))) & 15u) == record)
     {
       surfaceOut = texelFetch(surfaceSamples, p, i);
       flagsOut = (texelFetch(flagsSamples, p, i).r & 0x0FFFFFFFu) | (1u << 28u);
@@ -148,10 +147,15 @@ void main()
 }
 )";
 
-// One sample of every pixel (the sample mask picks which): its surface's colour, the first
-// sample's from the frame, the others' from the compact list, found by a binary search of the
-// slots' pixel words; its depth from the G-buffer's sample.
-const char* const CompositeShader = R"(//VTK::System::Dec
+// What the composite writes of a pixel: the first sample's surface's colour from the frame,
+// the others' from the compact list (found by a binary search of the slots' pixel words), and
+// the G-buffer's depth. Two ways:
+// - WEIGHTED, once a pixel into all its samples, the depth copied beforehand: the colour of
+//   each surface weighted by its samples, premultiplied, its alpha the share covered, for a
+//   blend (ONE, ONE_MINUS_SRC_ALPHA) over what the uncovered samples hold. VTK's resolve
+//   averages the samples, and blending is linear in them, so the resolved pixel is VTK's.
+// - otherwise one sample (sampleIndex, under the sample mask) with its colour and its depth.
+const char* const CompositeShader = R"(
 uniform sampler2D shadedColor;
 uniform highp usampler2D sampleMap;
 uniform sampler2DMS sampleDepth;
@@ -164,7 +168,8 @@ uniform ivec2 coveredFrom;
 uniform ivec2 coveredTo;
 in vec2 texCoord;
 //VTK::Output::Dec
-vec4 slotColor(ivec2 p, uint record)
+// The first slot of pixel p.
+int firstSlot(ivec2 p)
 {
   uint key = uint(p.x) | (uint(p.y) << 16u);
   int low = 0;
@@ -181,7 +186,10 @@ vec4 slotColor(ivec2 p, uint record)
       high = middle;
     }
   }
-  int at = low + int(record) - 1;
+  return low;
+}
+vec4 slotColor(int at)
+{
   return texelFetch(slotColors, ivec2(at % slotWidth, at / slotWidth), 0);
 }
 void main()
@@ -193,13 +201,43 @@ void main()
   {
     discard;
   }
-  uint record = (texelFetch(sampleMap, p, 0).r >> (4u * uint(sampleIndex))) & 15u;
+  uint map = texelFetch(sampleMap, p, 0).r;
+#ifdef WEIGHTED
+  if (map == 0u)
+  {
+    gl_FragData[0] = vec4(texelFetch(shadedColor, p, 0).rgb, 1.0);
+    return;
+  }
+  vec4 sum = vec4(0.0);
+  int first = -1;
+  for (int i = 0; i < SAMPLES; ++i)
+  {
+    uint record = (map >> (4u * uint(i))) & 15u;
+    if (record == 0u)
+    {
+      sum += vec4(texelFetch(shadedColor, p, 0).rgb, 1.0);
+    }
+    else if (record != 15u)
+    {
+      first = first < 0 ? firstSlot(p) : first;
+      sum += vec4(slotColor(first + int(record) - 1).rgb, 1.0);
+    }
+  }
+  if (sum.a == 0.0)
+  {
+    discard;
+  }
+  gl_FragData[0] = sum / float(SAMPLES);
+#else
+  uint record = (map >> (4u * uint(sampleIndex))) & 15u;
   if (record == 15u)
   {
     discard;
   }
-  gl_FragData[0] = record == 0u ? texelFetch(shadedColor, p, 0) : slotColor(p, record);
+  gl_FragData[0] = record == 0u ? texelFetch(shadedColor, p, 0)
+                                : slotColor(firstSlot(p) + int(record) - 1);
   gl_FragDepth = texelFetch(sampleDepth, p, sampleIndex).r;
+#endif
 }
 )";
 
@@ -289,9 +327,7 @@ MultisampledGBuffer::MultisampledGBuffer() = default;
 
 MultisampledGBuffer::~MultisampledGBuffer()
 {
-  delete this->ClassifyQuad;
-  delete this->GatherQuad;
-  delete this->CompositeQuad;
+  this->ReleaseQuads();
 }
 
 int MultisampledGBuffer::SupportedSamples(int samples)
@@ -311,16 +347,23 @@ bool MultisampledGBuffer::Prepare(vtkOpenGLRenderWindow* window,
   int width,
   int height,
   int samples,
+  int depthFormat,
   vtkTextureObject* const targets[TargetCount],
   std::string& problem)
 {
   problem.clear();
+  depthFormat = depthFormat >= 0 ? depthFormat : vtkTextureObject::Float32;
   const bool sameTargets =
     this->Classified && this->Classified->GetColorAttachmentAsTextureObject(0) == targets[0];
   if (this->Multisampled && sameTargets && width == this->Width && height == this->Height &&
-      samples == this->Samples_)
+      samples == this->Samples_ && depthFormat == this->DepthFormat_)
   {
     return false;
+  }
+  if (samples != this->Samples_)
+  {
+    // Their code is made for a sample count.
+    this->ReleaseQuads();
   }
   // Multisampled textures cannot be resized: all are made anew.
   for (auto& target : this->SampleTargets)
@@ -337,7 +380,8 @@ bool MultisampledGBuffer::Prepare(vtkOpenGLRenderWindow* window,
     AllocateUnsigned(this->SampleTargets[i], width, height, i == SurfaceTarget);
   }
   this->SampleDepth = MakeTexture(window, samples);
-  this->SampleDepth->AllocateDepth(width, height, vtkTextureObject::Float32);
+  this->SampleDepth->AllocateDepth(width, height, depthFormat);
+  this->DepthFormat_ = depthFormat;
   this->SampleMap = MakeTexture(window, 0);
   AllocateUnsigned(this->SampleMap, width, height, false);
 
@@ -387,7 +431,7 @@ void MultisampledGBuffer::Classify(vtkOpenGLRenderWindow* window,
     return;
   }
   vtkShaderProgram* program =
-    ReadyQuad(window, this->ClassifyQuad, std::string(IntegerOutputs) + ClassifyShader);
+    ReadyQuad(window, this->ClassifyQuad, this->WithSamples(ClassifyShader));
   if (program == nullptr)
   {
     vtkGenericWarningMacro("vtkTableShadingPass: the sample classification did not compile.");
@@ -408,7 +452,6 @@ void MultisampledGBuffer::Classify(vtkOpenGLRenderWindow* window,
   program->SetUniformi("surfaceSamples", this->SampleTargets[SurfaceTarget]->GetTextureUnit());
   program->SetUniformi("flagsSamples", this->SampleTargets[FlagsTarget]->GetTextureUnit());
   program->SetUniformi("depthWordSamples", this->SampleTargets[DepthWordTarget]->GetTextureUnit());
-  program->SetUniformi("sampleCount", this->Samples_);
   program->SetUniformi("frameTag", static_cast<int>(frameTag));
   program->SetUniformi("compareDepthWords", compareDepthWords ? 1 : 0);
   const int size[2] = { this->Width, this->Height };
@@ -491,8 +534,7 @@ ShadedPixels MultisampledGBuffer::ShadeExtraRecords(vtkOpenGLRenderWindow* windo
   {
     return {};
   }
-  vtkShaderProgram* program =
-    ReadyQuad(window, this->GatherQuad, std::string(IntegerOutputs) + GatherShader);
+  vtkShaderProgram* program = ReadyQuad(window, this->GatherQuad, this->WithSamples(GatherShader));
   if (program == nullptr || !this->PrepareSlotTargets(window, rows))
   {
     vtkGenericWarningMacro("vtkTableShadingPass: the sample gathering did not compile.");
@@ -537,7 +579,6 @@ ShadedPixels MultisampledGBuffer::ShadeExtraRecords(vtkOpenGLRenderWindow* windo
     program->SetUniformi("sampleMap", this->SampleMap->GetTextureUnit());
     program->SetUniformi("slotPixels", this->SlotPixels->GetTextureUnit());
     program->SetUniformi("slotRecords", this->SlotRecords->GetTextureUnit());
-    program->SetUniformi("sampleCount", this->Samples_);
     const int size[2] = { SlotWidth, rows };
     program->SetUniform2i("size", size);
     this->GatherQuad->Render();
@@ -602,9 +643,14 @@ ShadedPixels MultisampledGBuffer::ShadeExtraRecords(vtkOpenGLRenderWindow* windo
 
 void MultisampledGBuffer::Composite(vtkOpenGLRenderWindow* window,
   vtkTextureObject* shadedColor,
-  const PixelRect& covered)
+  const PixelRect& covered,
+  bool copyDepth)
 {
-  vtkShaderProgram* program = ReadyQuad(window, this->CompositeQuad, CompositeShader);
+  vtkOpenGLQuadHelper*& quad = copyDepth ? this->WeightedQuad : this->CompositeQuad;
+  const std::string code = std::string("//VTK::System::Dec\n#define SAMPLES ") +
+                           std::to_string(this->Samples_) + "\n" +
+                           (copyDepth ? "#define WEIGHTED\n" : "") + CompositeShader;
+  vtkShaderProgram* program = ReadyQuad(window, quad, code);
   if (program == nullptr)
   {
     vtkGenericWarningMacro("vtkTableShadingPass: the multisampled composite did not compile.");
@@ -612,17 +658,29 @@ void MultisampledGBuffer::Composite(vtkOpenGLRenderWindow* window,
   }
   vtkOpenGLState* state = window->GetState();
   vtkOpenGLState::ScopedglEnableDisable savedBlend(state, GL_BLEND);
+  vtkOpenGLState::ScopedglBlendFuncSeparate savedBlendFunc(state);
   vtkOpenGLState::ScopedglEnableDisable savedDepthTest(state, GL_DEPTH_TEST);
   vtkOpenGLState::ScopedglEnableDisable savedMultisample(state, GL_MULTISAMPLE);
   vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(state);
   vtkOpenGLState::ScopedglDepthMask savedDepthMask(state);
   vtkOpenGLState::ScopedglColorMask savedColorMask(state);
-  state->vtkglDisable(GL_BLEND);
-  state->vtkglEnable(GL_DEPTH_TEST);
   state->vtkglEnable(GL_MULTISAMPLE);
-  state->vtkglDepthFunc(GL_ALWAYS);
-  state->vtkglDepthMask(GL_TRUE);
   state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  state->vtkglDepthMask(GL_TRUE);
+  if (copyDepth)
+  {
+    // Every sample's depth in one copy; one draw of all samples then writes colour alone.
+    this->CopyDepth(state, covered);
+    state->vtkglDisable(GL_DEPTH_TEST);
+    state->vtkglEnable(GL_BLEND);
+    state->vtkglBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  }
+  else
+  {
+    state->vtkglDisable(GL_BLEND);
+    state->vtkglEnable(GL_DEPTH_TEST);
+    state->vtkglDepthFunc(GL_ALWAYS);
+  }
   const bool slots = this->Slots_.Count() > 0 && this->SlotColors;
   shadedColor->Activate();
   this->SampleMap->Activate();
@@ -631,15 +689,12 @@ void MultisampledGBuffer::Composite(vtkOpenGLRenderWindow* window,
   {
     this->SlotPixels->Activate();
     this->SlotColors->Activate();
-    program->SetUniformi("slotPixels", this->SlotPixels->GetTextureUnit());
-    program->SetUniformi("slotColors", this->SlotColors->GetTextureUnit());
   }
-  else
-  {
-    // Never read: no sample shows another surface than its pixel's first.
-    program->SetUniformi("slotPixels", this->SampleMap->GetTextureUnit());
-    program->SetUniformi("slotColors", shadedColor->GetTextureUnit());
-  }
+  // Without slots no sample shows another surface than its pixel's first: never read.
+  program->SetUniformi(
+    "slotPixels", slots ? this->SlotPixels->GetTextureUnit() : this->SampleMap->GetTextureUnit());
+  program->SetUniformi(
+    "slotColors", slots ? this->SlotColors->GetTextureUnit() : shadedColor->GetTextureUnit());
   program->SetUniformi("shadedColor", shadedColor->GetTextureUnit());
   program->SetUniformi("sampleMap", this->SampleMap->GetTextureUnit());
   program->SetUniformi("sampleDepth", this->SampleDepth->GetTextureUnit());
@@ -649,16 +704,23 @@ void MultisampledGBuffer::Composite(vtkOpenGLRenderWindow* window,
   const int to[2] = { covered.x + covered.width, covered.y + covered.height };
   program->SetUniform2i("coveredFrom", from);
   program->SetUniform2i("coveredTo", to);
-  // GL 3.2's sample mask writes one sample at a time; the depth comes with it.
-  glEnable(GL_SAMPLE_MASK);
-  for (int sample = 0; sample < this->Samples_; ++sample)
+  if (copyDepth)
   {
-    glSampleMaski(0, 1u << sample);
-    program->SetUniformi("sampleIndex", sample);
-    this->CompositeQuad->Render();
+    quad->Render();
   }
-  glSampleMaski(0, ~0u);
-  glDisable(GL_SAMPLE_MASK);
+  else
+  {
+    // GL 3.2's sample mask writes one sample at a time, with its own depth.
+    glEnable(GL_SAMPLE_MASK);
+    for (int sample = 0; sample < this->Samples_; ++sample)
+    {
+      glSampleMaski(0, 1u << sample);
+      program->SetUniformi("sampleIndex", sample);
+      quad->Render();
+    }
+    glSampleMaski(0, ~0u);
+    glDisable(GL_SAMPLE_MASK);
+  }
   if (slots)
   {
     this->SlotColors->Deactivate();
@@ -669,15 +731,49 @@ void MultisampledGBuffer::Composite(vtkOpenGLRenderWindow* window,
   shadedColor->Deactivate();
 }
 
-void MultisampledGBuffer::Release(vtkWindow* window)
+void MultisampledGBuffer::CopyDepth(vtkOpenGLState* state, const PixelRect& covered)
 {
-  static_assert(TargetCount == 3, "every target is released below");
+  // A multisampled blit copies sample for sample between identical rectangles; it honours the
+  // scissor test, and copies nothing where the depth mask is off.
+  vtkOpenGLState::ScopedglEnableDisable savedScissorTest(state, GL_SCISSOR_TEST);
+  state->vtkglDisable(GL_SCISSOR_TEST);
+  state->PushReadFramebufferBinding();
+  this->Multisampled->Bind(GL_READ_FRAMEBUFFER);
+  state->vtkglBlitFramebuffer(covered.x,
+    covered.y,
+    covered.x + covered.width,
+    covered.y + covered.height,
+    covered.x,
+    covered.y,
+    covered.x + covered.width,
+    covered.y + covered.height,
+    GL_DEPTH_BUFFER_BIT,
+    GL_NEAREST);
+  state->PopReadFramebufferBinding();
+}
+
+std::string MultisampledGBuffer::WithSamples(const char* code) const
+{
+  return std::string(IntegerOutputs) + "#define SAMPLES " + std::to_string(this->Samples_) + "\n" +
+         code;
+}
+
+void MultisampledGBuffer::ReleaseQuads()
+{
   delete this->ClassifyQuad;
   delete this->GatherQuad;
   delete this->CompositeQuad;
+  delete this->WeightedQuad;
   this->ClassifyQuad = nullptr;
   this->GatherQuad = nullptr;
   this->CompositeQuad = nullptr;
+  this->WeightedQuad = nullptr;
+}
+
+void MultisampledGBuffer::Release(vtkWindow* window)
+{
+  static_assert(TargetCount == 3, "every target is released below");
+  this->ReleaseQuads();
   for (auto* texture : { &this->SampleTargets[0],
          &this->SampleTargets[1],
          &this->SampleTargets[2],

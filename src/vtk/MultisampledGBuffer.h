@@ -19,6 +19,7 @@
 class vtkOpenGLFramebufferObject;
 class vtkOpenGLQuadHelper;
 class vtkOpenGLRenderWindow;
+class vtkOpenGLState;
 class vtkTextureObject;
 class vtkWindow;
 
@@ -39,9 +40,9 @@ namespace tableshade::rendering
  * first sample into the pass's single-sampled targets, which are read back and shaded as
  * without MSAA, with the count of its other surfaces in the flags word and a map of which
  * sample shows which surface. Only those other surfaces (the edge pixels') are then gathered
- * into a compact list, read back and shaded (ShadeExtraRecords()), and Composite() writes every
- * sample its own surface's colour and depth, so that VTK's resolve averages them as it averages
- * its own. At most 8 samples (the map has 4 bits a sample).
+ * into a compact list, read back and shaded (ShadeExtraRecords()), and Composite() writes the
+ * samples so that VTK's resolve gives what it gives of its own. At most 8 samples (the map has
+ * 4 bits a sample).
  */
 class MultisampledGBuffer
 {
@@ -59,13 +60,15 @@ public:
   /// 8 are asked).
   static int SupportedSamples(int samples);
 
-  /// Creates the targets on first use, anew when the size or the sample count changes.
+  /// Creates the targets on first use, anew when the size, the sample count or the depth
+  /// format (a vtkTextureObject one: the target's, which CopyDepth needs, or -1) changes.
   /// `targets` are the pass's single-sampled ones, which Classify() writes. Returns whether
   /// they were (re)allocated; `problem` says why they are incomplete, or stays empty.
   bool Prepare(vtkOpenGLRenderWindow* window,
     int width,
     int height,
     int samples,
+    int depthFormat,
     vtkTextureObject* const targets[TargetCount],
     std::string& problem);
   int Samples() const { return this->Samples_; }
@@ -89,12 +92,20 @@ public:
     const SpecularTable& table,
     TaskRunner& runner,
     bool readDepth);
-  /// Writes every sample of `covered` its surface's colour (the single-sampled `shadedColor`
-  /// for the first sample's surface) and depth into the draw framebuffer, whose viewport is the
-  /// G-buffer's; samples no surface covers are left as they are.
+  /// Writes the pixels of `covered` into the draw framebuffer, whose viewport is the
+  /// G-buffer's, so that VTK's resolve of its samples gives what it gives of its own: the
+  /// first sample's surface's colour from the single-sampled `shadedColor`, the others' from
+  /// the compact list. With `copyDepth` (the target's depth was cleared, is of the G-buffer's
+  /// format, and its viewport starts at its origin) the depth is copied sample for sample and
+  /// one draw writes each pixel its surfaces' colours weighted by their samples over what the
+  /// uncovered samples hold; otherwise each sample gets its own colour and depth, a draw a
+  /// sample.
   void Composite(vtkOpenGLRenderWindow* window,
     vtkTextureObject* shadedColor,
-    const PixelRect& covered);
+    const PixelRect& covered,
+    bool copyDepth);
+  /// The last frame's edge pixels: those whose samples do not all show one surface.
+  std::size_t LastEdgePixels() const { return this->Slots_.MixedCount(); }
   /// Bytes the last frame read back of the compact list.
   std::size_t LastSlotBytesRead() const { return this->SlotBytesRead; }
 
@@ -102,10 +113,15 @@ public:
 
 private:
   bool PrepareSlotTargets(vtkOpenGLRenderWindow* window, int rows);
+  // `code` after the integer outputs' declarations and the SAMPLES constant.
+  std::string WithSamples(const char* code) const;
+  void ReleaseQuads();
+  void CopyDepth(vtkOpenGLState* state, const PixelRect& covered);
 
   int Width = 0;
   int Height = 0;
   int Samples_ = 0;
+  int DepthFormat_ = -1;
   int SlotRows = 0; // rows the slot targets hold
   std::size_t SlotBytesRead = 0;
   ExtraRecordSlots Slots_;
@@ -126,7 +142,8 @@ private:
   vtkSmartPointer<vtkOpenGLFramebufferObject> Gathered;
   vtkOpenGLQuadHelper* ClassifyQuad = nullptr;
   vtkOpenGLQuadHelper* GatherQuad = nullptr;
-  vtkOpenGLQuadHelper* CompositeQuad = nullptr;
+  vtkOpenGLQuadHelper* CompositeQuad = nullptr; // a sample at a time
+  vtkOpenGLQuadHelper* WeightedQuad = nullptr;  // all samples at once
 };
 
 } // namespace tableshade::rendering

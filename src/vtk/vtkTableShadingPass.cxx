@@ -506,6 +506,8 @@ struct vtkTableShadingPass::Internals
   // The G-buffer of a multisampled target, drawn in this frame when Samples > 0.
   MultisampledGBuffer Multisampled;
   int Samples = 0;
+  // This frame's: whether the multisampled composite copies the depth (ChooseComposite).
+  bool CopySampleDepth = false;
   // The sample count last found unsupported, reported once.
   int UnsupportedSamples = 0;
 
@@ -712,7 +714,10 @@ struct vtkTableShadingPass::Internals
     const Viewport& viewport,
     bool ownSteps);
   void SortProps(const vtkRenderState* s);
-  void PrepareSamples(vtkOpenGLRenderWindow* window, int targetSamples, int width, int height);
+  void PrepareSamples(vtkOpenGLRenderWindow* window,
+    const WindowTarget& target,
+    int width,
+    int height);
   bool NextFrameClearsFlags();
   void ChooseAlphaTest(const vtkRenderState* s, bool ownSteps);
   const tableshade::PixelRect& FindCovered(const glm::mat4& worldToDisplay, int width, int height);
@@ -1052,6 +1057,9 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
                               : 0;
     this->LastReadBackBytes =
       static_cast<vtkIdType>(this->Impl->BytesRead) + this->LastEdgeReadBackBytes;
+    this->LastEdgePixels = this->Impl->Samples > 0
+                             ? static_cast<vtkIdType>(this->Impl->Multisampled.LastEdgePixels())
+                             : 0;
     this->LastCoveredPixels = static_cast<vtkIdType>(result.pixels.covered);
     this->LastLitPixels = static_cast<vtkIdType>(result.pixels.lit);
     this->StageTimes[0] = Milliseconds(start, drawn);
@@ -1087,6 +1095,7 @@ void vtkTableShadingPass::ForgetLastFrame()
   this->LastMultisamples = 0;
   this->LastReadBackBytes = 0;
   this->LastEdgeReadBackBytes = 0;
+  this->LastEdgePixels = 0;
   std::fill_n(this->LastShadedRegion, 4, 0);
 }
 
@@ -1189,7 +1198,7 @@ bool vtkTableShadingPass::Internals::PrepareFrame(const vtkRenderState* s,
   if (this->Shortage.empty())
   {
     this->AttachDepth(sharedDepth != nullptr ? sharedDepth : this->Depth.Get());
-    this->PrepareSamples(window, target.samples, width, height);
+    this->PrepareSamples(window, target, width, height);
   }
   return sharedDepth != nullptr;
 }
@@ -1197,10 +1206,11 @@ bool vtkTableShadingPass::Internals::PrepareFrame(const vtkRenderState* s,
 // A multisampled target gets a multisampled G-buffer of as many samples, where the GL has them;
 // otherwise the single-sampled one, whose composite writes all samples of a pixel alike.
 void vtkTableShadingPass::Internals::PrepareSamples(vtkOpenGLRenderWindow* window,
-  int targetSamples,
+  const WindowTarget& target,
   int width,
   int height)
 {
+  const int targetSamples = target.samples;
   this->Samples = MultisampledGBuffer::SupportedSamples(targetSamples);
   if (targetSamples > 1 && this->Samples == 0)
   {
@@ -1223,7 +1233,8 @@ void vtkTableShadingPass::Internals::PrepareSamples(vtkOpenGLRenderWindow* windo
     this->Targets[0], this->Targets[1], this->Targets[2]
   };
   std::string problem;
-  if (this->Multisampled.Prepare(window, width, height, this->Samples, targets, problem))
+  if (this->Multisampled.Prepare(
+        window, width, height, this->Samples, target.depthFormat, targets, problem))
   {
     // A new multisampled flags target holds no tags yet.
     this->FlagsCleared = false;
@@ -1319,6 +1330,11 @@ bool vtkTableShadingPass::Internals::ChooseComposite(vtkRenderer* renderer,
       : std::nullopt;
   this->Kernel.SetBackground(background);
   this->ReadWindowColor = copy && !background;
+  // A multisampled target's depth can take the G-buffer's as it is, sample for sample, under
+  // the same conditions (in the G-buffer's format, which PrepareSamples gave it).
+  this->CopySampleDepth = this->Samples > 0 && target.depthFormat >= 0 && viewport.x == 0 &&
+                          viewport.y == 0 && window->GetErase() && renderer->GetErase() &&
+                          !renderer->GetPreserveDepthBuffer();
   this->Window = target;
   this->WindowOrigin[0] = viewport.x;
   this->WindowOrigin[1] = viewport.y;
@@ -1486,7 +1502,7 @@ void vtkTableShadingPass::Internals::CompositeInto(vtkOpenGLRenderWindow* window
   destination->Deactivate();
   if (this->Samples > 0)
   {
-    this->Multisampled.Composite(window, this->Shaded, r);
+    this->Multisampled.Composite(window, this->Shaded, r, this->CopySampleDepth);
   }
   else if (!copy)
   {

@@ -161,6 +161,12 @@ public:
   vtkGetMacro(LastEdgeReadBackBytes, vtkIdType);
 
   /**
+   * Multisampled: the last frame's edge pixels, whose samples show more than one surface (or
+   * whose first sample shows none), each shaded once a surface. 0 single-sampled.
+   */
+  vtkGetMacro(LastEdgePixels, vtkIdType);
+
+  /**
    * The part of the viewport the last frame read back, shaded and composited: x, y,
    * width and height in viewport pixels, the props' bounding boxes projected (the whole viewport
    * when a prop has no bounds or reaches behind the eye).
@@ -235,6 +241,7 @@ protected:
   int LastMultisamples = 0;
   vtkIdType LastReadBackBytes = 0;
   vtkIdType LastEdgeReadBackBytes = 0;
+  vtkIdType LastEdgePixels = 0;
   int LastShadedRegion[4] = { 0, 0, 0, 0 };
 
 private:
