@@ -56,6 +56,21 @@ message("two ranks against the baseline:")
 run("${TABLESHADE}" diff "${WORK_DIR}/two_elevation.png" "${BASELINE}" ${limits})
 message("one rank against the baseline:")
 run("${TABLESHADE}" diff "${WORK_DIR}/one_elevation.png" "${BASELINE}" ${limits})
+# With MultiSamples 4, ParaView 5.11's own Render View on two ranks gives its single-sampled
+# image, byte for byte (IceT composites frames it renders without them; measured here: 0/255,
+# where one rank's multisampled image differs from it by 76/255 at the edges). The pass does
+# as the view does; on one rank it antialiases, as the view does.
+message("two ranks multisampled against two ranks single-sampled:")
+run("${TABLESHADE}" diff "${WORK_DIR}/two_msaa_elevation.png" "${WORK_DIR}/two_elevation.png"
+  --max 0 --background ${BACKGROUND})
+message("one rank multisampled against single-sampled (the edges change):")
+execute_process(COMMAND "${TABLESHADE}" diff "${WORK_DIR}/one_msaa_elevation.png"
+  "${WORK_DIR}/one_elevation.png" --max 10 RESULT_VARIABLE antialiased OUTPUT_VARIABLE output
+  ERROR_VARIABLE output)
+message("${output}")
+if(NOT antialiased EQUAL 1)
+  message(FATAL_ERROR "one rank's multisampled image is not antialiased")
+endif()
 
 # One rank owns every point (one colour); two ranks split the bunny (two colours).
 execute_process(COMMAND "${TABLESHADE}" diff "${WORK_DIR}/two_processid.png"

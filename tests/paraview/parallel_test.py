@@ -2,7 +2,8 @@
 """pvbatch, on one rank or several (mpiexec ... pvbatch --mpi): the table-shading view with the
 bunny split between the ranks by RedistributeDataSet, so that each rank table-shades its own
 piece and IceT composites the pieces by depth. Writes PREFIX_elevation.png (the scene of
-view_test.py, reflection model) and PREFIX_processid.png (coloured by the rank that owns each
+view_test.py, reflection model), PREFIX_msaa_elevation.png (the same with 4 samples) and
+PREFIX_processid.png (coloured by the rank that owns each
 point); ParallelCheck.cmake compares them between runs."""
 import argparse
 import os
@@ -52,6 +53,12 @@ ts.check(owners == (0.0, ranks - 1.0), "the points are owned by ranks %g to %g" 
 ts.screenshot(view, os.path.join(args.out, args.prefix + "_elevation.png"))
 if table_shading:
     ts.check(ts.table_shaded_pixels(view) > 1000, "rank 0 table-shaded its piece")
+# The same multisampled (the view's MultiSamples): each rank antialiases its piece.
+view.MultiSamples = 4
+ts.screenshot(view, os.path.join(args.out, args.prefix + "_msaa_elevation.png"))
+if table_shading:
+    ts.check(ts.table_shaded_pixels(view) > 1000, "rank 0 table-shaded its piece multisampled")
+view.MultiSamples = 0
 
 ColorBy(display, ("POINTS", "ProcessId"))
 lut = display.LookupTable

@@ -179,6 +179,24 @@ Render(view)
 ts.check(len(warnings) == 2, "no warning with the switch off, nor with the settings off")
 view.UseFXAA = fxaa_before
 
+# Multisampling, as a view's MultiSamples asks (RenderView's property): the pass antialiases the
+# edges as ParaView's own view does, and covers the pixels its antialiased edges cover.
+model_before = view.SpecularModel
+view.SpecularModel = "As VTK"
+for v in (view, standard):
+    v.MultiSamples = 4
+ts.screenshot(view, out("table_msaa.png"))
+ts.screenshot(standard, out("standard_msaa.png"))
+ok, worst, _ = same(out("table_msaa.png"), out("standard_msaa.png"))
+ts.check(ok, "with 4 samples, As VTK = ParaView's RenderView within SPEC tolerance")
+ok, worst, _ = same(out("table_msaa.png"), out("table_as_vtk.png"), limits=False)
+ts.check(worst >= 20, "multisampling changes the edges (%d/255)" % worst)
+ts.check(ts.table_shaded_pixels(view) > shaded,
+         "with 4 samples the pass shaded the partly covered edge pixels too")
+for v in (view, standard):
+    v.MultiSamples = 0
+view.SpecularModel = model_before
+
 # ParaView's headlight and a positional scene light (a spot) shade through the pass as well.
 view.SpecularModel = "Reflection"
 for v in (view, standard):
