@@ -6,7 +6,7 @@
 // of the pass's own code that allocate outside CheckState. Like the tests' counter, it replaces the
 // plain and array forms (which the nothrow ones call); aligned allocations are not counted.
 //
-//   xvfb-run -a bench/tableshade_allocation_sources [frames]
+//   xvfb-run -a bench/tableshade_allocation_sources [frames [multisamples]]
 #include "vtkTableShadingPass.h"
 
 #include <vtkActor.h>
@@ -193,7 +193,8 @@ int main(int argc, char* argv[])
   renderer->AddActor(SphereActor(0.6, 90.0));
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
+  // A second argument: the window's multisamples (0 by default).
+  window->SetMultiSamples(argc > 2 ? std::atoi(argv[2]) : 0);
   window->SetSize(160, 100);
   window->AddRenderer(renderer);
   renderer->ResetCamera();

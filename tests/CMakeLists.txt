@@ -137,6 +137,13 @@ if(TARGET TableShadeRendering)
     TABLESHADE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   vtk_module_autoinit(TARGETS tableshade_pass_tests MODULES VTK::RenderingOpenGL2)
   gtest_discover_tests(tableshade_pass_tests PROPERTIES LABELS "pass" DISCOVERY_TIMEOUT 60)
+  # The behaviour and robustness suites once more in multisampled windows (4 samples), as VTK's
+  # default window draws; the 8K window stays single-sampled (7.6 GiB resident with 4 samples).
+  gtest_discover_tests(tableshade_pass_tests
+    TEST_FILTER "PassBehaviour.*:PassRobustness.*-PassRobustness.EightKWindowWithinStatedMemory"
+    TEST_SUFFIX ".msaa4"
+    PROPERTIES LABELS "pass" ENVIRONMENT "TABLESHADE_TEST_MULTISAMPLES=4"
+    DISCOVERY_TIMEOUT 60)
 endif()
 
 # Regression images: tableshade_image_test(NAME ARGS args... [NATIVE] [COVERED_SHARE P])

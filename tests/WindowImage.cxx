@@ -95,6 +95,12 @@ Agreement CompareImages(const std::vector<unsigned char>& a,
          << leastCompared << " pixels)";
 }
 
+int TestMultisamples()
+{
+  const char* samples = std::getenv("TABLESHADE_TEST_MULTISAMPLES");
+  return samples != nullptr ? std::atoi(samples) : 0;
+}
+
 long CoveredPixels(vtkRenderer* renderer)
 {
   int width = 0;
@@ -118,9 +124,21 @@ long CoveredPixels(vtkRenderer* renderer)
 {
   const long covered = static_cast<long>(pass->GetLastCoveredPixels());
   const long lit = static_cast<long>(pass->GetLastLitPixels());
+  // Multisampled, the pass counts a pixel any of whose samples is covered, VTK's resolved depth
+  // one sample's: the pass's count may exceed it by the edge pixels, those whose samples differ.
+  const long edges = static_cast<long>(pass->GetLastEdgePixels());
+  if (expected.drawnByVtk)
+  {
+    if (covered == 0 && vtkCovered > 0)
+    {
+      return ::testing::AssertionSuccess();
+    }
+    return ::testing::AssertionFailure() << "the pass shaded " << covered << " pixels of "
+                                         << vtkCovered << " VTK covers; none expected";
+  }
   const bool coveredAsExpected =
-    expected.covered >= 1.0 ? covered == vtkCovered
-                            : covered <= vtkCovered && covered > 0 &&
+    expected.covered >= 1.0 ? covered >= vtkCovered && covered <= vtkCovered + edges
+                            : covered <= vtkCovered + edges && covered > 0 &&
                                 static_cast<double>(covered) >= expected.covered * vtkCovered;
   const bool litAsExpected = expected.lit >= 1.0   ? lit == covered
                              : expected.lit <= 0.0 ? lit == 0
@@ -130,9 +148,9 @@ long CoveredPixels(vtkRenderer* renderer)
     return ::testing::AssertionSuccess();
   }
   return ::testing::AssertionFailure()
-         << "the pass shaded " << covered << " pixels (" << lit << " lit) where VTK covers "
-         << vtkCovered << "; expected shares: " << expected.covered << " covered, " << expected.lit
-         << " lit";
+         << "the pass shaded " << covered << " pixels (" << lit << " lit, " << edges
+         << " edge pixels) where VTK covers " << vtkCovered
+         << "; expected shares: " << expected.covered << " covered, " << expected.lit << " lit";
 }
 
 } // namespace tableshade::test

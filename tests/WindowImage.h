@@ -14,6 +14,10 @@ class vtkTableShadingPass;
 namespace tableshade::test
 {
 
+/// The multisamples of the test windows that do not set their own: 0, or
+/// TABLESHADE_TEST_MULTISAMPLES (CTest runs the behaviour and robustness suites both ways).
+int TestMultisamples();
+
 /// The window's last rendered frame as RGB bytes, bottom row first.
 std::vector<unsigned char> GrabRGB(vtkRenderWindow* window);
 /// The same as RGBA bytes, alpha included.
@@ -48,6 +52,9 @@ struct ExpectedShading
 {
   double covered = 1.0;
   double lit = 1.0;
+  /// The pass leaves the whole scene to VTK (multisampled lines and points): it shades nothing
+  /// of what VTK covers.
+  bool drawnByVtk = false;
 };
 
 /// Whether the pass's last frame table-shaded what VTK's own frame of the scene covered

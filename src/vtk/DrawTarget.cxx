@@ -107,6 +107,7 @@ WindowTarget QueryDrawFramebuffer()
   // VTK draws into framebuffer objects of its own; the default framebuffer, and multisampled
   // ones (a single-sampled source cannot be blitted into them), get the drawn composite.
   target.samples = samples;
+  target.drawFramebuffer = static_cast<unsigned int>(framebuffer);
   if (framebuffer == 0)
   {
     return target;

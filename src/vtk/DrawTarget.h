@@ -21,7 +21,8 @@ struct WindowTarget
   unsigned int colorBuffer = 0; // GL_NONE
   int depthFormat = -1;         // a vtkTextureObject depth format, -1 for none usable
   bool rgba8 = false;
-  int samples = 0; // GL_SAMPLES: 0 for a single-sampled target
+  int samples = 0;                  // GL_SAMPLES: 0 for a single-sampled target
+  unsigned int drawFramebuffer = 0; // the binding, copy target or not
 
   bool Copyable() const { return this->rgba8 && this->depthFormat >= 0; }
 };

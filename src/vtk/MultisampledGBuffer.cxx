@@ -11,6 +11,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
+#include "vtkOpenGLVertexArrayObject.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
@@ -41,11 +42,11 @@ precision highp int;
 const char* const ClassifyShader = R"(
 uniform highp usampler2DMS surfaceSamples;
 uniform highp usampler2DMS flagsSamples;
-uniform highp usampler2DMS depthWordSamples;
+uniform highp usampler2DMS wordSamples;
 in vec2 texCoord;
 uniform ivec2 size;
 uniform int frameTag;
-uniform int compareDepthWords;
+uniform int compareWords;
 layout(location = 0) out uvec4 surfaceOut;
 layout(location = 1) out uint flagsOut;
 layout(location = 2) out uint depthWordOut;
@@ -63,9 +64,9 @@ void main()
     flags[i] = texelFetch(flagsSamples, p, i).r;
     covered[i] = (flags[i] >> 28u) == uint(frameTag);
     surface[i] = covered[i] ? texelFetch(surfaceSamples, p, i) : uvec4(0u);
-    depthWord[i] = compareDepthWords != 0 || i == 0 ? texelFetch(depthWordSamples, p, i).r : 0u;
+    depthWord[i] = compareWords != 0 || i == 0 ? texelFetch(wordSamples, p, i).r : 0u;
     alike = alike && flags[i] == flags[0] && surface[i] == surface[0] &&
-      (compareDepthWords == 0 || depthWord[i] == depthWord[0]);
+      (compareWords == 0 || depthWord[i] == depthWord[0]);
   }
   uint map = 0u;
   uint next = 1u;
@@ -82,7 +83,7 @@ void main()
         for (int j = 0; j < i; ++j)
         {
           if (r == 15u && record[j] != 15u && flags[j] == flags[i] && surface[j] == surface[i] &&
-            (compareDepthWords == 0 || depthWord[j] == depthWord[i]))
+            (compareWords == 0 || depthWord[j] == depthWord[i]))
           {
             r = record[j];
           }
@@ -111,7 +112,7 @@ void main()
 const char* const GatherShader = R"(
 uniform highp usampler2DMS surfaceSamples;
 uniform highp usampler2DMS flagsSamples;
-uniform highp usampler2DMS depthWordSamples;
+uniform highp usampler2DMS wordSamples;
 uniform highp usampler2D sampleMap;
 uniform highp usampler2D slotPixels;
 uniform highp usampler2D slotRecords;
@@ -140,21 +141,22 @@ void main()
     {
       surfaceOut = texelFetch(surfaceSamples, p, i);
       flagsOut = (texelFetch(flagsSamples, p, i).r & 0x0FFFFFFFu) | (1u << 28u);
-      depthWordOut = texelFetch(depthWordSamples, p, i).r;
+      depthWordOut = texelFetch(wordSamples, p, i).r;
       return;
     }
   }
 }
 )";
 
-// What the composite writes of a pixel: the first sample's surface's colour from the frame,
-// the others' from the compact list (found by a binary search of the slots' pixel words), and
-// the G-buffer's depth. Two ways:
-// - WEIGHTED, once a pixel into all its samples, the depth copied beforehand: the colour of
-//   each surface weighted by its samples, premultiplied, its alpha the share covered, for a
-//   blend (ONE, ONE_MINUS_SRC_ALPHA) over what the uncovered samples hold. VTK's resolve
-//   averages the samples, and blending is linear in them, so the resolved pixel is VTK's.
-// - otherwise one sample (sampleIndex, under the sample mask) with its colour and its depth.
+// What the composite writes of a pixel's samples: the first sample's surface's colour from the
+// frame, the others' from the compact list, and the G-buffer's depth; each sample exactly its
+// own surface's, so that what VTK draws afterwards into the uncovered samples, and its
+// resolve, meet what they meet in VTK's own frame. Three ways:
+// - MASKED (GL 4.0's gl_SampleMask, the depth copied beforehand), a quad: once a pixel, the
+//   first sample's surface into the samples that show it.
+// - MASKED and SLOTS, a point at each slot's pixel: its surface into the samples that show it.
+// - otherwise a quad a sample (sampleIndex, under the sample mask), with its depth; the slot
+//   found by a binary search of the slots' pixel words.
 const char* const CompositeShader = R"(
 uniform sampler2D shadedColor;
 uniform highp usampler2D sampleMap;
@@ -166,7 +168,13 @@ uniform int slotWidth;
 uniform int sampleIndex;
 uniform ivec2 coveredFrom;
 uniform ivec2 coveredTo;
+#ifdef SLOTS
+flat in ivec2 slotPixel;
+flat in int slot;
+flat in int slotRecord;
+#else
 in vec2 texCoord;
+#endif
 //VTK::Output::Dec
 // The first slot of pixel p.
 int firstSlot(ivec2 p)
@@ -192,9 +200,23 @@ vec4 slotColor(int at)
 {
   return texelFetch(slotColors, ivec2(at % slotWidth, at / slotWidth), 0);
 }
+// The samples of `map` that show `record`.
+int samplesShowing(uint map, uint record)
+{
+  int mask = 0;
+  for (int i = 0; i < SAMPLES; ++i)
+  {
+    mask |= ((map >> (4u * uint(i))) & 15u) == record ? 1 << i : 0;
+  }
+  return mask;
+}
 void main()
 {
+#ifdef SLOTS
+  ivec2 p = slotPixel;
+#else
   ivec2 p = ivec2(texCoord * vec2(textureSize(sampleMap, 0)));
+#endif
   // The scissor as well: llvmpipe lets samples of the pixels just left of and below a
   // multisampled scissor box through.
   if (any(lessThan(p, coveredFrom)) || any(greaterThanEqual(p, coveredTo)))
@@ -202,32 +224,22 @@ void main()
     discard;
   }
   uint map = texelFetch(sampleMap, p, 0).r;
-#ifdef WEIGHTED
-  if (map == 0u)
-  {
-    gl_FragData[0] = vec4(texelFetch(shadedColor, p, 0).rgb, 1.0);
-    return;
-  }
-  vec4 sum = vec4(0.0);
-  int first = -1;
-  for (int i = 0; i < SAMPLES; ++i)
-  {
-    uint record = (map >> (4u * uint(i))) & 15u;
-    if (record == 0u)
-    {
-      sum += vec4(texelFetch(shadedColor, p, 0).rgb, 1.0);
-    }
-    else if (record != 15u)
-    {
-      first = first < 0 ? firstSlot(p) : first;
-      sum += vec4(slotColor(first + int(record) - 1).rgb, 1.0);
-    }
-  }
-  if (sum.a == 0.0)
+#if defined(MASKED) && defined(SLOTS)
+  int mask = samplesShowing(map, uint(slotRecord));
+  if (mask == 0)
   {
     discard;
   }
-  gl_FragData[0] = sum / float(SAMPLES);
+  gl_SampleMask[0] = mask;
+  gl_FragData[0] = slotColor(slot);
+#elif defined(MASKED)
+  int mask = map == 0u ? -1 : samplesShowing(map, 0u);
+  if (mask == 0)
+  {
+    discard;
+  }
+  gl_SampleMask[0] = mask;
+  gl_FragData[0] = texelFetch(shadedColor, p, 0);
 #else
   uint record = (map >> (4u * uint(sampleIndex))) & 15u;
   if (record == 15u)
@@ -238,6 +250,26 @@ void main()
                                 : slotColor(firstSlot(p) + int(record) - 1);
   gl_FragDepth = texelFetch(sampleDepth, p, sampleIndex).r;
 #endif
+}
+)";
+
+// A point at the centre of each slot's pixel, its slot by gl_VertexID.
+const char* const SlotPointShader = R"(//VTK::System::Dec
+uniform highp usampler2D slotPixels;
+uniform highp usampler2D slotRecords;
+uniform int slotWidth;
+uniform ivec2 viewSize;
+flat out ivec2 slotPixel;
+flat out int slot;
+flat out int slotRecord;
+void main()
+{
+  ivec2 at = ivec2(gl_VertexID % slotWidth, gl_VertexID / slotWidth);
+  uint word = texelFetch(slotPixels, at, 0).r;
+  slot = gl_VertexID;
+  slotRecord = int(texelFetch(slotRecords, at, 0).r);
+  slotPixel = ivec2(int(word & 0xFFFFu), int(word >> 16u));
+  gl_Position = vec4((vec2(slotPixel) + 0.5) / vec2(viewSize) * 2.0 - 1.0, 0.0, 1.0);
 }
 )";
 
@@ -282,17 +314,18 @@ void ReleaseFramebuffer(vtkSmartPointer<vtkOpenGLFramebufferObject>& framebuffer
   framebuffer = nullptr;
 }
 
-// The program of `quad`, made on first use from `fragment`, ready to draw; null where it did
-// not compile.
+// The program of `quad`, made on first use from the code `fragment()` gives (only then: the
+// steady frames build no string), ready to draw; null where it did not compile.
+template<typename Code>
 vtkShaderProgram* ReadyQuad(vtkOpenGLRenderWindow* window,
   vtkOpenGLQuadHelper*& quad,
-  const std::string& fragment)
+  Code fragment)
 {
   if (quad == nullptr)
   {
     quad = new vtkOpenGLQuadHelper(window,
       vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(),
-      fragment.c_str(),
+      fragment().c_str(),
       "");
   }
   else
@@ -422,7 +455,7 @@ bool MultisampledGBuffer::Prepare(vtkOpenGLRenderWindow* window,
 void MultisampledGBuffer::Classify(vtkOpenGLRenderWindow* window,
   const PixelRect& covered,
   std::uint32_t frameTag,
-  bool compareDepthWords)
+  bool compareWords)
 {
   vtkOpenGLState* state = window->GetState();
   this->Classified->Bind();
@@ -431,7 +464,7 @@ void MultisampledGBuffer::Classify(vtkOpenGLRenderWindow* window,
     return;
   }
   vtkShaderProgram* program =
-    ReadyQuad(window, this->ClassifyQuad, this->WithSamples(ClassifyShader));
+    ReadyQuad(window, this->ClassifyQuad, [this] { return this->WithSamples(ClassifyShader); });
   if (program == nullptr)
   {
     vtkGenericWarningMacro("vtkTableShadingPass: the sample classification did not compile.");
@@ -451,9 +484,9 @@ void MultisampledGBuffer::Classify(vtkOpenGLRenderWindow* window,
   }
   program->SetUniformi("surfaceSamples", this->SampleTargets[SurfaceTarget]->GetTextureUnit());
   program->SetUniformi("flagsSamples", this->SampleTargets[FlagsTarget]->GetTextureUnit());
-  program->SetUniformi("depthWordSamples", this->SampleTargets[DepthWordTarget]->GetTextureUnit());
+  program->SetUniformi("wordSamples", this->SampleTargets[DepthWordTarget]->GetTextureUnit());
   program->SetUniformi("frameTag", static_cast<int>(frameTag));
-  program->SetUniformi("compareDepthWords", compareDepthWords ? 1 : 0);
+  program->SetUniformi("compareWords", compareWords ? 1 : 0);
   const int size[2] = { this->Width, this->Height };
   program->SetUniform2i("size", size);
   this->ClassifyQuad->Render();
@@ -534,7 +567,8 @@ ShadedPixels MultisampledGBuffer::ShadeExtraRecords(vtkOpenGLRenderWindow* windo
   {
     return {};
   }
-  vtkShaderProgram* program = ReadyQuad(window, this->GatherQuad, this->WithSamples(GatherShader));
+  vtkShaderProgram* program =
+    ReadyQuad(window, this->GatherQuad, [this] { return this->WithSamples(GatherShader); });
   if (program == nullptr || !this->PrepareSlotTargets(window, rows))
   {
     vtkGenericWarningMacro("vtkTableShadingPass: the sample gathering did not compile.");
@@ -574,8 +608,7 @@ ShadedPixels MultisampledGBuffer::ShadeExtraRecords(vtkOpenGLRenderWindow* windo
     this->SlotRecords->Activate();
     program->SetUniformi("surfaceSamples", this->SampleTargets[SurfaceTarget]->GetTextureUnit());
     program->SetUniformi("flagsSamples", this->SampleTargets[FlagsTarget]->GetTextureUnit());
-    program->SetUniformi(
-      "depthWordSamples", this->SampleTargets[DepthWordTarget]->GetTextureUnit());
+    program->SetUniformi("wordSamples", this->SampleTargets[DepthWordTarget]->GetTextureUnit());
     program->SetUniformi("sampleMap", this->SampleMap->GetTextureUnit());
     program->SetUniformi("slotPixels", this->SlotPixels->GetTextureUnit());
     program->SetUniformi("slotRecords", this->SlotRecords->GetTextureUnit());
@@ -641,55 +674,26 @@ ShadedPixels MultisampledGBuffer::ShadeExtraRecords(vtkOpenGLRenderWindow* windo
   return firstUncovered;
 }
 
-void MultisampledGBuffer::Composite(vtkOpenGLRenderWindow* window,
-  vtkTextureObject* shadedColor,
-  const PixelRect& covered,
-  bool copyDepth)
+bool MultisampledGBuffer::SampleMasks()
 {
-  vtkOpenGLQuadHelper*& quad = copyDepth ? this->WeightedQuad : this->CompositeQuad;
-  const std::string code = std::string("//VTK::System::Dec\n#define SAMPLES ") +
-                           std::to_string(this->Samples_) + "\n" +
-                           (copyDepth ? "#define WEIGHTED\n" : "") + CompositeShader;
-  vtkShaderProgram* program = ReadyQuad(window, quad, code);
-  if (program == nullptr)
-  {
-    vtkGenericWarningMacro("vtkTableShadingPass: the multisampled composite did not compile.");
-    return;
-  }
-  vtkOpenGLState* state = window->GetState();
-  vtkOpenGLState::ScopedglEnableDisable savedBlend(state, GL_BLEND);
-  vtkOpenGLState::ScopedglBlendFuncSeparate savedBlendFunc(state);
-  vtkOpenGLState::ScopedglEnableDisable savedDepthTest(state, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable savedMultisample(state, GL_MULTISAMPLE);
-  vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(state);
-  vtkOpenGLState::ScopedglDepthMask savedDepthMask(state);
-  vtkOpenGLState::ScopedglColorMask savedColorMask(state);
-  state->vtkglEnable(GL_MULTISAMPLE);
-  state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-  state->vtkglDepthMask(GL_TRUE);
-  if (copyDepth)
-  {
-    // Every sample's depth in one copy; one draw of all samples then writes colour alone.
-    this->CopyDepth(state, covered);
-    state->vtkglDisable(GL_DEPTH_TEST);
-    state->vtkglEnable(GL_BLEND);
-    state->vtkglBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  }
-  else
-  {
-    state->vtkglDisable(GL_BLEND);
-    state->vtkglEnable(GL_DEPTH_TEST);
-    state->vtkglDepthFunc(GL_ALWAYS);
-  }
+  return GLEW_VERSION_4_0 || GLEW_ARB_sample_shading;
+}
+
+std::string MultisampledGBuffer::CompositeCode(bool masked, bool slots) const
+{
+  return std::string("//VTK::System::Dec\n") +
+         (masked ? "#if __VERSION__ < 400\n#extension GL_ARB_sample_shading : require\n#endif\n"
+                   "#define MASKED\n"
+                 : "") +
+         (slots ? "#define SLOTS\n" : "") + "#define SAMPLES " + std::to_string(this->Samples_) +
+         "\n" + CompositeShader;
+}
+
+void MultisampledGBuffer::SetCompositeInputs(vtkShaderProgram* program,
+  vtkTextureObject* shadedColor,
+  const PixelRect& covered)
+{
   const bool slots = this->Slots_.Count() > 0 && this->SlotColors;
-  shadedColor->Activate();
-  this->SampleMap->Activate();
-  this->SampleDepth->Activate();
-  if (slots)
-  {
-    this->SlotPixels->Activate();
-    this->SlotColors->Activate();
-  }
   // Without slots no sample shows another surface than its pixel's first: never read.
   program->SetUniformi(
     "slotPixels", slots ? this->SlotPixels->GetTextureUnit() : this->SampleMap->GetTextureUnit());
@@ -704,9 +708,86 @@ void MultisampledGBuffer::Composite(vtkOpenGLRenderWindow* window,
   const int to[2] = { covered.x + covered.width, covered.y + covered.height };
   program->SetUniform2i("coveredFrom", from);
   program->SetUniform2i("coveredTo", to);
+}
+
+void MultisampledGBuffer::Composite(vtkOpenGLRenderWindow* window,
+  vtkTextureObject* shadedColor,
+  const PixelRect& covered,
+  bool copyDepth)
+{
+  const bool masked = copyDepth && SampleMasks();
+  vtkOpenGLQuadHelper*& quad = masked ? this->MaskedQuad : this->CompositeQuad;
+  vtkShaderProgram* program =
+    ReadyQuad(window, quad, [this, masked] { return this->CompositeCode(masked, false); });
+  const bool slots = this->Slots_.Count() > 0 && this->SlotColors;
+  vtkShaderProgram* points = nullptr;
+  if (program != nullptr && masked && slots)
+  {
+    if (this->SlotPointsProgram == nullptr)
+    {
+      const std::string code = this->CompositeCode(true, true);
+      this->SlotPointsProgram =
+        window->GetShaderCache()->ReadyShaderProgram(SlotPointShader, code.c_str(), "");
+    }
+    points = this->SlotPointsProgram != nullptr && this->SlotPointsProgram->GetCompiled()
+               ? this->SlotPointsProgram
+               : nullptr;
+  }
+  if (program == nullptr || (masked && slots && points == nullptr))
+  {
+    vtkGenericWarningMacro("vtkTableShadingPass: the multisampled composite did not compile.");
+    return;
+  }
+  vtkOpenGLState* state = window->GetState();
+  vtkOpenGLState::ScopedglEnableDisable savedBlend(state, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable savedDepthTest(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable savedMultisample(state, GL_MULTISAMPLE);
+  vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(state);
+  vtkOpenGLState::ScopedglDepthMask savedDepthMask(state);
+  vtkOpenGLState::ScopedglColorMask savedColorMask(state);
+  state->vtkglDisable(GL_BLEND);
+  state->vtkglEnable(GL_MULTISAMPLE);
+  state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  state->vtkglDepthMask(GL_TRUE);
   if (copyDepth)
   {
+    // Every sample's depth in one copy; the draws then write colour alone.
+    this->CopyDepth(state, covered);
+    state->vtkglDisable(GL_DEPTH_TEST);
+  }
+  else
+  {
+    // Against the target's own depth, which may hold what the G-buffer's did not (a depth
+    // preserved, or left from the previous frame).
+    state->vtkglEnable(GL_DEPTH_TEST);
+    state->vtkglDepthFunc(GL_LEQUAL);
+  }
+  shadedColor->Activate();
+  this->SampleMap->Activate();
+  this->SampleDepth->Activate();
+  if (slots)
+  {
+    this->SlotPixels->Activate();
+    this->SlotRecords->Activate();
+    this->SlotColors->Activate();
+  }
+  // The points' program, made ready above, is bound: the quad's again.
+  window->GetShaderCache()->ReadyShaderProgram(program);
+  this->SetCompositeInputs(program, shadedColor, covered);
+  if (masked)
+  {
     quad->Render();
+    if (slots)
+    {
+      window->GetShaderCache()->ReadyShaderProgram(points);
+      this->SetCompositeInputs(points, shadedColor, covered);
+      points->SetUniformi("slotRecords", this->SlotRecords->GetTextureUnit());
+      const int viewSize[2] = { this->Width, this->Height };
+      points->SetUniform2i("viewSize", viewSize);
+      this->SlotPoints->Bind();
+      glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(this->Slots_.Count()));
+      this->SlotPoints->Release();
+    }
   }
   else
   {
@@ -724,11 +805,34 @@ void MultisampledGBuffer::Composite(vtkOpenGLRenderWindow* window,
   if (slots)
   {
     this->SlotColors->Deactivate();
+    this->SlotRecords->Deactivate();
     this->SlotPixels->Deactivate();
   }
   this->SampleDepth->Deactivate();
   this->SampleMap->Deactivate();
   shadedColor->Deactivate();
+}
+
+void MultisampledGBuffer::LoadDepth(vtkOpenGLState* state, unsigned int framebuffer)
+{
+  vtkOpenGLState::ScopedglEnableDisable savedScissorTest(state, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglDepthMask savedDepthMask(state);
+  state->vtkglDisable(GL_SCISSOR_TEST);
+  state->vtkglDepthMask(GL_TRUE);
+  state->PushFramebufferBindings();
+  this->Multisampled->Bind(GL_DRAW_FRAMEBUFFER);
+  state->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
+  state->vtkglBlitFramebuffer(0,
+    0,
+    this->Width,
+    this->Height,
+    0,
+    0,
+    this->Width,
+    this->Height,
+    GL_DEPTH_BUFFER_BIT,
+    GL_NEAREST);
+  state->PopFramebufferBindings();
 }
 
 void MultisampledGBuffer::CopyDepth(vtkOpenGLState* state, const PixelRect& covered)
@@ -763,11 +867,12 @@ void MultisampledGBuffer::ReleaseQuads()
   delete this->ClassifyQuad;
   delete this->GatherQuad;
   delete this->CompositeQuad;
-  delete this->WeightedQuad;
+  delete this->MaskedQuad;
   this->ClassifyQuad = nullptr;
   this->GatherQuad = nullptr;
   this->CompositeQuad = nullptr;
-  this->WeightedQuad = nullptr;
+  this->MaskedQuad = nullptr;
+  this->SlotPointsProgram = nullptr;
 }
 
 void MultisampledGBuffer::Release(vtkWindow* window)
@@ -788,6 +893,7 @@ void MultisampledGBuffer::Release(vtkWindow* window)
   {
     ReleaseTexture(*texture, window);
   }
+  this->SlotPoints->ReleaseGraphicsResources();
   for (auto* framebuffer : { &this->Multisampled, &this->Classified, &this->Gathered })
   {
     ReleaseFramebuffer(*framebuffer, window);

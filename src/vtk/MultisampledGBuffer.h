@@ -10,6 +10,8 @@
 #include "PixelRect.h"
 #include "ShadedPixels.h"
 
+#include "vtkNew.h"
+#include "vtkOpenGLVertexArrayObject.h"
 #include "vtkSmartPointer.h"
 
 #include <cstddef>
@@ -20,6 +22,7 @@ class vtkOpenGLFramebufferObject;
 class vtkOpenGLQuadHelper;
 class vtkOpenGLRenderWindow;
 class vtkOpenGLState;
+class vtkShaderProgram;
 class vtkTextureObject;
 class vtkWindow;
 
@@ -40,9 +43,9 @@ namespace tableshade::rendering
  * first sample into the pass's single-sampled targets, which are read back and shaded as
  * without MSAA, with the count of its other surfaces in the flags word and a map of which
  * sample shows which surface. Only those other surfaces (the edge pixels') are then gathered
- * into a compact list, read back and shaded (ShadeExtraRecords()), and Composite() writes the
- * samples so that VTK's resolve gives what it gives of its own. At most 8 samples (the map has
- * 4 bits a sample).
+ * into a compact list, read back and shaded (ShadeExtraRecords()), and Composite() writes every
+ * sample its own surface's colour and depth, so that what VTK draws afterwards and its resolve
+ * meet what they meet in its own frame. At most 8 samples (the map has 4 bits a sample).
  */
 class MultisampledGBuffer
 {
@@ -77,6 +80,10 @@ public:
   /// The single-sampled targets after Classify(), bound for reading there.
   vtkOpenGLFramebufferObject* ReadFramebuffer() const { return this->Classified; }
 
+  /// Copies the depth of `framebuffer` (multisampled as the G-buffer, of its depth format, the
+  /// G-buffer's viewport at its origin) into the G-buffer's, for a frame whose target keeps
+  /// its depth: the surfaces are then drawn against it, as VTK draws them.
+  void LoadDepth(vtkOpenGLState* state, unsigned int framebuffer);
   /// Classifies the pixels of `covered` (G-buffer coordinates): binds ReadFramebuffer().
   void Classify(vtkOpenGLRenderWindow* window,
     const PixelRect& covered,
@@ -92,14 +99,13 @@ public:
     const SpecularTable& table,
     TaskRunner& runner,
     bool readDepth);
-  /// Writes the pixels of `covered` into the draw framebuffer, whose viewport is the
-  /// G-buffer's, so that VTK's resolve of its samples gives what it gives of its own: the
-  /// first sample's surface's colour from the single-sampled `shadedColor`, the others' from
-  /// the compact list. With `copyDepth` (the target's depth was cleared, is of the G-buffer's
-  /// format, and its viewport starts at its origin) the depth is copied sample for sample and
-  /// one draw writes each pixel its surfaces' colours weighted by their samples over what the
-  /// uncovered samples hold; otherwise each sample gets its own colour and depth, a draw a
-  /// sample.
+  /// Writes every sample of `covered` its own surface's colour (the first sample's surface's
+  /// from the single-sampled `shadedColor`, the others' from the compact list) and depth into
+  /// the draw framebuffer, whose viewport is the G-buffer's; samples no surface covers keep
+  /// what they hold. With `copyDepth` (the target's depth was cleared, is of the G-buffer's
+  /// format, and its viewport starts at its origin) the depth is copied sample for sample, and
+  /// where the GL writes sample masks one draw writes each pixel's first surface and one point
+  /// a slot the others; otherwise a draw a sample writes colour and depth.
   void Composite(vtkOpenGLRenderWindow* window,
     vtkTextureObject* shadedColor,
     const PixelRect& covered,
@@ -117,6 +123,12 @@ private:
   std::string WithSamples(const char* code) const;
   void ReleaseQuads();
   void CopyDepth(vtkOpenGLState* state, const PixelRect& covered);
+  // Whether the GL writes gl_SampleMask (GL 4.0, ARB_sample_shading).
+  static bool SampleMasks();
+  std::string CompositeCode(bool masked, bool slots) const;
+  void SetCompositeInputs(vtkShaderProgram* program,
+    vtkTextureObject* shadedColor,
+    const PixelRect& covered);
 
   int Width = 0;
   int Height = 0;
@@ -143,7 +155,11 @@ private:
   vtkOpenGLQuadHelper* ClassifyQuad = nullptr;
   vtkOpenGLQuadHelper* GatherQuad = nullptr;
   vtkOpenGLQuadHelper* CompositeQuad = nullptr; // a sample at a time
-  vtkOpenGLQuadHelper* WeightedQuad = nullptr;  // all samples at once
+  vtkOpenGLQuadHelper* MaskedQuad = nullptr;    // a pixel's first surface at once
+  // The slots' points take their pixel from the list by gl_VertexID: no attribute. Their
+  // program belongs to the window's shader cache.
+  vtkNew<vtkOpenGLVertexArrayObject> SlotPoints;
+  vtkShaderProgram* SlotPointsProgram = nullptr;
 };
 
 } // namespace tableshade::rendering

@@ -40,6 +40,8 @@
 #include "vtkOpenGLVertexBufferObjectGroup.h"
 #include "vtkOrderIndependentTranslucentPass.h"
 #include "vtkOverlayPass.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
 #include "vtkProp.h"
 #include "vtkProp3DCollection.h"
 #include "vtkPropAssembly.h"
@@ -160,6 +162,29 @@ bool IsDrawFramebuffer(vtkOpenGLState* state, vtkOpenGLFramebufferObject* frameb
   unsigned int buffer = 0;
   state->GetCurrentDrawFramebufferState(binding, buffer);
   return binding == framebuffer->GetFBOIndex();
+}
+
+// Whether `prop` is an actor that draws lines or points: a wireframe or points representation,
+// edges or vertices shown, or line or vertex cells in its polygonal mapper's input. llvmpipe
+// rasterises multisampled lines and points into the G-buffer's integer targets wider than
+// into VTK's colour target (measured: 172/255 against VTK's own image), so in multisampled
+// frames VTK draws them itself, after the composite, depth-tested against its surfaces.
+bool DrawsLinesOrPoints(vtkProp* prop)
+{
+  vtkActor* actor = vtkActor::SafeDownCast(prop);
+  if (actor == nullptr)
+  {
+    return false;
+  }
+  vtkProperty* property = actor->GetProperty();
+  if (property->GetRepresentation() != VTK_SURFACE || property->GetEdgeVisibility() ||
+      property->GetVertexVisibility())
+  {
+    return true;
+  }
+  vtkPolyDataMapper* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
+  vtkPolyData* input = mapper != nullptr ? mapper->GetInput() : nullptr;
+  return input != nullptr && (input->GetNumberOfLines() > 0 || input->GetNumberOfVerts() > 0);
 }
 
 // Whether the renderer holds a positional light, switched on or not: code run during the draw
@@ -481,6 +506,9 @@ struct vtkTableShadingPass::Internals
   // skyboxes.
   std::vector<vtkProp*> GBufferProps;
   std::vector<vtkProp*> Skyboxes;
+  // This multisampled frame's props that draw lines or points: left to VTK, drawn after the
+  // composite (DrawsLinesOrPoints).
+  std::vector<vtkProp*> LinesAndPoints;
   SMPTaskRunner Runner;
   // The G-buffer's rows read back so far this frame, and when ReadTargets read the last.
   tableshade::RowGate Gate;
@@ -506,7 +534,9 @@ struct vtkTableShadingPass::Internals
   // The G-buffer of a multisampled target, drawn in this frame when Samples > 0.
   MultisampledGBuffer Multisampled;
   int Samples = 0;
-  // This frame's: whether the multisampled composite copies the depth (ChooseComposite).
+  // This frame's: whether the multisampled G-buffer's depth starts as the target's (which was
+  // not cleared) and whether the composite copies it back (ChooseSampleDepth).
+  bool LoadSampleDepth = false;
   bool CopySampleDepth = false;
   // The sample count last found unsupported, reported once.
   int UnsupportedSamples = 0;
@@ -714,6 +744,10 @@ struct vtkTableShadingPass::Internals
     const Viewport& viewport,
     bool ownSteps);
   void SortProps(const vtkRenderState* s);
+  void ChooseSampleDepth(vtkRenderer* renderer,
+    vtkRenderWindow* window,
+    const WindowTarget& target,
+    const Viewport& viewport);
   void PrepareSamples(vtkOpenGLRenderWindow* window,
     const WindowTarget& target,
     int width,
@@ -1012,8 +1046,17 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
     state->vtkglDisable(GL_BLEND);
 
     // 1. The ambient pass and the G-buffer, in one draw of the geometry.
-    rendered +=
-      this->DrawGBuffer(s, geometry, viewport.width, viewport.height, !sharedDepth, clearFlags);
+    this->Impl->ChooseSampleDepth(renderer, window, target, viewport);
+    if (this->Impl->LoadSampleDepth)
+    {
+      this->Impl->Multisampled.LoadDepth(state, target.drawFramebuffer);
+    }
+    rendered += this->DrawGBuffer(s,
+      geometry,
+      viewport.width,
+      viewport.height,
+      !sharedDepth && !this->Impl->LoadSampleDepth,
+      clearFlags);
     // The props' rectangle, from bounds the draw has brought up to date. The key matrices (the
     // very ones the mappers use) are stored transposed for OpenGL.
     const tableshade::PixelRect& covered = this->Impl->FindCovered(
@@ -1084,6 +1127,11 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
   {
     state->vtkglScissor(viewport.x, viewport.y, viewport.width, viewport.height);
     rendered += DrawAsVtkDoes(this->Impl->Skyboxes, s);
+  }
+  if (!this->Impl->LinesAndPoints.empty())
+  {
+    state->vtkglScissor(viewport.x, viewport.y, viewport.width, viewport.height);
+    rendered += DrawAsVtkDoes(this->Impl->LinesAndPoints, s);
   }
   return rendered;
 }
@@ -1245,6 +1293,24 @@ void vtkTableShadingPass::Internals::PrepareSamples(vtkOpenGLRenderWindow* windo
   }
 }
 
+// A multisampled target's depth and the G-buffer's pass sample for sample between identical
+// rectangles: where the viewport starts at the target's origin and the formats agree (the
+// G-buffer took the target's, PrepareSamples). There the G-buffer starts from the target's
+// depth where that was not cleared, and the composite copies it back; elsewhere the composite
+// writes each sample's depth, depth-tested against the target's.
+void vtkTableShadingPass::Internals::ChooseSampleDepth(vtkRenderer* renderer,
+  vtkRenderWindow* window,
+  const WindowTarget& target,
+  const Viewport& viewport)
+{
+  const bool copyable =
+    this->Samples > 0 && target.depthFormat >= 0 && viewport.x == 0 && viewport.y == 0;
+  const bool cleared =
+    window->GetErase() && renderer->GetErase() && !renderer->GetPreserveDepthBuffer();
+  this->CopySampleDepth = copyable;
+  this->LoadSampleDepth = copyable && !cleared;
+}
+
 // A skybox draws through an actor and mapper of its own, which a render pass's shader hooks do
 // not reach: in the G-buffer it would write VTK's colour into the integer surface target and
 // no flags. It is left out of the G-buffer and drawn into the target as VTK draws it.
@@ -1252,11 +1318,22 @@ void vtkTableShadingPass::Internals::SortProps(const vtkRenderState* s)
 {
   this->GBufferProps.clear();
   this->Skyboxes.clear();
+  this->LinesAndPoints.clear();
   for (int i = 0; i < s->GetPropArrayCount(); ++i)
   {
     vtkProp* prop = s->GetPropArray()[i];
-    (vtkSkybox::SafeDownCast(prop) != nullptr ? this->Skyboxes : this->GBufferProps)
-      .push_back(prop);
+    if (vtkSkybox::SafeDownCast(prop) != nullptr)
+    {
+      this->Skyboxes.push_back(prop);
+    }
+    else if (this->Samples > 0 && DrawsLinesOrPoints(prop))
+    {
+      this->LinesAndPoints.push_back(prop);
+    }
+    else
+    {
+      this->GBufferProps.push_back(prop);
+    }
   }
 }
 
@@ -1330,11 +1407,7 @@ bool vtkTableShadingPass::Internals::ChooseComposite(vtkRenderer* renderer,
       : std::nullopt;
   this->Kernel.SetBackground(background);
   this->ReadWindowColor = copy && !background;
-  // A multisampled target's depth can take the G-buffer's as it is, sample for sample, under
-  // the same conditions (in the G-buffer's format, which PrepareSamples gave it).
-  this->CopySampleDepth = this->Samples > 0 && target.depthFormat >= 0 && viewport.x == 0 &&
-                          viewport.y == 0 && window->GetErase() && renderer->GetErase() &&
-                          !renderer->GetPreserveDepthBuffer();
+
   this->Window = target;
   this->WindowOrigin[0] = viewport.x;
   this->WindowOrigin[1] = viewport.y;
