@@ -26,6 +26,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -76,7 +77,7 @@ struct Scene
 
   // The pass's image and VTK's own, and whether the pass shaded: every pixel that differs from
   // the background in VTK's image is one the pass counts covered (any sample), and lit.
-  Agreement CompareWithVtk(long* vtkCovered = nullptr)
+  Agreement CompareWithVtk(long* vtkCovered = nullptr, bool vtkDrawsSomeProps = false)
   {
     this->renderer->SetPass(this->pass);
     this->window->Render();
@@ -95,7 +96,16 @@ struct Scene
       unlikeBackground += native[i] != background[0] || native[i + 1] != background[1] ||
                           native[i + 2] != background[2];
     }
-    EXPECT_EQ(covered, unlikeBackground) << "pixels the pass shaded against those VTK drew";
+    if (vtkDrawsSomeProps)
+    {
+      // Props left to VTK (lines, points) cover pixels the pass does not shade.
+      EXPECT_LT(covered, unlikeBackground);
+      EXPECT_GT(covered, unlikeBackground / 2);
+    }
+    else
+    {
+      EXPECT_EQ(covered, unlikeBackground) << "pixels the pass shaded against those VTK drew";
+    }
     EXPECT_EQ(lit, covered);
     if (vtkCovered != nullptr)
     {
@@ -190,6 +200,9 @@ TEST_P(Multisampled, GlyphsLikeVtk)
   EXPECT_TRUE(WithinSpec(scene.CompareWithVtk(&covered), 5000));
   // Cones against each other and the background: many edge pixels.
   EXPECT_GT(scene.pass->GetLastCoveredPixels(), 5000);
+  EXPECT_GT(scene.pass->GetLastEdgePixels(), 500);
+  // The GL may give fewer samples than asked (llvmpipe: 4 for 8), never none here.
+  EXPECT_GE(scene.pass->GetLastMultisamples(), std::min(c.samples, 4));
 }
 
 TEST_P(Multisampled, RealMeshAndActorsAgainstEachOtherLikeVtk)
@@ -203,6 +216,7 @@ TEST_P(Multisampled, RealMeshAndActorsAgainstEachOtherLikeVtk)
   scene.renderer->AddActor(Ball(-0.07, 0.05, 0.0, 0.03));
   scene.Frame();
   EXPECT_TRUE(WithinSpec(scene.CompareWithVtk(), 5000));
+  EXPECT_GE(scene.pass->GetLastMultisamples(), std::min(c.samples, 4));
 }
 
 INSTANTIATE_TEST_SUITE_P(PassMultisample,
@@ -355,6 +369,46 @@ TEST(PassMultisample, SteadyStateAllocationsDoNotGrowWithFrames)
     many,
     native);
   EXPECT_LE(many, few + 2);
+  // Beyond VTK's frame: the pass's checked state calls and texture units (a VTK that checks
+  // its state allocates twice in each; tableshade_allocation_sources with 4 samples counts
+  // 296 of 401 there), not a vector or a string of the pass's own a frame.
+  EXPECT_LE(few, native + 260);
+}
+
+// A window whose sample count changes back: the multisampled G-buffer drawn before holds
+// frame tags that come round again, where the ball no longer is, before the tags run out and
+// clear it (for one of the single-sampled stretches tried at least). No pixel of an earlier
+// frame may come back (each G-buffer's flags start over when the other was drawn).
+TEST(PassMultisample, ChangingTheSampleCountLeavesNoGhosts)
+{
+  for (const int stretch : { 13, 14, 15 })
+  {
+    SCOPED_TRACE(std::to_string(stretch) + " single-sampled frames");
+    Scene scene(4, false, Lights::Headlight, 160, 120);
+    vtkSmartPointer<vtkActor> ball = Ball(0.0, 0.0, 0.0, 1.0);
+    scene.renderer->AddActor(ball);
+    // The second ball holds the shaded rectangle open over where the first was.
+    scene.renderer->AddActor(Ball(2.5, 0.0, 0.0, 0.6));
+    scene.Frame();
+    for (int frame = 0; frame < 20; ++frame)
+    {
+      scene.window->Render();
+    }
+    scene.window->SetMultiSamples(0);
+    for (int frame = 0; frame < stretch; ++frame)
+    {
+      scene.window->Render();
+    }
+    scene.window->SetMultiSamples(4);
+    ball->SetPosition(-1.2, 0.0, 0.0);
+    long worst = 0;
+    for (int frame = 0; frame < 16; ++frame)
+    {
+      worst = std::max(worst, static_cast<long>(scene.CompareWithVtk().maxDifference));
+    }
+    EXPECT_LE(worst, 2);
+    EXPECT_GE(scene.pass->GetLastMultisamples(), 4);
+  }
 }
 
 } // namespace

@@ -29,9 +29,15 @@ public:
 
   void DisplayText(const char* text) override
   {
-    if (text != nullptr &&
-        (std::strstr(text, "Error in cache state") != nullptr ||
-          (VtkOwnErrorOrigin == nullptr && std::strstr(text, "OpenGL errors detected") != nullptr)))
+    // Within a ScopedVtkOwnGlErrors, GL errors still fail where the pass reports them.
+    const bool glError = text != nullptr && std::strstr(text, "OpenGL errors detected") != nullptr;
+    // The pass's own reports name it before any call stack VTK appends (which names the pass
+    // whenever it drives VTK's steps).
+    const char* pass = text != nullptr ? std::strstr(text, "vtkTableShadingPass") : nullptr;
+    const char* stack = text != nullptr ? std::strstr(text, "stack trace") : nullptr;
+    const bool passes = pass != nullptr && (stack == nullptr || pass < stack);
+    if (text != nullptr && (std::strstr(text, "Error in cache state") != nullptr ||
+                             (glError && (VtkOwnErrorOrigin == nullptr || passes))))
     {
       ADD_FAILURE() << "VTK reported: " << text;
     }

@@ -4,20 +4,27 @@
 #include "GBufferPacking.h"
 
 #include <algorithm>
+#include <new>
 
 namespace tableshade
 {
 
-void ExtraRecordSlots::Clear(int samples)
+void ExtraRecordSlots::Clear(int samples, std::size_t capacity)
 {
   this->Samples_ = samples;
+  this->Capacity_ = capacity;
+  this->Complete_ = true;
   this->Count_ = 0;
   this->MixedCount_ = 0;
   this->Uncovered_.clear();
 }
 
-void ExtraRecordSlots::Add(const FrameBuffer& frame, const PixelRect& rect)
+void ExtraRecordSlots::Add(const FrameBuffer& frame, const PixelRect& rect) noexcept
 {
+  if (!this->Complete_)
+  {
+    return;
+  }
   const PixelRect r = rect.ClippedTo(frame.Width(), frame.Height());
   const std::uint32_t tag = frame.FrameTag();
   const std::uint32_t many =
@@ -42,14 +49,27 @@ void ExtraRecordSlots::Add(const FrameBuffer& frame, const PixelRect& rect)
         continue;
       }
       const std::uint32_t slots = extra == packing::ManyExtraRecords ? many : extra;
-      if ((flags[x] >> packing::FrameTagShift) != tag)
+      if (this->Count_ + slots > this->Capacity_)
       {
-        this->Uncovered_.push_back(static_cast<std::uint32_t>(this->Count_));
+        this->Complete_ = false;
+        return;
       }
-      if (this->Pixels_.size() < this->Count_ + slots)
+      try
       {
-        this->Pixels_.resize(2 * (this->Count_ + slots));
-        this->Records_.resize(this->Pixels_.size());
+        if ((flags[x] >> packing::FrameTagShift) != tag)
+        {
+          this->Uncovered_.push_back(static_cast<std::uint32_t>(this->Count_));
+        }
+        if (this->Pixels_.size() < this->Count_ + slots)
+        {
+          this->Pixels_.resize(2 * (this->Count_ + slots));
+          this->Records_.resize(this->Pixels_.size());
+        }
+      }
+      catch (const std::bad_alloc&)
+      {
+        this->Complete_ = false;
+        return;
       }
       for (std::uint32_t j = 1; j <= slots; ++j)
       {
@@ -61,16 +81,25 @@ void ExtraRecordSlots::Add(const FrameBuffer& frame, const PixelRect& rect)
   }
 }
 
-void ExtraRecordSlots::Pad(int width, std::size_t extra)
+bool ExtraRecordSlots::Pad(int width, std::size_t extra) noexcept
 {
   const std::size_t padded = static_cast<std::size_t>(this->Rows(width)) * width + extra;
-  if (this->Pixels_.size() < padded)
+  try
   {
-    this->Pixels_.resize(padded);
-    this->Records_.resize(padded);
+    if (this->Pixels_.size() < padded)
+    {
+      this->Pixels_.resize(padded);
+      this->Records_.resize(padded);
+    }
+  }
+  catch (const std::bad_alloc&)
+  {
+    this->Drop();
+    return false;
   }
   std::fill(this->Pixels_.begin() + this->Count_, this->Pixels_.begin() + padded, NoPixel);
   std::fill(this->Records_.begin() + this->Count_, this->Records_.begin() + padded, 0u);
+  return true;
 }
 
 } // namespace tableshade

@@ -25,10 +25,21 @@ public:
   /// The pixel word of the padding slots, after every real one; their record number is 0.
   static constexpr std::uint32_t NoPixel = 0xFFFFFFFFu;
 
-  /// Starts a frame of `samples` samples a pixel.
-  void Clear(int samples);
-  /// Appends the slots of the pixels of `rect` (rows in increasing order across calls).
-  void Add(const FrameBuffer& frame, const PixelRect& rect);
+  /// Starts a frame of `samples` samples a pixel, of at most `capacity` slots.
+  void Clear(int samples, std::size_t capacity = static_cast<std::size_t>(-1));
+  /// Appends the slots of the pixels of `rect` (rows in increasing order across calls). Past
+  /// the capacity, or where memory runs out, it stops: Complete() is then false, and the
+  /// pixels counted so far keep their slots. Never throws.
+  void Add(const FrameBuffer& frame, const PixelRect& rect) noexcept;
+  /// Whether every edge pixel's slots are there.
+  bool Complete() const { return this->Complete_; }
+  /// Drops every slot of the frame (it is then not Complete()).
+  void Drop()
+  {
+    this->Count_ = 0;
+    this->Uncovered_.clear();
+    this->Complete_ = false;
+  }
   std::size_t Count() const { return this->Count_; }
   /// The pixels whose samples differ (packing::MixedBit): the edge pixels.
   std::size_t MixedCount() const { return this->MixedCount_; }
@@ -38,8 +49,9 @@ public:
     return static_cast<int>(
       (this->Count_ + static_cast<std::size_t>(width) - 1) / static_cast<std::size_t>(width));
   }
-  /// Pads the slots with NoPixel to whole rows of `width`, and `extra` words more.
-  void Pad(int width, std::size_t extra);
+  /// Pads the slots with NoPixel to whole rows of `width`, and `extra` words more; false where
+  /// memory ran out (the slots are then dropped).
+  bool Pad(int width, std::size_t extra) noexcept;
   const std::uint32_t* Pixels() const { return this->Pixels_.data(); }
   const std::uint32_t* Records() const { return this->Records_.data(); }
   /// The slots of pixels whose first sample shows no surface: their record 1 is all they are.
@@ -47,6 +59,8 @@ public:
 
 private:
   int Samples_ = 0;
+  std::size_t Capacity_ = 0;
+  bool Complete_ = true;
   std::size_t Count_ = 0;
   std::size_t MixedCount_ = 0;
   std::vector<std::uint32_t> Pixels_;

@@ -165,6 +165,7 @@ uniform highp usampler2D slotPixels;
 uniform sampler2D slotColors;
 uniform int slotCount;
 uniform int slotWidth;
+uniform int slotsComplete;
 uniform int sampleIndex;
 uniform ivec2 coveredFrom;
 uniform ivec2 coveredTo;
@@ -172,6 +173,7 @@ uniform ivec2 coveredTo;
 flat in ivec2 slotPixel;
 flat in int slot;
 flat in int slotRecord;
+uniform ivec2 viewOrigin;
 #else
 in vec2 texCoord;
 #endif
@@ -200,6 +202,18 @@ vec4 slotColor(int at)
 {
   return texelFetch(slotColors, ivec2(at % slotWidth, at / slotWidth), 0);
 }
+// Whether pixel p's other surfaces have slots: all have, unless the frame's were cut short.
+bool hasSlots(ivec2 p)
+{
+  if (slotsComplete != 0)
+  {
+    return true;
+  }
+  int at = firstSlot(p);
+  uint key = uint(p.x) | (uint(p.y) << 16u);
+  return at < slotCount &&
+    texelFetch(slotPixels, ivec2(at % slotWidth, at / slotWidth), 0).r == key;
+}
 // The samples of `map` that show `record`.
 int samplesShowing(uint map, uint record)
 {
@@ -214,6 +228,11 @@ void main()
 {
 #ifdef SLOTS
   ivec2 p = slotPixel;
+  // A point wider than a pixel (a point size VTK left set) writes its pixel alone.
+  if (ivec2(gl_FragCoord.xy) - viewOrigin != p)
+  {
+    discard;
+  }
 #else
   ivec2 p = ivec2(texCoord * vec2(textureSize(sampleMap, 0)));
 #endif
@@ -234,6 +253,14 @@ void main()
   gl_FragData[0] = slotColor(slot);
 #elif defined(MASKED)
   int mask = map == 0u ? -1 : samplesShowing(map, 0u);
+  if (map != 0u && !hasSlots(p))
+  {
+    // Its other surfaces lost: the first sample's stands for them.
+    for (int i = 0; i < SAMPLES; ++i)
+    {
+      mask |= ((map >> (4u * uint(i))) & 15u) != 15u ? 1 << i : 0;
+    }
+  }
   if (mask == 0)
   {
     discard;
@@ -246,8 +273,8 @@ void main()
   {
     discard;
   }
-  gl_FragData[0] = record == 0u ? texelFetch(shadedColor, p, 0)
-                                : slotColor(firstSlot(p) + int(record) - 1);
+  gl_FragData[0] = record == 0u || !hasSlots(p) ? texelFetch(shadedColor, p, 0)
+                                               : slotColor(firstSlot(p) + int(record) - 1);
   gl_FragDepth = texelFetch(sampleDepth, p, sampleIndex).r;
 #endif
 }
@@ -270,6 +297,7 @@ void main()
   slotRecord = int(texelFetch(slotRecords, at, 0).r);
   slotPixel = ivec2(int(word & 0xFFFFu), int(word >> 16u));
   gl_Position = vec4((vec2(slotPixel) + 0.5) / vec2(viewSize) * 2.0 - 1.0, 0.0, 1.0);
+  gl_PointSize = 1.0;
 }
 )";
 
@@ -386,6 +414,12 @@ bool MultisampledGBuffer::Prepare(vtkOpenGLRenderWindow* window,
 {
   problem.clear();
   depthFormat = depthFormat >= 0 ? depthFormat : vtkTextureObject::Float32;
+  if (this->MaxRows == 0)
+  {
+    GLint size = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &size);
+    this->MaxRows = std::max(static_cast<int>(size), 1);
+  }
   const bool sameTargets =
     this->Classified && this->Classified->GetColorAttachmentAsTextureObject(0) == targets[0];
   if (this->Multisampled && sameTargets && width == this->Width && height == this->Height &&
@@ -467,7 +501,14 @@ void MultisampledGBuffer::Classify(vtkOpenGLRenderWindow* window,
     ReadyQuad(window, this->ClassifyQuad, [this] { return this->WithSamples(ClassifyShader); });
   if (program == nullptr)
   {
+    // Nothing covered rather than the words of an earlier frame.
     vtkGenericWarningMacro("vtkTableShadingPass: the sample classification did not compile.");
+    state->vtkglScissor(covered.x, covered.y, covered.width, covered.height);
+    state->vtkglEnable(GL_SCISSOR_TEST);
+    DrawBuffers(TargetCount + 1);
+    const GLuint none[4] = { 0, 0, 0, 0 };
+    glClearBufferuiv(GL_COLOR, FlagsTarget, none);
+    this->Classified->ActivateDrawBuffers(TargetCount + 1);
     return;
   }
   vtkOpenGLState::ScopedglEnableDisable savedDepthTest(state, GL_DEPTH_TEST);
@@ -510,6 +551,15 @@ bool MultisampledGBuffer::PrepareSlotTargets(vtkOpenGLRenderWindow* window, int 
   {
     capacity *= 2;
   }
+  capacity = std::min(capacity, this->MaxRows);
+  try
+  {
+    this->Records.Resize(SlotWidth, capacity);
+  }
+  catch (const std::bad_alloc&)
+  {
+    return false;
+  }
   const auto allocate = [&](vtkSmartPointer<vtkTextureObject>& texture, bool four)
   {
     if (!texture)
@@ -551,7 +601,6 @@ bool MultisampledGBuffer::PrepareSlotTargets(vtkOpenGLRenderWindow* window, int 
     state->PopFramebufferBindings();
   }
   this->SlotRows = capacity;
-  this->Records.Resize(SlotWidth, capacity);
   return true;
 }
 
@@ -569,12 +618,31 @@ ShadedPixels MultisampledGBuffer::ShadeExtraRecords(vtkOpenGLRenderWindow* windo
   }
   vtkShaderProgram* program =
     ReadyQuad(window, this->GatherQuad, [this] { return this->WithSamples(GatherShader); });
-  if (program == nullptr || !this->PrepareSlotTargets(window, rows))
+  if (program == nullptr || !this->PrepareSlotTargets(window, rows) ||
+      !this->Slots_.Pad(SlotWidth, ShadingKernel::RecordPadding))
   {
-    vtkGenericWarningMacro("vtkTableShadingPass: the sample gathering did not compile.");
+    // The composite gives the edge pixels' samples their first surface instead.
+    this->Slots_.Drop();
+  }
+  if (!this->Slots_.Complete())
+  {
+    if (!this->ReportedIncomplete)
+    {
+      vtkGenericWarningMacro("vtkTableShadingPass: the other surfaces of some edge pixels could "
+                             "not be gathered (out of memory, too many for the GL's textures, "
+                             "or the gathering did not compile): those samples show the first "
+                             "sample's surface.");
+      this->ReportedIncomplete = true;
+    }
+  }
+  else
+  {
+    this->ReportedIncomplete = false;
+  }
+  if (this->Slots_.Count() == 0)
+  {
     return {};
   }
-  this->Slots_.Pad(SlotWidth, ShadingKernel::RecordPadding);
   vtkOpenGLState* state = window->GetState();
   {
     const ScopedRowLayout layout(state, ScopedRowLayout::Upload, SlotWidth);
@@ -676,7 +744,8 @@ ShadedPixels MultisampledGBuffer::ShadeExtraRecords(vtkOpenGLRenderWindow* windo
 
 bool MultisampledGBuffer::SampleMasks()
 {
-  return GLEW_VERSION_4_0 || GLEW_ARB_sample_shading;
+  // VTK's shaders are GLSL 1.50, where gl_SampleMask is the extension's.
+  return GLEW_ARB_sample_shading;
 }
 
 std::string MultisampledGBuffer::CompositeCode(bool masked, bool slots) const
@@ -704,6 +773,7 @@ void MultisampledGBuffer::SetCompositeInputs(vtkShaderProgram* program,
   program->SetUniformi("sampleDepth", this->SampleDepth->GetTextureUnit());
   program->SetUniformi("slotCount", static_cast<int>(this->Slots_.Count()));
   program->SetUniformi("slotWidth", SlotWidth);
+  program->SetUniformi("slotsComplete", this->Slots_.Complete() ? 1 : 0);
   const int from[2] = { covered.x, covered.y };
   const int to[2] = { covered.x + covered.width, covered.y + covered.height };
   program->SetUniform2i("coveredFrom", from);
@@ -715,25 +785,42 @@ void MultisampledGBuffer::Composite(vtkOpenGLRenderWindow* window,
   const PixelRect& covered,
   bool copyDepth)
 {
-  const bool masked = copyDepth && SampleMasks();
-  vtkOpenGLQuadHelper*& quad = masked ? this->MaskedQuad : this->CompositeQuad;
-  vtkShaderProgram* program =
-    ReadyQuad(window, quad, [this, masked] { return this->CompositeCode(masked, false); });
   const bool slots = this->Slots_.Count() > 0 && this->SlotColors;
+  bool masked = copyDepth && SampleMasks() && !this->MaskedFailed;
+  vtkShaderProgram* program = nullptr;
   vtkShaderProgram* points = nullptr;
-  if (program != nullptr && masked && slots)
+  if (masked)
   {
-    if (this->SlotPointsProgram == nullptr)
+    program =
+      ReadyQuad(window, this->MaskedQuad, [this] { return this->CompositeCode(true, false); });
+    if (program != nullptr && slots)
     {
-      const std::string code = this->CompositeCode(true, true);
-      this->SlotPointsProgram =
-        window->GetShaderCache()->ReadyShaderProgram(SlotPointShader, code.c_str(), "");
+      if (this->SlotPointsProgram == nullptr)
+      {
+        const std::string code = this->CompositeCode(true, true);
+        this->SlotPointsProgram =
+          window->GetShaderCache()->ReadyShaderProgram(SlotPointShader, code.c_str(), "");
+      }
+      points = this->SlotPointsProgram != nullptr && this->SlotPointsProgram->GetCompiled()
+                 ? this->SlotPointsProgram
+                 : nullptr;
     }
-    points = this->SlotPointsProgram != nullptr && this->SlotPointsProgram->GetCompiled()
-               ? this->SlotPointsProgram
-               : nullptr;
+    if (program == nullptr || (slots && points == nullptr))
+    {
+      // The draw a sample serves every GL.
+      vtkGenericWarningMacro("vtkTableShadingPass: the sample-mask composite did not compile; "
+                             "the composite draws a sample at a time instead.");
+      this->MaskedFailed = true;
+      masked = false;
+    }
   }
-  if (program == nullptr || (masked && slots && points == nullptr))
+  vtkOpenGLQuadHelper*& quad = masked ? this->MaskedQuad : this->CompositeQuad;
+  if (!masked)
+  {
+    program =
+      ReadyQuad(window, this->CompositeQuad, [this] { return this->CompositeCode(false, false); });
+  }
+  if (program == nullptr)
   {
     vtkGenericWarningMacro("vtkTableShadingPass: the multisampled composite did not compile.");
     return;
@@ -784,9 +871,20 @@ void MultisampledGBuffer::Composite(vtkOpenGLRenderWindow* window,
       points->SetUniformi("slotRecords", this->SlotRecords->GetTextureUnit());
       const int viewSize[2] = { this->Width, this->Height };
       points->SetUniform2i("viewSize", viewSize);
+      int viewport[4];
+      state->vtkglGetIntegerv(GL_VIEWPORT, viewport);
+      points->SetUniform2i("viewOrigin", viewport);
+      // The points' size is the shader's (VTK leaves glPointSize as its last points had it);
+      // VTK does not track this switch.
+      const GLboolean programPointSize = glIsEnabled(GL_PROGRAM_POINT_SIZE);
+      glEnable(GL_PROGRAM_POINT_SIZE);
       this->SlotPoints->Bind();
       glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(this->Slots_.Count()));
       this->SlotPoints->Release();
+      if (!programPointSize)
+      {
+        glDisable(GL_PROGRAM_POINT_SIZE);
+      }
     }
   }
   else
@@ -873,6 +971,7 @@ void MultisampledGBuffer::ReleaseQuads()
   this->CompositeQuad = nullptr;
   this->MaskedQuad = nullptr;
   this->SlotPointsProgram = nullptr;
+  this->MaskedFailed = false;
 }
 
 void MultisampledGBuffer::Release(vtkWindow* window)

@@ -91,6 +91,11 @@ public:
     bool compareDepthWords);
   /// The edge pixels' slots, filled from the read-back flags.
   ExtraRecordSlots& Slots() { return this->Slots_; }
+  /// The most slots the compact list's textures can hold here (GL_MAX_TEXTURE_SIZE rows).
+  std::size_t SlotCapacity() const
+  {
+    return static_cast<std::size_t>(SlotWidth) * static_cast<std::size_t>(this->MaxRows);
+  }
   /// Gathers the slots' surfaces on the GPU, reads them back, shades them with `kernel` (as
   /// prepared for the frame, whose table is `table`) and uploads their colours. Returns how
   /// many pixels whose first sample shows no surface they covered, and lit.
@@ -135,6 +140,9 @@ private:
   int Samples_ = 0;
   int DepthFormat_ = -1;
   int SlotRows = 0; // rows the slot targets hold
+  int MaxRows = 0;  // GL_MAX_TEXTURE_SIZE
+  // The frame's slots were dropped or cut short, reported once until they are whole again.
+  bool ReportedIncomplete = false;
   std::size_t SlotBytesRead = 0;
   ExtraRecordSlots Slots_;
   // The shaded records of the compact list (its own frame tag, 1, which the gather writes).
@@ -160,6 +168,7 @@ private:
   // program belongs to the window's shader cache.
   vtkNew<vtkOpenGLVertexArrayObject> SlotPoints;
   vtkShaderProgram* SlotPointsProgram = nullptr;
+  bool MaskedFailed = false; // the sample-mask composite did not compile here
 };
 
 } // namespace tableshade::rendering

@@ -184,6 +184,14 @@ bool DrawsLinesOrPoints(vtkProp* prop)
   }
   vtkPolyDataMapper* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
   vtkPolyData* input = mapper != nullptr ? mapper->GetInput() : nullptr;
+  if (input == nullptr && mapper != nullptr && mapper->GetNumberOfInputConnections(0) > 0 &&
+      mapper->GetInputDataObject(0, 0) == nullptr)
+  {
+    // Before its first draw the mapper has no input yet: the pipeline runs now rather than in
+    // the draw (once; composite inputs are not polygonal data and are taken as surfaces).
+    mapper->Update();
+    input = mapper->GetInput();
+  }
   return input != nullptr && (input->GetNumberOfLines() > 0 || input->GetNumberOfVerts() > 0);
 }
 
@@ -1259,7 +1267,14 @@ void vtkTableShadingPass::Internals::PrepareSamples(vtkOpenGLRenderWindow* windo
   int height)
 {
   const int targetSamples = target.samples;
+  const int lastSamples = this->Samples;
   this->Samples = MultisampledGBuffer::SupportedSamples(targetSamples);
+  if (this->Samples != lastSamples)
+  {
+    // The G-buffer drawn now is another than last frame's: its flags hold tags of frames the
+    // other was drawn in, which come round again.
+    this->FlagsCleared = false;
+  }
   if (targetSamples > 1 && this->Samples == 0)
   {
     if (this->UnsupportedSamples != targetSamples)
@@ -1440,7 +1455,7 @@ ShadedFrame vtkTableShadingPass::Internals::ReadBackAndShade(vtkRenderer* render
 void vtkTableShadingPass::Internals::ReadTargets(void* context, int)
 {
   auto* self = static_cast<Internals*>(context);
-  self->Multisampled.Slots().Clear(self->Samples);
+  self->Multisampled.Slots().Clear(self->Samples, self->Multisampled.SlotCapacity());
   self->BytesRead = 0;
   const tableshade::PixelRect& r = self->Covered;
   if (!r.Empty())
