@@ -23,6 +23,8 @@ defects=(
   "quad depth: the quad composite writes no gl_FragDepth|src/vtk/vtkTableShadingPass.cxx|s/^  gl_FragDepth = depth;$//"
   "copy depth: the copy composite copies no depth|src/vtk/vtkTableShadingPass.cxx|s/withDepth ? GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT : GL_COLOR_BUFFER_BIT/GL_COLOR_BUFFER_BIT/"
   "specular colour: the specular colour dropped|src/core/ShadeSpan.cxx|s/hn::MulAdd(specular.\\([xyz]\\), specularSum.[xyz], /(/"
+  "samples alike: the multisampled composite writes each pixel's first surface into all its samples|src/vtk/MultisampledGBuffer.cxx|s/int mask = map == 0u ? -1 : samplesShowing(map, 0u);/int mask = -1;/"
+  "no edge surfaces: the edge pixels' other surfaces are not drawn|src/vtk/MultisampledGBuffer.cxx|s/glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(this->Slots_.Count()));//"
 )
 
 if [ ! -d "$work/src" ]; then
