@@ -111,7 +111,16 @@ struct Scene
     {
       *vtkCovered = unlikeBackground;
     }
-    return CompareImages(shaded, native, background);
+    const Agreement agreement = CompareImages(shaded, native, background);
+    std::printf("%s: %d samples, max %d/255, %.3f%% of %ld covered pixels within 1/255, %lld "
+                "edge pixels\n",
+      ::testing::UnitTest::GetInstance()->current_test_info()->name(),
+      this->pass->GetLastMultisamples(),
+      agreement.maxDifference,
+      agreement.shareWithin1,
+      agreement.compared,
+      static_cast<long long>(this->pass->GetLastEdgePixels()));
+    return agreement;
   }
 };
 
