@@ -43,7 +43,27 @@ if(TABLESHADE_BUILD_VTK)
       RenderingCore RenderingOpenGL2 glew)
   endif()
   message(STATUS "TableShade: VTK ${VTK_VERSION} from ${VTK_DIR}")
-  add_subdirectory(src/vtk)
+  # The pass is a module of VTK's module system (src/vtk/vtk.module), built and, where VTK has
+  # Python, wrapped as VTK builds its own (Examples/Modules/Wrapping).
+  vtk_module_scan(
+    MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/src/vtk/vtk.module"
+    REQUEST_MODULES TableShade::Rendering
+    PROVIDES_MODULES tableshade_modules
+    ENABLE_TESTS OFF)
+  vtk_module_build(
+    MODULES ${tableshade_modules}
+    INSTALL_EXPORT TableShadeTargets
+    ARCHIVE_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
+    HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/tableshade"
+    CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/TableShade"
+    LICENSE_DESTINATION "${CMAKE_INSTALL_DATADIR}/licenses/TableShade"
+    HIERARCHY_DESTINATION "${CMAKE_INSTALL_LIBDIR}/vtk/hierarchy/TableShade"
+    ENABLE_WRAPPING ON
+    VERSION "${PROJECT_VERSION}"
+    SOVERSION "0")
+  include(cmake/TableShadePython.cmake)
   add_subdirectory(src/cli)
   if(TABLESHADE_HAVE_PARAVIEW)
     # The ParaView plugin: a render view around the same pass (TableShade::Rendering).

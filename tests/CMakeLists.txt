@@ -37,6 +37,7 @@ add_test(NAME install_and_find_package
     -DBUILD_DIR=${PROJECT_BINARY_DIR}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-check
     -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    -DPYTHON_DESTINATION=${TABLESHADE_PYTHON_DESTINATION}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/InstallCheck.cmake)
 set_tests_properties(install_and_find_package PROPERTIES LABELS "install"
   FIXTURES_SETUP installed_prefix)
@@ -124,7 +125,7 @@ if(TARGET tableshade)
   endif()
 endif()
 
-if(TARGET TableShadeRendering)
+if(TARGET TableShade::Rendering)
   # The G-buffer tests query GL state themselves (glGetIntegerv).
   find_package(OpenGL REQUIRED COMPONENTS OpenGL)
   add_executable(tableshade_pass_tests AllocationCounter.cxx HalfwayOracle.cxx
@@ -132,7 +133,7 @@ if(TARGET TableShadeRendering)
     PassMultisampleTest.cxx PassRobustnessTest.cxx
     VtkStateCheck.cxx WindowImage.cxx)
   target_link_libraries(tableshade_pass_tests PRIVATE TableShade::Rendering VTK::FiltersCore
-    VTK::FiltersSources VTK::IOPLY VTK::RenderingOpenGL2 VTK::RenderingOpenGL2 OpenGL::OpenGL GTest::gtest_main)
+    VTK::FiltersSources VTK::IOImage VTK::IOPLY VTK::RenderingOpenGL2 OpenGL::OpenGL GTest::gtest_main)
   target_compile_definitions(tableshade_pass_tests PRIVATE
     TABLESHADE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   vtk_module_autoinit(TARGETS tableshade_pass_tests MODULES VTK::RenderingOpenGL2)
@@ -144,6 +145,26 @@ if(TARGET TableShadeRendering)
     TEST_SUFFIX ".msaa4"
     PROPERTIES LABELS "pass" ENVIRONMENT "TABLESHADE_TEST_MULTISAMPLES=4"
     DISCOVERY_TIMEOUT 60)
+endif()
+
+# The pass from Python (the wrapping, cmake/TableShadePython.cmake), as a VTK script uses it:
+# under pvpython (ParaView's VTK) and Debian's /usr/bin/python3, which imports the same
+# vtkmodules, with the build tree's package on PYTHONPATH.
+if(DEFINED TABLESHADE_PYTHONPATH)
+  find_program(TABLESHADE_PVPYTHON_FOR_PASS pvpython)
+  set(interpreters "python3|/usr/bin/python3")
+  if(TABLESHADE_PVPYTHON_FOR_PASS)
+    list(APPEND interpreters "pvpython|${TABLESHADE_PVPYTHON_FOR_PASS}")
+  endif()
+  foreach(interpreter IN LISTS interpreters)
+    string(REPLACE "|" ";" interpreter "${interpreter}")
+    list(GET interpreter 0 name)
+    list(GET interpreter 1 program)
+    add_test(NAME python_pass_${name}
+      COMMAND "${program}" "${CMAKE_CURRENT_SOURCE_DIR}/python/pass_from_python.py")
+    set_tests_properties(python_pass_${name} PROPERTIES LABELS "python" TIMEOUT 180
+      ENVIRONMENT "PYTHONPATH=${TABLESHADE_PYTHONPATH};PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
 endif()
 
 # Regression images: tableshade_image_test(NAME ARGS args... [NATIVE] [COVERED_SHARE P])
@@ -226,7 +247,7 @@ else()
 endif()
 
 # 2,000 frames with AddressSanitizer and LeakSanitizer, OpenGL errors checked after each stage.
-if(TARGET TableShadeRendering)
+if(TARGET TableShade::Rendering)
   add_test(NAME long_run_sanitized
     COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/longrun
       -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/longrun -DVTK_DIR=${VTK_DIR} -DFRAMES=2000

@@ -22,3 +22,15 @@ foreach(program consumer consumer_vtk)
     endif()
   endif()
 endforeach()
+# The Python package from the prefix, where the build wrapped one: a Python user's import.
+if(PYTHON_DESTINATION)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env
+    "PYTHONPATH=${WORK_DIR}/prefix/${PYTHON_DESTINATION}" PYTHONDONTWRITEBYTECODE=1
+    /usr/bin/python3 -c
+    "from tableshade import vtkTableShadingPass; p = vtkTableShadingPass(); assert p.GetTableResolution() == 1024; print(p.GetClassName(), 'from', __import__('tableshade').__file__)"
+    RESULT_VARIABLE result OUTPUT_VARIABLE output ERROR_VARIABLE output)
+  message("${output}")
+  if(result OR NOT output MATCHES "vtkTableShadingPass from ${WORK_DIR}/prefix/")
+    message(FATAL_ERROR "importing tableshade from the installed prefix failed: ${result}")
+  endif()
+endif()

@@ -1,31 +1,20 @@
-# TableShade::Rendering: the render pass, for any VTK application.
-include(GenerateExportHeader)
+# TableShade::Rendering: the render pass, a module of VTK's module system (vtk.module), so that
+# it is wrapped for Python and other modules (the ParaView plugin's) depend on it by name.
 include(${CMAKE_CURRENT_SOURCE_DIR}/Sources.cmake)
-add_library(TableShadeRendering ${TABLESHADE_RENDERING_SOURCES})
-add_library(TableShade::Rendering ALIAS TableShadeRendering)
+list(REMOVE_ITEM TABLESHADE_RENDERING_SOURCES vtkTableShadingPass.cxx)
+file(GLOB tableshade_private_headers RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} *.h)
+list(REMOVE_ITEM tableshade_private_headers vtkTableShadingPass.h)
+vtk_module_add_module(TableShade::Rendering
+  CLASSES vtkTableShadingPass
+  SOURCES ${TABLESHADE_RENDERING_SOURCES}
+  PRIVATE_HEADERS ${tableshade_private_headers})
+# The core is a plain CMake library; the pass's header hands out its FrameBuffer.
+vtk_module_link(TableShade::Rendering PUBLIC TableShade::Core)
 # Only what the export macro marks (vtkTableShadingPass) leaves the library: its internal parts
 # (tableshade::rendering) are not part of its interface.
-set_target_properties(TableShadeRendering PROPERTIES
-  EXPORT_NAME Rendering
-  OUTPUT_NAME tableshade-rendering
-  POSITION_INDEPENDENT_CODE ON
+vtk_module_set_properties(TableShade::Rendering
   CXX_VISIBILITY_PRESET hidden
-  VISIBILITY_INLINES_HIDDEN ON)
-generate_export_header(TableShadeRendering
-  BASE_NAME VTKTABLESHADERENDERING
-  EXPORT_FILE_NAME vtkTableShadeRenderingModule.h)
-target_include_directories(TableShadeRendering PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/tableshade>)
-target_link_libraries(TableShadeRendering
-  PUBLIC TableShade::Core VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore
-  PRIVATE VTK::CommonMath VTK::CommonDataModel VTK::glew)
-target_compile_options(TableShadeRendering PRIVATE
+  VISIBILITY_INLINES_HIDDEN ON
+  POSITION_INDEPENDENT_CODE ON)
+vtk_module_compile_options(TableShade::Rendering PRIVATE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
-
-install(TARGETS TableShadeRendering EXPORT TableShadeTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES vtkTableShadingPass.h ${CMAKE_CURRENT_BINARY_DIR}/vtkTableShadeRenderingModule.h
-  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tableshade)

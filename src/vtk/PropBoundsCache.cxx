@@ -6,6 +6,7 @@
 #include "vtkMapper.h"
 #include "vtkPolyData.h"
 #include "vtkProp.h"
+#include "vtkVersion.h"
 
 #include <algorithm>
 #include <cstring>
@@ -23,10 +24,17 @@ bool PropBoundsCache::Key::operator==(const Key& other) const
 bool PropBoundsCache::KeyOf(vtkProp* prop, Key& key)
 {
   vtkActor* actor = vtkActor::SafeDownCast(prop);
-  if (actor == nullptr || actor->GetCoordinateSystem() != vtkProp3D::WORLD)
+  if (actor == nullptr)
   {
     return false;
   }
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 2, 0)
+  // VTK 9.2's props can live in physical or device coordinates (VR): bounds of another space.
+  if (actor->GetCoordinateSystem() != vtkProp3D::WORLD)
+  {
+    return false;
+  }
+#endif
   // Subclasses may bound themselves otherwise: a follower turns with the camera, a LOD actor
   // draws other mappers.
   const char* name = actor->GetClassName();

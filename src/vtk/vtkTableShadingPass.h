@@ -226,7 +226,9 @@ public:
    * every covered pixel, and the depth words there only when the shading needed them
    * (positional lights; tableshade::ShadingKernel::ReadsDepth()).
    */
+#ifndef __VTK_WRAP__ // a core type: C++ only
   const tableshade::FrameBuffer& GetFrameBuffer() const;
+#endif
 
 protected:
   vtkTableShadingPass();
