@@ -24,11 +24,53 @@ TABLESHADE_PACKAGES=(
   chromium
 )
 
+# ParaView's packages conflict with Debian's own VTK (python3-paraview with python3-vtk9, which
+# libvtk9-dev needs): installing them would remove it. Where Debian's VTK is installed, the
+# build is the VTK-only configuration against it (no plugin), and ParaView is not installed.
+TABLESHADE_PARAVIEW_PACKAGES=(paraview paraview-dev python3-paraview
+  qtbase5-dev qttools5-dev libqt5svg5-dev libqt5opengl5-dev)
+
+tableshade_installed() {
+  dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "ok installed"
+}
+
+tableshade_debian_vtk() {
+  if [ -z "${TABLESHADE_DEBIAN_VTK:-}" ]; then
+    TABLESHADE_DEBIAN_VTK=no
+    if tableshade_installed libvtk9-dev || tableshade_installed python3-vtk9; then
+      TABLESHADE_DEBIAN_VTK=yes
+    fi
+  fi
+  [ "$TABLESHADE_DEBIAN_VTK" = yes ]
+}
+
+# The packages this machine needs: all of them, or, beside Debian's VTK, all but ParaView's.
+tableshade_wanted_packages() {
+  local package
+  for package in "${TABLESHADE_PACKAGES[@]}"; do
+    if tableshade_debian_vtk && printf '%s\n' "${TABLESHADE_PARAVIEW_PACKAGES[@]}" | grep -qxF "$package"; then
+      continue
+    fi
+    echo "$package"
+  done
+}
+
+# The CMake options of this machine's configuration.
+tableshade_configuration() {
+  if tableshade_debian_vtk; then
+    echo "-DTABLESHADE_BUILD_PLUGIN=OFF"
+  fi
+}
+
 tableshade_install_packages() {
   local missing=()
   local package
-  for package in "${TABLESHADE_PACKAGES[@]}"; do
-    if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "ok installed"; then
+  if tableshade_debian_vtk; then
+    echo "tableshade: Debian's VTK (libvtk9-dev) is installed: building the VTK-only configuration against it, without ParaView (whose packages would remove it)" >&2
+  fi
+  mapfile -t wanted < <(tableshade_wanted_packages)
+  for package in "${wanted[@]}"; do
+    if ! tableshade_installed "$package"; then
       missing+=("$package")
     fi
   done
@@ -42,14 +84,17 @@ tableshade_install_packages() {
   fi
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -qq
-  apt-get install -y -qq "${missing[@]}" >/dev/null
+  # Never removes what is installed: apt refuses rather than remove a conflicting package.
+  apt-get install -y -qq --no-remove "${missing[@]}" >/dev/null
 }
 
 tableshade_build() {
   local generator=()
   [ -f "$TABLESHADE_BUILD/CMakeCache.txt" ] || generator=(-G Ninja)
+  local configuration=()
+  mapfile -t configuration < <(tableshade_configuration)
   cmake -S "$TABLESHADE_ROOT" -B "$TABLESHADE_BUILD" "${generator[@]}" \
-    -DCMAKE_BUILD_TYPE=Release -DTABLESHADE_BUILD_TESTING=ON "$@"
+    -DCMAKE_BUILD_TYPE=Release -DTABLESHADE_BUILD_TESTING=ON "${configuration[@]}" "$@"
   cmake --build "$TABLESHADE_BUILD" --parallel "$(nproc)"
 }
 

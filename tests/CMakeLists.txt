@@ -31,6 +31,12 @@ foreach(target AVX2 SSE4 SSSE3 SCALAR)
     SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endforeach()
 
+# The set-up scripts beside Debian's own VTK: no package that would remove it, the VTK-only
+# configuration (stubs for dpkg-query and apt-get: nothing is installed).
+add_test(NAME scripts_keep_debian_vtk
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/keep_debian_vtk.sh)
+set_tests_properties(scripts_keep_debian_vtk PROPERTIES LABELS "scripts" TIMEOUT 120)
+
 # cmake --install, then a separate project finds and links the installed package.
 add_test(NAME install_and_find_package
   COMMAND ${CMAKE_COMMAND}
