@@ -227,6 +227,11 @@ bool PackMaterialPerVertex(std::string& vertexShader,
 }
 } // namespace
 
+const char* IntegerOutputsPrelude()
+{
+  return PackingExtension;
+}
+
 void MarkGBufferSites(std::string& fragmentShader)
 {
   // After the texture step, so that nothing modulates the packed values afterwards.

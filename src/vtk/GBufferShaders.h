@@ -33,6 +33,10 @@ struct GBufferShaderOptions
   bool dropAlphaTest = false;
 };
 
+/// The start of a fragment shader that writes integer outputs at explicit locations: VTK's
+/// system declarations and what GLSL 1.50 and GLSL ES 3.00 need for them.
+const char* IntegerOutputsPrelude();
+
 /// Before VTK substitutes its own code: marks where the G-buffer code goes in a polygonal
 /// mapper's fragment shader.
 void MarkGBufferSites(std::string& fragmentShader);

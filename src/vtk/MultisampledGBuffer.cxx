@@ -24,16 +24,6 @@ namespace
 {
 constexpr int MaximumSamples = 8;
 
-// GLSL 1.50 has integer outputs but no layout locations (as in GBufferShaders.cxx).
-const char* const IntegerOutputs = R"(//VTK::System::Dec
-#if __VERSION__ < 330 && !defined(GL_ES)
-#extension GL_ARB_explicit_attrib_location : require
-#endif
-#ifdef GL_ES
-precision highp int;
-#endif
-)";
-
 // Each sample's surface: 0 for the first sample's, 1 and up for the others in the order they
 // first appear, 15 for none (a sample with another frame's tag). The first sample's words go
 // to the single-sampled targets as they are, with the count of the other surfaces. SAMPLES is
@@ -956,8 +946,8 @@ void MultisampledGBuffer::CopyDepth(vtkOpenGLState* state, const PixelRect& cove
 
 std::string MultisampledGBuffer::WithSamples(const char* code) const
 {
-  return std::string(IntegerOutputs) + "#define SAMPLES " + std::to_string(this->Samples_) + "\n" +
-         code;
+  return std::string(IntegerOutputsPrelude()) + "#define SAMPLES " +
+         std::to_string(this->Samples_) + "\n" + code;
 }
 
 void MultisampledGBuffer::ReleaseQuads()
