@@ -357,6 +357,27 @@ vtkShaderProgram* ReadyQuad(vtkOpenGLRenderWindow* window,
   return quad->Program;
 }
 
+// A framebuffer of `window` with `count` colour targets and, if given, a depth target; it is
+// left bound (the caller pushes and pops the bindings).
+vtkSmartPointer<vtkOpenGLFramebufferObject> MakeFramebuffer(vtkOpenGLRenderWindow* window,
+  vtkTextureObject* const* colors,
+  unsigned int count,
+  vtkTextureObject* depth)
+{
+  auto framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+  framebuffer->SetContext(window);
+  framebuffer->Bind();
+  for (unsigned int i = 0; i < count; ++i)
+  {
+    framebuffer->AddColorAttachment(i, colors[i]);
+  }
+  if (depth != nullptr)
+  {
+    framebuffer->AddDepthAttachment(depth);
+  }
+  return framebuffer;
+}
+
 const char* Incomplete(vtkOpenGLFramebufferObject* framebuffer)
 {
   framebuffer->Bind(GL_DRAW_FRAMEBUFFER);
@@ -444,22 +465,14 @@ bool MultisampledGBuffer::Prepare(vtkOpenGLRenderWindow* window,
 
   vtkOpenGLState* state = window->GetState();
   state->PushFramebufferBindings();
-  this->Multisampled = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
-  this->Multisampled->SetContext(window);
-  this->Multisampled->Bind();
-  for (unsigned int i = 0; i < TargetCount; ++i)
-  {
-    this->Multisampled->AddColorAttachment(i, this->SampleTargets[i]);
-  }
-  this->Multisampled->AddDepthAttachment(this->SampleDepth);
-  this->Classified = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
-  this->Classified->SetContext(window);
-  this->Classified->Bind();
-  for (unsigned int i = 0; i < TargetCount; ++i)
-  {
-    this->Classified->AddColorAttachment(i, targets[i]);
-  }
-  this->Classified->AddColorAttachment(TargetCount, this->SampleMap);
+  vtkTextureObject* const sampleTargets[TargetCount] = {
+    this->SampleTargets[0], this->SampleTargets[1], this->SampleTargets[2]
+  };
+  this->Multisampled = MakeFramebuffer(window, sampleTargets, TargetCount, this->SampleDepth);
+  vtkTextureObject* const classified[TargetCount + 1] = {
+    targets[0], targets[1], targets[2], this->SampleMap
+  };
+  this->Classified = MakeFramebuffer(window, classified, TargetCount + 1, nullptr);
   for (vtkOpenGLFramebufferObject* framebuffer :
     { this->Multisampled.Get(), this->Classified.Get() })
   {
@@ -581,13 +594,10 @@ bool MultisampledGBuffer::PrepareSlotTargets(vtkOpenGLRenderWindow* window, int 
   {
     vtkOpenGLState* state = window->GetState();
     state->PushFramebufferBindings();
-    this->Gathered = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
-    this->Gathered->SetContext(window);
-    this->Gathered->Bind();
-    for (unsigned int i = 0; i < TargetCount; ++i)
-    {
-      this->Gathered->AddColorAttachment(i, this->SlotTargets[i]);
-    }
+    vtkTextureObject* const slotTargets[TargetCount] = {
+      this->SlotTargets[0], this->SlotTargets[1], this->SlotTargets[2]
+    };
+    this->Gathered = MakeFramebuffer(window, slotTargets, TargetCount, nullptr);
     state->PopFramebufferBindings();
   }
   this->SlotRows = capacity;
