@@ -36,6 +36,10 @@ endforeach()
 add_test(NAME scripts_keep_debian_vtk
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/keep_debian_vtk.sh)
 set_tests_properties(scripts_keep_debian_vtk PROPERTIES LABELS "scripts" TIMEOUT 120)
+add_test(NAME scripts_vtk_root_guards
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/vtk_root_guards.sh)
+set_tests_properties(scripts_vtk_root_guards PROPERTIES LABELS "scripts" TIMEOUT 120
+  SKIP_RETURN_CODE 77)
 
 # cmake --install, then a separate project finds and links the installed package.
 add_test(NAME install_and_find_package
