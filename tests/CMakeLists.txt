@@ -155,6 +155,19 @@ if(TARGET TableShade::Rendering)
     TEST_SUFFIX ".msaa4"
     PROPERTIES LABELS "pass" ENVIRONMENT "TABLESHADE_TEST_MULTISAMPLES=4"
     DISCOVERY_TIMEOUT 60)
+
+  # Issue 26's configuration matrix: the pass against VTK's own image, cell by cell.
+  add_executable(tableshade_fidelity_tests FidelityMatrixTest.cxx VtkStateCheck.cxx
+    WindowImage.cxx)
+  target_link_libraries(tableshade_fidelity_tests PRIVATE TableShade::Rendering
+    VTK::FiltersCore VTK::FiltersSources VTK::FiltersTexture VTK::IOPLY
+    VTK::RenderingAnnotation VTK::RenderingFreeType VTK::RenderingOpenGL2 GTest::gtest_main)
+  target_compile_definitions(tableshade_fidelity_tests PRIVATE
+    TABLESHADE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  vtk_module_autoinit(TARGETS tableshade_fidelity_tests
+    MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType)
+  gtest_discover_tests(tableshade_fidelity_tests PROPERTIES LABELS "fidelity"
+    SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]" DISCOVERY_TIMEOUT 60)
 endif()
 
 # The pass from Python (the wrapping, cmake/TableShadePython.cmake), as a VTK script uses it:

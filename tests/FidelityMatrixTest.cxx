@@ -1,0 +1,658 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The configuration matrix of issue 26: the pass against VTK's own image of the same scene, over
+// the factors users meet (projection, lights, multisamples, representations, coloring, culling,
+// mappers, translucency, axes, clipping ranges, material edge cases), each against a base scene,
+// plus the pairs that interact. The base is a real mesh with concave folds (the Stanford bunny)
+// beside a sphere, in VTK's look (SetSpecularModelToAsVTK).
+//
+// A cell outside SPEC's tolerance fails, unless it is a known gap of issue 26 (KnownGap below):
+// then it is measured, reported and skipped; a known gap that comes within SPEC fails too, so
+// the list cannot go stale.
+#include "VtkStateCheck.h"
+#include "WindowImage.h"
+#include "vtkTableShadingPass.h"
+
+#include <vtkActor.h>
+#include <vtkAxesActor.h>
+#include <vtkCamera.h>
+#include <vtkCellData.h>
+#include <vtkCompositeDataDisplayAttributes.h>
+#include <vtkCompositePolyDataMapper2.h>
+#include <vtkConeSource.h>
+#include <vtkCubeAxesActor.h>
+#include <vtkElevationFilter.h>
+#include <vtkFloatArray.h>
+#include <vtkGlyph3DMapper.h>
+#include <vtkImageData.h>
+#include <vtkLight.h>
+#include <vtkLightKit.h>
+#include <vtkMultiBlockDataSet.h>
+#include <vtkNew.h>
+#include <vtkPLYReader.h>
+#include <vtkPointData.h>
+#include <vtkPolarAxesActor.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkPolyDataNormals.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+#include <vtkSphereSource.h>
+#include <vtkTexture.h>
+#include <vtkTextureMapToSphere.h>
+#include <vtkTransform.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace
+{
+using tableshade::test::Agreement;
+using tableshade::test::CompareImages;
+using tableshade::test::ExpectedShading;
+using tableshade::test::GrabRGB;
+using tableshade::test::WithinSpec;
+
+enum class Lights
+{
+  Headlight,
+  Kit,
+  SceneLights,
+  Spot
+};
+
+const char* LightsName(Lights lights)
+{
+  switch (lights)
+  {
+    case Lights::Headlight:
+      return "Headlight";
+    case Lights::Kit:
+      return "Kit";
+    case Lights::SceneLights:
+      return "SceneLights";
+    case Lights::Spot:
+      return "Spot";
+  }
+  return "?";
+}
+
+vtkSmartPointer<vtkPolyData> Bunny()
+{
+  static vtkSmartPointer<vtkPolyData> bunny;
+  if (bunny == nullptr)
+  {
+    vtkNew<vtkPLYReader> reader;
+    reader->SetFileName(TABLESHADE_DATA_DIR "/bunny.ply");
+    vtkNew<vtkPolyDataNormals> normals;
+    normals->SetInputConnection(reader->GetOutputPort());
+    normals->SplittingOff();
+    vtkNew<vtkElevationFilter> elevation;
+    elevation->SetInputConnection(normals->GetOutputPort());
+    elevation->SetLowPoint(0.0, 0.03, 0.0);
+    elevation->SetHighPoint(0.0, 0.19, 0.0);
+    elevation->Update();
+    bunny = vtkPolyData::SafeDownCast(elevation->GetOutput());
+  }
+  return bunny;
+}
+
+struct Scene
+{
+  vtkNew<vtkRenderWindow> window;
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkTableShadingPass> pass;
+  vtkNew<vtkActor> bunny;
+  vtkNew<vtkPolyDataMapper> bunnyMapper;
+  vtkNew<vtkActor> sphere;
+  vtkNew<vtkPolyDataMapper> sphereMapper;
+  ExpectedShading expected;
+  double clipping[2] = { 0.0, 0.0 };  // a clipping range of the cell's, or none
+  const char* vtkOwnErrors = nullptr; // GL errors VTK itself reports in this scene
+
+  Scene(int samples, bool parallel, Lights lights)
+  {
+    this->renderer->SetBackground(0.1, 0.2, 0.3);
+    this->window->SetOffScreenRendering(1);
+    this->window->SetMultiSamples(samples);
+    this->window->SetSize(320, 240);
+    this->window->AddRenderer(this->renderer);
+    this->renderer->GetActiveCamera()->SetParallelProjection(parallel);
+
+    this->bunnyMapper->SetInputData(Bunny());
+    this->bunnyMapper->ScalarVisibilityOff();
+    this->bunny->SetMapper(this->bunnyMapper);
+    this->bunny->GetProperty()->SetColor(0.85, 0.78, 0.62);
+    vtkNew<vtkSphereSource> source;
+    source->SetCenter(0.04, 0.11, 0.06);
+    source->SetRadius(0.025);
+    source->SetThetaResolution(32);
+    source->SetPhiResolution(24);
+    this->sphereMapper->SetInputConnection(source->GetOutputPort());
+    this->sphere->SetMapper(this->sphereMapper);
+    this->sphere->GetProperty()->SetColor(0.4, 0.6, 0.9);
+    for (vtkActor* actor : { this->bunny.Get(), this->sphere.Get() })
+    {
+      actor->GetProperty()->SetAmbient(0.1);
+      actor->GetProperty()->SetDiffuse(0.8);
+      actor->GetProperty()->SetSpecular(0.5);
+      actor->GetProperty()->SetSpecularPower(30.0);
+      this->renderer->AddActor(actor);
+    }
+    this->AddLights(lights);
+    this->pass->SetSpecularModelToAsVTK();
+  }
+
+  void AddLights(Lights lights)
+  {
+    switch (lights)
+    {
+      case Lights::Headlight:
+        break; // the renderer's automatic headlight
+      case Lights::Kit:
+      {
+        vtkNew<vtkLightKit> kit;
+        kit->AddLightsToRenderer(this->renderer);
+        break;
+      }
+      case Lights::SceneLights:
+      {
+        const double colors[2][3] = { { 1.0, 0.85, 0.7 }, { 0.5, 0.6, 1.0 } };
+        const double positions[2][3] = { { 1.0, 1.0, 1.0 }, { -1.0, 0.3, 0.6 } };
+        for (int i = 0; i < 2; ++i)
+        {
+          vtkNew<vtkLight> light;
+          light->SetLightTypeToSceneLight();
+          light->SetPosition(positions[i][0], positions[i][1], positions[i][2]);
+          light->SetFocalPoint(0.0, 0.1, 0.0);
+          light->SetColor(colors[i][0], colors[i][1], colors[i][2]);
+          this->renderer->AddLight(light);
+        }
+        break;
+      }
+      case Lights::Spot:
+      {
+        vtkNew<vtkLight> spot;
+        spot->SetLightTypeToSceneLight();
+        spot->PositionalOn();
+        spot->SetPosition(0.1, 0.3, 0.4);
+        spot->SetFocalPoint(-0.02, 0.1, 0.0);
+        spot->SetConeAngle(25.0);
+        spot->SetExponent(2.0);
+        spot->SetAttenuationValues(1.0, 0.5, 0.0);
+        this->renderer->AddLight(spot);
+        vtkNew<vtkLight> dim;
+        dim->SetLightTypeToHeadlight();
+        dim->SetIntensity(0.3);
+        this->renderer->AddLight(dim);
+        break;
+      }
+    }
+  }
+
+  void Frame()
+  {
+    this->renderer->ResetCamera();
+    this->renderer->GetActiveCamera()->Azimuth(30.0);
+    this->renderer->GetActiveCamera()->Elevation(15.0);
+    if (this->clipping[1] > 0.0)
+    {
+      this->renderer->GetActiveCamera()->SetClippingRange(this->clipping);
+    }
+    else
+    {
+      this->renderer->ResetCameraClippingRange();
+    }
+  }
+
+  // The pass's image against VTK's own, with what the pass shaded checked against what VTK
+  // covered.
+  Agreement Compare(::testing::AssertionResult& shaded)
+  {
+    this->Frame();
+    std::optional<tableshade::test::ScopedVtkOwnGlErrors> vtkErrors;
+    if (this->vtkOwnErrors != nullptr)
+    {
+      vtkErrors.emplace(this->vtkOwnErrors);
+    }
+    this->renderer->SetPass(nullptr);
+    this->window->Render();
+    const std::vector<unsigned char> native = GrabRGB(this->window);
+    const long vtkCovered = tableshade::test::CoveredPixels(this->renderer);
+    this->renderer->SetPass(this->pass);
+    this->window->Render();
+    const std::vector<unsigned char> table = GrabRGB(this->window);
+    shaded = tableshade::test::ShadedWhatVtkCovered(this->pass, vtkCovered, this->expected);
+    const unsigned char background[3] = { 26, 51, 76 };
+    return CompareImages(table, native, background);
+  }
+};
+
+// A cell's change to the base scene.
+using Change = std::function<void(Scene&)>;
+
+struct Cell
+{
+  std::string name;
+  int samples;
+  bool parallel;
+  Lights lights;
+  Change change;
+  const char* knownGap; // issue 26's item, or nullptr where the cell must meet SPEC
+};
+
+// SPEC: FXAA's yes/no edge decisions turn a 1/255 difference into up to about 21/255 at a few
+// pixels, so with FXAA on a cell allows 24/255 there, and still 99.5% within 1/255.
+::testing::AssertionResult WithinFxaaTolerance(const Agreement& agreement)
+{
+  if (agreement.maxDifference <= 24 && agreement.shareWithin1 >= 99.5 && agreement.compared > 2000)
+  {
+    return ::testing::AssertionSuccess();
+  }
+  return ::testing::AssertionFailure()
+         << "FXAA on: max " << agreement.maxDifference << "/255, " << agreement.shareWithin1
+         << "% within 1/255 of " << agreement.compared << " pixels";
+}
+
+void RunCell(const Cell& cell)
+{
+  Scene scene(cell.samples, cell.parallel, cell.lights);
+  if (cell.change)
+  {
+    cell.change(scene);
+  }
+  ::testing::AssertionResult shaded = ::testing::AssertionSuccess();
+  const Agreement agreement = scene.Compare(shaded);
+  const ::testing::AssertionResult spec =
+    scene.renderer->GetUseFXAA() ? WithinFxaaTolerance(agreement) : WithinSpec(agreement, 2000);
+  std::printf("fidelity %s: %d samples, max %d/255, %.3f%% of %ld covered pixels within 1/255, "
+              "%lld pixels table-shaded%s\n",
+    cell.name.c_str(),
+    scene.pass->GetLastMultisamples(),
+    agreement.maxDifference,
+    agreement.shareWithin1,
+    agreement.compared,
+    static_cast<long long>(scene.pass->GetLastCoveredPixels()),
+    spec && shaded ? "" : " (outside)");
+  const bool within = spec && shaded;
+  if (cell.knownGap != nullptr)
+  {
+    EXPECT_FALSE(within) << "the known gap '" << cell.knownGap
+                         << "' now meets SPEC: take it off the matrix's list";
+    if (!within)
+    {
+      GTEST_SKIP() << "known gap of issue 26 (" << cell.knownGap << "): max "
+                   << agreement.maxDifference << "/255, " << agreement.shareWithin1
+                   << "% within 1/255" << (shaded ? "" : "; ") << (shaded ? "" : shaded.message());
+    }
+    return;
+  }
+  EXPECT_TRUE(spec) << cell.name;
+  EXPECT_TRUE(shaded) << cell.name;
+}
+
+void SetRepresentation(Scene& scene, int representation)
+{
+  for (vtkActor* actor : { scene.bunny.Get(), scene.sphere.Get() })
+  {
+    actor->GetProperty()->SetRepresentation(representation);
+  }
+}
+
+std::vector<Cell> Cells()
+{
+  std::vector<Cell> cells;
+  const Lights allLights[] = { Lights::Headlight, Lights::Kit, Lights::SceneLights, Lights::Spot };
+  // Projection x lights x multisamples: the pairs that interact.
+  for (int samples : { 0, 4 })
+  {
+    for (bool parallel : { false, true })
+    {
+      for (Lights lights : allLights)
+      {
+        cells.push_back({ std::string(parallel ? "Parallel" : "Perspective") + LightsName(lights) +
+                            "Msaa" + std::to_string(samples),
+          samples,
+          parallel,
+          lights,
+          nullptr,
+          nullptr });
+      }
+    }
+  }
+  // Representations x multisamples.
+  const char* linesAndPoints =
+    "5: in multisampled windows, actors with lines or points are left to VTK";
+  struct Representation
+  {
+    const char* name;
+    Change change;
+    const char* gap;
+  };
+  const Representation representations[] = {
+    { "Flat", [](Scene& s) { s.bunny->GetProperty()->SetInterpolationToFlat(); }, nullptr },
+    { "SurfaceWithEdges",
+      [](Scene& s)
+      {
+        s.bunny->GetProperty()->EdgeVisibilityOn();
+        s.bunny->GetProperty()->SetEdgeColor(0.2, 0.2, 0.2);
+      },
+      linesAndPoints },
+    { "Wireframe", [](Scene& s) { SetRepresentation(s, VTK_WIREFRAME); }, linesAndPoints },
+    { "Points",
+      [](Scene& s)
+      {
+        SetRepresentation(s, VTK_POINTS);
+        s.bunny->GetProperty()->SetPointSize(3.0);
+      },
+      linesAndPoints },
+    { "PointsAsSpheres",
+      [](Scene& s)
+      {
+        SetRepresentation(s, VTK_POINTS);
+        s.bunny->GetProperty()->SetPointSize(6.0);
+        s.bunny->GetProperty()->RenderPointsAsSpheresOn();
+      },
+      linesAndPoints },
+    { "LinesAsTubes",
+      [](Scene& s)
+      {
+        SetRepresentation(s, VTK_WIREFRAME);
+        s.bunny->GetProperty()->SetLineWidth(4.0);
+        s.bunny->GetProperty()->RenderLinesAsTubesOn();
+      },
+      linesAndPoints },
+  };
+  for (int samples : { 0, 4 })
+  {
+    for (const Representation& r : representations)
+    {
+      cells.push_back({ std::string(r.name) + "Msaa" + std::to_string(samples),
+        samples,
+        false,
+        Lights::Kit,
+        r.change,
+        samples > 0 ? r.gap : nullptr });
+    }
+  }
+  // Each other factor against the base (perspective, light kit), with and without samples.
+  struct Factor
+  {
+    const char* name;
+    Change change;
+    const char* gap;
+    const char* multisampledGap = nullptr; // a gap of multisampled windows only
+  };
+  const char* extrapolated = "MSAA: vertex colors extrapolated past a triangle's edge (GL "
+                             "interpolates at the pixel's centre) are clamped by the G-buffer";
+  const Factor factors[] = {
+    { "PointScalarsLookupTable",
+      [](Scene& s)
+      {
+        s.bunnyMapper->ScalarVisibilityOn();
+        s.bunnyMapper->SetScalarRange(0.0, 1.0);
+      },
+      nullptr,
+      extrapolated },
+    { "CellScalars",
+      [](Scene& s)
+      {
+        vtkNew<vtkPolyData> copy;
+        copy->ShallowCopy(Bunny());
+        vtkNew<vtkFloatArray> values;
+        values->SetName("CellIndex");
+        for (vtkIdType i = 0; i < copy->GetNumberOfCells(); ++i)
+        {
+          values->InsertNextValue(static_cast<float>(i % 97) / 96.0f);
+        }
+        copy->GetCellData()->SetScalars(values);
+        s.bunnyMapper->SetInputData(copy);
+        s.bunnyMapper->ScalarVisibilityOn();
+        s.bunnyMapper->SetScalarModeToUseCellData();
+        s.bunnyMapper->SetScalarRange(0.0, 1.0);
+      },
+      nullptr },
+    { "DirectRgbScalars",
+      [](Scene& s)
+      {
+        vtkNew<vtkPolyData> copy;
+        copy->ShallowCopy(Bunny());
+        vtkNew<vtkUnsignedCharArray> rgb;
+        rgb->SetName("RGB");
+        rgb->SetNumberOfComponents(3);
+        for (vtkIdType i = 0; i < copy->GetNumberOfPoints(); ++i)
+        {
+          rgb->InsertNextTuple3(100 + (i * 37) % 156, 90 + (i * 11) % 160, 200 - (i * 7) % 120);
+        }
+        copy->GetPointData()->SetScalars(rgb);
+        s.bunnyMapper->SetInputData(copy);
+        s.bunnyMapper->ScalarVisibilityOn();
+        s.bunnyMapper->SetColorModeToDirectScalars();
+      },
+      nullptr,
+      extrapolated },
+    { "DirectRgbScalarsMidRange",
+      [](Scene& s)
+      {
+        vtkNew<vtkPolyData> copy;
+        copy->ShallowCopy(Bunny());
+        vtkNew<vtkUnsignedCharArray> rgb;
+        rgb->SetName("RGB");
+        rgb->SetNumberOfComponents(3);
+        for (vtkIdType i = 0; i < copy->GetNumberOfPoints(); ++i)
+        {
+          rgb->InsertNextTuple3(110 + (i * 37) % 40, 100 + (i * 11) % 40, 120 - (i * 7) % 40);
+        }
+        copy->GetPointData()->SetScalars(rgb);
+        s.bunnyMapper->SetInputData(copy);
+        s.bunnyMapper->ScalarVisibilityOn();
+        s.bunnyMapper->SetColorModeToDirectScalars();
+      },
+      nullptr },
+    { "Texture",
+      [](Scene& s)
+      {
+        vtkNew<vtkTextureMapToSphere> map;
+        map->SetInputData(Bunny());
+        map->PreventSeamOff();
+        s.bunnyMapper->SetInputConnection(map->GetOutputPort());
+        vtkNew<vtkImageData> image;
+        image->SetDimensions(8, 8, 1);
+        image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+        auto* texels = static_cast<unsigned char*>(image->GetScalarPointer());
+        for (int i = 0; i < 64; ++i)
+        {
+          const bool dark = ((i % 8) + (i / 8)) % 2 == 0;
+          texels[3 * i] = dark ? 90 : 240;
+          texels[3 * i + 1] = dark ? 120 : 230;
+          texels[3 * i + 2] = dark ? 160 : 200;
+        }
+        vtkNew<vtkTexture> texture;
+        texture->SetInputData(image);
+        s.bunny->SetTexture(texture);
+      },
+      nullptr },
+    { "BackfaceCulling", [](Scene& s) { s.bunny->GetProperty()->BackfaceCullingOn(); }, nullptr },
+    { "TwoSidedLightingOff", [](Scene& s) { s.renderer->TwoSidedLightingOff(); }, nullptr },
+    { "UserTransform",
+      [](Scene& s)
+      {
+        vtkNew<vtkTransform> transform;
+        transform->RotateZ(20.0);
+        transform->Scale(1.0, 1.3, 0.8);
+        s.bunny->SetUserTransform(transform);
+      },
+      nullptr },
+    { "Glyph3DMapper",
+      [](Scene& s)
+      {
+        vtkNew<vtkSphereSource> points;
+        points->SetCenter(0.0, 0.1, 0.0);
+        points->SetRadius(0.06);
+        points->SetThetaResolution(10);
+        points->SetPhiResolution(8);
+        vtkNew<vtkConeSource> cone;
+        cone->SetResolution(12);
+        cone->SetHeight(0.02);
+        cone->SetRadius(0.007);
+        vtkNew<vtkGlyph3DMapper> glyphs;
+        glyphs->SetInputConnection(points->GetOutputPort());
+        glyphs->SetSourceConnection(cone->GetOutputPort());
+        glyphs->SetOrientationArray("Normals");
+        glyphs->ScalarVisibilityOff();
+        s.sphere->SetMapper(glyphs);
+      },
+      nullptr },
+    { "CompositeBlocksWithTheirOwnColors",
+      [](Scene& s)
+      {
+        vtkNew<vtkMultiBlockDataSet> blocks;
+        vtkNew<vtkSphereSource> a;
+        a->SetCenter(0.06, 0.12, 0.04);
+        a->SetRadius(0.02);
+        a->Update();
+        vtkNew<vtkSphereSource> b;
+        b->SetCenter(-0.06, 0.14, 0.02);
+        b->SetRadius(0.02);
+        b->Update();
+        blocks->SetBlock(0, a->GetOutput());
+        blocks->SetBlock(1, b->GetOutput());
+        vtkNew<vtkCompositePolyDataMapper2> mapper;
+        mapper->SetInputDataObject(blocks);
+        vtkNew<vtkCompositeDataDisplayAttributes> attributes;
+        mapper->SetCompositeDataDisplayAttributes(attributes);
+        mapper->SetBlockColor(1, 0.9, 0.3, 0.2);
+        mapper->SetBlockColor(2, 0.2, 0.8, 0.3);
+        s.sphere->SetMapper(mapper);
+      },
+      nullptr },
+    { "OpaqueWithTranslucent",
+      [](Scene& s)
+      {
+        s.sphere->GetProperty()->SetOpacity(0.4);
+        s.expected.covered = 0.5; // the translucent sphere is VTK's to draw
+      },
+      nullptr },
+    { "SpecularPowerZero",
+      [](Scene& s)
+      {
+        s.bunny->GetProperty()->SetSpecularPower(0.0);
+        s.bunny->GetProperty()->SetSpecular(0.3);
+      },
+      nullptr },
+    { "SpecularPowerOne",
+      [](Scene& s) { s.bunny->GetProperty()->SetSpecularPower(1.0); },
+      nullptr },
+    { "FXAA",
+      [](Scene& s)
+      {
+        s.renderer->UseFXAAOn();
+        if (s.window->GetMultiSamples() > 0)
+        {
+          s.vtkOwnErrors = "VTK 9.2's FXAA in a multisampled window";
+        }
+      },
+      nullptr },
+    { "CubeAxes",
+      [](Scene& s)
+      {
+        vtkNew<vtkCubeAxesActor> axes;
+        axes->SetBounds(Bunny()->GetBounds());
+        axes->SetCamera(s.renderer->GetActiveCamera());
+        axes->DrawXGridlinesOn();
+        s.renderer->AddActor(axes);
+        s.expected.covered = 0.5; // axes are lines and text, VTK's to draw
+      },
+      "3: axes actors" },
+    { "PolarAxes",
+      [](Scene& s)
+      {
+        vtkNew<vtkPolarAxesActor> axes;
+        axes->SetPole(0.0, 0.1, 0.0);
+        axes->SetMaximumRadius(0.1);
+        axes->SetCamera(s.renderer->GetActiveCamera());
+        s.renderer->AddActor(axes);
+        s.expected.covered = 0.5;
+      },
+      "3: axes actors" },
+    { "AxesActor",
+      [](Scene& s)
+      {
+        vtkNew<vtkAxesActor> axes;
+        axes->SetTotalLength(0.05, 0.05, 0.05);
+        axes->AxisLabelsOff();
+        s.renderer->AddActor(axes);
+      },
+      nullptr },
+  };
+  for (int samples : { 0, 4 })
+  {
+    for (const Factor& f : factors)
+    {
+      cells.push_back({ std::string(f.name) + "Msaa" + std::to_string(samples),
+        samples,
+        false,
+        Lights::Kit,
+        f.change,
+        samples > 0 && f.multisampledGap ? f.multisampledGap : f.gap });
+    }
+  }
+  // SpecularPower 0 under the headlight alone: VTK adds pow(max(0, N.z), 0) = 1 on every pixel.
+  for (int samples : { 0, 4 })
+  {
+    cells.push_back({ "HeadlightSpecularPowerZeroMsaa" + std::to_string(samples),
+      samples,
+      false,
+      Lights::Headlight,
+      [](Scene& s)
+      {
+        s.bunny->GetProperty()->SetSpecularPower(0.0);
+        s.bunny->GetProperty()->SetSpecular(0.3);
+      },
+      "4: SpecularPower 0 with the headlight (VTK's 0^0 = 1)" });
+  }
+  // Clipping ranges, with a positional light: positions come from the depth.
+  const double ranges[][2] = { { 1e-5, 1e3 }, { 1e-6, 1e6 }, { 1e-9, 1e12 } };
+  for (int samples : { 0, 4 })
+  {
+    for (int r = 0; r < 3; ++r)
+    {
+      const double nearPlane = ranges[r][0];
+      const double farPlane = ranges[r][1];
+      cells.push_back({ "ClippingRange" + std::to_string(r) + "Msaa" + std::to_string(samples),
+        samples,
+        false,
+        Lights::Spot,
+        [nearPlane, farPlane](Scene& s)
+        {
+          s.clipping[0] = nearPlane;
+          s.clipping[1] = farPlane;
+        },
+        "4: positions from the window depth at wide clipping ranges" });
+    }
+  }
+  return cells;
+}
+
+class FidelityMatrix : public ::testing::TestWithParam<Cell>
+{
+};
+
+TEST_P(FidelityMatrix, PassAgainstVtk)
+{
+  RunCell(GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(Cells,
+  FidelityMatrix,
+  ::testing::ValuesIn(Cells()),
+  [](const ::testing::TestParamInfo<Cell>& info) { return info.param.name; });
+
+} // namespace
