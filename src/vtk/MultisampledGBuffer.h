@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Internal to TableShade::Rendering: the G-buffer of a multisampled target, and the stages that
-// take its samples to the CPU and back.
+// take its samples to the CPU and back: its targets and the classification in
+// MultisampledGBuffer.cxx, the gather in MultisampledGather.cxx, the composite in
+// MultisampledComposite.cxx, their GLSL in MultisampledShaders.cxx.
 #ifndef TABLESHADE_MULTISAMPLED_GBUFFER_H
 #define TABLESHADE_MULTISAMPLED_GBUFFER_H
 
@@ -44,7 +46,7 @@ namespace tableshade::rendering
  * without MSAA, with the count of its other surfaces in the flags word and a map of which
  * sample shows which surface. Only those other surfaces (the edge pixels') are then gathered
  * into a compact list, read back and shaded (ShadeExtraRecords()), and Composite() writes every
- * sample its own surface's colour and depth, so that what VTK draws afterwards and its resolve
+ * sample its own surface's color and depth, so that what VTK draws afterwards and its resolve
  * meet what they meet in its own frame. At most 8 samples (the map has 4 bits a sample).
  */
 class MultisampledGBuffer
@@ -97,20 +99,20 @@ public:
     return static_cast<std::size_t>(SlotWidth) * static_cast<std::size_t>(this->MaxRows);
   }
   /// Gathers the slots' surfaces on the GPU, reads them back, shades them with `kernel` (as
-  /// prepared for the frame, whose table is `table`) and uploads their colours. Returns how
+  /// prepared for the frame, whose table is `table`) and uploads their colors. Returns how
   /// many pixels whose first sample shows no surface they covered, and lit.
   ShadedPixels ShadeExtraRecords(vtkOpenGLRenderWindow* window,
     const ShadingKernel& kernel,
     const SpecularTable& table,
     TaskRunner& runner,
     bool readDepth);
-  /// Writes every sample of `covered` its own surface's colour (the first sample's surface's
+  /// Writes every sample of `covered` its own surface's color (the first sample's surface's
   /// from the single-sampled `shadedColor`, the others' from the compact list) and depth into
   /// the draw framebuffer, whose viewport is the G-buffer's; samples no surface covers keep
   /// what they hold. With `copyDepth` (the target's depth was cleared, is of the G-buffer's
   /// format, and its viewport starts at its origin) the depth is copied sample for sample, and
   /// where the GL writes sample masks one draw writes each pixel's first surface and one point
-  /// a slot the others; otherwise a draw a sample writes colour and depth.
+  /// a slot the others; otherwise a draw a sample writes color and depth.
   void Composite(vtkOpenGLRenderWindow* window,
     vtkTextureObject* shadedColor,
     const PixelRect& covered,
@@ -154,7 +156,7 @@ private:
   vtkSmartPointer<vtkOpenGLFramebufferObject> Multisampled;
   vtkSmartPointer<vtkOpenGLFramebufferObject> Classified;
   // The compact list: its slots' pixels and record numbers (uploaded), their gathered words
-  // and their shaded colours (uploaded).
+  // and their shaded colors (uploaded).
   vtkSmartPointer<vtkTextureObject> SlotPixels;
   vtkSmartPointer<vtkTextureObject> SlotRecords;
   vtkSmartPointer<vtkTextureObject> SlotTargets[TargetCount];

@@ -4,7 +4,11 @@ set(TABLESHADE_RENDERING_SOURCES
   vtkTableShadingPass.cxx
   DrawTarget.cxx
   GBufferShaders.cxx
+  GLObjects.cxx
+  MultisampledComposite.cxx
   MultisampledGBuffer.cxx
+  MultisampledGather.cxx
+  MultisampledShaders.cxx
   PassNesting.cxx
   PixelRowLayout.cxx
   ProjectedBounds.cxx
