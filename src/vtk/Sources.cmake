@@ -13,5 +13,6 @@ set(TABLESHADE_RENDERING_SOURCES
   PixelRowLayout.cxx
   ProjectedBounds.cxx
   PropBoundsCache.cxx
+  RenderSteps.cxx
   SMPTaskRunner.cxx
   WindowColorBands.cxx)

@@ -11,6 +11,7 @@
 #include "PixelRowLayout.h"
 #include "ProjectedBounds.h"
 #include "PropBoundsCache.h"
+#include "RenderSteps.h"
 #include "SMPTaskRunner.h"
 #include "ShadingKernel.h"
 #include "WindowColorBands.h"
@@ -18,17 +19,12 @@
 #include "vtkActor.h"
 #include "vtkAssembly.h"
 #include "vtkCamera.h"
-#include "vtkCameraPass.h"
-#include "vtkDualDepthPeelingPass.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
-#include "vtkLightsPass.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
-#include "vtkOpaquePass.h"
 #include "vtkOpenGLCamera.h"
 #include "vtkOpenGLError.h"
-#include "vtkOpenGLFXAAFilter.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLPolyDataMapper.h"
 #include "vtkOpenGLQuadHelper.h"
@@ -38,8 +34,6 @@
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
 #include "vtkOpenGLVertexBufferObjectGroup.h"
-#include "vtkOrderIndependentTranslucentPass.h"
-#include "vtkOverlayPass.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProp.h"
@@ -47,17 +41,13 @@
 #include "vtkPropAssembly.h"
 #include "vtkPropCollection.h"
 #include "vtkProperty.h"
-#include "vtkRenderPassCollection.h"
 #include "vtkRenderState.h"
-#include "vtkSequencePass.h"
 #include "vtkShaderProgram.h"
 #include "vtkShaderProperty.h"
 #include "vtkSkybox.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
 #include "vtkTimeStamp.h"
-#include "vtkTranslucentPass.h"
-#include "vtkVolumetricPass.h"
 #include "vtkWeakPointer.h"
 #include "vtk_glew.h"
 
@@ -76,6 +66,7 @@
 
 using tableshade::rendering::DelegatesTo;
 using tableshade::rendering::DepthWordTarget;
+using tableshade::rendering::DrawAsVtkDoes;
 using tableshade::rendering::FindNestingProblem;
 using tableshade::rendering::FlagsTarget;
 using tableshade::rendering::GBufferShaderOptions;
@@ -85,6 +76,7 @@ using tableshade::rendering::NestingProblem;
 using tableshade::rendering::ProjectedBounds;
 using tableshade::rendering::PropBoundsCache;
 using tableshade::rendering::QueryDrawFramebuffer;
+using tableshade::rendering::RenderSteps;
 using tableshade::rendering::ScopedRowLayout;
 using tableshade::rendering::ShareableDepth;
 using tableshade::rendering::SMPTaskRunner;
@@ -297,19 +289,6 @@ std::uint32_t StoredClearColour(const WindowTarget& target, int originX, int ori
   return window.ReadPixel(0, 0);
 }
 
-// Draws `props` into the bound framebuffer as vtkOpaquePass would; returns how many drew.
-int DrawAsVtkDoes(const std::vector<vtkProp*>& props, const vtkRenderState* s)
-{
-  int rendered = 0;
-  for (vtkProp* prop : props)
-  {
-    rendered += s->GetRequiredKeys() == nullptr
-                  ? prop->RenderOpaqueGeometry(s->GetRenderer())
-                  : prop->RenderFilteredOpaqueGeometry(s->GetRenderer(), s->GetRequiredKeys());
-  }
-  return rendered;
-}
-
 struct Viewport
 {
   int x = 0;
@@ -374,137 +353,6 @@ void main()
 
 } // namespace
 
-// The opaque step of the pass's own render-steps chain: hands the opaque geometry to the pass
-// unless a hardware selector is rendering.
-class vtkTableShadingOpaqueStep : public vtkRenderPass
-{
-public:
-  static vtkTableShadingOpaqueStep* New();
-  vtkTypeMacro(vtkTableShadingOpaqueStep, vtkRenderPass);
-
-  vtkTableShadingPass* Owner = nullptr;
-  vtkNew<vtkOpaquePass> Geometry;
-
-  void Render(const vtkRenderState* s) override
-  {
-    if (s->GetRenderer()->GetSelector() != nullptr || this->Owner == nullptr)
-    {
-      this->Geometry->Render(s);
-      this->NumberOfRenderedProps = this->Geometry->GetNumberOfRenderedProps();
-    }
-    else
-    {
-      this->NumberOfRenderedProps = this->Owner->RenderTableShaded(s, this->Geometry);
-    }
-  }
-  void ReleaseGraphicsResources(vtkWindow* w) override
-  {
-    this->Geometry->ReleaseGraphicsResources(w);
-  }
-
-protected:
-  vtkTableShadingOpaqueStep() = default;
-  ~vtkTableShadingOpaqueStep() override = default;
-};
-vtkStandardNewMacro(vtkTableShadingOpaqueStep);
-
-// The translucent step, chosen as vtkOpenGLRenderer chooses its own: dual depth peeling when
-// the renderer asks for depth peeling, order-independent transparency otherwise.
-class vtkTableShadingTranslucentStep : public vtkRenderPass
-{
-public:
-  static vtkTableShadingTranslucentStep* New();
-  vtkTypeMacro(vtkTableShadingTranslucentStep, vtkRenderPass);
-
-  vtkNew<vtkTranslucentPass> Geometry;
-  vtkNew<vtkOrderIndependentTranslucentPass> OrderIndependent;
-  vtkNew<vtkDualDepthPeelingPass> DepthPeeling;
-
-  void Render(const vtkRenderState* s) override
-  {
-    // As vtkRenderer does: the translucent passes do full-screen work even with nothing to
-    // draw, so they run only when a prop has translucent geometry.
-    bool translucent = false;
-    for (int i = 0; i < s->GetPropArrayCount() && !translucent; ++i)
-    {
-      translucent = s->GetPropArray()[i]->HasTranslucentPolygonalGeometry() != 0;
-    }
-    this->NumberOfRenderedProps = 0;
-    if (!translucent)
-    {
-      return;
-    }
-    vtkRenderer* renderer = s->GetRenderer();
-    vtkRenderPass* chosen = this->OrderIndependent;
-    if (renderer->GetUseDepthPeeling())
-    {
-      this->DepthPeeling->SetMaximumNumberOfPeels(renderer->GetMaximumNumberOfPeels());
-      this->DepthPeeling->SetOcclusionRatio(renderer->GetOcclusionRatio());
-      chosen = this->DepthPeeling;
-    }
-    chosen->Render(s);
-    this->NumberOfRenderedProps = chosen->GetNumberOfRenderedProps();
-  }
-  void ReleaseGraphicsResources(vtkWindow* w) override
-  {
-    this->OrderIndependent->ReleaseGraphicsResources(w);
-    this->DepthPeeling->ReleaseGraphicsResources(w);
-    this->Geometry->ReleaseGraphicsResources(w);
-  }
-
-protected:
-  vtkTableShadingTranslucentStep()
-  {
-    this->OrderIndependent->SetTranslucentPass(this->Geometry);
-    this->DepthPeeling->SetTranslucentPass(this->Geometry);
-  }
-  ~vtkTableShadingTranslucentStep() override = default;
-};
-vtkStandardNewMacro(vtkTableShadingTranslucentStep);
-
-// FXAA where the renderer asks for it, where vtkOpenGLRenderer applies it without a pass: after
-// the opaque and translucent geometry, before volumes and overlays (text is already smooth).
-class vtkTableShadingFXAAStep : public vtkRenderPass
-{
-public:
-  static vtkTableShadingFXAAStep* New();
-  vtkTypeMacro(vtkTableShadingFXAAStep, vtkRenderPass);
-
-  void Render(const vtkRenderState* s) override
-  {
-    this->NumberOfRenderedProps = 0;
-    vtkOpenGLRenderer* renderer = vtkOpenGLRenderer::SafeDownCast(s->GetRenderer());
-    if (renderer == nullptr || !renderer->GetUseFXAA() || renderer->GetSelector() != nullptr)
-    {
-      return;
-    }
-    if (!this->Filter)
-    {
-      this->Filter = vtkSmartPointer<vtkOpenGLFXAAFilter>::New();
-    }
-    if (renderer->GetFXAAOptions() != nullptr)
-    {
-      this->Filter->UpdateConfiguration(renderer->GetFXAAOptions());
-    }
-    this->Filter->Execute(renderer);
-  }
-  void ReleaseGraphicsResources(vtkWindow*) override
-  {
-    if (this->Filter)
-    {
-      this->Filter->ReleaseGraphicsResources();
-    }
-  }
-
-protected:
-  vtkTableShadingFXAAStep() = default;
-  ~vtkTableShadingFXAAStep() override = default;
-
-private:
-  vtkSmartPointer<vtkOpenGLFXAAFilter> Filter;
-};
-vtkStandardNewMacro(vtkTableShadingFXAAStep);
-
 struct vtkTableShadingPass::Internals
 {
   tableshade::FrameBuffer Frame;
@@ -560,27 +408,13 @@ struct vtkTableShadingPass::Internals
     return this->Samples > 0 ? this->Multisampled.ReadFramebuffer() : this->GBuffer.Get();
   }
 
-  // The standard render steps, run when the pass has no delegate.
-  vtkNew<vtkCameraPass> Camera;
-  vtkNew<vtkSequencePass> Steps;
-  vtkNew<vtkTableShadingOpaqueStep> Opaque;
+  // VTK's standard render steps, run when the pass has no delegate.
+  RenderSteps Steps;
 
-  Internals()
+  explicit Internals(vtkTableShadingPass* pass)
+    : Steps([pass](const vtkRenderState* s, vtkRenderPass* geometry)
+        { return pass->RenderTableShaded(s, geometry); })
   {
-    vtkNew<vtkRenderPassCollection> passes;
-    vtkNew<vtkLightsPass> lights;
-    vtkNew<vtkTableShadingTranslucentStep> translucent;
-    vtkNew<vtkTableShadingFXAAStep> antialiasing;
-    vtkNew<vtkVolumetricPass> volumes;
-    vtkNew<vtkOverlayPass> overlays;
-    passes->AddItem(lights);
-    passes->AddItem(this->Opaque);
-    passes->AddItem(translucent);
-    passes->AddItem(antialiasing);
-    passes->AddItem(volumes);
-    passes->AddItem(overlays);
-    this->Steps->SetPasses(passes);
-    this->Camera->SetDelegatePass(this->Steps);
   }
 
   void Release(vtkWindow* w)
@@ -826,14 +660,12 @@ struct ScopedFlag
 vtkStandardNewMacro(vtkTableShadingPass);
 
 vtkTableShadingPass::vtkTableShadingPass()
-  : Impl(new Internals)
+  : Impl(new Internals(this))
 {
-  this->Impl->Opaque->Owner = this;
 }
 
 vtkTableShadingPass::~vtkTableShadingPass()
 {
-  this->Impl->Opaque->Owner = nullptr;
   // Without a window at hand the GL objects are left to the context's destruction.
   delete this->Impl->Quad;
 }
@@ -894,10 +726,7 @@ void vtkTableShadingPass::RenderUnshaded(const vtkRenderState* s, bool ownSteps)
     this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
     return;
   }
-  this->Impl->Opaque->Owner = nullptr;
-  this->Impl->Camera->Render(s);
-  this->Impl->Opaque->Owner = this;
-  this->NumberOfRenderedProps = this->Impl->Camera->GetNumberOfRenderedProps();
+  this->NumberOfRenderedProps = this->Impl->Steps.Render(s, false);
 }
 
 void vtkTableShadingPass::Render(const vtkRenderState* s)
@@ -938,8 +767,8 @@ void vtkTableShadingPass::Render(const vtkRenderState* s)
   this->Impl->Refused = {};
   if (this->DelegatePass == nullptr)
   {
-    this->Impl->Camera->Render(s);
-    this->NumberOfRenderedProps = this->Impl->Camera->GetNumberOfRenderedProps();
+    // VTK's steps, whose opaque step comes back to RenderTableShaded.
+    this->NumberOfRenderedProps = this->Impl->Steps.Render(s, true);
   }
   else
   {
@@ -1680,7 +1509,7 @@ void vtkTableShadingPass::ReleaseGraphicsResources(vtkWindow* w)
   }
   const ScopedFlag releasing(this->Impl->Releasing);
   this->Superclass::ReleaseGraphicsResources(w);
-  this->Impl->Camera->ReleaseGraphicsResources(w);
+  this->Impl->Steps.ReleaseGraphicsResources(w);
   // Another window whose renderer shares the pass (its first render releases its renderers'
   // resources) holds none of the targets: they live in the context of TargetsWindow.
   if (w == nullptr || this->Impl->TargetsWindow == nullptr || w == this->Impl->TargetsWindow)

@@ -5,20 +5,20 @@
  *          and table-driven specular on the CPU.
  *
  * The opaque geometry is drawn once into an offscreen framebuffer with several render targets:
- * the ambient colour only (the "initially rendered surfaces"), the per-fragment view-space
- * normal (normalised and flipped for back faces, as VTK does), the diffuse colour (scalar
- * colours, lookup tables and per-actor colours included), the specular colour and power, and
+ * the ambient color only (the "initially rendered surfaces"), the per-fragment view-space
+ * normal (normalised and flipped for back faces, as VTK does), the diffuse color (scalar
+ * colors, lookup tables and per-actor colors included), the specular color and power, and
  * depth. That G-buffer is read back into a CPU tableshade::FrameBuffer, where every light of
  * the renderer adds its diffuse term and its specular term s^n, looked up in a
  * tableshade::SpecularTable indexed by s and n. The result is composited back into the render
- * window, colour and depth, so that what VTK draws afterwards is depth-tested against it: as a
+ * window, color and depth, so that what VTK draws afterwards is depth-tested against it: as a
  * copy of the covered rectangle where the window's framebuffer allows (single-sampled, one
- * RGBA8 colour buffer, a depth cleared this frame; an upload straight into VTK's colour texture
+ * RGBA8 color buffer, a depth cleared this frame; an upload straight into VTK's color texture
  * where the G-buffer was drawn against that framebuffer's own depth), else by a quad writing
  * gl_FragDepth.
  *
  * Surfaces VTK draws without lighting, and physically based ones (VTK's PBR interpolation is
- * not the Phong model the table computes), keep VTK's own colour.
+ * not the Phong model the table computes), keep VTK's own color.
  *
  * The CPU shading runs on vtkSMPTools' threads; with the STDThread back end (which in VTK 9.2
  * starts threads for every vtkSMPTools::For) on a pool of as many threads owned by the pass,
@@ -142,7 +142,7 @@ public:
   /**
    * Number of the last frame's covered pixels of surfaces drawn with lighting, which the
    * kernel shaded with the lights (whether or not one reaches them). The others keep the
-   * colour VTK gives unlit surfaces.
+   * color VTK gives unlit surfaces.
    */
   vtkGetMacro(LastLitPixels, vtkIdType);
 
@@ -214,12 +214,6 @@ public:
   vtkMTimeType GetShaderStageMTime() override;
 
   /**
-   * Draws, reads back, shades and composites the opaque geometry of `s` (what the internal
-   * opaque step calls); `geometry` draws it. Returns how many props were drawn.
-   */
-  int RenderTableShaded(const vtkRenderState* s, vtkRenderPass* geometry);
-
-  /**
    * The CPU frame buffer of the last frame (the G-buffer as read back, and the shaded output).
    * Only the flags of GetLastShadedRegion() belong to the last frame; the surface words only
    * between the covered columns of each band of it (tableshade::CoveredColumns), which hold
@@ -250,6 +244,12 @@ private:
   vtkTableShadingPass(const vtkTableShadingPass&) = delete;
   void operator=(const vtkTableShadingPass&) = delete;
 
+  // Draws, reads back, shades and composites the opaque geometry of `s`, which `geometry`
+  // draws: the pass's frame, called by Render() with a delegate, else by the internal opaque
+  // step. Returns how many props were drawn.
+  int RenderTableShaded(const vtkRenderState* s, vtkRenderPass* geometry);
+  // Reports the GL errors raised since the last check, in builds that define
+  // TABLESHADE_CHECK_GL_ERRORS.
   void CheckGLError(const char* stage);
   // A frame that table-shades nothing leaves no figures of the one before.
   void ForgetLastFrame();
