@@ -4,6 +4,7 @@
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkRenderState.h"
+#include "vtkRenderer.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
@@ -92,6 +93,23 @@ bool MatchesGBuffer(vtkTextureObject* texture, int width, int height)
          texture->GetHeight() == static_cast<unsigned int>(height);
 }
 } // namespace
+
+Viewport ViewportOf(const vtkRenderState* s, vtkRenderer* renderer)
+{
+  Viewport viewport;
+  if (s->GetFrameBuffer() == nullptr)
+  {
+    renderer->GetTiledSizeAndOrigin(&viewport.width, &viewport.height, &viewport.x, &viewport.y);
+  }
+  else
+  {
+    int size[2] = { 0, 0 };
+    s->GetWindowSize(size);
+    viewport.width = size[0];
+    viewport.height = size[1];
+  }
+  return viewport;
+}
 
 WindowTarget QueryDrawFramebuffer()
 {

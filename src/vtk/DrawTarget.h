@@ -7,14 +7,28 @@
 class vtkOpenGLFramebufferObject;
 class vtkOpenGLRenderWindow;
 class vtkRenderState;
+class vtkRenderer;
 class vtkTextureObject;
 
 namespace tableshade::rendering
 {
 
+/// The renderer's viewport in the framebuffer it is drawn into: its origin there, and its size.
+struct Viewport
+{
+  int x = 0;
+  int y = 0;
+  int width = 0;
+  int height = 0;
+};
+
+/// The viewport of `renderer` for `s`. An enclosing pass's framebuffer holds the viewport alone,
+/// from its origin (as vtkFramebufferPass and vtkSSAOPass lay theirs out).
+Viewport ViewportOf(const vtkRenderState* s, vtkRenderer* renderer);
+
 /// What the composite draws into: the framebuffer bound for drawing when the pass starts (the
 /// window's, or a delegating pass's). The copy composite needs its depth in a format a depth
-/// target can take, and one RGBA8 colour buffer that reads back as the output's words.
+/// target can take, and one RGBA8 color buffer that reads back as the output's words.
 struct WindowTarget
 {
   unsigned int framebuffer = 0;
@@ -33,7 +47,7 @@ struct WindowTarget
 WindowTarget QueryDrawFramebuffer();
 
 /// VTK's framebuffer object that the composite draws into (the window's render framebuffer or
-/// an enclosing pass's), when it is bound for drawing, its colour copyable, and it holds the
+/// an enclosing pass's), when it is bound for drawing, its color copyable, and it holds the
 /// G-buffer at its origin (x, y). Null otherwise.
 vtkOpenGLFramebufferObject* VtkTarget(const vtkRenderState* s,
   vtkOpenGLRenderWindow* window,
@@ -45,7 +59,7 @@ vtkOpenGLFramebufferObject* VtkTarget(const vtkRenderState* s,
 /// own.
 vtkTextureObject* ShareableDepth(vtkOpenGLFramebufferObject* framebuffer, int width, int height);
 
-/// The colour texture that VtkTarget draws into, when the shaded colour can be uploaded into it
+/// The color texture that VtkTarget draws into, when the shaded color can be uploaded into it
 /// in place of a blit: linear, since an upload stores the bytes as they are where drawing (and
 /// the blit) would encode them for an sRGB texture.
 vtkTextureObject* UploadableColor(vtkOpenGLFramebufferObject* framebuffer,

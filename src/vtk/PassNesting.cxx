@@ -165,6 +165,27 @@ NestingProblem FindNestingProblem(vtkRenderPass* self,
   return {};
 }
 
+std::string NestingMessage(const NestingProblem& problem)
+{
+  switch (problem.kind)
+  {
+    case NestingProblem::OwnDelegate:
+      return "vtkTableShadingPass is its own delegate through other passes: the frame is drawn "
+             "as VTK draws without a delegate, not table-shaded.";
+    case NestingProblem::UnsuitableDelegate:
+      return std::string("vtkTableShadingPass hands the drawing to a ") +
+             problem.other->GetClassName() +
+             ", which draws an image of what it renders, or through shader hooks of its own, "
+             "not the surfaces the G-buffer captures: the delegate draws the frame, not "
+             "table-shaded.";
+    case NestingProblem::InsideHookPass:
+    default:
+      return std::string("vtkTableShadingPass is drawn inside a ") + problem.other->GetClassName() +
+             ", whose shader hooks the G-buffer's cannot share: the frame is drawn as VTK draws "
+             "it, not table-shaded.";
+  }
+}
+
 vtkRenderPass* EnclosingHookPass(const vtkRenderState* s, vtkRenderPass* self)
 {
   vtkInformationObjectBaseVectorKey* key = vtkOpenGLRenderPass::RenderPasses();

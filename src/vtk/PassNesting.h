@@ -3,6 +3,8 @@
 #ifndef TABLESHADE_PASS_NESTING_H
 #define TABLESHADE_PASS_NESTING_H
 
+#include <string>
+
 class vtkRenderPass;
 class vtkRenderState;
 
@@ -55,6 +57,9 @@ struct NestingProblem
 NestingProblem FindNestingProblem(vtkRenderPass* self,
   vtkRenderPass* delegate,
   const vtkRenderState* s);
+
+/// What the pass's error says of a refused arrangement of passes (not None).
+std::string NestingMessage(const NestingProblem& problem);
 
 } // namespace tableshade::rendering
 

@@ -2,8 +2,11 @@
 # run (tests/longrun) build the same list.
 set(TABLESHADE_RENDERING_SOURCES
   vtkTableShadingPass.cxx
+  CompositeStage.cxx
   DrawTarget.cxx
   GBufferShaders.cxx
+  GBufferStage.cxx
+  GBufferTargets.cxx
   GLObjects.cxx
   MultisampledComposite.cxx
   MultisampledGBuffer.cxx
@@ -13,6 +16,8 @@ set(TABLESHADE_RENDERING_SOURCES
   PixelRowLayout.cxx
   ProjectedBounds.cxx
   PropBoundsCache.cxx
+  ReadBackStage.cxx
   RenderSteps.cxx
   SMPTaskRunner.cxx
+  ShadingStage.cxx
   WindowColorBands.cxx)

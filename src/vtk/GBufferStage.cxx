@@ -1,0 +1,457 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "GBufferStage.h"
+
+#include "FrameBuffer.h"
+#include "GBufferShaders.h"
+#include "ProjectedBounds.h"
+
+#include "vtkActor.h"
+#include "vtkAssembly.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLPolyDataMapper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkOpenGLVertexBufferObjectGroup.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProp3DCollection.h"
+#include "vtkPropCollection.h"
+#include "vtkPropAssembly.h"
+#include "vtkProperty.h"
+#include "vtkRenderState.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkShaderProperty.h"
+#include "vtkSkybox.h"
+#include "vtk_glew.h"
+
+namespace tableshade::rendering
+{
+namespace
+{
+// Whether `prop` is an actor forced opaque, or holds one among its parts (assemblies nest).
+// Walks the parts' collections as they are: no path objects, nothing allocated.
+bool HoldsForcedOpaqueActor(vtkProp* prop)
+{
+  if (vtkActor* actor = vtkActor::SafeDownCast(prop))
+  {
+    return actor->GetForceOpaque();
+  }
+  vtkCollection* parts = nullptr;
+  if (vtkAssembly* assembly = vtkAssembly::SafeDownCast(prop))
+  {
+    parts = assembly->GetParts();
+  }
+  else if (vtkPropAssembly* propAssembly = vtkPropAssembly::SafeDownCast(prop))
+  {
+    parts = propAssembly->GetParts();
+  }
+  if (parts == nullptr)
+  {
+    return false;
+  }
+  vtkCollectionSimpleIterator it;
+  parts->InitTraversal(it);
+  while (vtkObject* part = parts->GetNextItemAsObject(it))
+  {
+    if (HoldsForcedOpaqueActor(vtkProp::SafeDownCast(part)))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+// The G-buffer's first `count` targets as the draw buffers, GL_NONE for the others. Draw buffers
+// are the bound framebuffer's own state, which VTK's cache does not follow across bindings
+// (vtkOpenGLFramebufferObject::ActivateDrawBuffers(1) after 3 targets leaves all 3 on), so GL
+// is told every time; the cache is given the same list, for VTK's own later calls.
+void DrawIntoTargets(vtkOpenGLState* state, unsigned int count)
+{
+  unsigned int buffers[TargetCount];
+  for (unsigned int i = 0; i < TargetCount; ++i)
+  {
+    buffers[i] = i < count ? GL_COLOR_ATTACHMENT0 + i : GL_NONE;
+  }
+  state->vtkglDrawBuffers(TargetCount, buffers);
+  glDrawBuffers(TargetCount, buffers);
+}
+
+// Whether `framebuffer` is the draw framebuffer now: a delegate may draw some props into a
+// framebuffer of its own, whose draw buffers are not the pass's to set.
+bool IsDrawFramebuffer(vtkOpenGLState* state, vtkOpenGLFramebufferObject* framebuffer)
+{
+  unsigned int binding = 0;
+  unsigned int buffer = 0;
+  state->GetCurrentDrawFramebufferState(binding, buffer);
+  return binding == framebuffer->GetFBOIndex();
+}
+
+// Whether `prop` is an actor that draws lines or points: a wireframe or points representation,
+// edges or vertices shown, or line or vertex cells in its polygonal mapper's input. llvmpipe
+// rasterizes multisampled lines and points into the G-buffer's integer targets wider than into
+// VTK's color target, so in multisampled frames VTK draws them itself, after the composite,
+// depth-tested against its surfaces.
+bool DrawsLinesOrPoints(vtkProp* prop)
+{
+  vtkActor* actor = vtkActor::SafeDownCast(prop);
+  if (actor == nullptr)
+  {
+    return false;
+  }
+  vtkProperty* property = actor->GetProperty();
+  if (property->GetRepresentation() != VTK_SURFACE || property->GetEdgeVisibility() ||
+      property->GetVertexVisibility())
+  {
+    return true;
+  }
+  vtkPolyDataMapper* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
+  vtkPolyData* input = mapper != nullptr ? mapper->GetInput() : nullptr;
+  if (input == nullptr && mapper != nullptr && mapper->GetNumberOfInputConnections(0) > 0 &&
+      mapper->GetInputDataObject(0, 0) == nullptr)
+  {
+    // Before its first draw the mapper has no input yet: the pipeline runs now rather than in
+    // the draw (once; composite inputs are not polygonal data and are taken as surfaces).
+    mapper->Update();
+    input = mapper->GetInput();
+  }
+  return input != nullptr && (input->GetNumberOfLines() > 0 || input->GetNumberOfVerts() > 0);
+}
+
+// The shader rewrites read VTK's own generated code; code an application adds through the
+// prop's shader property (ParaView's Shader Replacements too) can change colors or alpha in
+// ways they cannot see, so they stand aside for it.
+bool HasUserShaderCode(vtkProp* prop)
+{
+  vtkShaderProperty* shaders = prop != nullptr ? prop->GetShaderProperty() : nullptr;
+  return shaders != nullptr &&
+         (shaders->HasVertexShaderCode() || shaders->HasFragmentShaderCode() ||
+           shaders->HasGeometryShaderCode() || shaders->GetNumberOfShaderReplacements() > 0);
+}
+} // namespace
+
+std::string GBufferStage::PrepareTargets(vtkOpenGLRenderWindow* window,
+  int width,
+  int height,
+  int windowDepth)
+{
+  bool resized = false;
+  std::string problem = this->Targets_.Prepare(window, width, height, windowDepth, resized);
+  if (resized)
+  {
+    this->FlagsCleared = false;
+  }
+  return problem;
+}
+
+std::string GBufferStage::PrepareDepthAndSamples(vtkOpenGLRenderWindow* window,
+  const WindowTarget& target,
+  int width,
+  int height,
+  vtkTextureObject* sharedDepth)
+{
+  this->Targets_.AttachDepth(sharedDepth != nullptr ? sharedDepth : this->Targets_.OwnDepth());
+  std::string problem;
+  this->PrepareSamples(window, target, width, height, problem);
+  return problem;
+}
+
+// A multisampled target gets a multisampled G-buffer of as many samples, where the GL has them;
+// otherwise the single-sampled one, whose composite writes all samples of a pixel alike.
+void GBufferStage::PrepareSamples(vtkOpenGLRenderWindow* window,
+  const WindowTarget& target,
+  int width,
+  int height,
+  std::string& problem)
+{
+  const int targetSamples = target.samples;
+  const int lastSamples = this->Samples_;
+  this->Samples_ = MultisampledGBuffer::SupportedSamples(targetSamples);
+  if (this->Samples_ != lastSamples)
+  {
+    // The G-buffer drawn now is another than last frame's: its flags hold tags of frames the
+    // other was drawn in, which come round again.
+    this->FlagsCleared = false;
+  }
+  if (targetSamples > 1 && this->Samples_ == 0)
+  {
+    if (this->UnsupportedSamples != targetSamples)
+    {
+      vtkGenericWarningMacro(
+        "vtkTableShadingPass: a target of "
+        << targetSamples
+        << " samples is shaded single-sampled (the GL holds fewer samples in integer or depth "
+           "textures, or more than 8 are asked): its edges are not antialiased.");
+      this->UnsupportedSamples = targetSamples;
+    }
+    return;
+  }
+  if (this->Samples_ == 0)
+  {
+    return;
+  }
+  vtkTextureObject* const targets[TargetCount] = {
+    this->Targets_.Target(0), this->Targets_.Target(1), this->Targets_.Target(2)
+  };
+  std::string shortage;
+  if (this->Multisampled_.Prepare(
+        window, width, height, this->Samples_, target.depthFormat, targets, shortage))
+  {
+    // A new multisampled flags target holds no tags yet.
+    this->FlagsCleared = false;
+  }
+  if (!shortage.empty())
+  {
+    problem = shortage;
+  }
+}
+
+// A skybox draws through an actor and mapper of its own, which a render pass's shader hooks do
+// not reach: in the G-buffer it would write VTK's color into the integer surface target and no
+// flags. It is left out of the G-buffer and drawn into the target as VTK draws it.
+void GBufferStage::SortProps(const vtkRenderState* s)
+{
+  this->Props.clear();
+  this->Skyboxes_.clear();
+  this->LinesAndPoints_.clear();
+  for (int i = 0; i < s->GetPropArrayCount(); ++i)
+  {
+    vtkProp* prop = s->GetPropArray()[i];
+    if (vtkSkybox::SafeDownCast(prop) != nullptr)
+    {
+      this->Skyboxes_.push_back(prop);
+    }
+    else if (this->Samples_ > 0 && DrawsLinesOrPoints(prop))
+    {
+      this->LinesAndPoints_.push_back(prop);
+    }
+    else
+    {
+      this->Props.push_back(prop);
+    }
+  }
+}
+
+// Takes this frame's tag (GBufferPacking.h). Returns whether the flags target must be cleared:
+// only when the targets are new or the tags have run out (NextFrameTag() then clears the CPU
+// words itself).
+bool GBufferStage::NextFrameClearsFlags(tableshade::FrameBuffer& frame)
+{
+  if (!this->FlagsCleared)
+  {
+    frame.ClearInputs();
+    this->FlagsCleared = true;
+    return true;
+  }
+  return !frame.NextFrameTag();
+}
+
+// VTK does not rebuild a shader when ForceOpaque changes: the stage time makes it.
+void GBufferStage::ChooseAlphaTest(const vtkRenderState* s, bool ownSteps)
+{
+  bool forcedOpaque = false;
+  for (int i = 0; i < s->GetPropArrayCount() && !forcedOpaque; ++i)
+  {
+    forcedOpaque = HoldsForcedOpaqueActor(s->GetPropArray()[i]);
+  }
+  const bool dropAlphaTest = ownSteps && !forcedOpaque;
+  if (dropAlphaTest != this->DropAlphaTest)
+  {
+    this->DropAlphaTest = dropAlphaTest;
+    this->ShaderStage.Modified();
+  }
+}
+
+// A multisampled target's depth and the G-buffer's pass sample for sample between identical
+// rectangles: where the viewport starts at the target's origin and the formats agree (the
+// G-buffer took the target's, PrepareSamples). There the G-buffer starts from the target's
+// depth where that was not cleared, and the composite copies it back; elsewhere the composite
+// writes each sample's depth, depth-tested against the target's.
+void GBufferStage::ChooseSampleDepth(vtkRenderer* renderer,
+  vtkRenderWindow* window,
+  const WindowTarget& target,
+  const Viewport& viewport)
+{
+  const bool copyable =
+    this->Samples_ > 0 && target.depthFormat >= 0 && viewport.x == 0 && viewport.y == 0;
+  const bool cleared =
+    window->GetErase() && renderer->GetErase() && !renderer->GetPreserveDepthBuffer();
+  this->CopySampleDepth = copyable;
+  this->LoadSampleDepth = copyable && !cleared;
+}
+
+void GBufferStage::LoadTargetDepth(vtkOpenGLState* state, const WindowTarget& target)
+{
+  if (this->LoadSampleDepth)
+  {
+    this->Multisampled_.LoadDepth(state, target.drawFramebuffer);
+  }
+}
+
+void GBufferStage::BeginDraw(const vtkRenderState* s,
+  vtkRenderState& gbufferState,
+  int width,
+  int height,
+  bool clearDepth,
+  bool clearFlags)
+{
+  vtkOpenGLFramebufferObject* gbuffer = this->DrawFramebuffer();
+  vtkOpenGLState* state = gbuffer->GetContext()->GetState();
+  gbuffer->Bind();
+  // StartNonOrtho records the targets' size, which a delegate's camera pass reads
+  // (vtkRenderState::GetWindowSize); the viewport and enables it sets are set here anyway.
+  const int* lastSize = gbuffer->GetLastSize();
+  if (lastSize[0] != width || lastSize[1] != height)
+  {
+    gbuffer->StartNonOrtho(width, height);
+  }
+  // The window's viewport and scissor are in window coordinates; the G-buffer holds this
+  // renderer's viewport alone. Only the covered rectangle is used, but whole-target clears are
+  // the fast ones.
+  state->vtkglViewport(0, 0, width, height);
+  state->vtkglScissor(0, 0, width, height);
+  state->vtkglEnable(GL_SCISSOR_TEST);
+  state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  if (clearDepth)
+  {
+    state->vtkglClearDepth(1.0);
+    state->vtkglDepthMask(GL_TRUE);
+    state->vtkglClear(GL_DEPTH_BUFFER_BIT);
+  }
+  // Flags of earlier frames' tags mark the background, zero words (tag 0) too; the surface and
+  // depth-word targets need no clearing.
+  if (clearFlags)
+  {
+    DrawIntoTargets(state, TargetCount);
+    const GLuint background[4] = { 0, 0, 0, 0 };
+    glClearBufferuiv(GL_COLOR, FlagsTarget, background);
+  }
+  // Until a polygonal mapper draws (SetShaderParameters), only the surface target is a draw
+  // buffer: a delegate's glClear, undefined on integer targets, cannot touch the other targets.
+  DrawIntoTargets(state, 1);
+  // A state naming the G-buffer, so that a delegate's camera pass draws into its origin.
+  gbufferState.SetPropArrayAndCount(this->Props.data(), static_cast<int>(this->Props.size()));
+  gbufferState.SetRequiredKeys(s->GetRequiredKeys());
+  gbufferState.SetFrameBuffer(gbuffer);
+}
+
+void GBufferStage::EndDraw()
+{
+  glFinish();
+}
+
+const tableshade::PixelRect& GBufferStage::FindCovered(const glm::mat4& worldToDisplay,
+  int width,
+  int height)
+{
+  this->Covered_ = ProjectedBounds(this->Props.data(),
+    static_cast<int>(this->Props.size()),
+    this->BoundsOfProps,
+    worldToDisplay,
+    width,
+    height);
+  return this->Covered_;
+}
+
+void GBufferStage::Classify(vtkOpenGLRenderWindow* window, std::uint32_t frameTag)
+{
+  this->Multisampled_.Classify(window, this->Covered_, frameTag, this->DrawsDepthWords_);
+}
+
+void GBufferStage::MarkShaders(std::string& fragmentShader, vtkAbstractMapper* mapper) const
+{
+  if (vtkOpenGLPolyDataMapper::SafeDownCast(mapper) != nullptr)
+  {
+    MarkGBufferSites(fragmentShader);
+  }
+}
+
+void GBufferStage::WriteShaders(std::string& vertexShader,
+  std::string& geometryShader,
+  std::string& fragmentShader,
+  vtkAbstractMapper* mapper,
+  vtkProp* prop) const
+{
+  vtkOpenGLPolyDataMapper* polyDataMapper = vtkOpenGLPolyDataMapper::SafeDownCast(mapper);
+  if (polyDataMapper == nullptr)
+  {
+    return;
+  }
+  GBufferShaderOptions options;
+  options.userCode = HasUserShaderCode(prop);
+  // The vertex stage runs once a vertex and, in llvmpipe, on one thread; the fragment stage
+  // once a fragment, on all: the material goes where there are fewer, vertices below an eighth
+  // of the viewport's pixels. The mapper's vertex buffer is built by now; a composite mapper's
+  // holds all its blocks.
+  vtkOpenGLVertexBufferObjectGroup* vertices = polyDataMapper->GetVBOs();
+  const int vertexCount = vertices != nullptr ? vertices->GetNumberOfTuples("vertexMC") : 0;
+  options.fewVertices =
+    vertexCount > 0 && static_cast<vtkIdType>(vertexCount) * 8 <
+                         static_cast<vtkIdType>(this->Targets_.Width()) * this->Targets_.Height();
+  // DropAlphaTest is off while any actor of the frame, assembly parts included, is forced
+  // opaque; the opacity argument holds for actors only.
+  options.dropAlphaTest = this->DropAlphaTest && vtkActor::SafeDownCast(prop) != nullptr;
+  WriteGBuffer(vertexShader, geometryShader, fragmentShader, options);
+}
+
+void GBufferStage::SetShaderParameters(vtkShaderProgram* program,
+  vtkAbstractMapper* mapper,
+  vtkProp* prop,
+  tableshade::FrameBuffer& frame)
+{
+  if (!this->Targets_.Exist())
+  {
+    return;
+  }
+  const bool polyData = vtkOpenGLPolyDataMapper::SafeDownCast(mapper) != nullptr;
+  vtkOpenGLState* state = this->Targets_.Framebuffer()->GetContext()->GetState();
+  if (IsDrawFramebuffer(state, this->DrawFramebuffer()))
+  {
+    const unsigned int targets = this->DrawsDepthWords_ ? TargetCount : DepthWordTarget;
+    // Other mappers (volumes, images) only know one color output.
+    DrawIntoTargets(state, polyData ? targets : 1u);
+  }
+  if (polyData && program != nullptr && program->IsUniformUsed("tableRowFront"))
+  {
+    // The table row of the material's specular power (and of the back faces' own property).
+    tableshade::SpecularTable& table = frame.Table();
+    const auto rowField = [&table](vtkProperty* property)
+    {
+      return property != nullptr
+               ? table.RowFor(static_cast<float>(property->GetSpecularPower())) + 1
+               : 0;
+    };
+    vtkActor* actor = vtkActor::SafeDownCast(prop);
+    const int front = actor != nullptr ? rowField(actor->GetProperty()) : 0;
+    const int back = actor != nullptr && actor->GetBackfaceProperty() != nullptr
+                       ? rowField(actor->GetBackfaceProperty())
+                       : front;
+    program->SetUniformi("tableRowFront", front);
+    program->SetUniformi("tableRowBack", back);
+  }
+  if (polyData && program != nullptr && program->IsUniformUsed("tableFrameTag"))
+  {
+    program->SetUniformi("tableFrameTag", static_cast<int>(frame.FrameTag()));
+  }
+}
+
+vtkOpenGLFramebufferObject* GBufferStage::DrawFramebuffer() const
+{
+  return this->Samples_ > 0 ? this->Multisampled_.DrawFramebuffer() : this->Targets_.Framebuffer();
+}
+
+vtkOpenGLFramebufferObject* GBufferStage::ReadFramebuffer() const
+{
+  return this->Samples_ > 0 ? this->Multisampled_.ReadFramebuffer() : this->Targets_.Framebuffer();
+}
+
+void GBufferStage::Release(vtkWindow* w)
+{
+  this->Multisampled_.Release(w);
+  this->Samples_ = 0;
+  this->Targets_.Release(w);
+  this->FlagsCleared = false;
+}
+
+} // namespace tableshade::rendering
