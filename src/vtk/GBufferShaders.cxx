@@ -25,9 +25,9 @@ precision highp int;
 #endif
 )";
 
-// A colour packed as GBufferPacking.h holds it; in the fragment stage, and in the vertex stage
+// A color packed as GBufferPacking.h holds it; in the fragment stage, and in the vertex stage
 // where the material is uniform (PackMaterialPerVertex).
-const char* const ColourPacking = R"(
+const char* const ColorPacking = R"(
 uint tableColor12(float v)
 {
   return uint(clamp(v, 0.0, 1.0) * 4095.0 + 0.5);
@@ -116,7 +116,7 @@ const char* const VertexMaterialImpl = R"(
   }
 )";
 
-// Unlit fragments keep VTK's colour as their "ambient", without a normal or a material.
+// Unlit fragments keep VTK's color as their "ambient", without a normal or a material.
 const char* const PackUnlit = R"(
   {
     uvec2 tableA = tableTriple(tableVtkColor[0].rgb);
@@ -129,7 +129,7 @@ const char* const PackUnlit = R"(
 // VTK's fragment shaders end in an alpha test, which discards a fragment whose alpha is not
 // positive. A shader that can discard has its depth tested after it runs, so llvmpipe runs it
 // on hidden fragments too. In the opaque step the test cannot fire: VTK draws a prop there
-// only when its opacity and its colours' alphas are 1 (composite blocks included), unless the
+// only when its opacity and its colors' alphas are 1 (composite blocks included), unless the
 // actor is forced opaque. The test is then dropped where the alpha is one VTK computes so.
 const char* const AlphaTest = "if (gl_FragData[0].a <= 0.0)\n    {\n    discard;\n    }";
 
@@ -145,7 +145,7 @@ std::size_t Occurrences(const std::string& text, const char* pattern)
 }
 
 // The opacity as VTK's mapper computes it: the material's alone, or times the alpha of the
-// scalar colours (per vertex, or from its colour texture); a mapper whose colours are not all
+// scalar colors (per vertex, or from its color texture); a mapper whose colors are not all
 // opaque is drawn in the translucent step
 // (PassBehaviour.ScalarColoursWithTransparentValuesStayAsVtkDrawsThem).
 const char* const OpaqueStepAlphas[] = { "float opacity = opacityUniform;",
@@ -154,7 +154,7 @@ const char* const OpaqueStepAlphas[] = { "float opacity = opacityUniform;",
 
 void DropAlphaTestOfOpaqueProps(std::string& fragmentShader)
 {
-  // The opacity is set once; the colour is written once, with that alpha, and read only by the
+  // The opacity is set once; the color is written once, with that alpha, and read only by the
   // test (no texture or other step changes it).
   const bool opaqueAlpha = std::any_of(std::begin(OpaqueStepAlphas),
                              std::end(OpaqueStepAlphas),
@@ -171,9 +171,8 @@ void DropAlphaTestOfOpaqueProps(std::string& fragmentShader)
   }
 }
 
-// Packing the three colours of a material is the costliest part of the G-buffer shader's own
-// work that could be told apart (llvmpipe, 1080p 50k-triangle sphere: the draw took about 2 ms
-// less with the packed colour words made constants, more than the normal or depth words).
+// Packing the three colors of a material is the costliest part of the G-buffer shader's own
+// work that could be told apart (more than the normal or depth words).
 // Where VTK computes them from the material's uniforms alone (no scalars, textures, back-face
 // property or edges), the vertex stage packs them instead and hands them on flat. Returns
 // false, changing nothing, where the shaders do not have that form.
@@ -181,24 +180,24 @@ bool PackMaterialPerVertex(std::string& vertexShader,
   const std::string& geometryShader,
   std::string& fragmentShader)
 {
-  const char* const uniformColours[] = {
+  const char* const uniformColors[] = {
     "vec3 ambientColor = ambientIntensity * ambientColorUniform;",
     "vec3 diffuseColor = diffuseIntensity * diffuseColorUniform;",
     "vec3 specularColor = specularIntensity * specularColorUniform;"
   };
-  // A composite mapper's block colour replaces scalar colours by the same products.
-  const char* const blockColour = "if (OverridesColor) {\n"
-                                  "    ambientColor = ambientColorUniform * ambientIntensity;\n"
-                                  "    diffuseColor = diffuseColorUniform * diffuseIntensity; }";
-  const std::size_t assignments = fragmentShader.find(blockColour) != std::string::npos ? 3 + 2 : 3;
+  // A composite mapper's block color replaces scalar colors by the same products.
+  const char* const blockColor = "if (OverridesColor) {\n"
+                                 "    ambientColor = ambientColorUniform * ambientIntensity;\n"
+                                 "    diffuseColor = diffuseColorUniform * diffuseIntensity; }";
+  const std::size_t assignments = fragmentShader.find(blockColor) != std::string::npos ? 3 + 2 : 3;
   bool uniform = geometryShader.empty() && Occurrences(fragmentShader, "Color =") == assignments;
   for (const char* update : { "Color *=", "Color +=", "Color -=", "Color /=" })
   {
     uniform = uniform && fragmentShader.find(update) == std::string::npos;
   }
-  for (const char* colour : uniformColours)
+  for (const char* color : uniformColors)
   {
-    uniform = uniform && fragmentShader.find(colour) != std::string::npos;
+    uniform = uniform && fragmentShader.find(color) != std::string::npos;
   }
   // The declarations added below must not meet ones of the same names.
   for (const char* name : { "ambientIntensity",
@@ -218,7 +217,7 @@ bool PackMaterialPerVertex(std::string& vertexShader,
     return false;
   }
   vertexShader.insert(body + 1, VertexMaterialImpl);
-  vertexShader.insert(main, std::string(VertexMaterialDeclarations) + ColourPacking);
+  vertexShader.insert(main, std::string(VertexMaterialDeclarations) + ColorPacking);
   vtkShaderProgram::Substitute(fragmentShader,
     "//VTK::TableShade::Dec",
     "flat in uvec4 tableMaterial;\n//VTK::TableShade::Dec",
@@ -248,9 +247,9 @@ void WriteGBuffer(std::string& vertexShader,
   std::string& fragmentShader,
   const GBufferShaderOptions& options)
 {
-  // A lit shader has a per-fragment normal and the material's colours; then the mapper's own
+  // A lit shader has a per-fragment normal and the material's colors; then the mapper's own
   // lighting result is replaced by the ambient term and the G-buffer. An unlit one (lighting
-  // off, lines without normals) keeps VTK's colour, with no normal: the CPU adds nothing. So
+  // off, lines without normals) keeps VTK's color, with no normal: the CPU adds nothing. So
   // does VTK's physically based shading, which is not the Phong model the table computes.
   const bool physicallyBased = fragmentShader.find("metallicUniform") != std::string::npos;
   const bool lit = !physicallyBased &&
@@ -260,7 +259,7 @@ void WriteGBuffer(std::string& vertexShader,
   if (lit)
   {
     vtkShaderProgram::Substitute(fragmentShader, "//VTK::TableShade::Impl", PackLit, false);
-    // A texture that VTK multiplies onto the lit colour (vtkOpenGLPolyDataMapper's TCoord::Impl,
+    // A texture that VTK multiplies onto the lit color (vtkOpenGLPolyDataMapper's TCoord::Impl,
     // e.g. vtkImageActor's slice) multiplies every term here, ambient to specular: the same sum.
     const bool modulated =
       fragmentShader.find("gl_FragData[0] * tcolor") != std::string::npos ||
@@ -291,7 +290,7 @@ void WriteGBuffer(std::string& vertexShader,
   }
   vtkShaderProgram::Substitute(fragmentShader,
     "//VTK::TableShade::Dec",
-    std::string(ColourPacking) + PackingDeclarations,
+    std::string(ColorPacking) + PackingDeclarations,
     false);
   vtkShaderProgram::Substitute(fragmentShader, "gl_FragData[", "tableVtkColor[", true);
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::System::Dec", PackingExtension, false);

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Internal to TableShade::Rendering: the code that makes VTK's polygonal mappers write the
-// G-buffer (GBufferPacking.h) in the same draw as the ambient colour.
+// G-buffer (GBufferPacking.h) in the same draw as the ambient color.
 #ifndef TABLESHADE_GBUFFER_SHADERS_H
 #define TABLESHADE_GBUFFER_SHADERS_H
 
@@ -9,7 +9,7 @@
 namespace tableshade::rendering
 {
 
-/// G-buffer colour attachments, in the order the fragment shader writes them: the integer
+/// G-buffer color attachments, in the order the fragment shader writes them: the integer
 /// texels of GBufferPacking.h, which the read-back copies into the FrameBuffer as they are.
 enum GBufferTarget : unsigned int
 {
@@ -25,7 +25,7 @@ struct GBufferShaderOptions
   /// The prop carries code of the application's own (its vtkShaderProperty): the rewrites that
   /// read VTK's generated code to change it (per-vertex material, alpha test) stand aside.
   bool userCode = false;
-  /// The mesh has few vertices against the viewport's pixels: the material's colours, where
+  /// The mesh has few vertices against the viewport's pixels: the material's colors, where
   /// VTK takes them from uniforms alone, are packed once a vertex instead of once a fragment.
   bool fewVertices = false;
   /// The prop is drawn in the pass's own opaque step with nothing forced opaque: VTK's alpha
@@ -42,7 +42,7 @@ const char* IntegerOutputsPrelude();
 void MarkGBufferSites(std::string& fragmentShader);
 
 /// After VTK's substitutions: the fragment shader writes the G-buffer's targets; VTK's own
-/// colour becomes the packed ambient term (or, unlit, the whole colour).
+/// color becomes the packed ambient term (or, unlit, the whole color).
 void WriteGBuffer(std::string& vertexShader,
   const std::string& geometryShader,
   std::string& fragmentShader,

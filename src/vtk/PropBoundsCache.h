@@ -16,8 +16,8 @@ namespace tableshade::rendering
 {
 
 /// Each prop's vtkProp::GetBounds(), kept between frames while nothing it depends on has
-/// changed. GetBounds() asks the mapper's pipeline for an update, which allocates (21 times for
-/// a vtkPolyDataMapper, measured) even when nothing executes; VTK's own frustum culler has already
+/// changed. GetBounds() asks the mapper's pipeline for an update, which allocates even when
+/// nothing executes; VTK's own frustum culler has already
 /// made that request this frame, and the draw another. Kept only for plain actors in world
 /// coordinates whose mapper draws one polydata: their bounds follow from the actor's, the mapper's
 /// and the data's modification times, which VTK's global clock makes unique (a new object at a

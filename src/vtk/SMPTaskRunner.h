@@ -12,9 +12,8 @@ namespace tableshade::rendering
 
 /// Runs the core kernel's tasks as the application's vtkSMPTools set-up says: its back end and
 /// its thread count. VTK 9.2's STDThread back end starts and joins new threads in every For,
-/// which cost as much as the shading itself (a 1080p frame's shade stage: 3.2 ms through it,
-/// 1.6 ms on threads that stay); with that back end the tasks run on a pool of the same
-/// number of threads that lives as long as the runner. Other back ends keep threads of their
+/// which cost as much as the shading itself; with that back end the tasks run on a pool of the
+/// same number of threads that lives as long as the runner. Other back ends keep threads of their
 /// own.
 class SMPTaskRunner final : public tableshade::TaskRunner
 {

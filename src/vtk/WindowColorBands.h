@@ -11,9 +11,9 @@
 namespace tableshade::rendering
 {
 
-/// The window's colour under the covered rectangle, read band by band beside the G-buffer's for
+/// The window's color under the covered rectangle, read band by band beside the G-buffer's for
 /// the copy composite, which writes the uncovered pixels back unchanged (or one pixel of it,
-/// where that colour is known to be the same everywhere). The window's
+/// where that color is known to be the same everywhere). The window's
 /// framebuffer is bound for each band by glBindFramebuffer itself and the one bound before it
 /// again after, and its read buffer is given back at the end, so that VTK's record of both
 /// stays true without a state call per band.
