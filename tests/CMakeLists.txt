@@ -160,7 +160,7 @@ if(TARGET TableShade::Rendering)
   add_executable(tableshade_fidelity_tests FidelityMatrixTest.cxx VtkStateCheck.cxx
     WindowImage.cxx)
   target_link_libraries(tableshade_fidelity_tests PRIVATE TableShade::Rendering
-    VTK::FiltersCore VTK::FiltersSources VTK::FiltersTexture VTK::IOPLY
+    VTK::FiltersCore VTK::FiltersSources VTK::FiltersTexture VTK::IOImage VTK::IOPLY
     VTK::RenderingAnnotation VTK::RenderingFreeType VTK::RenderingOpenGL2 GTest::gtest_main)
   target_compile_definitions(tableshade_fidelity_tests PRIVATE
     TABLESHADE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

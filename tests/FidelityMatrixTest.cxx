@@ -29,6 +29,7 @@
 #include <vtkMultiBlockDataSet.h>
 #include <vtkNew.h>
 #include <vtkPLYReader.h>
+#include <vtkPNGWriter.h>
 #include <vtkPointData.h>
 #include <vtkPolarAxesActor.h>
 #include <vtkPolyData.h>
@@ -46,7 +47,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <optional>
 #include <string>
@@ -212,6 +215,29 @@ struct Scene
     }
   }
 
+  // With TABLESHADE_FIDELITY_IMAGES=DIR set, each cell's two images go to DIR as PNGs, to be
+  // looked at side by side (tableshade diff).
+  void Dump(const std::vector<unsigned char>& rgb, const char* which)
+  {
+    const char* folder = std::getenv("TABLESHADE_FIDELITY_IMAGES");
+    if (folder == nullptr || *folder == '\0')
+    {
+      return;
+    }
+    int* size = this->window->GetSize();
+    vtkNew<vtkImageData> image;
+    image->SetDimensions(size[0], size[1], 1);
+    image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+    std::copy(rgb.begin(), rgb.end(), static_cast<unsigned char*>(image->GetScalarPointer()));
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetInputData(image);
+    const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    const std::string file =
+      std::string(folder) + "/" + name.substr(name.rfind('/') + 1) + "_" + which + ".png";
+    writer->SetFileName(file.c_str());
+    writer->Write();
+  }
+
   // The pass's image against VTK's own, with what the pass shaded checked against what VTK
   // covered.
   Agreement Compare(::testing::AssertionResult& shaded)
@@ -230,6 +256,8 @@ struct Scene
     this->window->Render();
     const std::vector<unsigned char> table = GrabRGB(this->window);
     shaded = tableshade::test::ShadedWhatVtkCovered(this->pass, vtkCovered, this->expected);
+    this->Dump(table, "pass");
+    this->Dump(native, "vtk");
     const unsigned char background[3] = { 26, 51, 76 };
     return CompareImages(table, native, background);
   }
@@ -570,7 +598,7 @@ std::vector<Cell> Cells()
         s.renderer->AddActor(axes);
         s.expected.covered = 0.5; // axes are lines and text, VTK's to draw
       },
-      "3: axes actors" },
+      nullptr },
     { "PolarAxes",
       [](Scene& s)
       {
@@ -581,7 +609,7 @@ std::vector<Cell> Cells()
         s.renderer->AddActor(axes);
         s.expected.covered = 0.5;
       },
-      "3: axes actors" },
+      "3: polar axes' labels at a surface's silhouette (3 pixels)" },
     { "AxesActor",
       [](Scene& s)
       {

@@ -15,8 +15,8 @@
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProp3DCollection.h"
-#include "vtkPropCollection.h"
 #include "vtkPropAssembly.h"
+#include "vtkPropCollection.h"
 #include "vtkProperty.h"
 #include "vtkRenderState.h"
 #include "vtkRenderWindow.h"
@@ -119,6 +119,31 @@ bool DrawsLinesOrPoints(vtkProp* prop)
   return input != nullptr && (input->GetNumberOfLines() > 0 || input->GetNumberOfVerts() > 0);
 }
 
+// Whether `prop` is one of VTK's annotation props: axes (cube, polar, grid axes, an axis) and 3D
+// text, which draw unlit lines and alpha-blended text, neither of which the G-buffer can hold.
+// A vtkActor without a mapper draws through parts of its own, as these do.
+bool IsAnnotation(vtkProp* prop)
+{
+  static const char* const classes[] = { "vtkCubeAxesActor",
+    "vtkPolarAxesActor",
+    "vtkGridAxesActor3D",
+    "vtkGridAxesActor2D",
+    "vtkAxisActor",
+    "vtkAxisFollower",
+    "vtkProp3DAxisFollower",
+    "vtkTextActor3D",
+    "vtkBillboardTextActor3D" };
+  for (const char* name : classes)
+  {
+    if (prop->IsA(name))
+    {
+      return true;
+    }
+  }
+  vtkActor* actor = vtkActor::SafeDownCast(prop);
+  return actor != nullptr && actor->GetMapper() == nullptr;
+}
+
 // The shader rewrites read VTK's own generated code; code an application adds through the
 // prop's shader property (ParaView's Shader Replacements too) can change colors or alpha in
 // ways they cannot see, so they stand aside for it.
@@ -214,7 +239,7 @@ void GBufferStage::SortProps(const vtkRenderState* s)
 {
   this->Props.clear();
   this->Skyboxes_.clear();
-  this->LinesAndPoints_.clear();
+  this->DrawnByVtk_.clear();
   for (int i = 0; i < s->GetPropArrayCount(); ++i)
   {
     vtkProp* prop = s->GetPropArray()[i];
@@ -222,9 +247,9 @@ void GBufferStage::SortProps(const vtkRenderState* s)
     {
       this->Skyboxes_.push_back(prop);
     }
-    else if (this->Samples_ > 0 && DrawsLinesOrPoints(prop))
+    else if (IsAnnotation(prop) || (this->Samples_ > 0 && DrawsLinesOrPoints(prop)))
     {
-      this->LinesAndPoints_.push_back(prop);
+      this->DrawnByVtk_.push_back(prop);
     }
     else
     {

@@ -118,10 +118,11 @@ public:
   /// The part of the viewport the props can cover (FindCovered): only it is read back, shaded
   /// and composited.
   const tableshade::PixelRect& Covered() const { return this->Covered_; }
-  /// The props the G-buffer leaves to VTK: the skyboxes, and in multisampled frames those that
-  /// draw lines or points.
+  /// The props the G-buffer leaves to VTK: the skyboxes; annotation props, such as axes and 3D
+  /// text, which draw lines and blended text with shaders of their own; and in multisampled
+  /// frames the actors that draw lines or points.
   const std::vector<vtkProp*>& Skyboxes() const { return this->Skyboxes_; }
-  const std::vector<vtkProp*>& LinesAndPoints() const { return this->LinesAndPoints_; }
+  const std::vector<vtkProp*>& DrawnByVtk() const { return this->DrawnByVtk_; }
   /// The framebuffer this frame's geometry draws into, and the one its single-sampled words are
   /// read back from.
   vtkOpenGLFramebufferObject* DrawFramebuffer() const;
@@ -147,7 +148,7 @@ private:
   // This frame's props that the G-buffer draws (the render state's, less those left to VTK).
   std::vector<vtkProp*> Props;
   std::vector<vtkProp*> Skyboxes_;
-  std::vector<vtkProp*> LinesAndPoints_;
+  std::vector<vtkProp*> DrawnByVtk_;
   tableshade::PixelRect Covered_;
   PropBoundsCache BoundsOfProps;
   // False until the flags target has been cleared since it was (re)allocated.

@@ -453,10 +453,10 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
     state->vtkglScissor(viewport.x, viewport.y, viewport.width, viewport.height);
     rendered += DrawAsVtkDoes(gbuffer.Skyboxes(), s);
   }
-  if (!gbuffer.LinesAndPoints().empty())
+  if (!gbuffer.DrawnByVtk().empty())
   {
     state->vtkglScissor(viewport.x, viewport.y, viewport.width, viewport.height);
-    rendered += DrawAsVtkDoes(gbuffer.LinesAndPoints(), s);
+    rendered += DrawAsVtkDoes(gbuffer.DrawnByVtk(), s);
   }
   return rendered;
 }
