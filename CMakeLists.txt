@@ -64,6 +64,8 @@ if(TABLESHADE_BUILD_VTK)
     VERSION "${PROJECT_VERSION}"
     SOVERSION "0")
   include(cmake/TableShadePython.cmake)
+  # Mesh reading (TableShade::MeshIO), a static library of the build that the command links.
+  add_subdirectory(src/mesh)
   add_subdirectory(src/cli)
   if(TABLESHADE_HAVE_PARAVIEW)
     # The ParaView plugin: a render view around the same pass (TableShade::Rendering).

@@ -96,15 +96,12 @@ if(TARGET tableshade)
   else()
     message(STATUS "TableShade: no prlimit, the out-of-memory test is skipped")
   endif()
-  # The command's cell check, its check of compressed XML headers, and the stream that brings
-  # the mesh back from its reading process.
+  # The mesh reader's cell check, its check of compressed XML headers, and the stream that
+  # brings the mesh back from its reading process (TableShade::MeshIO).
   add_executable(tableshade_cli_tests CellShapesTest.cxx DeclaredCountsTest.cxx
-    PolyDataStreamTest.cxx
-    ${PROJECT_SOURCE_DIR}/src/cli/CellShapes.cxx ${PROJECT_SOURCE_DIR}/src/cli/DeclaredCounts.cxx
-    ${PROJECT_SOURCE_DIR}/src/cli/PolyDataStream.cxx ${PROJECT_SOURCE_DIR}/src/cli/DescriptorIo.cxx)
-  target_include_directories(tableshade_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/cli)
-  target_link_libraries(tableshade_cli_tests PRIVATE VTK::CommonCore VTK::CommonDataModel
-    GTest::gtest_main)
+    PolyDataStreamTest.cxx)
+  target_link_libraries(tableshade_cli_tests PRIVATE TableShade::MeshIO VTK::CommonCore
+    VTK::CommonDataModel GTest::gtest_main)
   gtest_discover_tests(tableshade_cli_tests PROPERTIES LABELS "cli")
   # 300 mutants of small files of every format, the same every run (seed 1): each must render
   # or be refused with one line. About 35 s.

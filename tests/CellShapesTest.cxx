@@ -7,7 +7,7 @@
 
 #include <vtkCellType.h>
 
-using tableshade::cli::PointCountFits;
+using tableshade::mesh::PointCountFits;
 
 TEST(CellShapes, FixedSizeCellsNeedTheirPointsAndMayHaveMore)
 {

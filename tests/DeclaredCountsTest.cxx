@@ -3,7 +3,7 @@
 // first word of its header before reading it, so a count more than the file can hold is refused
 // before VTK reads (CheckDeclaredCounts), in every place binary data can be.
 #include "DeclaredCounts.h"
-#include "Arguments.h"
+#include "InputError.h"
 
 #include <gtest/gtest.h>
 
@@ -15,8 +15,8 @@
 namespace
 {
 
-using tableshade::cli::CheckDeclaredCounts;
-using tableshade::cli::UsageError;
+using tableshade::mesh::CheckDeclaredCounts;
+using tableshade::mesh::InputError;
 
 struct Header
 {
@@ -117,7 +117,7 @@ std::string Verdict(const std::string& contents)
   {
     CheckDeclaredCounts(path, true);
   }
-  catch (const UsageError& error)
+  catch (const InputError& error)
   {
     std::remove(path.c_str());
     return error.what();

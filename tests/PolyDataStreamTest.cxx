@@ -39,11 +39,11 @@ vtkSmartPointer<vtkPolyData> RoundTrip(vtkPolyData* mesh, bool cutShort = false)
       }
       else
       {
-        EXPECT_TRUE(tableshade::cli::WritePolyData(fds[1], mesh));
+        EXPECT_TRUE(tableshade::mesh::WritePolyData(fds[1], mesh));
       }
       close(fds[1]);
     });
-  vtkSmartPointer<vtkPolyData> received = tableshade::cli::ReadPolyData(fds[0]);
+  vtkSmartPointer<vtkPolyData> received = tableshade::mesh::ReadPolyData(fds[0]);
   writer.join();
   close(fds[0]);
   return received;

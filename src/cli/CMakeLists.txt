@@ -2,10 +2,9 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/Sources.cmake)
 add_executable(tableshade ${TABLESHADE_CLI_SOURCES})
 # zlib: the PNG check inflates the image data before libpng sees it.
 find_package(ZLIB REQUIRED)
-target_link_libraries(tableshade PRIVATE TableShade::Rendering
-  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore
-  VTK::FiltersGeometry VTK::FiltersSources VTK::IOGeometry VTK::IOImage VTK::IOLegacy VTK::IOPLY
-  VTK::IOXML VTK::RenderingCore VTK::RenderingOpenGL2 ZLIB::ZLIB)
+target_link_libraries(tableshade PRIVATE TableShade::Rendering TableShade::MeshIO
+  VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::IOImage
+  VTK::RenderingCore VTK::RenderingOpenGL2 ZLIB::ZLIB)
 target_compile_definitions(tableshade PRIVATE
   TABLESHADE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 # Xlib: the command asks for a display itself before VTK, which aborts without one.

@@ -16,6 +16,9 @@
 
 namespace tableshade::cli
 {
+using mesh::NonRegularKind;
+using mesh::WriteAll;
+
 namespace
 {
 std::string Directory(const std::string& path)

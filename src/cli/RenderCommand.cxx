@@ -36,6 +36,11 @@
 
 namespace tableshade::cli
 {
+using mesh::ErrorCatcher;
+using mesh::PrintableLine;
+using mesh::ReadMesh;
+using mesh::ScopedOutputCapture;
+
 namespace
 {
 double Median(std::vector<double> values)

@@ -21,6 +21,9 @@
 
 namespace tableshade::cli
 {
+using mesh::CheckReadableFile;
+using mesh::FileIdentity;
+
 namespace
 {
 // Sends this process's stderr to /dev/null for the life of a scope.

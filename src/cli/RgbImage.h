@@ -28,7 +28,8 @@ struct RgbImage
 };
 
 /// Reads an 8-bit RGB, RGBA (alpha dropped) or palette PNG: the file is read once, and the same
-/// bytes are checked (CheckReadableFile, CheckPngBytes) and decoded; throws a one-line UsageError.
+/// bytes are checked (CheckReadableFile, CheckPngBytes) and decoded; throws a one-line UsageError
+/// (mesh::InputError where the file cannot be read).
 RgbImage ReadRgbPng(const std::string& path);
 
 /// Encodes `image` as a PNG and writes it to `path` (through its links) in one piece

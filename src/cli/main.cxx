@@ -2,6 +2,7 @@
 // tableshade: render meshes with the table-shading pass, compare images.
 #include "Arguments.h"
 #include "ImageDiff.h"
+#include "InputError.h"
 #include "PrintableText.h"
 #include "RenderCommand.h"
 #include "ReportCommand.h"
@@ -103,7 +104,12 @@ int main(int argc, char* argv[])
   }
   catch (const tableshade::cli::UsageError& error)
   {
-    std::fprintf(stderr, "tableshade: %s\n", tableshade::cli::PrintableLine(error.what()).c_str());
+    std::fprintf(stderr, "tableshade: %s\n", tableshade::mesh::PrintableLine(error.what()).c_str());
+    return 2;
+  }
+  catch (const tableshade::mesh::InputError& error)
+  {
+    std::fprintf(stderr, "tableshade: %s\n", tableshade::mesh::PrintableLine(error.what()).c_str());
     return 2;
   }
   catch (const std::bad_alloc&)

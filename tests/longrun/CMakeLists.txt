@@ -40,12 +40,19 @@ target_compile_definitions(nested_passes PRIVATE VTKTABLESHADERENDERING_STATIC_D
 target_link_libraries(nested_passes PRIVATE rendering VTK::FiltersSources)
 vtk_module_autoinit(TARGETS nested_passes MODULES VTK::RenderingOpenGL2)
 
+include(${src}/mesh/Sources.cmake)
+list(TRANSFORM TABLESHADE_MESH_SOURCES PREPEND ${src}/mesh/)
+add_library(mesh_io STATIC ${TABLESHADE_MESH_SOURCES})
+target_include_directories(mesh_io PUBLIC ${src}/mesh)
+target_link_libraries(mesh_io PUBLIC VTK::CommonCore VTK::CommonDataModel
+  VTK::CommonExecutionModel VTK::FiltersCore VTK::FiltersGeometry VTK::FiltersSources
+  VTK::IOGeometry VTK::IOLegacy VTK::IOPLY VTK::IOXML)
 include(${src}/cli/Sources.cmake)
 list(TRANSFORM TABLESHADE_CLI_SOURCES PREPEND ${src}/cli/)
 add_executable(tableshade_sanitized ${TABLESHADE_CLI_SOURCES})
 target_compile_definitions(tableshade_sanitized PRIVATE VTKTABLESHADERENDERING_STATIC_DEFINE
   TABLESHADE_DATA_DIR="${src}/../data")
-target_link_libraries(tableshade_sanitized PRIVATE rendering VTK::CommonCore VTK::CommonDataModel
+target_link_libraries(tableshade_sanitized PRIVATE rendering mesh_io VTK::CommonCore VTK::CommonDataModel
   VTK::CommonExecutionModel VTK::FiltersCore VTK::FiltersGeometry VTK::FiltersSources
   VTK::IOGeometry VTK::IOImage VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::RenderingCore
   VTK::RenderingOpenGL2 ZLIB::ZLIB)

@@ -14,7 +14,7 @@
 #include <cstdint>
 #include <string>
 
-namespace tableshade::cli
+namespace tableshade::mesh
 {
 namespace
 {
@@ -178,4 +178,4 @@ vtkSmartPointer<vtkPolyData> ReadPolyData(int fd)
   return reader.ok ? mesh : nullptr;
 }
 
-} // namespace tableshade::cli
+} // namespace tableshade::mesh

@@ -1,14 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "InputFile.h"
 
-#include "Arguments.h"
+#include "InputError.h"
 
 #include <cerrno>
 #include <cstring>
 #include <sys/stat.h>
 #include <unistd.h>
 
-namespace tableshade::cli
+namespace tableshade::mesh
 {
 namespace
 {
@@ -43,7 +43,7 @@ FileIdentity CheckReadableFile(const std::string& path)
   if (stat(path.c_str(), &info) != 0)
   {
     const int error = errno;
-    throw UsageError("cannot read '" + path + "': " +
+    throw InputError("cannot read '" + path + "': " +
                      (error == ELOOP     ? std::string("a loop of symbolic links")
                        : error == ENOENT ? std::string("no such file")
                        : error == EACCES ? std::string("permission denied")
@@ -51,20 +51,20 @@ FileIdentity CheckReadableFile(const std::string& path)
   }
   if (S_ISDIR(info.st_mode))
   {
-    throw UsageError("cannot read '" + path + "': it is a directory");
+    throw InputError("cannot read '" + path + "': it is a directory");
   }
   if (!S_ISREG(info.st_mode))
   {
-    throw UsageError("cannot read '" + path + "': it is not a regular file (" +
+    throw InputError("cannot read '" + path + "': it is not a regular file (" +
                      NonRegularKind(info.st_mode) + ")");
   }
   if (access(path.c_str(), R_OK) != 0)
   {
-    throw UsageError("cannot read '" + path + "': permission denied");
+    throw InputError("cannot read '" + path + "': permission denied");
   }
   if (info.st_size == 0)
   {
-    throw UsageError("cannot read '" + path + "': the file is empty");
+    throw InputError("cannot read '" + path + "': the file is empty");
   }
   return IdentityOf(info);
 }
@@ -85,4 +85,4 @@ FileIdentity CurrentIdentity(const std::string& path)
   return stat(path.c_str(), &info) == 0 ? IdentityOf(info) : FileIdentity{};
 }
 
-} // namespace tableshade::cli
+} // namespace tableshade::mesh

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "DeclaredCounts.h"
 
-#include "Arguments.h"
+#include "InputError.h"
 
 #include <algorithm>
 #include <cctype>
@@ -12,7 +12,7 @@
 #include <string>
 #include <utility>
 
-namespace tableshade::cli
+namespace tableshade::mesh
 {
 namespace
 {
@@ -37,7 +37,7 @@ std::string CountText(double count)
 
 void Refuse(const std::string& path, const std::string& what, double count, double size, bool xml)
 {
-  throw UsageError("cannot read '" + path + "': its header declares " + what + " " +
+  throw InputError("cannot read '" + path + "': its header declares " + what + " " +
                    CountText(count) + ", more than a file of " + CountText(size) +
                    " bytes can hold" + (xml ? " compressed" : ""));
 }
@@ -164,7 +164,7 @@ void CheckLegacy(std::ifstream& file, const std::string& path, double size)
     const bool block = found == 2 && !(words >> more);
     if (cellBlocks && block && CellBlock(keyword) && !CellsFit(file, binary, counts[0], counts[1]))
     {
-      throw UsageError(
+      throw InputError(
         "cannot read '" + path + "': its " + keyword + " do not fit the size their header gives");
     }
   }
@@ -392,7 +392,7 @@ void CheckBlockHeader(const std::string& path,
   if ((3.0 + blocks) * layout.wordSize > room)
   {
     const std::string which = array.empty() ? "an unnamed array" : "its array '" + array + "'";
-    throw UsageError("cannot read '" + path + "': " + which + " declares " + CountText(blocks) +
+    throw InputError("cannot read '" + path + "': " + which + " declares " + CountText(blocks) +
                      " compressed blocks, more than the " + CountText(std::max(0.0, room)) +
                      " bytes after it can hold");
   }
@@ -607,4 +607,4 @@ void CheckDeclaredCounts(const std::string& path, bool xml)
   }
 }
 
-} // namespace tableshade::cli
+} // namespace tableshade::mesh

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#ifndef TABLESHADE_CLI_PRINTABLE_TEXT_H
-#define TABLESHADE_CLI_PRINTABLE_TEXT_H
+#ifndef TABLESHADE_MESH_PRINTABLE_TEXT_H
+#define TABLESHADE_MESH_PRINTABLE_TEXT_H
 
 #include <cstddef>
 #include <string>
 
-namespace tableshade::cli
+namespace tableshade::mesh
 {
 
 /// `text` as one line safe for a terminal: control bytes and bytes that are not UTF-8 escaped
@@ -14,6 +14,6 @@ namespace tableshade::cli
 /// came out whole).
 std::string PrintableLine(const std::string& text, std::size_t limit = 400);
 
-} // namespace tableshade::cli
+} // namespace tableshade::mesh
 
 #endif

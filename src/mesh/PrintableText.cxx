@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <cstdio>
 
-namespace tableshade::cli
+namespace tableshade::mesh
 {
 namespace
 {
@@ -80,4 +80,4 @@ std::string PrintableLine(const std::string& text, std::size_t limit)
   return line;
 }
 
-} // namespace tableshade::cli
+} // namespace tableshade::mesh

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#ifndef TABLESHADE_CLI_CELL_SHAPES_H
-#define TABLESHADE_CLI_CELL_SHAPES_H
+#ifndef TABLESHADE_MESH_CELL_SHAPES_H
+#define TABLESHADE_MESH_CELL_SHAPES_H
 
 #include <vtkType.h>
 
@@ -8,7 +8,7 @@
 
 class vtkUnstructuredGrid;
 
-namespace tableshade::cli
+namespace tableshade::mesh
 {
 
 /**
@@ -29,6 +29,6 @@ bool PointCountFits(int type, vtkIdType points, const double* degrees);
  */
 std::string CellShapeProblem(vtkUnstructuredGrid* grid);
 
-} // namespace tableshade::cli
+} // namespace tableshade::mesh
 
 #endif

@@ -15,7 +15,7 @@
 #include <cmath>
 #include <vector>
 
-namespace tableshade::cli
+namespace tableshade::mesh
 {
 namespace
 {
@@ -291,4 +291,4 @@ std::string CellShapeProblem(vtkUnstructuredGrid* grid)
   return "";
 }
 
-} // namespace tableshade::cli
+} // namespace tableshade::mesh

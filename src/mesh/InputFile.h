@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#ifndef TABLESHADE_CLI_INPUT_FILE_H
-#define TABLESHADE_CLI_INPUT_FILE_H
+#ifndef TABLESHADE_MESH_INPUT_FILE_H
+#define TABLESHADE_MESH_INPUT_FILE_H
 
 #include <string>
 #include <sys/types.h>
 
-namespace tableshade::cli
+namespace tableshade::mesh
 {
 
 /// What a readable input file is, from stat: for telling whether it changed while it was read.
@@ -28,12 +28,12 @@ const char* NonRegularKind(mode_t mode);
 /// What `path` is now: its identity, or an empty one where it is gone.
 FileIdentity CurrentIdentity(const std::string& path);
 
-/// Throws UsageError with one line unless `path` names a non-empty regular file this process may
+/// Throws InputError with one line unless `path` names a non-empty regular file this process may
 /// read: no such file, a loop of symbolic links, a directory, a pipe, a socket or a device
 /// (readers would block on a pipe, and they seek), permission denied, empty. Returns what the
 /// file is now.
 FileIdentity CheckReadableFile(const std::string& path);
 
-} // namespace tableshade::cli
+} // namespace tableshade::mesh
 
 #endif

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MeshReader.h"
 
-#include "Arguments.h"
 #include "CellShapes.h"
 #include "ChildProcessRead.h"
 #include "DeclaredCounts.h"
+#include "InputError.h"
 #include "InputFile.h"
 #include "ObjCheck.h"
 #include "PlyCheck.h"
@@ -45,7 +45,7 @@
 #include <unistd.h>
 #include <vector>
 
-namespace tableshade::cli
+namespace tableshade::mesh
 {
 namespace
 {
@@ -147,19 +147,19 @@ void CheckCells(vtkDataObject* data, const std::string& path)
     // connectivity where one was changed.
     if (cells != nullptr && !cells->IsValid())
     {
-      throw UsageError("cannot read '" + path +
+      throw InputError("cannot read '" + path +
                        "': its cell offsets are out of order or run past the connectivity");
     }
     if (!PointIdsInRange(cells, points))
     {
-      throw UsageError("cannot read '" + path + "': a cell names a point the file does not have");
+      throw InputError("cannot read '" + path + "': a cell names a point the file does not have");
     }
   }
   // The shapes last: their check reads each cell through the offsets checked above.
   const std::string problem = grid != nullptr ? CellShapeProblem(grid) : std::string();
   if (!problem.empty())
   {
-    throw UsageError("cannot read '" + path + "': " + problem);
+    throw InputError("cannot read '" + path + "': " + problem);
   }
 }
 
@@ -202,7 +202,7 @@ void CheckSurfaceSize(vtkDataSet* dataset, const std::string& path)
   {
     std::ostringstream count;
     count << std::setprecision(3) << quads;
-    throw UsageError("cannot render '" + path + "': its surface would have " + count.str() +
+    throw InputError("cannot render '" + path + "': its surface would have " + count.str() +
                      " cells, more than the 20000000 the command renders");
   }
 }
@@ -222,7 +222,7 @@ void CheckBinaryStl(const std::string& path)
   }
   else if (size < 84)
   {
-    throw UsageError("cannot read '" + path + "': too short for an STL file");
+    throw InputError("cannot read '" + path + "': too short for an STL file");
   }
   file.seekg(80);
   unsigned char raw[4] = {};
@@ -231,7 +231,7 @@ void CheckBinaryStl(const std::string& path)
     raw[0] | raw[1] << 8 | raw[2] << 16 | static_cast<unsigned long long>(raw[3]) << 24;
   if (start != "solid" && size < 84 + 50 * triangles)
   {
-    throw UsageError("cannot read '" + path + "': truncated binary STL (" +
+    throw InputError("cannot read '" + path + "': truncated binary STL (" +
                      std::to_string(triangles) + " triangles announced)");
   }
   // vtkSTLReader trusts a binary file's length over its count (many files hold a bogus one) and
@@ -239,7 +239,7 @@ void CheckBinaryStl(const std::string& path)
   const unsigned long long implied = size >= 84 ? (size - 84) / 50 : 0;
   if (start != "solid" && static_cast<double>(std::max(implied, triangles)) > MaximumCells)
   {
-    throw UsageError("cannot read '" + path + "': a binary STL of " +
+    throw InputError("cannot read '" + path + "': a binary STL of " +
                      std::to_string(std::max(implied, triangles)) +
                      " triangles, more than the 20000000 the command renders");
   }
@@ -254,7 +254,7 @@ void CheckFormatStart(const std::string& path, const std::string& extension)
   file.read(&start[0], static_cast<std::streamsize>(start.size()));
   start.resize(static_cast<std::size_t>(file.gcount()));
   const auto refuse = [&path](const std::string& what)
-  { throw UsageError("cannot read '" + path + "': not " + what + " file (it starts otherwise)"); };
+  { throw InputError("cannot read '" + path + "': not " + what + " file (it starts otherwise)"); };
   // PLY's first line is the word "ply", with blanks and a carriage return around it as VTK
   // reads it.
   if (extension == ".ply")
@@ -315,7 +315,7 @@ vtkSmartPointer<vtkPolyData> ProceduralSphere(const std::string& spec)
   const double triangles = std::strtod(count.c_str(), &end);
   if (count.empty() || *end != '\0' || !(triangles >= 8.0) || triangles > MaximumCells)
   {
-    throw UsageError("bad mesh '" + spec + "': expected sphere:TRIANGLES, 8..20000000");
+    throw InputError("bad mesh '" + spec + "': expected sphere:TRIANGLES, 8..20000000");
   }
   const int phi = std::max(3, static_cast<int>(std::lround(0.5 + std::sqrt(triangles / 4.0))));
   vtkNew<vtkSphereSource> sphere;
@@ -332,7 +332,7 @@ vtkSmartPointer<vtkPolyData> ReadMeshFile(const std::string& path)
   vtkSmartPointer<vtkAlgorithm> reader = ReaderFor(path, extension);
   if (!reader)
   {
-    throw UsageError("cannot read '" + path + "': unknown extension '" + extension +
+    throw InputError("cannot read '" + path + "': unknown extension '" + extension +
                      "' (expected .vtp .vtk .ply .stl .obj .vtu .vti .vts .vtr)");
   }
   CheckBeforeReading(path, extension);
@@ -346,7 +346,7 @@ vtkSmartPointer<vtkPolyData> ReadMeshFile(const std::string& path)
   }
   if (!errors.message.empty())
   {
-    throw UsageError("cannot read '" + path + "': " + errors.message);
+    throw InputError("cannot read '" + path + "': " + errors.message);
   }
   for (const std::string& message : printed)
   {
@@ -355,7 +355,7 @@ vtkSmartPointer<vtkPolyData> ReadMeshFile(const std::string& path)
     if (message.find("mismatch of datasize") != std::string::npos ||
         message.find("Error reading binary data") != std::string::npos)
     {
-      throw UsageError("cannot read '" + path + "': " + message);
+      throw InputError("cannot read '" + path + "': " + message);
     }
     std::cerr << "tableshade: warning: " << PrintableLine("'" + path + "': " + message) << "\n";
   }
@@ -367,7 +367,7 @@ vtkSmartPointer<vtkPolyData> ReadMeshFile(const std::string& path)
     vtkDataSet* dataset = vtkDataSet::SafeDownCast(output);
     if (dataset == nullptr)
     {
-      throw UsageError("cannot read '" + path + "': it holds no dataset");
+      throw InputError("cannot read '" + path + "': it holds no dataset");
     }
     CheckSurfaceSize(dataset, path);
     vtkNew<vtkDataSetSurfaceFilter> surface;
@@ -377,7 +377,7 @@ vtkSmartPointer<vtkPolyData> ReadMeshFile(const std::string& path)
   }
   if (mesh->GetNumberOfCells() == 0 || mesh->GetNumberOfPoints() == 0)
   {
-    throw UsageError("cannot read '" + path + "': it holds no cells (empty or corrupt)");
+    throw InputError("cannot read '" + path + "': it holds no cells (empty or corrupt)");
   }
   const bool surfaceCells = mesh->GetNumberOfPolys() + mesh->GetNumberOfStrips() > 0;
   if (surfaceCells && mesh->GetPointData()->GetNormals() == nullptr)
@@ -409,11 +409,11 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
   {
     if (CurrentIdentity(path) != before)
     {
-      throw UsageError("cannot read '" + path + "': the file changed while it was read");
+      throw InputError("cannot read '" + path + "': the file changed while it was read");
     }
   };
   return ReadInChildProcess(
     path, [&path] { return ReadMeshFile(path); }, checkUnchanged);
 }
 
-} // namespace tableshade::cli
+} // namespace tableshade::mesh

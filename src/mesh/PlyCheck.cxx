@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "PlyCheck.h"
 
-#include "Arguments.h"
+#include "InputError.h"
 
 #include <algorithm>
 #include <cctype>
@@ -12,7 +12,7 @@
 #include <sstream>
 #include <vector>
 
-namespace tableshade::cli
+namespace tableshade::mesh
 {
 namespace
 {
@@ -208,7 +208,7 @@ void CheckReadable(const PlyLayout& layout, const std::string& path)
     const PlyLayout::Property* property = vertex ? vertex->Find(axis) : nullptr;
     if (property == nullptr || property->itemBytes != 0)
     {
-      throw UsageError(
+      throw InputError(
         "cannot read '" + path + "': the PLY header has no vertex element with x, y and z");
     }
   }
@@ -217,7 +217,7 @@ void CheckReadable(const PlyLayout& layout, const std::string& path)
     // VTK's reader frees twice where an element has items but no properties.
     if (element.count > 0 && element.properties.empty())
     {
-      throw UsageError("cannot read '" + path + "': the PLY element '" + Printable(element.name) +
+      throw InputError("cannot read '" + path + "': the PLY element '" + Printable(element.name) +
                        "' has items but no properties");
     }
   }
@@ -225,7 +225,7 @@ void CheckReadable(const PlyLayout& layout, const std::string& path)
   if (layout.Find("face") != nullptr &&
       (indices == nullptr || indices->itemBytes == 0 || !indices->itemInteger))
   {
-    throw UsageError("cannot read '" + path +
+    throw InputError("cannot read '" + path +
                      "': the PLY header's face element has no vertex_indices list of integers");
   }
 }
@@ -237,7 +237,7 @@ PlyLayout ReadPlyHeader(std::ifstream& file, const std::string& path)
   std::getline(file, line);
   if (WordsOf(line) != std::vector<std::string>{ "ply" })
   {
-    throw UsageError("cannot read '" + path + "': not a PLY file (no 'ply' header)");
+    throw InputError("cannot read '" + path + "': not a PLY file (no 'ply' header)");
   }
   PlyLayout layout;
   int number = 1;
@@ -249,17 +249,17 @@ PlyLayout ReadPlyHeader(std::ifstream& file, const std::string& path)
     ended = words.size() == 1 && words[0] == "end_header";
     if (!ended && (words.empty() || line.size() > LongestLine || !ReadHeaderLine(words, layout)))
     {
-      throw UsageError("cannot read '" + path + "': corrupt PLY header (line " +
+      throw InputError("cannot read '" + path + "': corrupt PLY header (line " +
                        std::to_string(number) + ": '" + Printable(line) + "')");
     }
   }
   if (!ended)
   {
-    throw UsageError("cannot read '" + path + "': the PLY header has no end_header");
+    throw InputError("cannot read '" + path + "': the PLY header has no end_header");
   }
   if (!layout.hasFormat)
   {
-    throw UsageError("cannot read '" + path + "': the PLY header has no format line");
+    throw InputError("cannot read '" + path + "': the PLY header has no format line");
   }
   CheckReadable(layout, path);
   return layout;
@@ -340,7 +340,7 @@ void WalkBinaryPly(std::ifstream& file, const PlyLayout& layout, const std::stri
 {
   const PlyLayout::Property* faceIndices = layout.FaceIndices();
   const unsigned long long points = layout.VertexCount();
-  const UsageError truncated("cannot read '" + path + "': truncated or corrupt binary PLY");
+  const InputError truncated("cannot read '" + path + "': truncated or corrupt binary PLY");
   for (const PlyLayout::Element& element : layout.elements)
   {
     // Elements without lists are passed over whole (CheckReadable leaves none without
@@ -380,7 +380,7 @@ void WalkBinaryPly(std::ifstream& file, const PlyLayout& layout, const std::stri
         }
         else if (!IndicesInRange(file, property, count, layout.bigEndian, points))
         {
-          throw UsageError("cannot read '" + path + "': face " + std::to_string(e) +
+          throw InputError("cannot read '" + path + "': face " + std::to_string(e) +
                            " names a vertex the file does not have, or the file ends");
         }
       }
@@ -406,7 +406,7 @@ void WalkAsciiPly(std::ifstream& file, const PlyLayout& layout, const std::strin
   const auto corrupt =
     [&](const PlyLayout::Element& element, unsigned long long item, const std::string& why)
   {
-    return UsageError("cannot read '" + path + "': corrupt ASCII PLY (" + element.name + " " +
+    return InputError("cannot read '" + path + "': corrupt ASCII PLY (" + element.name + " " +
                       std::to_string(item) + " of " + std::to_string(element.count) + ": " + why +
                       ")");
   };
@@ -482,4 +482,4 @@ void CheckPlyFile(const std::string& path)
   }
 }
 
-} // namespace tableshade::cli
+} // namespace tableshade::mesh

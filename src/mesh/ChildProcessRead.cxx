@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ChildProcessRead.h"
 
-#include "Arguments.h"
 #include "DescriptorIo.h"
+#include "InputError.h"
 #include "PolyDataStream.h"
 
 #include <vtkPolyData.h>
@@ -18,12 +18,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-namespace tableshade::cli
+namespace tableshade::mesh
 {
 namespace
 {
 
-// What the child sends first: the mesh follows, or the message of a UsageError, or of another
+// What the child sends first: the mesh follows, or the message of an InputError, or of another
 // exception.
 constexpr char MeshFollows = 'M';
 constexpr char UsageMessage = 'U';
@@ -42,7 +42,7 @@ constexpr char OtherMessage = 'E';
     const bool sent = WriteAll(fd, &kind, 1) && WritePolyData(fd, mesh);
     _exit(sent ? 0 : 1);
   }
-  catch (const UsageError& error)
+  catch (const InputError& error)
   {
     kind = UsageMessage;
     message = error.what();
@@ -170,7 +170,7 @@ vtkSmartPointer<vtkPolyData> ReadInChildProcess(const std::string& path,
   checkUnchanged();
   if (status != -1 && WIFSIGNALED(status))
   {
-    throw UsageError("cannot read '" + path + "': " + SignalCause(WTERMSIG(status)));
+    throw InputError("cannot read '" + path + "': " + SignalCause(WTERMSIG(status)));
   }
   std::fwrite(printed.data(), 1, printed.size(), stderr);
   if (reply.mesh != nullptr)
@@ -179,13 +179,13 @@ vtkSmartPointer<vtkPolyData> ReadInChildProcess(const std::string& path,
   }
   if (reply.kind == UsageMessage)
   {
-    throw UsageError(reply.message);
+    throw InputError(reply.message);
   }
   if (reply.kind == OtherMessage)
   {
-    throw UsageError("cannot read '" + path + "': " + reply.message);
+    throw InputError("cannot read '" + path + "': " + reply.message);
   }
-  throw UsageError("cannot read '" + path + "': the process reading it ended early");
+  throw InputError("cannot read '" + path + "': the process reading it ended early");
 }
 
-} // namespace tableshade::cli
+} // namespace tableshade::mesh

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#ifndef TABLESHADE_CLI_POLY_DATA_STREAM_H
-#define TABLESHADE_CLI_POLY_DATA_STREAM_H
+#ifndef TABLESHADE_MESH_POLY_DATA_STREAM_H
+#define TABLESHADE_MESH_POLY_DATA_STREAM_H
 
 #include <vtkSmartPointer.h>
 
 class vtkPolyData;
 
-namespace tableshade::cli
+namespace tableshade::mesh
 {
 
 /**
@@ -23,6 +23,6 @@ bool WritePolyData(int fd, vtkPolyData* mesh);
 /// stream ends early or holds what WritePolyData never writes.
 vtkSmartPointer<vtkPolyData> ReadPolyData(int fd);
 
-} // namespace tableshade::cli
+} // namespace tableshade::mesh
 
 #endif

@@ -1,15 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#ifndef TABLESHADE_CLI_DECLARED_COUNTS_H
-#define TABLESHADE_CLI_DECLARED_COUNTS_H
+#ifndef TABLESHADE_MESH_DECLARED_COUNTS_H
+#define TABLESHADE_MESH_DECLARED_COUNTS_H
 
 #include <string>
 
-namespace tableshade::cli
+namespace tableshade::mesh
 {
 
 /**
  * Refuses a VTK file whose header declares more points, cells or values than its size could
- * hold, with a one-line UsageError: VTK's readers allocate what a header declares before they
+ * hold, with a one-line InputError: VTK's readers allocate what a header declares before they
  * read, and the process aborts where that fails (1e11 points declared in a 500-byte file).
  * Legacy files hold at least a byte a value (a bit array 8 values a byte), so their counts may
  * reach 8 times the size; XML ones 1100 times it uncompressed, 8 x 1040 with zlib or LZ4 and
@@ -20,6 +20,6 @@ namespace tableshade::cli
  */
 void CheckDeclaredCounts(const std::string& path, bool xml);
 
-} // namespace tableshade::cli
+} // namespace tableshade::mesh
 
 #endif

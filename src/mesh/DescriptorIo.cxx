@@ -4,7 +4,7 @@
 #include <cerrno>
 #include <unistd.h>
 
-namespace tableshade::cli
+namespace tableshade::mesh
 {
 namespace
 {
@@ -64,4 +64,4 @@ std::string ReadToEnd(int fd)
   }
 }
 
-} // namespace tableshade::cli
+} // namespace tableshade::mesh

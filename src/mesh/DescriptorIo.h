@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#ifndef TABLESHADE_CLI_DESCRIPTOR_IO_H
-#define TABLESHADE_CLI_DESCRIPTOR_IO_H
+#ifndef TABLESHADE_MESH_DESCRIPTOR_IO_H
+#define TABLESHADE_MESH_DESCRIPTOR_IO_H
 
 #include <cstddef>
 #include <string>
 
-namespace tableshade::cli
+namespace tableshade::mesh
 {
 
 /// Writes all `size` bytes to `fd`, retrying partial and interrupted writes; false on an error.
@@ -17,6 +17,6 @@ bool ReadExactly(int fd, void* data, size_t size);
 /// Reads `fd` to its end.
 std::string ReadToEnd(int fd);
 
-} // namespace tableshade::cli
+} // namespace tableshade::mesh
 
 #endif

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#ifndef TABLESHADE_CLI_VTK_MESSAGES_H
-#define TABLESHADE_CLI_VTK_MESSAGES_H
+#ifndef TABLESHADE_MESH_VTK_MESSAGES_H
+#define TABLESHADE_MESH_VTK_MESSAGES_H
 
 #include <vtkLogger.h>
 #include <vtkNew.h>
@@ -15,7 +15,7 @@ class vtkObject;
 class vtkOutputWindow;
 class vtkStringOutputWindow;
 
-namespace tableshade::cli
+namespace tableshade::mesh
 {
 
 /// The reason in a VTK error or warning text, on one line: "ERROR: In file.cxx, line N\n
@@ -56,6 +56,6 @@ struct ErrorCatcher
   void Watch(vtkObject* object);
 };
 
-} // namespace tableshade::cli
+} // namespace tableshade::mesh
 
 #endif

@@ -10,7 +10,7 @@
 
 #include <algorithm>
 
-namespace tableshade::cli
+namespace tableshade::mesh
 {
 
 std::string MessageText(std::string text)
@@ -91,4 +91,4 @@ void ErrorCatcher::Watch(vtkObject* object)
   object->AddObserver(vtkCommand::ErrorEvent, this->command);
 }
 
-} // namespace tableshade::cli
+} // namespace tableshade::mesh

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ObjCheck.h"
 
-#include "Arguments.h"
+#include "InputError.h"
 
 #include <cerrno>
 #include <cstdlib>
@@ -9,7 +9,7 @@
 #include <sstream>
 #include <string>
 
-namespace tableshade::cli
+namespace tableshade::mesh
 {
 namespace
 {
@@ -46,7 +46,7 @@ bool NextLine(std::streambuf& file, std::string& line, long long number, const s
   {
     if (c == '\0' || line.size() == LongestLine)
     {
-      throw UsageError("cannot read '" + path + "': not an OBJ file (line " +
+      throw InputError("cannot read '" + path + "': not an OBJ file (line " +
                        std::to_string(number) +
                        (c == '\0' ? " holds binary data)" : " is longer than 262144 bytes)"));
     }
@@ -143,10 +143,10 @@ void CheckObjFile(const std::string& path)
     const std::string problem = ReferenceProblem(words, counts, defined);
     if (!problem.empty())
     {
-      throw UsageError("cannot read '" + path + "': corrupt OBJ (line " + std::to_string(number) +
+      throw InputError("cannot read '" + path + "': corrupt OBJ (line " + std::to_string(number) +
                        " " + problem + ")");
     }
   }
 }
 
-} // namespace tableshade::cli
+} // namespace tableshade::mesh
