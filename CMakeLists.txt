@@ -73,6 +73,11 @@ if(TABLESHADE_BUILD_VTK)
   endif()
 endif()
 
+# What only the tests and the benchmarks use (TableShade::Testing), never installed.
+if(TABLESHADE_BUILD_TESTING OR TABLESHADE_BUILD_BENCHMARKS)
+  add_subdirectory(src/testing)
+endif()
+
 if(TABLESHADE_BUILD_TESTING)
   enable_testing()
   add_subdirectory(tests)

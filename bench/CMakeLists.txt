@@ -1,7 +1,8 @@
 find_package(benchmark REQUIRED)
 add_executable(tableshade_kernel_benchmark KernelBenchmark.cxx)
 find_package(hwy REQUIRED)
-target_link_libraries(tableshade_kernel_benchmark PRIVATE TableShade::Core hwy::hwy benchmark::benchmark)
+target_link_libraries(tableshade_kernel_benchmark PRIVATE TableShade::Core TableShade::Testing hwy::hwy
+  benchmark::benchmark)
 
 if(TARGET TableShade::Rendering)
   add_executable(tableshade_allocation_sources AllocationSources.cxx)

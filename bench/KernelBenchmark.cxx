@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The shading kernel at 1920x1080: the table against pow-based s^n inside the same vectorised
 // kernel, on one thread and on all, with 1, 4 and 8 lights; and the table's resolution.
+#include "PowerSources.h"
 #include "ShadingKernel.h"
-#include "SpanInputs.h"
 #include "SyntheticScene.h"
 
 #include <benchmark/benchmark.h>
@@ -23,10 +23,10 @@ namespace
 using tableshade::FrameBuffer;
 using tableshade::Light;
 using tableshade::ShadingKernel;
-using Source = ShadingKernel::PowerSource;
+using Source = tableshade::test::PowerSource;
 
 // The sphere scene's lights, completed with directional lights to `count`.
-std::vector<Light> LightsFor(const tableshade::SyntheticScene& scene, int count)
+std::vector<Light> LightsFor(const tableshade::test::SyntheticScene& scene, int count)
 {
   std::vector<Light> lights(scene.lights.begin(), scene.lights.begin() + std::min<int>(count, 3));
   for (int i = static_cast<int>(lights.size()); i < count; ++i)
@@ -43,14 +43,14 @@ std::vector<Light> LightsFor(const tableshade::SyntheticScene& scene, int count)
 struct Frame
 {
   FrameBuffer buffer;
-  tableshade::SyntheticScene scene;
+  tableshade::test::SyntheticScene scene;
   double covered = 0.0;
 
   Frame(int width, int height, int tableResolution)
     : buffer(tableResolution)
   {
     this->buffer.Resize(width, height);
-    this->scene = tableshade::MakeSphereScene(this->buffer);
+    this->scene = tableshade::test::MakeSphereScene(this->buffer);
     std::size_t covered = 0;
     for (int y = 0; y < height; ++y)
     {
@@ -69,8 +69,8 @@ double MaxDifference(Frame& frame, ShadingKernel& kernel, Source a, Source b)
   tableshade::SerialRunner serial;
   tableshade::LinearImage first(frame.buffer.Width(), frame.buffer.Height());
   tableshade::LinearImage second(frame.buffer.Width(), frame.buffer.Height());
-  kernel.Shade(frame.buffer, serial, a, &first);
-  kernel.Shade(frame.buffer, serial, b, &second);
+  tableshade::test::Shade(kernel, frame.buffer, serial, a, &first);
+  tableshade::test::Shade(kernel, frame.buffer, serial, b, &second);
   double worst = 0.0;
   for (int c = 0; c < 3; ++c)
   {
@@ -102,7 +102,7 @@ void ShadeFrame(benchmark::State& state,
   }
   for (auto _ : state)
   {
-    kernel.Shade(frame.buffer, *runner, source);
+    tableshade::test::Shade(kernel, frame.buffer, *runner, source);
     benchmark::DoNotOptimize(frame.buffer.Output()[0]);
   }
   const double pixels = static_cast<double>(frame.buffer.PixelCount());
@@ -243,12 +243,12 @@ void ShadeAtResolution(benchmark::State& state, Source source)
   tableshade::SerialRunner serial;
   for (auto _ : state)
   {
-    kernel.Shade(frame.buffer, serial, source);
+    tableshade::test::Shade(kernel, frame.buffer, serial, source);
   }
   tableshade::SpecularTable& table = frame.buffer.Table();
   const auto row = table.RowFor(128.0f);
   // The shape the dispatched target's kernel takes (the wide one where it takes none).
-  const auto shape = tableshade::detail::TablePowersCompactShape().value_or(
+  const auto shape = tableshade::test::TablePowersCompactShape().value_or(
     tableshade::SpecularTable::CompactShape::Wide);
   double compact = 0.0;
   double octave = 0.0;

@@ -17,7 +17,8 @@ add_executable(tableshade_core_tests
   SpecularTableTest.cxx
   TaskRunnerTest.cxx)
 find_package(hwy REQUIRED)
-target_link_libraries(tableshade_core_tests PRIVATE TableShade::Core hwy::hwy GTest::gtest_main)
+target_link_libraries(tableshade_core_tests PRIVATE TableShade::Core TableShade::Testing hwy::hwy
+  GTest::gtest_main)
 gtest_discover_tests(tableshade_core_tests PROPERTIES LABELS "core")
 # The kernel's tests once more on each narrower x86 target (HighwayTarget.cxx): the dispatch
 # picks the widest one this CPU has, and the others would go untested here. SCALAR is what an
@@ -135,7 +136,8 @@ if(TARGET TableShade::Rendering)
     HalfwayOracleTest.cxx PassBehaviourTest.cxx PassCompositeDepthTest.cxx PassGBufferTest.cxx
     PassMultisampleTest.cxx PassRobustnessTest.cxx
     VtkStateCheck.cxx WindowImage.cxx)
-  target_link_libraries(tableshade_pass_tests PRIVATE TableShade::Rendering VTK::FiltersCore
+  target_link_libraries(tableshade_pass_tests PRIVATE TableShade::Rendering TableShade::Testing
+    VTK::FiltersCore
     VTK::FiltersSources VTK::IOImage VTK::IOPLY VTK::RenderingOpenGL2 OpenGL::OpenGL GTest::gtest_main)
   target_compile_definitions(tableshade_pass_tests PRIVATE
     TABLESHADE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -58,7 +58,7 @@ struct OnePixel
     ShadingKernel kernel;
     kernel.Prepare(this->frame, this->lights, this->settings, this->view);
     LinearImage linear(1, 1);
-    kernel.ShadeRect(this->frame, { 0, 0, 1, 1 }, ShadingKernel::PowerSource::Table, &linear);
+    kernel.ShadeRect(this->frame, { 0, 0, 1, 1 }, &linear);
     return { linear.At(0, 0, 0), linear.At(1, 0, 0), linear.At(2, 0, 0) };
   }
 };
@@ -195,7 +195,8 @@ TEST(KernelEdgeCases, SpotConeEdgeIsHardAndFalloffUsesTheTable)
   spot.direction = { std::sin(angle), 0.0f, -std::cos(angle) };
   p.lights = { spot };
   p.settings.localViewer = false;
-  const ReferencePixel reference = ReferenceShade(p.frame, p.lights, p.settings, p.view, 0, 0);
+  const test::ReferencePixel reference =
+    test::ReferenceShade(p.frame, p.lights, p.settings, p.view, 0, 0);
   const glm::vec3 inside = p.Shade();
   EXPECT_NEAR(inside.x, reference.color.x, 1e-5);
   EXPECT_GT(inside.x, Ambient + Diffuse * 0.8f);
@@ -224,7 +225,8 @@ TEST(KernelEdgeCases, PowerZeroGivesFullSpecularOnTheWholeLitSide)
   p.pixel.normal = glm::normalize(glm::vec3(2.0f, 0.0f, 1.0f)); // R = (0.8, 0, -0.6)
   p.pixel.row = p.frame.Table().RowFor(0.0f);
   const glm::vec3 c = p.Shade();
-  const ReferencePixel reference = ReferenceShade(p.frame, p.lights, p.settings, p.view, 0, 0);
+  const test::ReferencePixel reference =
+    test::ReferenceShade(p.frame, p.lights, p.settings, p.view, 0, 0);
   const float diffuse = 1.0f / std::sqrt(5.0f);
   EXPECT_NEAR(c.x, Ambient + Diffuse * diffuse + Specular, 1e-3f);
   EXPECT_NEAR(reference.color.x, Ambient + Diffuse * diffuse + Specular, 1e-3);

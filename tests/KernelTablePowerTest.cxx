@@ -2,7 +2,7 @@
 // The kernel's vector look-ups of s^n against SpecularTable's scalar ones, on inputs the shading
 // itself rarely produces (NaN, infinities, s far above 1, s at a row's cut-off), in vectors of one
 // row and of several. The CTest tests kernel_on_<target> run these on each narrower target too.
-#include "SpanInputs.h"
+#include "PowerSources.h"
 #include "SpecularTable.h"
 
 #include "CompactFormSamples.h"
@@ -19,7 +19,7 @@ namespace
 {
 using tableshade::SpecularRow;
 using tableshade::SpecularTable;
-using tableshade::detail::PowerSource;
+using tableshade::test::PowerSource;
 
 // FMA against separate rounding in the evaluation of the same coefficients.
 constexpr double Rounding = 1e-6;
@@ -119,10 +119,10 @@ Case MakeCase(SpecularTable& table)
 void ExpectLikeTheTable(const SpecularTable& table, const Case& c, PowerSource source)
 {
   std::vector<float> out(c.s.size());
-  tableshade::detail::LookUpTablePowers(
+  tableshade::test::LookUpTablePowers(
     table, c.s.data(), c.rows.data(), c.s.size(), source, out.data());
   const std::optional<SpecularTable::CompactShape> shape =
-    source == PowerSource::Table ? tableshade::detail::TablePowersCompactShape() : std::nullopt;
+    source == PowerSource::Table ? tableshade::test::TablePowersCompactShape() : std::nullopt;
   int failures = 0;
   for (std::size_t i = 0; i < c.s.size() && failures < 10; ++i)
   {

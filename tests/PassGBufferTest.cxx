@@ -512,8 +512,8 @@ TEST(PassGBuffer, MatchesTheReferenceOnTheCapturedGBuffer)
       {
         continue;
       }
-      const tableshade::ReferencePixel reference =
-        tableshade::ReferenceShade(frame, lights, settings, projection, x, y);
+      const tableshade::test::ReferencePixel reference =
+        tableshade::test::ReferenceShade(frame, lights, settings, projection, x, y);
       if (reference.nearDiscontinuity)
       {
         continue;

@@ -2,6 +2,7 @@
 #include "ShadingKernel.h"
 #include "CompilerPowf.h"
 #include "CoveredColumns.h"
+#include "PowerSources.h"
 #include "RandomFrame.h"
 #include "ReferenceShading.h"
 
@@ -37,15 +38,14 @@ void Compare(FrameBuffer& frame, const test::RandomFrame& scene, Comparison& res
   ShadingKernel kernel;
   kernel.Prepare(frame, scene.lights, scene.settings, scene.view);
   LinearImage linear(frame.Width(), frame.Height());
-  kernel.ShadeRect(
-    frame, { 0, 0, frame.Width(), frame.Height() }, ShadingKernel::PowerSource::Table, &linear);
+  kernel.ShadeRect(frame, { 0, 0, frame.Width(), frame.Height() }, &linear);
   const double tableError = frame.Table().ErrorBound();
   for (int y = 0; y < frame.Height(); ++y)
   {
     for (int x = 0; x < frame.Width(); ++x)
     {
-      const ReferencePixel reference =
-        ReferenceShade(frame, scene.lights, scene.settings, scene.view, x, y);
+      const test::ReferencePixel reference =
+        test::ReferenceShade(frame, scene.lights, scene.settings, scene.view, x, y);
       if (reference.nearDiscontinuity)
       {
         ++result.skipped;
@@ -244,8 +244,8 @@ TEST(ShadingKernel, OutputIsTheLinearColourRoundedToEightBits)
   ShadingKernel kernel;
   kernel.Prepare(frame, scene.lights, scene.settings, scene.view);
   LinearImage linear(frame.Width(), frame.Height());
-  const ShadedPixels reported = kernel.ShadeRect(
-    frame, { 0, 0, frame.Width(), frame.Height() }, ShadingKernel::PowerSource::Table, &linear);
+  const ShadedPixels reported =
+    kernel.ShadeRect(frame, { 0, 0, frame.Width(), frame.Height() }, &linear);
   int background = 0;
   std::size_t lit = 0;
   for (int y = 0; y < frame.Height(); ++y)
@@ -602,7 +602,7 @@ TEST(ShadingKernel, CompilerPowfAgreesWithStdPowAtEveryWidth)
         b[i] = base(random);
         e[i] = exponent(random);
       }
-      detail::CompilerPowf(b, e, out, lanes);
+      test::CompilerPowf(b, e, out, lanes);
       for (std::size_t i = 0; i < lanes; ++i)
       {
         const double expected = std::pow(static_cast<double>(b[i]), static_cast<double>(e[i]));
@@ -615,7 +615,7 @@ TEST(ShadingKernel, CompilerPowfAgreesWithStdPowAtEveryWidth)
 
 // The largest channel difference between two sources' colours before rounding, over a random
 // one-light frame of `seed`.
-double LargestDifference(unsigned seed, ShadingKernel::PowerSource a, ShadingKernel::PowerSource b)
+double LargestDifference(unsigned seed, test::PowerSource a, test::PowerSource b)
 {
   std::mt19937 random(seed);
   FrameBuffer frame;
@@ -626,8 +626,8 @@ double LargestDifference(unsigned seed, ShadingKernel::PowerSource a, ShadingKer
   const PixelRect all{ 0, 0, frame.Width(), frame.Height() };
   LinearImage first(frame.Width(), frame.Height());
   LinearImage second(frame.Width(), frame.Height());
-  kernel.ShadeRect(frame, all, a, &first);
-  kernel.ShadeRect(frame, all, b, &second);
+  test::ShadeRect(kernel, frame, all, a, &first);
+  test::ShadeRect(kernel, frame, all, b, &second);
   double worst = 0.0;
   for (std::size_t i = 0; i < frame.PixelCount(); ++i)
   {
@@ -646,15 +646,15 @@ constexpr double ColorScale = 1.5 * 0.8;
 TEST(ShadingKernel, PowBasedSourcesAgreeWithTheTableWithinItsBound)
 {
   const double bound = SpecularTable().ErrorBound();
-  for (auto source : { ShadingKernel::PowerSource::StdPow,
-         ShadingKernel::PowerSource::VectorExpLog,
-         ShadingKernel::PowerSource::PolynomialExpLog,
-         ShadingKernel::PowerSource::CompilerPowf })
+  for (auto source : { test::PowerSource::StdPow,
+         test::PowerSource::VectorExpLog,
+         test::PowerSource::PolynomialExpLog,
+         test::PowerSource::CompilerPowf })
   {
     for (unsigned seed : { 11u, 12u })
     {
-      EXPECT_LE(LargestDifference(seed, ShadingKernel::PowerSource::Table, source),
-        ColorScale * bound + 1e-5)
+      EXPECT_LE(
+        LargestDifference(seed, test::PowerSource::Table, source), ColorScale * bound + 1e-5)
         << "source " << static_cast<int>(source) << ", seed " << seed;
     }
   }
@@ -669,8 +669,7 @@ TEST(ShadingKernel, CompactAndOctaveFormsAgreeWithinTheirBounds)
   const double bound = table.OctaveErrorBound() + SpecularTable::CompactErrorBound;
   for (unsigned seed : { 11u, 12u, 13u })
   {
-    EXPECT_LE(LargestDifference(
-                seed, ShadingKernel::PowerSource::Table, ShadingKernel::PowerSource::OctaveTable),
+    EXPECT_LE(LargestDifference(seed, test::PowerSource::Table, test::PowerSource::OctaveTable),
       ColorScale * bound + 1e-5)
       << "seed " << seed;
   }
@@ -685,8 +684,7 @@ TEST(ShadingKernel, PolynomialExpLogStaysWithinItsBoundOfStdPow)
   for (unsigned seed = 1; seed <= 6; ++seed)
   {
     worst = std::max(worst,
-      LargestDifference(
-        seed, ShadingKernel::PowerSource::StdPow, ShadingKernel::PowerSource::PolynomialExpLog));
+      LargestDifference(seed, test::PowerSource::StdPow, test::PowerSource::PolynomialExpLog));
   }
   EXPECT_LE(worst, ColorScale * PolynomialBound + 2e-6);
   EXPECT_GT(worst, 0.0) << "the two sources should not be the same computation";

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ShadingKernel.h"
 
+#include "SpanInputs.h"
+
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 #include <glm/trigonometric.hpp>
@@ -44,7 +46,7 @@ struct ShadeTask
 {
   const ShadingKernel* kernel;
   FrameBuffer* frame;
-  ShadingKernel::PowerSource power;
+  SpanShader shader;
   PixelRect rect;
   LinearImage* linear;
   RowGate* gate;
@@ -71,7 +73,7 @@ struct ShadeTask
       t->gate->Wait(end);
     }
     const ShadedPixels counts =
-      t->kernel->ShadeRectPlaced(*t->frame, band, t->power, t->linear, t->placement);
+      t->kernel->ShadeRectPlaced(*t->frame, band, t->shader, t->linear, t->placement);
     t->covered += counts.covered;
     t->lit += counts.lit;
   }
@@ -109,6 +111,18 @@ bool EyeIsProjectionCentre(const glm::mat4& inverseProjection)
   return offset <= 1.0e-6f * std::abs(centre.w);
 }
 } // namespace
+
+ShadingKernel::ShadingKernel() = default;
+ShadingKernel::~ShadingKernel() = default;
+ShadingKernel::ShadingKernel(const ShadingKernel& other) = default;
+ShadingKernel& ShadingKernel::operator=(const ShadingKernel& other) = default;
+ShadingKernel::ShadingKernel(ShadingKernel&& other) noexcept = default;
+ShadingKernel& ShadingKernel::operator=(ShadingKernel&& other) noexcept = default;
+
+std::size_t ShadingKernel::ActiveLightCount() const
+{
+  return this->Lights_.size();
+}
 
 void ShadingKernel::Prepare(FrameBuffer& frame,
   const Light* lights,
@@ -188,15 +202,14 @@ bool ShadingKernel::ReadsDepth(bool positionalLights,
 
 ShadedPixels ShadingKernel::ShadeRect(FrameBuffer& frame,
   const PixelRect& rect,
-  PowerSource power,
   LinearImage* linear) const
 {
-  return this->ShadeRectPlaced(frame, rect, power, linear, {});
+  return this->ShadeRectPlaced(frame, rect, nullptr, linear, {});
 }
 
 ShadedPixels ShadingKernel::ShadeRectPlaced(FrameBuffer& frame,
   const PixelRect& rect,
-  PowerSource power,
+  detail::SpanShader shader,
   LinearImage* linear,
   const RecordPlacement& placement) const
 {
@@ -242,7 +255,8 @@ ShadedPixels ShadingKernel::ShadeRectPlaced(FrameBuffer& frame,
   ShadedPixels counts;
   for (int row = clipped.y; row < clipped.y + clipped.height; ++row)
   {
-    counts += detail::ShadeSpan(in, row, clipped.x, clipped.x + clipped.width, power);
+    counts += shader != nullptr ? shader(in, row, clipped.x, clipped.x + clipped.width)
+                                : detail::ShadeSpan(in, row, clipped.x, clipped.x + clipped.width);
   }
   return counts;
 }
@@ -250,7 +264,15 @@ ShadedPixels ShadingKernel::ShadeRectPlaced(FrameBuffer& frame,
 ShadedPixels ShadingKernel::Shade(FrameBuffer& frame,
   TaskRunner& runner,
   const PixelRect& rect,
-  PowerSource power,
+  LinearImage* linear) const
+{
+  return this->ShadeWith(frame, runner, rect, nullptr, linear);
+}
+
+ShadedPixels ShadingKernel::ShadeWith(FrameBuffer& frame,
+  TaskRunner& runner,
+  const PixelRect& rect,
+  detail::SpanShader shader,
   LinearImage* linear) const
 {
   const PixelRect clipped = rect.ClippedTo(frame.Width(), frame.Height());
@@ -258,7 +280,7 @@ ShadedPixels ShadingKernel::Shade(FrameBuffer& frame,
   {
     return {};
   }
-  ShadeTask task{ this, &frame, power, clipped, linear, nullptr, {}, { 0 }, { 0 } };
+  ShadeTask task{ this, &frame, shader, clipped, linear, nullptr, {}, { 0 }, { 0 } };
   const int taskCount = (clipped.height + RowsPerTask - 1) / RowsPerTask;
   runner.Run(taskCount, &ShadeTask::Run, &task);
   return { task.covered.load(), task.lit.load() };
@@ -274,7 +296,7 @@ ShadedPixels ShadingKernel::ShadeWhile(FrameBuffer& frame,
   const PixelRect clipped = rect.ClippedTo(frame.Width(), frame.Height());
   gate.Close();
   GateLead gateLead{ lead, leadContext, &gate };
-  ShadeTask task{ this, &frame, PowerSource::Table, clipped, nullptr, &gate, {}, { 0 }, { 0 } };
+  ShadeTask task{ this, &frame, nullptr, clipped, nullptr, &gate, {}, { 0 }, { 0 } };
   const int taskCount = clipped.Empty() ? 0 : (clipped.height + RowsPerTask - 1) / RowsPerTask;
   runner.RunWhile(&GateLead::Run, &gateLead, taskCount, &ShadeTask::Run, &task);
   return { task.covered.load(), task.lit.load() };
@@ -296,7 +318,7 @@ ShadedPixels ShadingKernel::ShadeRecords(FrameBuffer& records,
   }
   ShadeTask task{ this,
     &records,
-    PowerSource::Table,
+    nullptr,
     all,
     nullptr,
     nullptr,

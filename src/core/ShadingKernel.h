@@ -9,7 +9,6 @@
 #include "RowGate.h"
 #include "ShadedPixels.h"
 #include "ShadingSettings.h"
-#include "SpanInputs.h"
 #include "TaskRunner.h"
 
 #include <glm/mat4x4.hpp>
@@ -23,7 +22,13 @@ namespace tableshade
 {
 namespace detail
 {
+struct KernelAccess;
+struct PreparedLight;
 struct ShadeTask;
+struct SpanInputs;
+/// Shades pixels [xBegin, xEnd) of one row: the kernel's own with the table, or, through
+/// KernelAccess, a variant of it built elsewhere (the testing library's measured ones).
+using SpanShader = ShadedPixels (*)(const SpanInputs& inputs, int row, int xBegin, int xEnd);
 }
 
 /**
@@ -51,10 +56,12 @@ public:
   /// Rows per task in Shade().
   static constexpr int RowsPerTask = 16;
 
-  /// Where s^n comes from. Only Table is the method; the pow-based sources run the very same
-  /// vectorised kernel and exist so that benchmarks can measure the table against them
-  /// (SpanInputs.h lists them).
-  using PowerSource = detail::PowerSource;
+  ShadingKernel();
+  ~ShadingKernel();
+  ShadingKernel(const ShadingKernel& other);
+  ShadingKernel& operator=(const ShadingKernel& other);
+  ShadingKernel(ShadingKernel&& other) noexcept;
+  ShadingKernel& operator=(ShadingKernel&& other) noexcept;
 
   void Prepare(FrameBuffer& frame,
     const Light* lights,
@@ -80,13 +87,11 @@ public:
   /// uncovered. Returns how many pixels are covered, and how many of those are lit.
   ShadedPixels ShadeRect(FrameBuffer& frame,
     const PixelRect& rect,
-    PowerSource power = PowerSource::Table,
     LinearImage* linear = nullptr) const;
   /// The same, RowsPerTask rows per task of `runner`.
   ShadedPixels Shade(FrameBuffer& frame,
     TaskRunner& runner,
     const PixelRect& rect,
-    PowerSource power = PowerSource::Table,
     LinearImage* linear = nullptr) const;
   /// The same with the table, while `lead(leadContext, 0)` runs on the calling thread and
   /// makes the frame's rows ready, opening `gate` (closed here first) as it goes: each task
@@ -99,12 +104,9 @@ public:
     TaskFunction lead,
     void* leadContext) const;
   /// Shades the whole frame.
-  ShadedPixels Shade(FrameBuffer& frame,
-    TaskRunner& runner,
-    PowerSource power = PowerSource::Table,
-    LinearImage* linear = nullptr) const
+  ShadedPixels Shade(FrameBuffer& frame, TaskRunner& runner, LinearImage* linear = nullptr) const
   {
-    return this->Shade(frame, runner, { 0, 0, frame.Width(), frame.Height() }, power, linear);
+    return this->Shade(frame, runner, { 0, 0, frame.Width(), frame.Height() }, linear);
   }
 
   /// Shades records that do not lie at their own pixel: the first `rows` rows of `records`,
@@ -134,7 +136,7 @@ public:
     const ShadingSettings& settings,
     const ViewProjection& view);
   /// Lights that survived preparation (switched-off and degenerate lights are dropped).
-  std::size_t ActiveLightCount() const { return this->Lights_.size(); }
+  std::size_t ActiveLightCount() const;
 
 private:
   struct RecordPlacement
@@ -146,9 +148,15 @@ private:
   };
   ShadedPixels ShadeRectPlaced(FrameBuffer& frame,
     const PixelRect& rect,
-    PowerSource power,
+    detail::SpanShader shader,
     LinearImage* linear,
     const RecordPlacement& placement) const;
+  ShadedPixels ShadeWith(FrameBuffer& frame,
+    TaskRunner& runner,
+    const PixelRect& rect,
+    detail::SpanShader shader,
+    LinearImage* linear) const;
+  friend struct detail::KernelAccess;
   friend struct detail::ShadeTask;
 
   std::vector<detail::PreparedLight> Lights_;

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Internal to the core: what one call of the vectorised kernel reads and writes.
+// Private to the core (never installed): what one call of the vectorised kernel reads and
+// writes. The testing library (src/testing) includes it for its measured variants.
 #ifndef TABLESHADE_SPAN_INPUTS_H
 #define TABLESHADE_SPAN_INPUTS_H
 
@@ -9,7 +10,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <optional>
 
 namespace tableshade::detail
 {
@@ -27,18 +27,6 @@ struct PreparedLight
   bool positional;
   bool spot;
   bool fixedHalfway; // a directional light, a viewer at infinity and the halfway model
-};
-
-/// How the kernel obtains s^n: the table (the product), or pow-based variants kept only to
-/// be measured against it.
-enum class PowerSource
-{
-  Table,
-  OctaveTable,      // the table's octave form only, as rows without a compact form read it
-  StdPow,           // std::pow per lane
-  VectorExpLog,     // exp(n log s), vectorised (Highway's contrib math)
-  PolynomialExpLog, // 2^(n log2 s), polynomials as short as the table's accuracy allows
-  CompilerPowf      // powf as g++ -ffast-math vectorises it (glibc's libmvec)
 };
 
 struct SpanInputs
@@ -80,24 +68,13 @@ struct SpanInputs
   float inverseProjection[16]; // column-major
 };
 
-/// Shades pixels [xBegin, xEnd) of one row of the frame (rows counted from the bottom);
-/// returns how many of them a surface covers, and how many of those the lights shaded.
-ShadedPixels ShadeSpan(const SpanInputs& inputs, int row, int xBegin, int xEnd, PowerSource power);
+/// Shades pixels [xBegin, xEnd) of one row of the frame (rows counted from the bottom) with
+/// the table; returns how many of them a surface covers, and how many of those the lights
+/// shaded.
+ShadedPixels ShadeSpan(const SpanInputs& inputs, int row, int xBegin, int xEnd);
 
 /// The table's part of `inputs`.
 void SetTableInputs(const SpecularTable& table, SpanInputs& inputs);
-
-/// For tests: s^n of rows[i] at s[i], as the kernel's Table or OctaveTable source looks it up on
-/// the dispatched target, vector by vector.
-void LookUpTablePowers(const SpecularTable& table,
-  const float* s,
-  const std::int32_t* rows,
-  std::size_t count,
-  PowerSource power,
-  float* out);
-/// The form the dispatched target's Table source takes for rows with a compact form: the shape
-/// that fills its registers, or none (the octave form).
-std::optional<SpecularTable::CompactShape> TablePowersCompactShape();
 
 } // namespace tableshade::detail
 

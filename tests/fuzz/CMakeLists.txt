@@ -6,9 +6,9 @@ set(CMAKE_CXX_STANDARD 17)
 find_package(glm REQUIRED)
 find_package(hwy REQUIRED)
 set(core ${CMAKE_CURRENT_SOURCE_DIR}/../../src/core)
-add_executable(kernel_fuzzer KernelFuzzer.cxx
-  ${core}/CompilerPowf.cxx ${core}/FrameBuffer.cxx ${core}/GBufferPacking.cxx ${core}/ShadeSpan.cxx
-  ${core}/RowGate.cxx ${core}/ShadingKernel.cxx ${core}/SpecularTable.cxx ${core}/TaskRunner.cxx)
+include(${core}/Sources.cmake)
+list(TRANSFORM TABLESHADE_CORE_SOURCES PREPEND ${core}/)
+add_executable(kernel_fuzzer KernelFuzzer.cxx ${TABLESHADE_CORE_SOURCES})
 target_include_directories(kernel_fuzzer PRIVATE ${core})
 # One Highway target (this CPU's) keeps the instrumented build short; the default build
 # compiles and dispatches them all.

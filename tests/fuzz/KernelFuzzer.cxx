@@ -100,10 +100,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   tableshade::ShadingKernel kernel;
   kernel.Prepare(frame, lights, settings, view);
   tableshade::LinearImage linear(frame.Width(), frame.Height());
-  kernel.ShadeRect(frame,
-    { 0, 0, frame.Width(), frame.Height() },
-    tableshade::ShadingKernel::PowerSource::Table,
-    &linear);
+  kernel.ShadeRect(frame, { 0, 0, frame.Width(), frame.Height() }, &linear);
   for (std::size_t i = 0; i < frame.PixelCount(); ++i)
   {
     for (int c = 0; c < 3; ++c)

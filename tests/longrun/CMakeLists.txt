@@ -15,9 +15,9 @@ find_package(OpenGL REQUIRED)
 set(src ${CMAKE_CURRENT_SOURCE_DIR}/../../src)
 add_compile_options(-fsanitize=address -fno-omit-frame-pointer -g)
 add_link_options(-fsanitize=address)
-add_library(core STATIC ${src}/core/CompilerPowf.cxx ${src}/core/FrameBuffer.cxx
-  ${src}/core/GBufferPacking.cxx ${src}/core/ShadeSpan.cxx ${src}/core/ShadingKernel.cxx
-  ${src}/core/CoveredColumns.cxx ${src}/core/ExtraRecordSlots.cxx ${src}/core/RowGate.cxx ${src}/core/SpecularTable.cxx ${src}/core/TaskRunner.cxx)
+include(${src}/core/Sources.cmake)
+list(TRANSFORM TABLESHADE_CORE_SOURCES PREPEND ${src}/core/)
+add_library(core STATIC ${TABLESHADE_CORE_SOURCES})
 target_include_directories(core PUBLIC ${src}/core)
 target_compile_definitions(core PRIVATE HWY_COMPILE_ONLY_STATIC=1)
 target_link_libraries(core PUBLIC glm::glm PRIVATE hwy::hwy)

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <limits>
 
-namespace tableshade
+namespace tableshade::test
 {
 namespace
 {
@@ -122,4 +122,4 @@ SyntheticScene MakeSphereScene(FrameBuffer& frame)
   return scene;
 }
 
-} // namespace tableshade
+} // namespace tableshade::test

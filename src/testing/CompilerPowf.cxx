@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Built with -ffast-math (src/core/CMakeLists.txt), unlike the rest of the core: that is what
+// Built with -ffast-math (src/testing/CMakeLists.txt), unlike everything else: that is what
 // lets the compiler vectorise powf, through glibc's libmvec.
 #include "CompilerPowf.h"
 
 #include <cmath>
 
-namespace tableshade::detail
+namespace tableshade::test
 {
 namespace
 {
@@ -63,4 +63,4 @@ void CompilerPowf(const float* base, const float* exponent, float* out, std::siz
   }
 }
 
-} // namespace tableshade::detail
+} // namespace tableshade::test

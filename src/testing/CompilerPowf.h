@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Internal to the core, for measurement only: powf as the compiler vectorises it.
+// The testing library, for measurement only: powf as the compiler vectorises it.
 #ifndef TABLESHADE_COMPILER_POWF_H
 #define TABLESHADE_COMPILER_POWF_H
 
 #include <cstddef>
 
-namespace tableshade::detail
+namespace tableshade::test
 {
 
 /// out[i] = powf(base[i], exponent[i]) for i < lanes, in a translation unit built with
@@ -15,6 +15,6 @@ namespace tableshade::detail
 /// (the kernel's Highway target says so). Other widths and compilers: a plain loop.
 void CompilerPowf(const float* base, const float* exponent, float* out, std::size_t lanes);
 
-} // namespace tableshade::detail
+} // namespace tableshade::test
 
 #endif

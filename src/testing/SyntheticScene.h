@@ -8,7 +8,7 @@
 
 #include <vector>
 
-namespace tableshade
+namespace tableshade::test
 {
 
 /// A G-buffer made without a GPU: spheres ray-cast in a perspective camera, with what a G-buffer
@@ -26,6 +26,6 @@ struct SyntheticScene
  */
 SyntheticScene MakeSphereScene(FrameBuffer& frame);
 
-} // namespace tableshade
+} // namespace tableshade::test
 
 #endif

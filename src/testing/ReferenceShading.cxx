@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace tableshade
+namespace tableshade::test
 {
 namespace
 {
@@ -203,4 +203,4 @@ ReferencePixel ReferenceShade(const FrameBuffer& frame,
   return result;
 }
 
-} // namespace tableshade
+} // namespace tableshade::test

@@ -10,7 +10,7 @@
 
 #include <vector>
 
-namespace tableshade
+namespace tableshade::test
 {
 
 /// What ReferenceShade() found for one pixel.
@@ -39,6 +39,6 @@ ReferencePixel ReferenceShade(const FrameBuffer& frame,
   int x,
   int y);
 
-} // namespace tableshade
+} // namespace tableshade::test
 
 #endif
