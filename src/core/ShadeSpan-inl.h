@@ -15,6 +15,8 @@
 #include <hwy/highway.h>
 
 #include "GBufferPacking.h"
+#include "KernelConstants.h"
+#include "ShadingKernel.h"
 #include "SpanInputs.h"
 
 #include <algorithm>
@@ -36,10 +38,6 @@ using DU = hn::RebindToUnsigned<DF>;
 using VF = hn::Vec<DF>;
 using VI = hn::Vec<DI>;
 using MF = hn::Mask<DF>;
-
-constexpr float LargestBelowOne = 0x1.fffffep-1f;
-constexpr float SubnormalLift = 0x1p64f;
-constexpr float AttenuationLimit = 1.0e6f;
 
 struct Vec3
 {
@@ -549,7 +547,7 @@ PositionalLight(const PreparedLight& light, const Vec3& position, const Power& p
     hn::Set(d, light.attenuation[2]),
     hn::MulAdd(distance, hn::Set(d, light.attenuation[1]), hn::Set(d, light.attenuation[0])));
   VF attenuation = hn::IfThenElseZero(hn::Gt(denominator, zero),
-    hn::Min(hn::Div(hn::Set(d, 1.0f), denominator), hn::Set(d, AttenuationLimit)));
+    hn::Min(hn::Div(hn::Set(d, 1.0f), denominator), hn::Set(d, ShadingKernel::AttenuationLimit)));
   if (light.spot)
   {
     const VF coneDot = hn::Neg(Dot(toLight, Splat(d, light.spotAxis)));

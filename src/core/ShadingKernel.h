@@ -52,6 +52,7 @@ using SpanShader = ShadedPixels (*)(const SpanInputs& inputs, int row, int xBegi
 class ShadingKernel
 {
 public:
+  /// The largest factor a positional light's attenuation takes.
   static constexpr float AttenuationLimit = 1.0e6f;
   /// Rows per task in Shade().
   static constexpr int RowsPerTask = 16;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "SpecularTable.h"
 
+#include "KernelConstants.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -10,8 +12,8 @@ namespace tableshade
 {
 namespace
 {
-constexpr float LargestBelowOne = 0x1.fffffep-1f;
-constexpr float SubnormalLift = 0x1p64f;
+using detail::LargestBelowOne;
+using detail::SubnormalLift;
 // Octave field of s * 2^64 for s in [0.5, 1): exponent 63 + bias 127.
 constexpr int TopOctave = 190;
 
