@@ -63,7 +63,7 @@ struct Frame
   }
 };
 
-// Largest per-channel difference between two sources' colours before rounding, in 1/255.
+// Largest per-channel difference between two sources' colors before rounding, in 1/255.
 double MaxDifference(Frame& frame, ShadingKernel& kernel, Source a, Source b)
 {
   tableshade::SerialRunner serial;

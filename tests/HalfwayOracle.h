@@ -12,7 +12,7 @@ namespace tableshade::test
 /// Makes `actor`, drawn without a render pass, shade as the patent's model does with VTK's
 /// own light uniforms: for each of the renderer's `lightCount` switched-on lights (VTK's order),
 /// diffuse max(0, N.L) and specular max(0, N.H)^n with H = normalize(L + V), both times the
-/// light's colour and, for positional lights, VTK's attenuation and spot cone. V is
+/// light's color and, for positional lights, VTK's attenuation and spot cone. V is
 /// normalize(-position) with `localViewer`, else the view direction. `positional`: whether the
 /// renderer holds a positional light (VTK then declares the positional uniforms).
 void UseHalfwayOracle(vtkActor* actor, int lightCount, bool positional, bool localViewer);

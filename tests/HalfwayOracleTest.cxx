@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The pass's halfway model against an oracle that shares nothing with it (HalfwayOracle.h):
 // VTK's own mapper with the halfway formula and pow in its shader, on the project's bunny and
-// a sphere, under several coloured lights: directional, positional and a spot.
+// a sphere, under several colored lights: directional, positional and a spot.
 #include "HalfwayOracle.h"
 #include "WindowImage.h"
 #include "vtkTableShadingPass.h"
@@ -135,8 +135,8 @@ struct OracleScene
     return actor;
   }
 
-  // A coloured key camera light, a coloured directional scene light, a positional light with
-  // attenuation and a coloured spot light.
+  // A colored key camera light, a colored directional scene light, a positional light with
+  // attenuation and a colored spot light.
   void AddLights(const double center[3], double size)
   {
     this->renderer->AutomaticLightCreationOff();

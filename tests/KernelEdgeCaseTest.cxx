@@ -19,7 +19,7 @@ using namespace tableshade;
 constexpr float NaN = std::numeric_limits<float>::quiet_NaN();
 constexpr float Inf = std::numeric_limits<float>::infinity();
 
-// Colours the G-buffer's 12 bits hold exactly, so that expected sums are exact too.
+// Colors the G-buffer's 12 bits hold exactly, so that expected sums are exact too.
 constexpr float Ambient = 400.0f / 4095.0f;
 constexpr float Diffuse = 2048.0f / 4095.0f;
 constexpr float Specular = 1638.0f / 4095.0f;
@@ -47,7 +47,7 @@ struct OnePixel
     this->pixel.row = this->frame.Table().RowFor(20.0f);
     this->lights.push_back(Light{});
   }
-  /// The kernel's colour before rounding to 8 bits.
+  /// The kernel's color before rounding to 8 bits.
   glm::vec3 Shade()
   {
     this->frame.SetPixel(0, 0, this->pixel);
@@ -236,7 +236,7 @@ TEST(KernelEdgeCases, PowerZeroGivesFullSpecularOnTheWholeLitSide)
 }
 
 // Lights bright enough to overflow a float sum saturate the image, as VTK's do; a zero
-// specular colour times an infinite sum made NaN, stored as black.
+// specular color times an infinite sum made NaN, stored as black.
 TEST(KernelEdgeCases, OverbrightLightsSaturateInsteadOfOverflowing)
 {
   OnePixel p;
@@ -248,7 +248,7 @@ TEST(KernelEdgeCases, OverbrightLightsSaturateInsteadOfOverflowing)
   ExpectUnitInterval(c);
   EXPECT_EQ(c.x, 1.0f);
   EXPECT_FLOAT_EQ(c.y, Ambient);
-  // An infinite component counts as the largest colour; NaN as none.
+  // An infinite component counts as the largest color; NaN as none.
   p.lights = { Light{} };
   p.lights[0].color = { Inf, NaN, 0.5f };
   c = p.Shade();
@@ -313,7 +313,7 @@ TEST(KernelEdgeCases, OnlyCoveredPixelsOfTheRectangleAreWritten)
   EXPECT_GT(written, 100u);
 }
 
-TEST(KernelEdgeCases, UnlitSurfacesKeepTheirColourOpaque)
+TEST(KernelEdgeCases, UnlitSurfacesKeepTheirColorOpaque)
 {
   OnePixel p;
   p.pixel.lit = false;

@@ -206,7 +206,7 @@ void ExpectWithinSpec(const Agreement& agreement)
 TEST(PassBehaviour, ImageActorsInTheOpaqueStepStayAsVtkDrawsThem)
 {
   // vtkImageActor draws a textured quad through a polydata mapper, without lighting: it
-  // travels as an unlit surface and keeps VTK's colour.
+  // travels as an unlit surface and keeps VTK's color.
   Scene scene;
   vtkNew<vtkImageData> image;
   image->SetDimensions(32, 24, 1);
@@ -228,9 +228,9 @@ TEST(PassBehaviour, ImageActorsInTheOpaqueStepStayAsVtkDrawsThem)
   EXPECT_GT(scene.pass->GetLastCoveredPixels(), 0);
 }
 
-TEST(PassBehaviour, CompositeBlocksKeepTheirColoursAndOpacities)
+TEST(PassBehaviour, CompositeBlocksKeepTheirColorsAndOpacities)
 {
-  // ParaView draws through composite mappers, which set each block's colour and opacity
+  // ParaView draws through composite mappers, which set each block's color and opacity
   // between draws of one shader; a block at opacity 0 stays out of the opaque step.
   Scene scene;
   scene.renderer->RemoveAllViewProps();
@@ -291,21 +291,21 @@ TEST(PassBehaviour, AnActorForcedOpaqueAtZeroOpacityStaysInvisible)
   ExpectWithinSpec(AgainstNative(w.window, { &scene }));
 }
 
-TEST(PassBehaviour, ScalarColoursWithTransparentValuesStayAsVtkDrawsThem)
+TEST(PassBehaviour, ScalarColorsWithTransparentValuesStayAsVtkDrawsThem)
 {
-  // Scalar colours carry an alpha of their own. Where VTK leaves such fragments out (or draws
-  // them translucent) the pass must too: a lookup table whose NaN colour is transparent, one
-  // whose above-range colour is, and one whose upper half is; mapped per vertex and through
-  // VTK's colour texture.
+  // Scalar colors carry an alpha of their own. Where VTK leaves such fragments out (or draws
+  // them translucent) the pass must too: a lookup table whose NaN color is transparent, one
+  // whose above-range color is, and one whose upper half is; mapped per vertex and through
+  // VTK's color texture.
   enum Transparent
   {
-    NanColour,
+    NanColor,
     AboveRange,
     UpperHalf
   };
-  for (const Transparent transparent : { NanColour, AboveRange, UpperHalf })
+  for (const Transparent transparent : { NanColor, AboveRange, UpperHalf })
   {
-    for (const bool colourTexture : { false, true })
+    for (const bool colorTexture : { false, true })
     {
       Scene scene;
       vtkSmartPointer<vtkPolyData> sphere = SphereData();
@@ -316,12 +316,12 @@ TEST(PassBehaviour, ScalarColoursWithTransparentValuesStayAsVtkDrawsThem)
         const float y = static_cast<float>(sphere->GetPoint(i)[1]);
         const bool high = y > 0.2F;
         values->InsertNextValue(
-          transparent == NanColour && high ? std::nanf("") : (high ? 2.0F * y : y));
+          transparent == NanColor && high ? std::nanf("") : (high ? 2.0F * y : y));
       }
       sphere->GetPointData()->SetScalars(values);
       vtkNew<vtkLookupTable> table;
       table->SetRange(-0.5, 0.5);
-      table->SetNanColor(1.0, 0.0, 0.0, transparent == NanColour ? 0.0 : 1.0);
+      table->SetNanColor(1.0, 0.0, 0.0, transparent == NanColor ? 0.0 : 1.0);
       table->SetAboveRangeColor(1.0, 0.0, 1.0, transparent == AboveRange ? 0.0 : 1.0);
       table->SetUseAboveRangeColor(transparent == AboveRange);
       table->SetAlphaRange(1.0, transparent == UpperHalf ? 0.0 : 1.0);
@@ -332,8 +332,8 @@ TEST(PassBehaviour, ScalarColoursWithTransparentValuesStayAsVtkDrawsThem)
       mapper->SetScalarRange(-0.5, 0.5);
       mapper->UseLookupTableScalarRangeOn();
       mapper->ScalarVisibilityOn();
-      mapper->SetInterpolateScalarsBeforeMapping(colourTexture);
-      SCOPED_TRACE(std::to_string(transparent) + (colourTexture ? ", colour texture" : ""));
+      mapper->SetInterpolateScalarsBeforeMapping(colorTexture);
+      SCOPED_TRACE(std::to_string(transparent) + (colorTexture ? ", color texture" : ""));
       ExpectWithinSpec(AgainstNativeIn(scene, 200, 120));
     }
   }
@@ -342,7 +342,7 @@ TEST(PassBehaviour, ScalarColoursWithTransparentValuesStayAsVtkDrawsThem)
 TEST(PassBehaviour, AnAssemblyPartForcedOpaqueLaterStaysAsVtkDrawsIt)
 {
   // A part of an assembly is not among the renderer's props, and VTK does not rebuild its
-  // shader when it is forced opaque or its colours turn transparent: half its cells must then
+  // shader when it is forced opaque or its colors turn transparent: half its cells must then
   // vanish as VTK's alpha test makes them.
   Scene scene;
   scene.renderer->RemoveActor(scene.left);
@@ -379,21 +379,21 @@ TEST(PassBehaviour, AnAssemblyPartForcedOpaqueLaterStaysAsVtkDrawsIt)
 
 TEST(PassBehaviour, ShaderReplacementsOfTheApplicationKeepTheirEffect)
 {
-  // Code added through an actor's shader property may change colours and alpha in any form,
+  // Code added through an actor's shader property may change colors and alpha in any form,
   // and declare VTK's uniforms in the vertex stage itself: the pass's rewrites stand aside.
   Scene scene;
-  vtkShaderProperty* colours = scene.left->GetShaderProperty();
-  colours->AddFragmentShaderReplacement("//VTK::Color::Impl",
+  vtkShaderProperty* colors = scene.left->GetShaderProperty();
+  colors->AddFragmentShaderReplacement("//VTK::Color::Impl",
     true,
     "//VTK::Color::Impl\n  diffuseColor += vec3(0.0, 0.4, 0.0);\n  ambientColor.b = 0.3;\n",
     false);
-  colours->AddVertexShaderReplacement("//VTK::Color::Dec",
+  colors->AddVertexShaderReplacement("//VTK::Color::Dec",
     true,
     "//VTK::Color::Dec\nuniform vec3 diffuseColorUniform;\nout vec3 appTint;\n",
     false);
-  colours->AddVertexShaderReplacement(
+  colors->AddVertexShaderReplacement(
     "//VTK::Color::Impl", true, "//VTK::Color::Impl\n  appTint = diffuseColorUniform;\n", false);
-  colours->AddFragmentShaderReplacement(
+  colors->AddFragmentShaderReplacement(
     "//VTK::Color::Dec", true, "//VTK::Color::Dec\nin vec3 appTint;\n", false);
   scene.right->GetShaderProperty()->AddFragmentShaderReplacement("//VTK::Color::Impl",
     true,
@@ -404,7 +404,7 @@ TEST(PassBehaviour, ShaderReplacementsOfTheApplicationKeepTheirEffect)
 
 TEST(PassBehaviour, PhysicallyBasedActorsKeepVtksShading)
 {
-  // VTK's PBR interpolation is not Phong: such an actor keeps VTK's own colour beside the
+  // VTK's PBR interpolation is not Phong: such an actor keeps VTK's own color beside the
   // table-shaded one.
   Scene scene;
   scene.left->GetProperty()->SetInterpolationToPBR();
@@ -546,7 +546,7 @@ TEST(PassBehaviour, APreservedDepthBufferHidesWhatTheLayerBelowCovers)
 TEST(PassBehaviour, GradientBackgroundStaysExactlyAsVtkDrawsIt)
 {
   // The composite writes the whole covered rectangle: around the surfaces, the window's own
-  // pixels must come back unchanged, here a gradient no single clear colour could stand for.
+  // pixels must come back unchanged, here a gradient no single clear color could stand for.
   Scene scene;
   scene.renderer->GradientBackgroundOn();
   scene.renderer->SetBackground2(0.9, 0.6, 0.1);
@@ -616,7 +616,7 @@ long ExpectSameWhereUncovered(vtkRenderWindow* window,
   std::vector<float> depth(static_cast<std::size_t>(size[0]) * size[1]);
   window->GetZbufferData(0, 0, size[0] - 1, size[1] - 1, depth.data());
   // Multisampled, a pixel whose resolved depth is 1 may still hold a surface in its other
-  // samples, whose colour may differ by 1/255 from VTK's: only pixels whose neighbours are
+  // samples, whose color may differ by 1/255 from VTK's: only pixels whose neighbours are
   // uncovered too count there.
   const int reach = tableshade::test::TestMultisamples() > 0 ? 1 : 0;
   const auto uncovered = [&](int x, int y)
@@ -659,7 +659,7 @@ long ExpectSameWhereUncovered(vtkRenderWindow* window,
   return inside;
 }
 
-// An 8 x 8 texture of varied colours, for backgrounds no single colour stands for.
+// An 8 x 8 texture of varied colors, for backgrounds no single color stands for.
 vtkSmartPointer<vtkTexture> CheckerTexture()
 {
   vtkNew<vtkImageData> checker;
@@ -680,10 +680,10 @@ vtkSmartPointer<vtkTexture> CheckerTexture()
   return texture;
 }
 
-TEST(PassBehaviour, UncoveredPixelsAmongTheSurfacesKeepTheClearColourExactly)
+TEST(PassBehaviour, UncoveredPixelsAmongTheSurfacesKeepTheClearColorExactly)
 {
   // Between and around the two spheres, inside the rectangle the composite writes, the window
-  // must hold its clear colour bit for bit, alpha too: colours that are no multiples of 1/255,
+  // must hold its clear color bit for bit, alpha too: colors that are no multiples of 1/255,
   // a translucent background alpha, and framings where the rectangle reaches the viewport's
   // corner, spans its width, and fills it.
   for (const double zoom : { 1.0, 1.3, 1.9, 4.0 })
@@ -824,7 +824,7 @@ TEST(PassBehaviour, WithoutEraseThePreviousFrameStaysAroundTheSurfaces)
 
 TEST(PassBehaviour, TexturedBackgroundStaysExactlyAsVtkDrawsIt)
 {
-  // As with the gradient: no single colour stands for a textured background.
+  // As with the gradient: no single color stands for a textured background.
   Scene scene;
   vtkSmartPointer<vtkTexture> texture = CheckerTexture();
   scene.renderer->TexturedBackgroundOn();
@@ -928,7 +928,7 @@ TEST(PassBehaviour, InsideAFramebufferPassWithAViewportOffTheOrigin)
   scene.renderer->SetPass(withVtk);
   w.window->Render();
   const std::vector<unsigned char> native = Grab(w.window);
-  // vtkFramebufferPass copies colour only: the window's depth does not show the surfaces.
+  // vtkFramebufferPass copies color only: the window's depth does not show the surfaces.
   ExpectShadedAtLeast(scene, 1000);
   ExpectWithinSpec(Compare(shaded, native, Scene::Background));
   withTable->ReleaseGraphicsResources(w.window);

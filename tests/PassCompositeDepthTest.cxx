@@ -140,7 +140,7 @@ void ExpectLikeVtk(GlassScene& scene,
 TEST(PassCompositeDepth, UploadIntoTheWindowsOwnTargets)
 {
   // Its own render steps in the window: the G-buffer is drawn against the window's depth, the
-  // colour uploaded into the window's colour texture.
+  // color uploaded into the window's color texture.
   GlassScene scene;
   ExpectLikeVtk(scene, scene.pass, nullptr, false, "upload");
 }
@@ -148,7 +148,7 @@ TEST(PassCompositeDepth, UploadIntoTheWindowsOwnTargets)
 TEST(PassCompositeDepth, CopyOfTheGBuffersDepth)
 {
   // As a delegate's host inside other steps: the G-buffer has a depth of its own, which the
-  // composite copies into the window with the colour.
+  // composite copies into the window with the color.
   GlassScene scene;
   vtkNew<vtkOpaquePass> delegate;
   scene.pass->SetDelegatePass(delegate);
@@ -159,7 +159,7 @@ TEST(PassCompositeDepth, CopyOfTheGBuffersDepth)
 TEST(PassCompositeDepth, QuadWritingTheCoveredPixelsDepth)
 {
   // The same with the window's depth preserved: no copy can do, and a quad writes the covered
-  // pixels' colour and gl_FragDepth.
+  // pixels' color and gl_FragDepth.
   GlassScene scene;
   vtkNew<vtkOpaquePass> delegate;
   scene.pass->SetDelegatePass(delegate);

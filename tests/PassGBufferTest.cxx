@@ -123,12 +123,12 @@ TEST(PassGBuffer, CapturesAmbientNormalsMaterialAndDepth)
       const glm::vec3 n = pixel.normal;
       ASSERT_GT(glm::length(n), 0.5f) << "pixel " << x << "," << y;
       ASSERT_GT(n.z, -1e-3f) << "pixel " << x << "," << y << ": normals face the viewer";
-      // Colours travel as 12-bit values (GBufferPacking.h): within half a step.
+      // Colors travel as 12-bit values (GBufferPacking.h): within half a step.
       constexpr float step = 0.5f / 4095.0f + 1e-6f;
       ASSERT_NEAR(pixel.ambient.r, 0.2f * 0.2f, step);
       ASSERT_NEAR(pixel.ambient.b, 0.2f * 0.9f, step);
       ASSERT_NEAR(pixel.diffuse.g, 0.7f * 0.5f, step);
-      // vtkProperty::SetColor sets the specular colour too.
+      // vtkProperty::SetColor sets the specular color too.
       ASSERT_NEAR(pixel.specular.r, 0.4f * 0.2f, step);
       ASSERT_GE(pixel.row, 0);
       ASSERT_EQ(frame.Table().RowExponent(static_cast<tableshade::SpecularRow>(pixel.row)), 30.0f);

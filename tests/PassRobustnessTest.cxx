@@ -257,7 +257,7 @@ TEST(PassRobustness, LinesAndVerticesRenderAsVtkRendersThem)
   vtkNew<vtkPolyData> wires;
   wires->SetPoints(sphere->GetPoints());
   wires->SetLines(lines);
-  // Lines and points without normals are drawn without lighting: VTK's colour, none lit.
+  // Lines and points without normals are drawn without lighting: VTK's color, none lit.
   // Multisampled, VTK draws them itself (DrawsLinesOrPoints in the pass).
   const tableshade::test::ExpectedShading expected{
     1.0, 0.0, tableshade::test::TestMultisamples() > 0
@@ -298,7 +298,7 @@ TEST(PassRobustness, SpecularPowerAndCoefficientsAtTheirLimits)
 TEST(PassRobustness, NoLightsLightsOffAndZeroIntensity)
 {
   {
-    // Without a light switched on VTK draws without lighting (ambient + diffuse colour): so
+    // Without a light switched on VTK draws without lighting (ambient + diffuse color): so
     // does the pass, none lit.
     Rig rig(Sphere());
     rig.renderer->AutomaticLightCreationOff();
@@ -477,7 +477,7 @@ TEST(PassRobustness, PassesWithShaderHooksOfTheirOwnAroundOrInsideDrawAsVtkDraws
     toneMapping->ReleaseGraphicsResources(rig.window);
   }
   {
-    // Around the pass, tone mapping (no hooks) maps what the pass shaded. Here every lit colour
+    // Around the pass, tone mapping (no hooks) maps what the pass shaded. Here every lit color
     // stays within [0, 1]: the pass clamps its output there, where VTK's shading into tone
     // mapping's float target does not (tests/ROBUSTNESS.md: 20/255 with this sphere's specular).
     SCOPED_TRACE("tone mapping around the table pass");

@@ -24,7 +24,7 @@ struct RandomFrame
 /// Fills every pixel of `frame` with a random surface (10% background, 3% unlit), normals of
 /// random length between 1e-3 and 1e3 (packed, so only their direction travels), random
 /// materials and exponents; makes 1 to `maxLights`
-/// directional, positional and spot lights of random colours.
+/// directional, positional and spot lights of random colors.
 RandomFrame MakeRandomFrame(FrameBuffer& frame, std::mt19937& random, int maxLights);
 
 } // namespace tableshade::test

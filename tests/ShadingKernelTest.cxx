@@ -235,7 +235,7 @@ TEST(ShadingKernel, OnlyTheCoveredColumnsWordsMatter)
     kernel, complete, arriving, { 36, 0, 47, 150 }, true, true, ~0u);
 }
 
-TEST(ShadingKernel, OutputIsTheLinearColourRoundedToEightBits)
+TEST(ShadingKernel, OutputIsTheLinearColorRoundedToEightBits)
 {
   std::mt19937 random(9);
   FrameBuffer frame;
@@ -613,7 +613,7 @@ TEST(ShadingKernel, CompilerPowfAgreesWithStdPowAtEveryWidth)
   }
 }
 
-// The largest channel difference between two sources' colours before rounding, over a random
+// The largest channel difference between two sources' colors before rounding, over a random
 // one-light frame of `seed`.
 double LargestDifference(unsigned seed, test::PowerSource a, test::PowerSource b)
 {
@@ -639,8 +639,8 @@ double LargestDifference(unsigned seed, test::PowerSource a, test::PowerSource b
   return worst;
 }
 
-// The random frames' one light has a colour of at most 1.5 and their specular colours are at
-// most 0.8: an s^n error e moves a colour by 1.2 e at most.
+// The random frames' one light has a color of at most 1.5 and their specular colors are at
+// most 0.8: an s^n error e moves a color by 1.2 e at most.
 constexpr double ColorScale = 1.5 * 0.8;
 
 TEST(ShadingKernel, PowBasedSourcesAgreeWithTheTableWithinItsBound)
@@ -675,7 +675,7 @@ TEST(ShadingKernel, CompactAndOctaveFormsAgreeWithinTheirBounds)
   }
 }
 
-// The polynomial pow's own bound (ShadeSpan.cxx: 2.44e-4), against std::pow on the frames of
+// The polynomial pow's own bound (PowerSources.cxx: 2.44e-4), against std::pow on the frames of
 // several seeds: it must hold where the table's looser bound would hide a mistake.
 TEST(ShadingKernel, PolynomialExpLogStaysWithinItsBoundOfStdPow)
 {

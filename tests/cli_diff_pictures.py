@@ -57,16 +57,16 @@ else:
     grey = heat[0][0:3]
     colors = [heat[10][3 * column:3 * column + 3] for column in (20, 40, 60)]
     print("equal pixels %s; differences of 1, 8, 64: %s" % (list(grey), [list(c) for c in colors]))
-    # Equal pixels: the reference dimmed to grey. Differences: distinct colours from the scale's
+    # Equal pixels: the reference dimmed to grey. Differences: distinct colors from the scale's
     # dark end (1/255) to its bright end (64/255), brighter as they grow.
     if not (grey[0] == grey[1] == grey[2] and grey[0] < 100):
         failures.append("equal pixels are not a dimmed grey: %r" % list(grey))
     brightness = [sum(c) for c in colors]
     if len(set(colors)) != 3 or brightness != sorted(brightness) or colors[2] != bytes([253, 231, 37]):
-        failures.append("difference colours do not follow the scale: %r" % [list(c) for c in colors])
+        failures.append("difference colors do not follow the scale: %r" % [list(c) for c in colors])
     if any(heat[y][3 * x:3 * x + 3] != grey for y in range(height) for x in range(width)
            if (y, x) not in ((10, 20), (10, 40), (10, 60))):
-        failures.append("pixels that do not differ are coloured")
+        failures.append("pixels that do not differ are colored")
 sheet_w, sheet_h, _ = read_png(os.path.join(work, "sheet.png"))
 if (sheet_w, sheet_h) != (3 * width + 8, height + 30 + 14):
     failures.append("side by side is %dx%d" % (sheet_w, sheet_h))

@@ -169,7 +169,7 @@ expect("diff IDATs not consecutive", ["diff", good, "idat-gap.png"], r"IDAT chun
 expect("diff unknown critical chunk", ["diff", good, "critical.png"], r"unknown critical chunk 'ABCD'")
 expect("diff a second IHDR", ["diff", good, "two-ihdr.png"], r"a second IHDR chunk")
 expect("diff a chunk type not letters", ["diff", good, "bad-type.png"], r"not four letters")
-# A palette PNG is read as its colours.
+# A palette PNG is read as its colors.
 palette = write("palette.png", raw_chunks(
     (b"IHDR", struct.pack(">IIBBBBB", 4, 4, 8, 3, 0, 0, 0)), (b"PLTE", b"\x80\x80\x80"),
     (b"IDAT", zlib.compress(b"\x00\x00\x00\x00\x00" * 4)), (b"IEND", b"")))

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """The HTML report in a real browser: headless Chromium renders it to a screenshot, which must
-show the inlined pictures (the bunny's colour over thousands of pixels), not broken links.
+show the inlined pictures (the bunny's color over thousands of pixels), not broken links.
 
 usage: report_in_a_browser.py CHROMIUM REPORT.html WORK_DIR"""
 import os
@@ -25,12 +25,12 @@ if not os.path.isfile(shot):
     print("FAILED: Chromium wrote no screenshot")
     sys.exit(1)
 width, height, rows = pngtools.decode(shot)
-# The bunny's beige (its diffuse colour 0.85, 0.78, 0.62, lit) and the failing tests' red mark.
+# The bunny's beige (its diffuse color 0.85, 0.78, 0.62, lit) and the failing tests' red mark.
 beige = sum(1 for row in rows for x in range(0, 3 * width, 3)
             if row[x] > 150 and row[x + 1] > 130 and 60 < row[x + 2] < row[x] - 30)
 red = sum(1 for row in rows for x in range(0, 3 * width, 3)
           if row[x] > 200 and row[x + 1] < 140 and row[x + 2] < 140)
-print("screenshot %dx%d: %d pixels of the bunny's colour, %d of the failure red" % (
+print("screenshot %dx%d: %d pixels of the bunny's color, %d of the failure red" % (
     width, height, beige, red))
 ok = beige > 5000 and red > 20
 print("0 failed" if ok else "FAILED: the report's pictures or its failures do not show")

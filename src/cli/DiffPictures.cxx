@@ -11,7 +11,7 @@ namespace tableshade::cli
 {
 namespace
 {
-// The largest difference the scale tells apart, in 1/255 units: beyond it, its last colour.
+// The largest difference the scale tells apart, in 1/255 units: beyond it, its last color.
 constexpr int ScaleTop = 64;
 constexpr int LegendHeight = 30;
 constexpr int LabelHeight = 14;

@@ -8,7 +8,7 @@ namespace tableshade::cli
 {
 
 /// Where and how much `image` differs from `reference` (the same size): each pixel's largest
-/// channel difference on a perceptual colour scale (viridis, logarithmic from 1/255 to 64/255
+/// channel difference on a perceptual color scale (viridis, logarithmic from 1/255 to 64/255
 /// and beyond), over a dimmed grey copy of the reference where they are equal; a legend in
 /// 1/255 units below.
 RgbImage DifferenceHeatmap(const RgbImage& image, const RgbImage& reference);

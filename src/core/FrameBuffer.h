@@ -51,9 +51,9 @@ public:
   /// when the shading reads it (ShadingKernel::ReadsDepth(): positional lights); stale otherwise.
   std::uint32_t* Depth() { return this->Depth_.data(); }
   const std::uint32_t* Depth() const { return this->Depth_.data(); }
-  /// One RGBA8 colour per pixel, red in the least significant byte (GL_UNSIGNED_INT_8_8_8_8_REV).
+  /// One RGBA8 color per pixel, red in the least significant byte (GL_UNSIGNED_INT_8_8_8_8_REV).
   /// The kernel writes the covered pixels, opaque; the others keep what the caller put there
-  /// (the pass: the window's colour) or take the kernel's background word
+  /// (the pass: the window's color) or take the kernel's background word
   /// (ShadingKernel::SetBackground). Zero after (re)allocation.
   std::uint32_t* Output() { return this->Output_.data(); }
   const std::uint32_t* Output() const { return this->Output_.data(); }

@@ -18,16 +18,16 @@ struct GBufferPixel
 {
   /// False for the background: no surface covers the pixel.
   bool covered = false;
-  /// False for surfaces drawn without lighting (their colour is `ambient`, nothing is added).
+  /// False for surfaces drawn without lighting (their color is `ambient`, nothing is added).
   bool lit = false;
   /// Window depth in [0, 1].
   float depth = 1.0f;
   /// View-space normal; any length (it travels as a direction).
   glm::vec3 normal{ 0.0f, 0.0f, 1.0f };
   glm::vec3 ambient{ 0.0f };
-  /// Diffuse coefficient times diffuse (or scalar-mapped) colour.
+  /// Diffuse coefficient times diffuse (or scalar-mapped) color.
   glm::vec3 diffuse{ 0.0f };
-  /// Specular coefficient times specular colour.
+  /// Specular coefficient times specular color.
   glm::vec3 specular{ 0.0f };
   /// The SpecularTable row of the specular power, or -1 for no specular term.
   int row = -1;
@@ -38,7 +38,7 @@ struct GBufferPixel
  * integer texels, an RGBA32UI "surface" texel and two R32UI texels, "flags" and "depth".
  *
  *   surface.x  octahedral normal: x, y as 16-bit signed normalised values
- *   surface.y  ambient   r | g << 12 | (b >> 4) << 24        (12-bit colours)
+ *   surface.y  ambient   r | g << 12 | (b >> 4) << 24        (12-bit colors)
  *   surface.z  diffuse   r | g << 12 | (b >> 4) << 24
  *   surface.w  specular  r | g << 12 | (b >> 4) << 24
  *   flags      row field (12 bits: table row + 1, 0 = no specular) | LitBit
@@ -52,7 +52,7 @@ struct GBufferPixel
  * sheared projection) need it: frames lit otherwise (VTK's headlight and light kit) need not
  * read it back (ShadingKernel::ReadsDepth()).
  *
- * A normal of zero or non-finite length marks the surface unlit. 12-bit colours are within 0.5/4095
+ * A normal of zero or non-finite length marks the surface unlit. 12-bit colors are within 0.5/4095
  * = 0.03/255 of their value; the octahedral normal is within about 6e-5 radians. A pixel is
  * covered when its frame tag is the frame's: tags 1 to MaximumFrameTag are used in turn and the
  * flags target is cleared to zero (tag 0, never a frame's) only when they run out, so that 14

@@ -15,12 +15,12 @@ namespace tableshade
  */
 struct Light
 {
-  /// Colour components above this count as it: a light VTK would saturate the image with still
+  /// Color components above this count as it: a light VTK would saturate the image with still
   /// does, and the sums of up to 3e8 such lights (times AttenuationLimit) stay finite.
   static constexpr float ColorLimit = 1.0e24f;
   /// Directional lights shine along one direction everywhere; positional ones from a point.
   bool positional = false;
-  /// Light colour times intensity (VTK: DiffuseColor * Intensity).
+  /// Light color times intensity (VTK: DiffuseColor * Intensity).
   glm::vec3 color{ 1.0f, 1.0f, 1.0f };
   /// Directional: the direction towards the light. Positional: the spot axis, from the light
   /// towards its focal point. Need not be normalised; zero length switches the light off.
@@ -36,7 +36,7 @@ struct Light
   float spotExponent = 1.0f;
 };
 
-/// The colour the shading uses: each component in [0, Light::ColorLimit], NaN as 0.
+/// The color the shading uses: each component in [0, Light::ColorLimit], NaN as 0.
 inline glm::vec3 UsableColor(const Light& light)
 {
   glm::vec3 color(0.0f);

@@ -9,7 +9,7 @@ namespace tableshade
 {
 
 /**
- * The kernel's colours before they are rounded to 8 bits, one float plane per channel. Only for
+ * The kernel's colors before they are rounded to 8 bits, one float plane per channel. Only for
  * measuring the kernel (tests, benchmarks): the render pass never asks for it.
  */
 class LinearImage

@@ -296,7 +296,7 @@ struct TablePower
   }
 };
 
-// 12-bit colour channels as GBufferPacking.h lays them out.
+// 12-bit color channels as GBufferPacking.h lays them out.
 HWY_INLINE VF ColorChannel(DF d, hn::Vec<DU> bits)
 {
   const DI di;
@@ -342,7 +342,7 @@ HWY_INLINE VF WindowDepth(DF d, hn::Vec<DU> word)
     hn::MulAdd(high, hn::Set(d, 65536.0f), low), hn::Set(d, 1.0f / packing::DepthScale));
 }
 
-// Colours in [0, 1] to opaque RGBA8 words, rounded to nearest as OpenGL converts them.
+// Colors in [0, 1] to opaque RGBA8 words, rounded to nearest as OpenGL converts them.
 HWY_INLINE hn::Vec<DU> ToRgba8(DF d, const VF color[3])
 {
   const DU du;
@@ -390,7 +390,7 @@ HWY_INLINE void StoreCovered(hn::Vec<DU> rgba, MF covered, std::size_t count, st
   std::copy_n(lanes, count, to);
 }
 
-// The linear colours (tests, benchmarks) are written whole: 0 where nothing is covered.
+// The linear colors (tests, benchmarks) are written whole: 0 where nothing is covered.
 HWY_INLINE void StoreLinear(const SpanInputs& in,
   std::size_t i,
   std::size_t count,
@@ -672,7 +672,7 @@ ShadedPixels ShadeSpanWith(const SpanInputs& in, int row, int xBegin, int xEnd, 
     const SurfaceLanes surface = DecodeSurface(in, span, i, x0, flags, normalWord, shaded);
     Vec3 diffuseSum{ zero, zero, zero };
     Vec3 specularSum{ zero, zero, zero };
-    // Each light's diffuse and specular weights, times its colour, added to the sums.
+    // Each light's diffuse and specular weights, times its color, added to the sums.
     for (int l = 0; l < in.lightCount; ++l)
     {
       const PreparedLight& light = in.lights[l];

@@ -9,7 +9,7 @@ namespace tableshade
 
 /// What a shading call did: the pixels a surface covers, and how many of them are of surfaces
 /// drawn with lighting, which the lights shaded (whether or not one reaches them); the others
-/// kept their ambient colour.
+/// kept their ambient color.
 struct ShadedPixels
 {
   std::size_t covered = 0;

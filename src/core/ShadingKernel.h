@@ -33,8 +33,8 @@ using SpanShader = ShadedPixels (*)(const SpanInputs& inputs, int row, int xBegi
 
 /**
  * Elements 5 to 7 of the method: for every covered pixel of a FrameBuffer and every light, the
- * diffuse term d = (N.L) / (|N| |L|) times the diffuse colour and the table-driven specular term
- * (s^n from the SpecularTable) times the specular colour, summed onto the ambient image:
+ * diffuse term d = (N.L) / (|N| |L|) times the diffuse color and the table-driven specular term
+ * (s^n from the SpecularTable) times the specular color, summed onto the ambient image:
  *
  *   out = clamp(ambient + sum over lights of att * color * (d * Cd + s^n * Cs), 0, 1)
  *
@@ -43,8 +43,8 @@ using SpanShader = ShadedPixels (*)(const SpanInputs& inputs, int row, int xBegi
  * off, the factor is capped at AttenuationLimit) and its spot cone, whose falloff coneDot^e is a
  * table look-up too. Whatever the inputs, the output is finite and in [0, 1]: a zero-length or
  * non-finite normal shades as ambient only. Pixels no surface covers keep the output's value
- * or take a background word (SetBackground), and their linear colours are 0; surfaces drawn
- * without lighting keep their ambient colour.
+ * or take a background word (SetBackground), and their linear colors are 0; surfaces drawn
+ * without lighting keep their ambient color.
  *
  * Prepare() once per frame (it resolves table rows, which may build one when a new exponent
  * appears), then Shade() or ShadeRect(), which only read the kernel and may run concurrently.
@@ -78,13 +78,13 @@ public:
   }
 
   /// What the uncovered pixels of a shaded rectangle become in the output: left as they are
-  /// (no value, the default: e.g. the window's colour read into them), or this RGBA8 word, for
-  /// a background known to be one colour. Kept until set again.
+  /// (no value, the default: e.g. the window's color read into them), or this RGBA8 word, for
+  /// a background known to be one color. Kept until set again.
   void SetBackground(std::optional<std::uint32_t> rgba8) { this->Background_ = rgba8; }
 
   /// Shades the covered pixels of `rect` (clipped to the frame) into the frame's output, where
   /// the uncovered ones keep their value or take the background word (SetBackground); with
-  /// `linear` (sized like the frame), also writes the colours before rounding there, 0 where
+  /// `linear` (sized like the frame), also writes the colors before rounding there, 0 where
   /// uncovered. Returns how many pixels are covered, and how many of those are lit.
   ShadedPixels ShadeRect(FrameBuffer& frame,
     const PixelRect& rect,

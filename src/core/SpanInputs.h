@@ -36,7 +36,7 @@ struct SpanInputs
   const std::uint32_t* flags;   // one word per pixel
   const std::uint32_t* depth;   // one word per pixel, read only when needDepth
   std::uint32_t* out;           // RGBA8 per pixel
-  float* linear[3];             // when not null: the colours before rounding (measurement only)
+  float* linear[3];             // when not null: the colors before rounding (measurement only)
   std::uint32_t frameTag;       // covered pixels carry it (never 0)
   bool fillBackground;          // uncovered pixels: `background` written, or left as they are
   std::uint32_t background;

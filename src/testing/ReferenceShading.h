@@ -16,12 +16,12 @@ namespace tableshade::test
 /// What ReferenceShade() found for one pixel.
 struct ReferencePixel
 {
-  /// The shaded colour, clamped to [0, 1].
+  /// The shaded color, clamped to [0, 1].
   glm::dvec3 color{ 0.0 };
-  /// Per channel, the sum over lights of the factor that multiplies s^n (att * light colour *
-  /// specular colour): a table error e moves the colour by at most e times this.
+  /// Per channel, the sum over lights of the factor that multiplies s^n (att * light color *
+  /// specular color): a table error e moves the color by at most e times this.
   glm::dvec3 specularWeight{ 0.0 };
-  /// The same for look-ups of the spot falloff (att * light colour * (d Cd + s^n Cs)).
+  /// The same for look-ups of the spot falloff (att * light color * (d Cd + s^n Cs)).
   glm::dvec3 spotWeight{ 0.0 };
   /// True when a light sits within 1e-5 of a switch in the method (N.L = 0, where specular
   /// turns on, or a spot cone's edge): float and double may then fairly land on either side.

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// A scene no mesh file and command-line option describe: a cone and a cube under two coloured
+// A scene no mesh file and command-line option describe: a cone and a cube under two colored
 // lights, rendered with the pass into the PNG named on the command line.
 #include <vtkActor.h>
 #include <vtkConeSource.h>

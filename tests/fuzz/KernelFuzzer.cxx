@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer over the kernel's inputs: arbitrary bits for every G-buffer word, arbitrary floats
-// for the lights, the materials' exponents and the projection. Whatever comes in, every colour
+// for the lights, the materials' exponents and the projection. Whatever comes in, every color
 // must be finite and in [0, 1], and the 8-bit output its rounding.
 #include "ShadingKernel.h"
 

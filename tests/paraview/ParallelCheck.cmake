@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.16)
 # The table-shading view on two MPI ranks (mpiexec ... pvbatch --mpi, IceT compositing) against
 # the same scene on one rank: within SPEC's tolerance (every channel within 2/255, at least
 # 99.5% of covered pixels within 1/255), both also against the committed baseline; and the
-# ProcessId colouring shows that the two ranks did hold different pieces.
+# ProcessId coloring shows that the two ranks did hold different pieces.
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 set(script "${SOURCE_DIR}/parallel_test.py")
@@ -72,11 +72,11 @@ if(NOT antialiased EQUAL 1)
   message(FATAL_ERROR "one rank's multisampled image is not antialiased")
 endif()
 
-# One rank owns every point (one colour); two ranks split the bunny (two colours).
+# One rank owns every point (one color); two ranks split the bunny (two colors).
 execute_process(COMMAND "${TABLESHADE}" diff "${WORK_DIR}/two_processid.png"
   "${WORK_DIR}/one_processid.png" --background ${BACKGROUND}
   OUTPUT_VARIABLE output ERROR_VARIABLE output TIMEOUT 60)
-message("ProcessId colouring, two ranks against one: ${output}")
+message("ProcessId coloring, two ranks against one: ${output}")
 if(NOT output MATCHES "max difference ([0-9]+)/255" OR CMAKE_MATCH_1 LESS 50)
   message(FATAL_ERROR "the ProcessId image does not show the split")
 endif()

@@ -3,7 +3,7 @@
 bunny split between the ranks by RedistributeDataSet, so that each rank table-shades its own
 piece and IceT composites the pieces by depth. Writes PREFIX_elevation.png (the scene of
 view_test.py, reflection model), PREFIX_msaa_elevation.png (the same with 4 samples) and
-PREFIX_processid.png (coloured by the rank that owns each
+PREFIX_processid.png (colored by the rank that owns each
 point); ParallelCheck.cmake compares them between runs."""
 import argparse
 import os

@@ -60,7 +60,7 @@ def configure_view(view):
 
 def bunny_pipeline(bunny_path):
     """data/bunny.ply with point normals (the file has none; without them VTK shades flat,
-    with derivatives in the fragment shader, and the pass has no normal to read), coloured
+    with derivatives in the fragment shader, and the pass has no normal to read), colored
     by an Elevation filter from its feet to its ears."""
     reader = PLYReader(FileNames=[bunny_path])
     normals = GenerateSurfaceNormals(Input=reader)
@@ -136,5 +136,5 @@ def read_rgb(path):
 
 
 def numpy_background():
-    """The background colour as 8-bit values, the way the screenshots store it."""
+    """The background color as 8-bit values, the way the screenshots store it."""
     return [round(c * 255.0) for c in BACKGROUND]

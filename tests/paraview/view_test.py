@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """pvbatch: the plugin's "Render View (Table Shading)" in one process.
 
-Loads the plugin, creates the view, shows data/bunny.ply coloured by an Elevation filter and a
+Loads the plugin, creates the view, shows data/bunny.ply colored by an Elevation filter and a
 sphere, and checks: the view and its properties; the screenshot against the committed
 baselines; against ParaView's standard RenderView of the same state in the reflection model
 (ParaView's light kit), also with the headlight and an additional light; that switching the
