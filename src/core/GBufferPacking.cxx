@@ -3,6 +3,17 @@
 
 #include <algorithm>
 
+// Implementation notes.
+//
+// The depth is a texel of its own because only positional lights (and a local viewer under a
+// sheared projection) need it: frames lit otherwise (VTK's headlight and light kit) need not
+// read it back (ShadingKernel::ReadsDepth()).
+//
+// 12-bit colors are within 0.5/4095 = 0.03/255 of their value; the octahedral normal is within
+// about 6e-5 radians. Frame tags 1 to MaximumFrameTag are used in turn and the flags target is
+// cleared to zero (tag 0, never a frame's) only when they run out, so that 14 frames in 15 need
+// no clear; the surface and depth texels of an uncovered pixel are never read.
+
 namespace tableshade::packing
 {
 namespace

@@ -48,17 +48,9 @@ struct GBufferPixel
  *              | the frame tag (4 bits at FrameTagShift)
  *   depth      window depth as an unsigned fraction of DepthScale
  *
- * The depth is a texel of its own because only positional lights (and a local viewer under a
- * sheared projection) need it: frames lit otherwise (VTK's headlight and light kit) need not
- * read it back (ShadingKernel::ReadsDepth()).
- *
- * A normal of zero or non-finite length marks the surface unlit. 12-bit colors are within 0.5/4095
- * = 0.03/255 of their value; the octahedral normal is within about 6e-5 radians. A pixel is
- * covered when its frame tag is the frame's: tags 1 to MaximumFrameTag are used in turn and the
- * flags target is cleared to zero (tag 0, never a frame's) only when they run out, so that 14
- * frames in 15 need no clear; the surface and depth texels of an uncovered pixel are never read.
- * The GLSL writing this is in vtkTableShadingPass.cxx; the two must agree (PassGBuffer tests
- * compare them).
+ * A pixel is covered when its frame tag is the frame's; a normal of zero or non-finite length
+ * marks the surface unlit. The GLSL that writes these words (src/vtk) must agree with this
+ * layout (the PassGBuffer tests compare them). Implementation notes: GBufferPacking.cxx.
  */
 namespace packing
 {

@@ -11,6 +11,19 @@
 #include <atomic>
 #include <cmath>
 
+// Implementation notes.
+//
+// d = (N.L) / (|N| |L|) times the diffuse color, and the table's s^n times the specular color,
+// for every light. Back-facing to a light (N.L <= 0) contributes nothing, specular included.
+// Positional lights use VTK's attenuation 1 / (a0 + a1 d + a2 d^2) (non-positive denominators
+// switch the light off, the factor is capped at AttenuationLimit) and its spot cone, whose
+// falloff coneDot^e is a table look-up too. A zero-length or non-finite normal shades as
+// ambient only. Pixels no surface covers keep the output's value or take a background word
+// (SetBackground), and their linear colors are 0; surfaces drawn without lighting keep their
+// ambient color. Prepare() resolves the lights' table rows, which may build one when a new
+// exponent appears; the shading calls only read the kernel. The vectorised body is
+// ShadeSpan-inl.h.
+
 namespace tableshade
 {
 namespace

@@ -32,22 +32,14 @@ using SpanShader = ShadedPixels (*)(const SpanInputs& inputs, int row, int xBegi
 }
 
 /**
- * Elements 5 to 7 of the method: for every covered pixel of a FrameBuffer and every light, the
- * diffuse term d = (N.L) / (|N| |L|) times the diffuse color and the table-driven specular term
- * (s^n from the SpecularTable) times the specular color, summed onto the ambient image:
+ * Elements 5 to 7 of the method: shades the covered pixels of a FrameBuffer under a set of
+ * lights, with s^n from the frame's SpecularTable; the output is finite and in [0, 1] whatever
+ * the inputs:
  *
  *   out = clamp(ambient + sum over lights of att * color * (d * Cd + s^n * Cs), 0, 1)
  *
- * Back-facing to a light (N.L <= 0) contributes nothing, specular included. Positional lights
- * use VTK's attenuation 1 / (a0 + a1 d + a2 d^2) (non-positive denominators switch the light
- * off, the factor is capped at AttenuationLimit) and its spot cone, whose falloff coneDot^e is a
- * table look-up too. Whatever the inputs, the output is finite and in [0, 1]: a zero-length or
- * non-finite normal shades as ambient only. Pixels no surface covers keep the output's value
- * or take a background word (SetBackground), and their linear colors are 0; surfaces drawn
- * without lighting keep their ambient color.
- *
- * Prepare() once per frame (it resolves table rows, which may build one when a new exponent
- * appears), then Shade() or ShadeRect(), which only read the kernel and may run concurrently.
+ * Prepare() once per frame, then Shade() or ShadeRect(), which only read the kernel and may run
+ * concurrently. Implementation notes: ShadingKernel.cxx.
  */
 class ShadingKernel
 {

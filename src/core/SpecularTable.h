@@ -13,55 +13,12 @@ namespace tableshade
 using SpecularRow = std::uint16_t;
 
 /**
- * The table of s^n of US 5,659,671: values looked up with both the normalised dot product s and
- * the exponent n, never computed with pow() at shading time.
+ * The table of s^n of US 5,659,671: s^n looked up by the normalised dot product s and the
+ * exponent n, never computed with pow() at shading time. One row per distinct exponent in
+ * VTK's SpecularPower range [0, 128], built on first request and kept.
  *
- * One row per distinct exponent n (any real n in VTK's SpecularPower range [0, 128]); rows are
- * built on first request and kept, so materials sharing a power share a row.
- *
- * Layout of a row. s in (0, 1) is split exactly, from its float bits, into an octave e and a
- * mantissa x in [1, 2): s = (x / 2) * 2^-k. Then s^n = (x / 2)^n * 2^(-k n). A row stores both
- * factors: `MantissaPairs()` holds (x / 2)^n at Resolution() + 1 uniformly spaced x, as the two
- * ends of each of the Resolution() intervals (interpolated linearly; both ends share one 32-bit
- * word, which is what vector look-ups gather), `Octave()` holds 2^(-k n) for every octave
- * a float in [0, 1] can have, subnormals included (s is scaled by 2^64 before splitting, which
- * makes every subnormal a normal float).
- * This keeps the relative spacing of samples constant, which is what both ends of VTK's range
- * need: n = 128 is steep near s = 1, n = 0.5 is steep near s = 0, and a uniform grid in s would
- * need about 16k samples per row to bound the error of both.
- *
- * Error bound. Linear interpolation of (x/2)^n over the top octave, s in [0.5, 1), with
- * spacing ds = 1 / (2 R) gives |table(s, n) - s^n| <= n (n - 1) / (32 R^2) for n >= 2; lower
- * octaves are scaled by 2^(-k n) and err less; for n < 2 the bound is smaller still. With the
- * default R = 1024 that is 4.9e-4 = 0.124/255 at n = 128, and the 16-bit samples add 0.002/255
- * (ErrorBound()): within the required 0.5/255 for every R >= 512 (tests/SpecularTableTest.cxx
- * checks it densely over s and n).
- *
- * The compact form. The form above costs a vector look-up a gather. So rows with n = 0 or
- * n >= 1 also hold s^n as a few polynomial pieces: few enough that each coefficient's pieces
- * fill one vector register, where a permute looks them up. It comes in two shapes, one for each
- * register width (CompactShape): 16 cubic pieces (AVX-512) and 8 quintic ones (AVX2). The
- * pieces are uniform in x = (1 - s) / (1 - s0), s0 the exponent's cut-off: s0^n = CompactCutoff,
- * and below s0 the form gives 0. Near s = 1, where high exponents are steep, this scales the
- * pieces with 1 / n. Each piece interpolates s^n at the Chebyshev nodes of its interval
- * (piece 0 gives exactly 1 at s = 1). For 0 < n < 1 the cut-off and the polynomials cannot
- * follow s^n's infinite slope at s = 0, and those rows have no compact form. Lookup() uses the
- * compact form of the shape it is given (the wide one by default) where a row has one, as the
- * kernel does with the shape of its width on x86 targets of 8 lanes or more; `OctaveLookup()`
- * gives the form above for every row, as the kernel uses it for rows without a compact form and
- * on narrower targets. Both shapes err by up to CompactCutoff = 0.045/255 just below s0, and by
- * up to about as much in their last piece for n in about (1.05, 1.3), where the polynomials
- * follow s^n's curvature near s = 0 least well (measured 0.0454/255 at n = 1.1448 for the
- * cubics, 0.036/255 for the quintics, just above s0): tests/SpecularTableTest.cxx measures both
- * densely within CompactErrorBound = 0.05/255.
- *
- * Cost of a row: one word per interval and OctaveCount floats, 4 * (R + 191) bytes, plus the
- * compact form's 64 + 48 coefficients and its cut-off and scale, 456 bytes; 5,316 bytes for
- * R = 1024.
- *
- * Defined results: s < 0 counts as 0, as VTK's shaders take max(0, s)^n, so it gives 0, and 1
- * where n = 0 (0^0 = 1, as in the limit); NaN gives 0; s > 1 gives 1 (s is clamped to 1); n
- * outside [0, 128] is clamped, NaN n is taken as 0.
+ * s < 0 counts as 0 (giving 0, or 1 where n = 0), NaN gives 0 and s > 1 gives 1; n outside
+ * [0, 128] is clamped, NaN n is taken as 0. Implementation notes: SpecularTable.cxx.
  */
 class SpecularTable
 {

@@ -13,9 +13,9 @@ namespace tableshade::mesh
  * Writes polydata to a pipe for another process of this program: the points, the four cell
  * arrays and every numeric point and cell data array (name, type, components, which attribute
  * it is, bit arrays included), each straight from its memory. String arrays, field data and
- * information keys are left out: rendering uses none of them. VTK's own writers and readers
- * took seconds longer on a 5M-triangle mesh, and a string holding the whole mesh cost a third
- * more time in copies and page faults. Returns false where a write fails.
+ * information keys are left out: rendering uses none of them. Straight from memory is quicker
+ * than VTK's own writers and readers, or a string holding the whole mesh (its copies and page
+ * faults). Returns false where a write fails.
  */
 bool WritePolyData(int fd, vtkPolyData* mesh);
 
