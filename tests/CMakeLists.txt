@@ -17,7 +17,8 @@ add_executable(tableshade_core_tests
   SpecularTableTest.cxx
   TaskRunnerTest.cxx)
 find_package(hwy REQUIRED)
-target_link_libraries(tableshade_core_tests PRIVATE TableShade::Core hwy::hwy GTest::gtest_main)
+target_link_libraries(tableshade_core_tests PRIVATE TableShade::Core TableShade::Testing hwy::hwy
+  GTest::gtest_main)
 gtest_discover_tests(tableshade_core_tests PROPERTIES LABELS "core")
 # The kernel's tests once more on each narrower x86 target (HighwayTarget.cxx): the dispatch
 # picks the widest one this CPU has, and the others would go untested here. SCALAR is what an
@@ -100,15 +101,12 @@ if(TARGET tableshade)
   else()
     message(STATUS "TableShade: no prlimit, the out-of-memory test is skipped")
   endif()
-  # The command's cell check, its check of compressed XML headers, and the stream that brings
-  # the mesh back from its reading process.
+  # The mesh reader's cell check, its check of compressed XML headers, and the stream that
+  # brings the mesh back from its reading process (TableShade::MeshIO).
   add_executable(tableshade_cli_tests CellShapesTest.cxx DeclaredCountsTest.cxx
-    PolyDataStreamTest.cxx
-    ${PROJECT_SOURCE_DIR}/src/cli/CellShapes.cxx ${PROJECT_SOURCE_DIR}/src/cli/DeclaredCounts.cxx
-    ${PROJECT_SOURCE_DIR}/src/cli/PolyDataStream.cxx ${PROJECT_SOURCE_DIR}/src/cli/DescriptorIo.cxx)
-  target_include_directories(tableshade_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/cli)
-  target_link_libraries(tableshade_cli_tests PRIVATE VTK::CommonCore VTK::CommonDataModel
-    GTest::gtest_main)
+    PolyDataStreamTest.cxx)
+  target_link_libraries(tableshade_cli_tests PRIVATE TableShade::MeshIO VTK::CommonCore
+    VTK::CommonDataModel GTest::gtest_main)
   gtest_discover_tests(tableshade_cli_tests PROPERTIES LABELS "cli")
   # 300 mutants of small files of every format, the same every run (seed 1): each must render
   # or be refused with one line. About 35 s.
@@ -142,7 +140,8 @@ if(TARGET TableShade::Rendering)
     HalfwayOracleTest.cxx PassBehaviourTest.cxx PassCompositeDepthTest.cxx PassGBufferTest.cxx
     PassMultisampleTest.cxx PassRobustnessTest.cxx
     VtkStateCheck.cxx WindowImage.cxx)
-  target_link_libraries(tableshade_pass_tests PRIVATE TableShade::Rendering VTK::FiltersCore
+  target_link_libraries(tableshade_pass_tests PRIVATE TableShade::Rendering TableShade::Testing
+    VTK::FiltersCore
     VTK::FiltersSources VTK::IOImage VTK::IOPLY VTK::RenderingOpenGL2 OpenGL::OpenGL GTest::gtest_main)
   target_compile_definitions(tableshade_pass_tests PRIVATE
     TABLESHADE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -19,7 +19,7 @@ using namespace tableshade;
 constexpr float NaN = std::numeric_limits<float>::quiet_NaN();
 constexpr float Inf = std::numeric_limits<float>::infinity();
 
-// Colours the G-buffer's 12 bits hold exactly, so that expected sums are exact too.
+// Colors the G-buffer's 12 bits hold exactly, so that expected sums are exact too.
 constexpr float Ambient = 400.0f / 4095.0f;
 constexpr float Diffuse = 2048.0f / 4095.0f;
 constexpr float Specular = 1638.0f / 4095.0f;
@@ -47,7 +47,7 @@ struct OnePixel
     this->pixel.row = this->frame.Table().RowFor(20.0f);
     this->lights.push_back(Light{});
   }
-  /// The kernel's colour before rounding to 8 bits.
+  /// The kernel's color before rounding to 8 bits.
   glm::vec3 Shade()
   {
     this->frame.SetPixel(0, 0, this->pixel);
@@ -58,7 +58,7 @@ struct OnePixel
     ShadingKernel kernel;
     kernel.Prepare(this->frame, this->lights, this->settings, this->view);
     LinearImage linear(1, 1);
-    kernel.ShadeRect(this->frame, { 0, 0, 1, 1 }, ShadingKernel::PowerSource::Table, &linear);
+    kernel.ShadeRect(this->frame, { 0, 0, 1, 1 }, &linear);
     return { linear.At(0, 0, 0), linear.At(1, 0, 0), linear.At(2, 0, 0) };
   }
 };
@@ -195,7 +195,8 @@ TEST(KernelEdgeCases, SpotConeEdgeIsHardAndFalloffUsesTheTable)
   spot.direction = { std::sin(angle), 0.0f, -std::cos(angle) };
   p.lights = { spot };
   p.settings.localViewer = false;
-  const ReferencePixel reference = ReferenceShade(p.frame, p.lights, p.settings, p.view, 0, 0);
+  const test::ReferencePixel reference =
+    test::ReferenceShade(p.frame, p.lights, p.settings, p.view, 0, 0);
   const glm::vec3 inside = p.Shade();
   EXPECT_NEAR(inside.x, reference.color.x, 1e-5);
   EXPECT_GT(inside.x, Ambient + Diffuse * 0.8f);
@@ -224,7 +225,8 @@ TEST(KernelEdgeCases, PowerZeroGivesFullSpecularOnTheWholeLitSide)
   p.pixel.normal = glm::normalize(glm::vec3(2.0f, 0.0f, 1.0f)); // R = (0.8, 0, -0.6)
   p.pixel.row = p.frame.Table().RowFor(0.0f);
   const glm::vec3 c = p.Shade();
-  const ReferencePixel reference = ReferenceShade(p.frame, p.lights, p.settings, p.view, 0, 0);
+  const test::ReferencePixel reference =
+    test::ReferenceShade(p.frame, p.lights, p.settings, p.view, 0, 0);
   const float diffuse = 1.0f / std::sqrt(5.0f);
   EXPECT_NEAR(c.x, Ambient + Diffuse * diffuse + Specular, 1e-3f);
   EXPECT_NEAR(reference.color.x, Ambient + Diffuse * diffuse + Specular, 1e-3);
@@ -234,7 +236,7 @@ TEST(KernelEdgeCases, PowerZeroGivesFullSpecularOnTheWholeLitSide)
 }
 
 // Lights bright enough to overflow a float sum saturate the image, as VTK's do; a zero
-// specular colour times an infinite sum made NaN, stored as black.
+// specular color times an infinite sum made NaN, stored as black.
 TEST(KernelEdgeCases, OverbrightLightsSaturateInsteadOfOverflowing)
 {
   OnePixel p;
@@ -246,7 +248,7 @@ TEST(KernelEdgeCases, OverbrightLightsSaturateInsteadOfOverflowing)
   ExpectUnitInterval(c);
   EXPECT_EQ(c.x, 1.0f);
   EXPECT_FLOAT_EQ(c.y, Ambient);
-  // An infinite component counts as the largest colour; NaN as none.
+  // An infinite component counts as the largest color; NaN as none.
   p.lights = { Light{} };
   p.lights[0].color = { Inf, NaN, 0.5f };
   c = p.Shade();
@@ -311,7 +313,7 @@ TEST(KernelEdgeCases, OnlyCoveredPixelsOfTheRectangleAreWritten)
   EXPECT_GT(written, 100u);
 }
 
-TEST(KernelEdgeCases, UnlitSurfacesKeepTheirColourOpaque)
+TEST(KernelEdgeCases, UnlitSurfacesKeepTheirColorOpaque)
 {
   OnePixel p;
   p.pixel.lit = false;

@@ -36,6 +36,11 @@
 
 namespace tableshade::cli
 {
+using mesh::ErrorCatcher;
+using mesh::PrintableLine;
+using mesh::ReadMesh;
+using mesh::ScopedOutputCapture;
+
 namespace
 {
 double Median(std::vector<double> values)
@@ -234,13 +239,13 @@ void PrintRenderUsage()
     "  --elevation DEG          camera elevation after resetting the camera (default 0)\n"
     "  --zoom F                 camera zoom after resetting the camera (default 1)\n"
     "  --parallel               parallel projection\n"
-    "  --color R,G,B            surface colour, 0..1 (default 0.85,0.78,0.62)\n"
+    "  --color R,G,B            surface color, 0..1 (default 0.85,0.78,0.62)\n"
     "  --ambient A --diffuse D --specular S   coefficients, 0..1 (0.1, 0.8, 0.5)\n"
     "  --specular-power N       0..128 (default 30)\n"
     "  --background R,G,B       0..1 (default 0.1,0.12,0.18)\n"
     "  --lights L               headlight (default), kit (vtkLightKit), spot (a positional\n"
     "                           spot light and a dim headlight), or N camera lights 1..64\n"
-    "  --scalars ARRAY          colour by a point array; --range LO,HI (default: its range)\n"
+    "  --scalars ARRAY          color by a point array; --range LO,HI (default: its range)\n"
     "  --elevation-scalars      add an 'Elevation' point array (vtkElevationFilter, along y)\n"
     "  --extra-sphere           a second actor, a sphere beside the mesh\n"
     "  --glass OPACITY          a translucent sphere in front of the mesh (0 < OPACITY < 1)\n"

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ShadingKernel.h"
 
+#include "SpanInputs.h"
+
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 #include <glm/trigonometric.hpp>
@@ -8,6 +10,19 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+
+// Implementation notes.
+//
+// d = (N.L) / (|N| |L|) times the diffuse color, and the table's s^n times the specular color,
+// for every light. Back-facing to a light (N.L <= 0) contributes nothing, specular included.
+// Positional lights use VTK's attenuation 1 / (a0 + a1 d + a2 d^2) (non-positive denominators
+// switch the light off, the factor is capped at AttenuationLimit) and its spot cone, whose
+// falloff coneDot^e is a table look-up too. A zero-length or non-finite normal shades as
+// ambient only. Pixels no surface covers keep the output's value or take a background word
+// (SetBackground), and their linear colors are 0; surfaces drawn without lighting keep their
+// ambient color. Prepare() resolves the lights' table rows, which may build one when a new
+// exponent appears; the shading calls only read the kernel. The vectorised body is
+// ShadeSpan-inl.h.
 
 namespace tableshade
 {
@@ -44,7 +59,7 @@ struct ShadeTask
 {
   const ShadingKernel* kernel;
   FrameBuffer* frame;
-  ShadingKernel::PowerSource power;
+  SpanShader shader;
   PixelRect rect;
   LinearImage* linear;
   RowGate* gate;
@@ -71,7 +86,7 @@ struct ShadeTask
       t->gate->Wait(end);
     }
     const ShadedPixels counts =
-      t->kernel->ShadeRectPlaced(*t->frame, band, t->power, t->linear, t->placement);
+      t->kernel->ShadeRectPlaced(*t->frame, band, t->shader, t->linear, t->placement);
     t->covered += counts.covered;
     t->lit += counts.lit;
   }
@@ -109,6 +124,18 @@ bool EyeIsProjectionCentre(const glm::mat4& inverseProjection)
   return offset <= 1.0e-6f * std::abs(centre.w);
 }
 } // namespace
+
+ShadingKernel::ShadingKernel() = default;
+ShadingKernel::~ShadingKernel() = default;
+ShadingKernel::ShadingKernel(const ShadingKernel& other) = default;
+ShadingKernel& ShadingKernel::operator=(const ShadingKernel& other) = default;
+ShadingKernel::ShadingKernel(ShadingKernel&& other) noexcept = default;
+ShadingKernel& ShadingKernel::operator=(ShadingKernel&& other) noexcept = default;
+
+std::size_t ShadingKernel::ActiveLightCount() const
+{
+  return this->Lights_.size();
+}
 
 void ShadingKernel::Prepare(FrameBuffer& frame,
   const Light* lights,
@@ -188,15 +215,14 @@ bool ShadingKernel::ReadsDepth(bool positionalLights,
 
 ShadedPixels ShadingKernel::ShadeRect(FrameBuffer& frame,
   const PixelRect& rect,
-  PowerSource power,
   LinearImage* linear) const
 {
-  return this->ShadeRectPlaced(frame, rect, power, linear, {});
+  return this->ShadeRectPlaced(frame, rect, nullptr, linear, {});
 }
 
 ShadedPixels ShadingKernel::ShadeRectPlaced(FrameBuffer& frame,
   const PixelRect& rect,
-  PowerSource power,
+  detail::SpanShader shader,
   LinearImage* linear,
   const RecordPlacement& placement) const
 {
@@ -242,7 +268,8 @@ ShadedPixels ShadingKernel::ShadeRectPlaced(FrameBuffer& frame,
   ShadedPixels counts;
   for (int row = clipped.y; row < clipped.y + clipped.height; ++row)
   {
-    counts += detail::ShadeSpan(in, row, clipped.x, clipped.x + clipped.width, power);
+    counts += shader != nullptr ? shader(in, row, clipped.x, clipped.x + clipped.width)
+                                : detail::ShadeSpan(in, row, clipped.x, clipped.x + clipped.width);
   }
   return counts;
 }
@@ -250,7 +277,15 @@ ShadedPixels ShadingKernel::ShadeRectPlaced(FrameBuffer& frame,
 ShadedPixels ShadingKernel::Shade(FrameBuffer& frame,
   TaskRunner& runner,
   const PixelRect& rect,
-  PowerSource power,
+  LinearImage* linear) const
+{
+  return this->ShadeWith(frame, runner, rect, nullptr, linear);
+}
+
+ShadedPixels ShadingKernel::ShadeWith(FrameBuffer& frame,
+  TaskRunner& runner,
+  const PixelRect& rect,
+  detail::SpanShader shader,
   LinearImage* linear) const
 {
   const PixelRect clipped = rect.ClippedTo(frame.Width(), frame.Height());
@@ -258,7 +293,7 @@ ShadedPixels ShadingKernel::Shade(FrameBuffer& frame,
   {
     return {};
   }
-  ShadeTask task{ this, &frame, power, clipped, linear, nullptr, {}, { 0 }, { 0 } };
+  ShadeTask task{ this, &frame, shader, clipped, linear, nullptr, {}, { 0 }, { 0 } };
   const int taskCount = (clipped.height + RowsPerTask - 1) / RowsPerTask;
   runner.Run(taskCount, &ShadeTask::Run, &task);
   return { task.covered.load(), task.lit.load() };
@@ -274,7 +309,7 @@ ShadedPixels ShadingKernel::ShadeWhile(FrameBuffer& frame,
   const PixelRect clipped = rect.ClippedTo(frame.Width(), frame.Height());
   gate.Close();
   GateLead gateLead{ lead, leadContext, &gate };
-  ShadeTask task{ this, &frame, PowerSource::Table, clipped, nullptr, &gate, {}, { 0 }, { 0 } };
+  ShadeTask task{ this, &frame, nullptr, clipped, nullptr, &gate, {}, { 0 }, { 0 } };
   const int taskCount = clipped.Empty() ? 0 : (clipped.height + RowsPerTask - 1) / RowsPerTask;
   runner.RunWhile(&GateLead::Run, &gateLead, taskCount, &ShadeTask::Run, &task);
   return { task.covered.load(), task.lit.load() };
@@ -296,7 +331,7 @@ ShadedPixels ShadingKernel::ShadeRecords(FrameBuffer& records,
   }
   ShadeTask task{ this,
     &records,
-    PowerSource::Table,
+    nullptr,
     all,
     nullptr,
     nullptr,

@@ -9,7 +9,6 @@
 #include "RowGate.h"
 #include "ShadedPixels.h"
 #include "ShadingSettings.h"
-#include "SpanInputs.h"
 #include "TaskRunner.h"
 
 #include <glm/mat4x4.hpp>
@@ -23,38 +22,39 @@ namespace tableshade
 {
 namespace detail
 {
+struct KernelAccess;
+struct PreparedLight;
 struct ShadeTask;
+struct SpanInputs;
+/// Shades pixels [xBegin, xEnd) of one row: the kernel's own with the table, or, through
+/// KernelAccess, a variant of it built elsewhere (the testing library's measured ones).
+using SpanShader = ShadedPixels (*)(const SpanInputs& inputs, int row, int xBegin, int xEnd);
 }
 
 /**
- * Elements 5 to 7 of the method: for every covered pixel of a FrameBuffer and every light, the
- * diffuse term d = (N.L) / (|N| |L|) times the diffuse colour and the table-driven specular term
- * (s^n from the SpecularTable) times the specular colour, summed onto the ambient image:
+ * Elements 5 to 7 of the method: shades the covered pixels of a FrameBuffer under a set of
+ * lights, with s^n from the frame's SpecularTable; the output is finite and in [0, 1] whatever
+ * the inputs:
  *
  *   out = clamp(ambient + sum over lights of att * color * (d * Cd + s^n * Cs), 0, 1)
  *
- * Back-facing to a light (N.L <= 0) contributes nothing, specular included. Positional lights
- * use VTK's attenuation 1 / (a0 + a1 d + a2 d^2) (non-positive denominators switch the light
- * off, the factor is capped at AttenuationLimit) and its spot cone, whose falloff coneDot^e is a
- * table look-up too. Whatever the inputs, the output is finite and in [0, 1]: a zero-length or
- * non-finite normal shades as ambient only. Pixels no surface covers keep the output's value
- * or take a background word (SetBackground), and their linear colours are 0; surfaces drawn
- * without lighting keep their ambient colour.
- *
- * Prepare() once per frame (it resolves table rows, which may build one when a new exponent
- * appears), then Shade() or ShadeRect(), which only read the kernel and may run concurrently.
+ * Prepare() once per frame, then Shade() or ShadeRect(), which only read the kernel and may run
+ * concurrently. Implementation notes: ShadingKernel.cxx.
  */
 class ShadingKernel
 {
 public:
+  /// The largest factor a positional light's attenuation takes.
   static constexpr float AttenuationLimit = 1.0e6f;
   /// Rows per task in Shade().
   static constexpr int RowsPerTask = 16;
 
-  /// Where s^n comes from. Only Table is the method; the pow-based sources run the very same
-  /// vectorised kernel and exist so that benchmarks can measure the table against them
-  /// (SpanInputs.h lists them).
-  using PowerSource = detail::PowerSource;
+  ShadingKernel();
+  ~ShadingKernel();
+  ShadingKernel(const ShadingKernel& other);
+  ShadingKernel& operator=(const ShadingKernel& other);
+  ShadingKernel(ShadingKernel&& other) noexcept;
+  ShadingKernel& operator=(ShadingKernel&& other) noexcept;
 
   void Prepare(FrameBuffer& frame,
     const Light* lights,
@@ -70,23 +70,21 @@ public:
   }
 
   /// What the uncovered pixels of a shaded rectangle become in the output: left as they are
-  /// (no value, the default: e.g. the window's colour read into them), or this RGBA8 word, for
-  /// a background known to be one colour. Kept until set again.
+  /// (no value, the default: e.g. the window's color read into them), or this RGBA8 word, for
+  /// a background known to be one color. Kept until set again.
   void SetBackground(std::optional<std::uint32_t> rgba8) { this->Background_ = rgba8; }
 
   /// Shades the covered pixels of `rect` (clipped to the frame) into the frame's output, where
   /// the uncovered ones keep their value or take the background word (SetBackground); with
-  /// `linear` (sized like the frame), also writes the colours before rounding there, 0 where
+  /// `linear` (sized like the frame), also writes the colors before rounding there, 0 where
   /// uncovered. Returns how many pixels are covered, and how many of those are lit.
   ShadedPixels ShadeRect(FrameBuffer& frame,
     const PixelRect& rect,
-    PowerSource power = PowerSource::Table,
     LinearImage* linear = nullptr) const;
   /// The same, RowsPerTask rows per task of `runner`.
   ShadedPixels Shade(FrameBuffer& frame,
     TaskRunner& runner,
     const PixelRect& rect,
-    PowerSource power = PowerSource::Table,
     LinearImage* linear = nullptr) const;
   /// The same with the table, while `lead(leadContext, 0)` runs on the calling thread and
   /// makes the frame's rows ready, opening `gate` (closed here first) as it goes: each task
@@ -99,12 +97,9 @@ public:
     TaskFunction lead,
     void* leadContext) const;
   /// Shades the whole frame.
-  ShadedPixels Shade(FrameBuffer& frame,
-    TaskRunner& runner,
-    PowerSource power = PowerSource::Table,
-    LinearImage* linear = nullptr) const
+  ShadedPixels Shade(FrameBuffer& frame, TaskRunner& runner, LinearImage* linear = nullptr) const
   {
-    return this->Shade(frame, runner, { 0, 0, frame.Width(), frame.Height() }, power, linear);
+    return this->Shade(frame, runner, { 0, 0, frame.Width(), frame.Height() }, linear);
   }
 
   /// Shades records that do not lie at their own pixel: the first `rows` rows of `records`,
@@ -134,7 +129,7 @@ public:
     const ShadingSettings& settings,
     const ViewProjection& view);
   /// Lights that survived preparation (switched-off and degenerate lights are dropped).
-  std::size_t ActiveLightCount() const { return this->Lights_.size(); }
+  std::size_t ActiveLightCount() const;
 
 private:
   struct RecordPlacement
@@ -146,9 +141,15 @@ private:
   };
   ShadedPixels ShadeRectPlaced(FrameBuffer& frame,
     const PixelRect& rect,
-    PowerSource power,
+    detail::SpanShader shader,
     LinearImage* linear,
     const RecordPlacement& placement) const;
+  ShadedPixels ShadeWith(FrameBuffer& frame,
+    TaskRunner& runner,
+    const PixelRect& rect,
+    detail::SpanShader shader,
+    LinearImage* linear) const;
+  friend struct detail::KernelAccess;
   friend struct detail::ShadeTask;
 
   std::vector<detail::PreparedLight> Lights_;

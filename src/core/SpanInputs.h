@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Internal to the core: what one call of the vectorised kernel reads and writes.
+// Private to the core (never installed): what one call of the vectorised kernel reads and
+// writes. The testing library (src/testing) includes it for its measured variants.
 #ifndef TABLESHADE_SPAN_INPUTS_H
 #define TABLESHADE_SPAN_INPUTS_H
 
@@ -9,7 +10,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <optional>
 
 namespace tableshade::detail
 {
@@ -29,18 +29,6 @@ struct PreparedLight
   bool fixedHalfway; // a directional light, a viewer at infinity and the halfway model
 };
 
-/// How the kernel obtains s^n: the table (the product), or pow-based variants kept only to
-/// be measured against it.
-enum class PowerSource
-{
-  Table,
-  OctaveTable,      // the table's octave form only, as rows without a compact form read it
-  StdPow,           // std::pow per lane
-  VectorExpLog,     // exp(n log s), vectorised (Highway's contrib math)
-  PolynomialExpLog, // 2^(n log2 s), polynomials as short as the table's accuracy allows
-  CompilerPowf      // powf as g++ -ffast-math vectorises it (glibc's libmvec)
-};
-
 struct SpanInputs
 {
   // The frame buffer as GBufferPacking.h lays it out.
@@ -48,7 +36,7 @@ struct SpanInputs
   const std::uint32_t* flags;   // one word per pixel
   const std::uint32_t* depth;   // one word per pixel, read only when needDepth
   std::uint32_t* out;           // RGBA8 per pixel
-  float* linear[3];             // when not null: the colours before rounding (measurement only)
+  float* linear[3];             // when not null: the colors before rounding (measurement only)
   std::uint32_t frameTag;       // covered pixels carry it (never 0)
   bool fillBackground;          // uncovered pixels: `background` written, or left as they are
   std::uint32_t background;
@@ -80,24 +68,13 @@ struct SpanInputs
   float inverseProjection[16]; // column-major
 };
 
-/// Shades pixels [xBegin, xEnd) of one row of the frame (rows counted from the bottom);
-/// returns how many of them a surface covers, and how many of those the lights shaded.
-ShadedPixels ShadeSpan(const SpanInputs& inputs, int row, int xBegin, int xEnd, PowerSource power);
+/// Shades pixels [xBegin, xEnd) of one row of the frame (rows counted from the bottom) with
+/// the table; returns how many of them a surface covers, and how many of those the lights
+/// shaded.
+ShadedPixels ShadeSpan(const SpanInputs& inputs, int row, int xBegin, int xEnd);
 
 /// The table's part of `inputs`.
 void SetTableInputs(const SpecularTable& table, SpanInputs& inputs);
-
-/// For tests: s^n of rows[i] at s[i], as the kernel's Table or OctaveTable source looks it up on
-/// the dispatched target, vector by vector.
-void LookUpTablePowers(const SpecularTable& table,
-  const float* s,
-  const std::int32_t* rows,
-  std::size_t count,
-  PowerSource power,
-  float* out);
-/// The form the dispatched target's Table source takes for rows with a compact form: the shape
-/// that fills its registers, or none (the octave form).
-std::optional<SpecularTable::CompactShape> TablePowersCompactShape();
 
 } // namespace tableshade::detail
 

@@ -15,9 +15,9 @@ find_package(OpenGL REQUIRED)
 set(src ${CMAKE_CURRENT_SOURCE_DIR}/../../src)
 add_compile_options(-fsanitize=address -fno-omit-frame-pointer -g)
 add_link_options(-fsanitize=address)
-add_library(core STATIC ${src}/core/CompilerPowf.cxx ${src}/core/FrameBuffer.cxx
-  ${src}/core/GBufferPacking.cxx ${src}/core/ShadeSpan.cxx ${src}/core/ShadingKernel.cxx
-  ${src}/core/CoveredColumns.cxx ${src}/core/ExtraRecordSlots.cxx ${src}/core/RowGate.cxx ${src}/core/SpecularTable.cxx ${src}/core/TaskRunner.cxx)
+include(${src}/core/Sources.cmake)
+list(TRANSFORM TABLESHADE_CORE_SOURCES PREPEND ${src}/core/)
+add_library(core STATIC ${TABLESHADE_CORE_SOURCES})
 target_include_directories(core PUBLIC ${src}/core)
 target_compile_definitions(core PRIVATE HWY_COMPILE_ONLY_STATIC=1)
 target_link_libraries(core PUBLIC glm::glm PRIVATE hwy::hwy)
@@ -40,12 +40,19 @@ target_compile_definitions(nested_passes PRIVATE VTKTABLESHADERENDERING_STATIC_D
 target_link_libraries(nested_passes PRIVATE rendering VTK::FiltersSources)
 vtk_module_autoinit(TARGETS nested_passes MODULES VTK::RenderingOpenGL2)
 
+include(${src}/mesh/Sources.cmake)
+list(TRANSFORM TABLESHADE_MESH_SOURCES PREPEND ${src}/mesh/)
+add_library(mesh_io STATIC ${TABLESHADE_MESH_SOURCES})
+target_include_directories(mesh_io PUBLIC ${src}/mesh)
+target_link_libraries(mesh_io PUBLIC VTK::CommonCore VTK::CommonDataModel
+  VTK::CommonExecutionModel VTK::FiltersCore VTK::FiltersGeometry VTK::FiltersSources
+  VTK::IOGeometry VTK::IOLegacy VTK::IOPLY VTK::IOXML)
 include(${src}/cli/Sources.cmake)
 list(TRANSFORM TABLESHADE_CLI_SOURCES PREPEND ${src}/cli/)
 add_executable(tableshade_sanitized ${TABLESHADE_CLI_SOURCES})
 target_compile_definitions(tableshade_sanitized PRIVATE VTKTABLESHADERENDERING_STATIC_DEFINE
   TABLESHADE_DATA_DIR="${src}/../data")
-target_link_libraries(tableshade_sanitized PRIVATE rendering VTK::CommonCore VTK::CommonDataModel
+target_link_libraries(tableshade_sanitized PRIVATE rendering mesh_io VTK::CommonCore VTK::CommonDataModel
   VTK::CommonExecutionModel VTK::FiltersCore VTK::FiltersGeometry VTK::FiltersSources
   VTK::IOGeometry VTK::IOImage VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::RenderingCore
   VTK::RenderingOpenGL2 ZLIB::ZLIB)
