@@ -5,7 +5,7 @@
 #     [MESH <file> [OPTIONS <tableshade render options>...]]
 #     [COMMAND <command> <args>...]     # any command that writes the PNG named @OUTPUT@
 #     [MAX <1/255 units, default 2>] [WITHIN1 <percent, default 99.5>]
-#     [BACKGROUND <r,g,b in 0..1>])     # leaves pixels of this colour in both out of the count
+#     [BACKGROUND <r,g,b in 0..1>])     # leaves pixels of this color in both out of the count
 #
 # The test renders MESH with the table-shading pass (`tableshade render MESH OPTIONS`), or runs
 # COMMAND, into <build dir>/tableshade-images/<test>/<test>.png, and compares it with BASELINE

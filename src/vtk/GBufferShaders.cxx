@@ -147,7 +147,7 @@ std::size_t Occurrences(const std::string& text, const char* pattern)
 // The opacity as VTK's mapper computes it: the material's alone, or times the alpha of the
 // scalar colors (per vertex, or from its color texture); a mapper whose colors are not all
 // opaque is drawn in the translucent step
-// (PassBehaviour.ScalarColoursWithTransparentValuesStayAsVtkDrawsThem).
+// (PassBehaviour.ScalarColorsWithTransparentValuesStayAsVtkDrawsThem).
 const char* const OpaqueStepAlphas[] = { "float opacity = opacityUniform;",
   "float opacity = opacityUniform * vertexColorVSOutput.a;",
   "float opacity = opacityUniform * texColor.a;" };

@@ -7,7 +7,7 @@
  * after ParaView's own camera pass, is a vtkTableShadingPass without a delegate. That slot is
  * chosen over the image-processing slot because with several ranks IceT runs the geometry pass
  * on every rank, inside its draw callback, and composites what that pass leaves in the frame
- * buffer (colour and depth), while the image-processing pass only sees the composited colour
+ * buffer (color and depth), while the image-processing pass only sees the composited color
  * image: the G-buffer (normals, materials) exists only where the geometry is drawn. So each
  * rank table-shades its own piece, writes depth with it, and IceT's depth compositing stays
  * correct; in client-server mode the server does the same before its image is sent.
