@@ -15,16 +15,16 @@ work=${MUTATION_DIR:-/tmp/tableshade-mutants}/$(git -C "$root" rev-parse --short
 
 # name | file | sed expression: each must change its file, or the defect is reported as stale.
 defects=(
-  "bypass: the pass never table-shades (its picking bypass always)|src/vtk/vtkTableShadingPass.cxx|s/if (s->GetRenderer()->GetSelector() != nullptr || this->Owner == nullptr)/if (true)/"
-  "unshaded: every frame drawn as without the table pass, delegates included (its refusal path always)|src/vtk/vtkTableShadingPass.cxx|s/  if (!refusal.empty())/  if (true)/"
+  "bypass: the pass never table-shades (its picking bypass always)|src/vtk/RenderSteps.cxx|s/if (s->GetRenderer()->GetSelector() != nullptr || !this->Shade || !this->TableShaded)/if (true)/"
+  "unshaded: every frame drawn as without the table pass, delegates included (its refusal path always)|src/vtk/vtkTableShadingPass.cxx|s/  if (problem.kind != NestingProblem::None)/  if (true)/"
   "unlit: the G-buffer marks no surface lit|src/vtk/GBufferShaders.cxx|s/(tableLit ? 8192u : 0u)/0u/"
   "VTK's color: every surface keeps VTK's own color (the G-buffer's unlit path for all)|src/vtk/GBufferShaders.cxx|s/const bool lit = !physicallyBased \&\&/const bool lit = false \&\&/"
   "reflection: the halfway vector replaced by the reflection vector|src/core/ShadeSpan-inl.h|s/if (light.fixedHalfway)/if (false)/; s/if (in.model == SpecularModel::Halfway)/if (false)/"
-  "quad depth: the quad composite writes no gl_FragDepth|src/vtk/vtkTableShadingPass.cxx|s/^  gl_FragDepth = depth;$//"
-  "copy depth: the copy composite copies no depth|src/vtk/vtkTableShadingPass.cxx|s/withDepth ? GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT : GL_COLOR_BUFFER_BIT/GL_COLOR_BUFFER_BIT/"
+  "quad depth: the quad composite writes no gl_FragDepth|src/vtk/CompositeStage.cxx|s/^  gl_FragDepth = depth;$//"
+  "copy depth: the copy composite copies no depth|src/vtk/CompositeStage.cxx|s/withDepth ? GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT : GL_COLOR_BUFFER_BIT/GL_COLOR_BUFFER_BIT/"
   "specular color: the specular color dropped|src/core/ShadeSpan-inl.h|s/hn::MulAdd(specular.\\([xyz]\\), specularSum.[xyz], /(/"
-  "samples alike: the multisampled composite writes each pixel's first surface into all its samples|src/vtk/MultisampledGBuffer.cxx|s/int mask = map == 0u ? -1 : samplesShowing(map, 0u);/int mask = -1;/"
-  "no edge surfaces: the edge pixels' other surfaces are not drawn|src/vtk/MultisampledGBuffer.cxx|s/glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(this->Slots_.Count()));//"
+  "samples alike: the multisampled composite writes each pixel's first surface into all its samples|src/vtk/MultisampledShaders.cxx|s/int mask = map == 0u ? -1 : samplesShowing(map, 0u);/int mask = -1;/"
+  "no edge surfaces: the edge pixels' other surfaces are not drawn|src/vtk/MultisampledComposite.cxx|s/glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(this->Slots_.Count()));//"
 )
 
 if [ ! -d "$work/src" ]; then
