@@ -120,15 +120,13 @@ void Report(const char* label, int frames, bool byPassCall)
     if (byPassCall && !underCheckState && innermostPassFrame > 0)
     {
       ++calls[FrameName(text[innermostPassFrame]) + " -> " +
-              FrameName(text[innermostPassFrame - 1])];
+        FrameName(text[innermostPassFrame - 1])];
     }
     std::free(text);
   }
   std::printf("%-18s %6.1f allocations a frame, %6.1f of them in vtkOpenGLState::CheckState, "
               "%6.1f others\n",
-    label,
-    static_cast<double>(records) / frames,
-    static_cast<double>(checked) / frames,
+    label, static_cast<double>(records) / frames, static_cast<double>(checked) / frames,
     static_cast<double>(records - checked) / frames);
   for (const auto& call : calls)
   {
@@ -200,9 +198,8 @@ int main(int argc, char* argv[])
   renderer->ResetCamera();
   vtkNew<vtkTableShadingPass> pass;
   vtkNew<vtkRenderStepsPass> steps;
-  const std::pair<const char*, vtkRenderPass*> variants[] = {
-    { "vtkTableShadingPass", pass }, { "vtkRenderStepsPass", steps }, { "no pass", nullptr }
-  };
+  const std::pair<const char*, vtkRenderPass*> variants[] = { { "vtkTableShadingPass", pass },
+    { "vtkRenderStepsPass", steps }, { "no pass", nullptr } };
   for (const auto& variant : variants)
   {
     renderer->SetPass(variant.second);
@@ -219,10 +216,8 @@ int main(int argc, char* argv[])
     Recording = false;
     if (Claimed.load() > MaxRecords)
     {
-      std::fprintf(stderr,
-        "%zu allocations, more than the %zu records kept: use fewer frames\n",
-        Claimed.load(),
-        MaxRecords);
+      std::fprintf(stderr, "%zu allocations, more than the %zu records kept: use fewer frames\n",
+        Claimed.load(), MaxRecords);
       return EXIT_FAILURE;
     }
     Report(variant.first, frames, variant.second == pass.Get());

@@ -82,8 +82,7 @@ double MaxDifference(Frame& frame, ShadingKernel& kernel, Source a, Source b)
   return worst * 255.0;
 }
 
-void ShadeFrame(benchmark::State& state,
-  Source source,
+void ShadeFrame(benchmark::State& state, Source source,
   const tableshade::ShadingSettings& settings = tableshade::ShadingSettings{})
 {
   const int lights = static_cast<int>(state.range(0));
@@ -207,8 +206,7 @@ BENCHMARK(BM_CompilerPowfViewerAtInfinity)->Apply(LightsOneThread);
 // Scaling: 720p, 1080p, 4K, four lights, one thread.
 void BM_Resolution(benchmark::State& state)
 {
-  Frame frame(static_cast<int>(state.range(0)),
-    static_cast<int>(state.range(1)),
+  Frame frame(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
     tableshade::SpecularTable::DefaultResolution);
   ShadingKernel kernel;
   kernel.Prepare(

@@ -75,9 +75,7 @@ TEST(CoveredColumns, AgreeWithEveryPixelOnRandomFramesAndRectangles)
     }
     const int x = std::uniform_int_distribution<int>(-3, width)(random);
     const int y = std::uniform_int_distribution<int>(-3, height)(random);
-    const PixelRect rect{ x,
-      y,
-      std::uniform_int_distribution<int>(-1, width + 4)(random),
+    const PixelRect rect{ x, y, std::uniform_int_distribution<int>(-1, width + 4)(random),
       std::uniform_int_distribution<int>(0, height + 4)(random) };
     ExpectSame(CoveredColumns(frame, rect), Expected(frame, rect), rect);
   }
@@ -120,7 +118,7 @@ TEST(CoveredColumns, FindTheOuterColumnsOfEveryRow)
   const auto cover = [&frame](int x, int y)
   {
     frame.Flags()[static_cast<std::size_t>(y) * 100 + x] = frame.FrameTag()
-                                                           << packing::FrameTagShift;
+      << packing::FrameTagShift;
   };
   EXPECT_EQ(CoveredColumns(frame, { 0, 0, 100, 3 }).width, 0);
   cover(40, 0); // the first row sets the span; later rows widen it on either side only

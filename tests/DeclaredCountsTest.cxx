@@ -71,21 +71,18 @@ std::string Base64(const std::string& bytes)
 std::string Root(const Header& header, bool compressed)
 {
   return std::string("<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"") +
-         (header.bigEndian ? "BigEndian" : "LittleEndian") + "\" header_type=\"" +
-         (header.wordSize == 8 ? "UInt64" : "UInt32") + "\"" +
-         (compressed ? " compressor=\"vtkZLibDataCompressor\"" : "") + ">\n";
+    (header.bigEndian ? "BigEndian" : "LittleEndian") + "\" header_type=\"" +
+    (header.wordSize == 8 ? "UInt64" : "UInt32") + "\"" +
+    (compressed ? " compressor=\"vtkZLibDataCompressor\"" : "") + ">\n";
 }
 
 // A .vtp of one point, whose one array is `array` (a DataArray element, its data inline or at
 // offset 0 of `appended`); `encoding` names the appended data's, empty for none.
-std::string PolyDataFile(const std::string& root,
-  const std::string& array,
-  const std::string& encoding,
-  const std::string& appended,
-  const char* separator = "\n")
+std::string PolyDataFile(const std::string& root, const std::string& array,
+  const std::string& encoding, const std::string& appended, const char* separator = "\n")
 {
   std::string text = root + "<PolyData><Piece NumberOfPoints=\"1\" NumberOfPolys=\"0\">" +
-                     separator + "<Points>" + array + "</Points></Piece></PolyData>" + separator;
+    separator + "<Points>" + array + "</Points></Piece></PolyData>" + separator;
   if (!encoding.empty())
   {
     text += "<AppendedData encoding=\"" + encoding + "\">\n   _" + appended + "\n</AppendedData>\n";
@@ -103,7 +100,7 @@ std::string InlineArray(const std::string& base64)
 {
   return "<DataArray type=\"Float32\" Name=\"Points\" NumberOfComponents=\"3\" "
          "format=\"binary\">\n        " +
-         base64 + "\n</DataArray>";
+    base64 + "\n</DataArray>";
 }
 
 // What CheckDeclaredCounts says of `contents`: empty where it lets the file through.
@@ -111,7 +108,7 @@ std::string Verdict(const std::string& contents)
 {
   // One file a test: CTest runs the tests as processes side by side.
   const std::string path = testing::TempDir() + "declared_counts_" +
-                           testing::UnitTest::GetInstance()->current_test_info()->name() + ".vtp";
+    testing::UnitTest::GetInstance()->current_test_info()->name() + ".vtp";
   std::ofstream(path, std::ios::binary) << contents;
   try
   {

@@ -285,8 +285,8 @@ struct Cell
     return ::testing::AssertionSuccess();
   }
   return ::testing::AssertionFailure()
-         << "FXAA on: max " << agreement.maxDifference << "/255, " << agreement.shareWithin1
-         << "% within 1/255 of " << agreement.compared << " pixels";
+    << "FXAA on: max " << agreement.maxDifference << "/255, " << agreement.shareWithin1
+    << "% within 1/255 of " << agreement.compared << " pixels";
 }
 
 void RunCell(const Cell& cell)
@@ -302,13 +302,9 @@ void RunCell(const Cell& cell)
     scene.renderer->GetUseFXAA() ? WithinFxaaTolerance(agreement) : WithinSpec(agreement, 2000);
   std::printf("fidelity %s: %d samples, max %d/255, %.3f%% of %ld covered pixels within 1/255, "
               "%lld pixels table-shaded%s\n",
-    cell.name.c_str(),
-    scene.pass->GetLastMultisamples(),
-    agreement.maxDifference,
-    agreement.shareWithin1,
-    agreement.compared,
-    static_cast<long long>(scene.pass->GetLastCoveredPixels()),
-    spec && shaded ? "" : " (outside)");
+    cell.name.c_str(), scene.pass->GetLastMultisamples(), agreement.maxDifference,
+    agreement.shareWithin1, agreement.compared,
+    static_cast<long long>(scene.pass->GetLastCoveredPixels()), spec && shaded ? "" : " (outside)");
   const bool within = spec && shaded;
   if (cell.knownGap != nullptr)
   {
@@ -346,12 +342,8 @@ std::vector<Cell> Cells()
       for (Lights lights : allLights)
       {
         cells.push_back({ std::string(parallel ? "Parallel" : "Perspective") + LightsName(lights) +
-                            "Msaa" + std::to_string(samples),
-          samples,
-          parallel,
-          lights,
-          nullptr,
-          nullptr });
+            "Msaa" + std::to_string(samples),
+          samples, parallel, lights, nullptr, nullptr });
       }
     }
   }
@@ -402,12 +394,8 @@ std::vector<Cell> Cells()
   {
     for (const Representation& r : representations)
     {
-      cells.push_back({ std::string(r.name) + "Msaa" + std::to_string(samples),
-        samples,
-        false,
-        Lights::Kit,
-        r.change,
-        samples > 0 ? r.gap : nullptr });
+      cells.push_back({ std::string(r.name) + "Msaa" + std::to_string(samples), samples, false,
+        Lights::Kit, r.change, samples > 0 ? r.gap : nullptr });
     }
   }
   // Each other factor against the base (perspective, light kit), with and without samples.
@@ -427,8 +415,7 @@ std::vector<Cell> Cells()
         s.bunnyMapper->ScalarVisibilityOn();
         s.bunnyMapper->SetScalarRange(0.0, 1.0);
       },
-      nullptr,
-      extrapolated },
+      nullptr, extrapolated },
     { "CellScalars",
       [](Scene& s)
       {
@@ -464,8 +451,7 @@ std::vector<Cell> Cells()
         s.bunnyMapper->ScalarVisibilityOn();
         s.bunnyMapper->SetColorModeToDirectScalars();
       },
-      nullptr,
-      extrapolated },
+      nullptr, extrapolated },
     { "DirectRgbScalarsMidRange",
       [](Scene& s)
       {
@@ -575,8 +561,7 @@ std::vector<Cell> Cells()
         s.bunny->GetProperty()->SetSpecular(0.3);
       },
       nullptr },
-    { "SpecularPowerOne",
-      [](Scene& s) { s.bunny->GetProperty()->SetSpecularPower(1.0); },
+    { "SpecularPowerOne", [](Scene& s) { s.bunny->GetProperty()->SetSpecularPower(1.0); },
       nullptr },
     { "FXAA",
       [](Scene& s)
@@ -624,20 +609,14 @@ std::vector<Cell> Cells()
   {
     for (const Factor& f : factors)
     {
-      cells.push_back({ std::string(f.name) + "Msaa" + std::to_string(samples),
-        samples,
-        false,
-        Lights::Kit,
-        f.change,
-        samples > 0 && f.multisampledGap ? f.multisampledGap : f.gap });
+      cells.push_back({ std::string(f.name) + "Msaa" + std::to_string(samples), samples, false,
+        Lights::Kit, f.change, samples > 0 && f.multisampledGap ? f.multisampledGap : f.gap });
     }
   }
   // SpecularPower 0 under the headlight alone: VTK adds pow(max(0, N.z), 0) = 1 on every pixel.
   for (int samples : { 0, 4 })
   {
-    cells.push_back({ "HeadlightSpecularPowerZeroMsaa" + std::to_string(samples),
-      samples,
-      false,
+    cells.push_back({ "HeadlightSpecularPowerZeroMsaa" + std::to_string(samples), samples, false,
       Lights::Headlight,
       [](Scene& s)
       {
@@ -655,9 +634,7 @@ std::vector<Cell> Cells()
       const double nearPlane = ranges[r][0];
       const double farPlane = ranges[r][1];
       cells.push_back({ "ClippingRange" + std::to_string(r) + "Msaa" + std::to_string(samples),
-        samples,
-        false,
-        Lights::Spot,
+        samples, false, Lights::Spot,
         [nearPlane, farPlane](Scene& s)
         {
           s.clipping[0] = nearPlane;
@@ -678,9 +655,7 @@ TEST_P(FidelityMatrix, PassAgainstVtk)
   RunCell(GetParam());
 }
 
-INSTANTIATE_TEST_SUITE_P(Cells,
-  FidelityMatrix,
-  ::testing::ValuesIn(Cells()),
+INSTANTIATE_TEST_SUITE_P(Cells, FidelityMatrix, ::testing::ValuesIn(Cells()),
   [](const ::testing::TestParamInfo<Cell>& info) { return info.param.name; });
 
 } // namespace

@@ -79,9 +79,8 @@ struct OracleScene
     double bounds[6];
     bunny->GetBounds(bounds);
     const double size = bounds[1] - bounds[0];
-    const double center[3] = {
-      0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5])
-    };
+    const double center[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
+      0.5 * (bounds[4] + bounds[5]) };
     const double ballCenter[3] = { bounds[1] + 0.3 * size, center[1], center[2] };
     const vtkSmartPointer<vtkPolyData> meshes[2] = { bunny, Ball(ballCenter, 0.3 * size) };
     const Material materials[2] = { { { 0.85, 0.78, 0.62 }, 0.6, 30.0 },
@@ -211,9 +210,7 @@ void ExpectHalfwayLikeTheOracle(bool localViewer)
   scene.pass->SetSpecularModelToHalfway();
   const Agreement agreement = scene.PassAgainstOracle(localViewer);
   std::printf("halfway, %s viewer, against the oracle: max %d/255, %.3f%% of %ld within 1/255\n",
-    localViewer ? "local" : "infinite",
-    agreement.maxDifference,
-    agreement.shareWithin1,
+    localViewer ? "local" : "infinite", agreement.maxDifference, agreement.shareWithin1,
     agreement.compared);
   EXPECT_TRUE(tableshade::test::WithinSpec(agreement, 5000));
 }
@@ -235,8 +232,7 @@ TEST(HalfwayOracle, TellsTheReflectionModelApart)
   scene.pass->SetSpecularModelToReflection();
   const Agreement agreement = scene.PassAgainstOracle(true);
   std::printf("reflection against the halfway oracle: max %d/255, %.3f%% within 1/255\n",
-    agreement.maxDifference,
-    agreement.shareWithin1);
+    agreement.maxDifference, agreement.shareWithin1);
   EXPECT_GT(agreement.maxDifference, 20);
   EXPECT_LT(agreement.shareWithin1, 99.5);
 }

@@ -84,10 +84,8 @@ TEST(KernelEdgeCases, HeadOnHeadlightGivesAmbientPlusDiffusePlusFullSpecular)
 TEST(KernelEdgeCases, ZeroLengthAndNonFiniteNormalsShadeAsAmbient)
 {
   // The packing marks such pixels unlit (the G-buffer shader does the same).
-  for (const glm::vec3 n : { glm::vec3(0.0f),
-         glm::vec3(NaN, 0.0f, 1.0f),
-         glm::vec3(Inf, 0.0f, 0.0f),
-         glm::vec3(0.0f, -Inf, 0.0f) })
+  for (const glm::vec3 n : { glm::vec3(0.0f), glm::vec3(NaN, 0.0f, 1.0f),
+         glm::vec3(Inf, 0.0f, 0.0f), glm::vec3(0.0f, -Inf, 0.0f) })
   {
     OnePixel p;
     p.pixel.normal = n;

@@ -56,21 +56,10 @@ std::vector<float> Inputs(const SpecularTable& table)
 {
   const float inf = std::numeric_limits<float>::infinity();
   std::vector<float> s = { std::numeric_limits<float>::quiet_NaN(),
-    -std::numeric_limits<float>::quiet_NaN(),
-    inf,
-    -inf,
-    0.0f,
-    -0.0f,
-    std::numeric_limits<float>::denorm_min(),
-    -std::numeric_limits<float>::denorm_min(),
-    1e-30f,
-    1.0f,
-    std::nextafter(1.0f, 2.0f),
-    std::nextafter(1.0f, 0.0f),
-    1.5f,
-    1e30f,
-    std::numeric_limits<float>::max(),
-    std::numeric_limits<float>::lowest() };
+    -std::numeric_limits<float>::quiet_NaN(), inf, -inf, 0.0f, -0.0f,
+    std::numeric_limits<float>::denorm_min(), -std::numeric_limits<float>::denorm_min(), 1e-30f,
+    1.0f, std::nextafter(1.0f, 2.0f), std::nextafter(1.0f, 0.0f), 1.5f, 1e30f,
+    std::numeric_limits<float>::max(), std::numeric_limits<float>::lowest() };
   for (int i = 0; i <= 2000; ++i)
   {
     s.push_back(static_cast<float>(i) / 2000.0f);

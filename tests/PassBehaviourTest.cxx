@@ -55,8 +55,7 @@ namespace
 {
 using tableshade::test::Agreement;
 
-Agreement Compare(const std::vector<unsigned char>& a,
-  const std::vector<unsigned char>& b,
+Agreement Compare(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b,
   const unsigned char background[3])
 {
   return tableshade::test::CompareImages(a, b, background);
@@ -383,22 +382,16 @@ TEST(PassBehaviour, ShaderReplacementsOfTheApplicationKeepTheirEffect)
   // and declare VTK's uniforms in the vertex stage itself: the pass's rewrites stand aside.
   Scene scene;
   vtkShaderProperty* colors = scene.left->GetShaderProperty();
-  colors->AddFragmentShaderReplacement("//VTK::Color::Impl",
-    true,
-    "//VTK::Color::Impl\n  diffuseColor += vec3(0.0, 0.4, 0.0);\n  ambientColor.b = 0.3;\n",
-    false);
-  colors->AddVertexShaderReplacement("//VTK::Color::Dec",
-    true,
-    "//VTK::Color::Dec\nuniform vec3 diffuseColorUniform;\nout vec3 appTint;\n",
-    false);
+  colors->AddFragmentShaderReplacement("//VTK::Color::Impl", true,
+    "//VTK::Color::Impl\n  diffuseColor += vec3(0.0, 0.4, 0.0);\n  ambientColor.b = 0.3;\n", false);
+  colors->AddVertexShaderReplacement("//VTK::Color::Dec", true,
+    "//VTK::Color::Dec\nuniform vec3 diffuseColorUniform;\nout vec3 appTint;\n", false);
   colors->AddVertexShaderReplacement(
     "//VTK::Color::Impl", true, "//VTK::Color::Impl\n  appTint = diffuseColorUniform;\n", false);
   colors->AddFragmentShaderReplacement(
     "//VTK::Color::Dec", true, "//VTK::Color::Dec\nin vec3 appTint;\n", false);
-  scene.right->GetShaderProperty()->AddFragmentShaderReplacement("//VTK::Color::Impl",
-    true,
-    "//VTK::Color::Impl\n  if (vertexVC.y > 0.0) opacity=0.0;\n",
-    false);
+  scene.right->GetShaderProperty()->AddFragmentShaderReplacement("//VTK::Color::Impl", true,
+    "//VTK::Color::Impl\n  if (vertexVC.y > 0.0) opacity=0.0;\n", false);
   ExpectWithinSpec(AgainstNativeIn(scene, 200, 120));
 }
 
@@ -606,11 +599,8 @@ PassAndNative RenderPassAndNative(Scene& scene, vtkRenderWindow* window, bool al
 
 // Every pixel no surface covers (depth 1, read while the pass's frame is the last) is the same
 // in both RGB(A) images, `channels` a pixel; returns how many there are inside `region`.
-long ExpectSameWhereUncovered(vtkRenderWindow* window,
-  const std::vector<unsigned char>& shaded,
-  const std::vector<unsigned char>& native,
-  int channels,
-  const int region[4])
+long ExpectSameWhereUncovered(vtkRenderWindow* window, const std::vector<unsigned char>& shaded,
+  const std::vector<unsigned char>& native, int channels, const int region[4])
 {
   const int* size = window->GetSize();
   std::vector<float> depth(static_cast<std::size_t>(size[0]) * size[1]);
@@ -644,8 +634,8 @@ long ExpectSameWhereUncovered(vtkRenderWindow* window,
     }
     inside +=
       x >= region[0] && x < region[0] + region[2] && y >= region[1] && y < region[1] + region[3]
-        ? 1
-        : 0;
+      ? 1
+      : 0;
     for (int c = 0; c < channels; ++c)
     {
       EXPECT_EQ(shaded[channels * i + c], native[channels * i + c])
@@ -716,8 +706,8 @@ TEST(PassBehaviour, UncoveredPixelsAmongTheSurfacesKeepTheClearColorExactly)
     const PassAndNative images = RenderPassAndNative(scene, w.window, true);
     const int* region = images.region;
     SCOPED_TRACE("zoom " + std::to_string(zoom) + ", shaded region " + std::to_string(region[0]) +
-                 "," + std::to_string(region[1]) + " " + std::to_string(region[2]) + "x" +
-                 std::to_string(region[3]));
+      "," + std::to_string(region[1]) + " " + std::to_string(region[2]) + "x" +
+      std::to_string(region[3]));
     EXPECT_GT(ExpectSameWhereUncovered(w.window, images.shaded, images.native, 4, region), 200);
     if (zoom == 4.0)
     {
@@ -1068,11 +1058,7 @@ TEST(PassBehaviour, SteadyStateAllocationsDoNotGrowWithFramesOrSize)
   const std::size_t native = perFrame(5);
   std::printf("heap allocations per frame: pass %zu (160x100), %zu (20 frames), %zu (480x300); "
               "vtkRenderStepsPass %zu; no pass %zu\n",
-    small,
-    smallLonger,
-    large,
-    vtkSteps,
-    native);
+    small, smallLonger, large, vtkSteps, native);
   // VTK's own count moves by a couple between runs of the suite (seen: 256 or 254); growth
   // from the pass would be one allocation per frame at least, or per resize.
   EXPECT_LE(smallLonger, small + 2);

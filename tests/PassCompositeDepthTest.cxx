@@ -114,11 +114,8 @@ struct GlassScene
   }
 };
 
-void ExpectLikeVtk(GlassScene& scene,
-  vtkRenderPass* withTable,
-  vtkRenderPass* withVtk,
-  bool preserveDepth,
-  const std::string& path)
+void ExpectLikeVtk(GlassScene& scene, vtkRenderPass* withTable, vtkRenderPass* withVtk,
+  bool preserveDepth, const std::string& path)
 {
   SCOPED_TRACE(path);
   const std::vector<unsigned char> shaded = scene.Frame(withTable, preserveDepth);
@@ -129,11 +126,8 @@ void ExpectLikeVtk(GlassScene& scene,
     scene.pass, tableshade::test::CoveredPixels(scene.renderer), { 0.8, 1.0 }));
   const tableshade::test::Agreement agreement =
     tableshade::test::CompareImages(shaded, native, GlassScene::Background);
-  std::printf("%s: max %d/255, %.3f%% of %ld within 1/255\n",
-    path.c_str(),
-    agreement.maxDifference,
-    agreement.shareWithin1,
-    agreement.compared);
+  std::printf("%s: max %d/255, %.3f%% of %ld within 1/255\n", path.c_str(), agreement.maxDifference,
+    agreement.shareWithin1, agreement.compared);
   EXPECT_TRUE(tableshade::test::WithinSpec(agreement, 2500));
 }
 

@@ -266,12 +266,8 @@ TEST(PassGBuffer, ShadedRegionHoldsEveryPixelVtkCovers)
   EXPECT_GT(vtkCovered, 1000);
   EXPECT_EQ(scene.pass->GetLastCoveredPixels(), vtkCovered);
   EXPECT_LT(static_cast<long>(region[2]) * region[3], 160 * 160 / 2);
-  std::printf("region %d,%d %dx%d holds the %ld covered pixels\n",
-    region[0],
-    region[1],
-    region[2],
-    region[3],
-    vtkCovered);
+  std::printf("region %d,%d %dx%d holds the %ld covered pixels\n", region[0], region[1], region[2],
+    region[3], vtkCovered);
 }
 
 // Counts the requests for its bounds, each of which asks the pipeline for an update.
@@ -535,8 +531,7 @@ TEST(PassGBuffer, MatchesTheReferenceOnTheCapturedGBuffer)
     }
   }
   std::printf("pass output vs reference on the captured G-buffer: %ld pixels, worst %.3f/255\n",
-    compared,
-    worst * 255.0);
+    compared, worst * 255.0);
   EXPECT_GT(compared, 128 * 128 / 5);
   EXPECT_EQ(scene.pass->GetLastLitPixels(), scene.pass->GetLastCoveredPixels());
 }

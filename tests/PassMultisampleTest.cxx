@@ -94,7 +94,7 @@ struct Scene
     for (std::size_t i = 0; i + 2 < native.size(); i += 3)
     {
       unlikeBackground += native[i] != background[0] || native[i + 1] != background[1] ||
-                          native[i + 2] != background[2];
+        native[i + 2] != background[2];
     }
     if (vtkDrawsSomeProps)
     {
@@ -115,11 +115,8 @@ struct Scene
     std::printf("%s: %d samples, max %d/255, %.3f%% of %ld covered pixels within 1/255, %lld "
                 "edge pixels\n",
       ::testing::UnitTest::GetInstance()->current_test_info()->name(),
-      this->pass->GetLastMultisamples(),
-      agreement.maxDifference,
-      agreement.shareWithin1,
-      agreement.compared,
-      static_cast<long long>(this->pass->GetLastEdgePixels()));
+      this->pass->GetLastMultisamples(), agreement.maxDifference, agreement.shareWithin1,
+      agreement.compared, static_cast<long long>(this->pass->GetLastEdgePixels()));
     return agreement;
   }
 };
@@ -191,8 +188,8 @@ struct Configuration
 std::string Name(const ::testing::TestParamInfo<Configuration>& info)
 {
   return std::to_string(info.param.samples) + "Samples" +
-         (info.param.parallel ? "Parallel" : "Perspective") +
-         (info.param.lights == Lights::Kit ? "Kit" : "Headlight");
+    (info.param.parallel ? "Parallel" : "Perspective") +
+    (info.param.lights == Lights::Kit ? "Kit" : "Headlight");
 }
 
 class Multisampled : public ::testing::TestWithParam<Configuration>
@@ -228,13 +225,10 @@ TEST_P(Multisampled, RealMeshAndActorsAgainstEachOtherLikeVtk)
   EXPECT_GE(scene.pass->GetLastMultisamples(), std::min(c.samples, 4));
 }
 
-INSTANTIATE_TEST_SUITE_P(PassMultisample,
-  Multisampled,
+INSTANTIATE_TEST_SUITE_P(PassMultisample, Multisampled,
   ::testing::Values(Configuration{ 4, false, Lights::Headlight },
-    Configuration{ 8, false, Lights::Headlight },
-    Configuration{ 4, true, Lights::Kit },
-    Configuration{ 8, false, Lights::Kit },
-    Configuration{ 8, true, Lights::Headlight },
+    Configuration{ 8, false, Lights::Headlight }, Configuration{ 4, true, Lights::Kit },
+    Configuration{ 8, false, Lights::Kit }, Configuration{ 8, true, Lights::Headlight },
     Configuration{ 8, true, Lights::Kit }),
   Name);
 
@@ -374,9 +368,7 @@ TEST(PassMultisample, SteadyStateAllocationsDoNotGrowWithFrames)
   const std::size_t native = perFrame(5);
   std::printf("heap allocations per multisampled frame: pass %zu (5 frames), %zu (20 frames); "
               "no pass %zu\n",
-    few,
-    many,
-    native);
+    few, many, native);
   EXPECT_LE(many, few + 2);
   // Beyond VTK's frame: the pass's checked state calls and texture units (a VTK that checks
   // its state allocates twice in each; tableshade_allocation_sources with 4 samples counts

@@ -259,9 +259,8 @@ TEST(PassRobustness, LinesAndVerticesRenderAsVtkRendersThem)
   wires->SetLines(lines);
   // Lines and points without normals are drawn without lighting: VTK's color, none lit.
   // Multisampled, VTK draws them itself (DrawsLinesOrPoints in the pass).
-  const tableshade::test::ExpectedShading expected{
-    1.0, 0.0, tableshade::test::TestMultisamples() > 0
-  };
+  const tableshade::test::ExpectedShading expected{ 1.0, 0.0,
+    tableshade::test::TestMultisamples() > 0 };
   Rig lineRig(wires);
   lineRig.ExpectLikeNative(expected);
   vtkNew<vtkPolyData> dots;
@@ -633,9 +632,7 @@ TEST(PassRobustness, AsVtkFollowsVtksChoiceOfPath)
     { "two headlights", { headlight(), headlight() }, false, 2 },
     { "a headlight and a scene light switched off", { headlight(), sceneLight(false) }, true, 2 },
     { "a scene light", { sceneLight(false) }, false, 2 },
-    { "a headlight and a positional light switched off",
-      { headlight(), sceneLight(true) },
-      true,
+    { "a headlight and a positional light switched off", { headlight(), sceneLight(true) }, true,
       3 } };
   for (const Setup& setup : setups)
   {
@@ -816,8 +813,7 @@ TEST(PassRobustness, EightKWindowWithinStatedMemory)
   rig.ExpectFiniteOutput();
   EXPECT_EQ(rig.pass->GetFrameBuffer().Width(), 7680);
   const long resident = ResidentMiB();
-  std::printf("7680x4320: resident %ld MiB, covered %lld pixels\n",
-    resident,
+  std::printf("7680x4320: resident %ld MiB, covered %lld pixels\n", resident,
     static_cast<long long>(rig.pass->GetLastCoveredPixels()));
   // Multisampled, the G-buffer's samples take 4 x 28 bytes a pixel more (measured with 4
   // samples: 7,624 MiB).

@@ -32,10 +32,9 @@ RandomFrame MakeRandomFrame(FrameBuffer& frame, std::mt19937& random, int maxLig
 {
   RandomFrame result;
   const bool parallel = Uniform(random, 0.0f, 1.0f) < 0.3f;
-  result.view.projection =
-    parallel
-      ? glm::ortho(-4.0f, 4.0f, -3.0f, 3.0f, 0.5f, 40.0f)
-      : glm::perspective(glm::radians(Uniform(random, 20.0f, 60.0f)), 4.0f / 3.0f, 0.5f, 40.0f);
+  result.view.projection = parallel
+    ? glm::ortho(-4.0f, 4.0f, -3.0f, 3.0f, 0.5f, 40.0f)
+    : glm::perspective(glm::radians(Uniform(random, 20.0f, 60.0f)), 4.0f / 3.0f, 0.5f, 40.0f);
   result.settings.model =
     Uniform(random, 0.0f, 1.0f) < 0.5f ? SpecularModel::Halfway : SpecularModel::Reflection;
   result.settings.localViewer = Uniform(random, 0.0f, 1.0f) < 0.5f;
@@ -48,9 +47,8 @@ RandomFrame MakeRandomFrame(FrameBuffer& frame, std::mt19937& random, int maxLig
     const int kind = std::uniform_int_distribution<int>(0, 2)(random);
     light.positional = kind > 0;
     light.direction = Direction(random);
-    light.position = {
-      Uniform(random, -6.0f, 6.0f), Uniform(random, -6.0f, 6.0f), Uniform(random, -20.0f, 3.0f)
-    };
+    light.position = { Uniform(random, -6.0f, 6.0f), Uniform(random, -6.0f, 6.0f),
+      Uniform(random, -20.0f, 3.0f) };
     light.attenuation = { 1.0f, Uniform(random, 0.0f, 0.1f), Uniform(random, 0.0f, 0.01f) };
     if (kind == 2)
     {
@@ -63,9 +61,8 @@ RandomFrame MakeRandomFrame(FrameBuffer& frame, std::mt19937& random, int maxLig
     result.lights.push_back(light);
   }
 
-  const float exponents[] = {
-    0.0f, 0.5f, 1.0f, 7.3f, 40.0f, 127.9f, 128.0f, Uniform(random, 0.0f, 128.0f)
-  };
+  const float exponents[] = { 0.0f, 0.5f, 1.0f, 7.3f, 40.0f, 127.9f, 128.0f,
+    Uniform(random, 0.0f, 128.0f) };
   SpecularRow rows[8];
   for (int i = 0; i < 8; ++i)
   {

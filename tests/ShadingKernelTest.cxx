@@ -83,10 +83,7 @@ TEST(ShadingKernel, MatchesDoublePrecisionReferenceOnRandomScenes)
   }
   std::printf("kernel vs reference: %ld channels-pixels compared, %ld near a discontinuity "
               "skipped, worst difference %.3g (%.3f/255)\n",
-    result.compared,
-    result.skipped,
-    result.worst,
-    result.worst * 255.0);
+    result.compared, result.skipped, result.worst, result.worst * 255.0);
   EXPECT_GT(result.compared, 50000);
   EXPECT_LT(result.skipped, result.compared / 100);
 }
@@ -135,8 +132,8 @@ struct BandCopy
       const std::size_t last = end * width;
       std::copy(c->from->Flags() + first, c->from->Flags() + last, c->to->Flags() + first);
       const PixelRect columns = c->coveredColumnsOnly
-                                  ? CoveredColumns(*c->to, { c->rect.x, y, c->rect.width, end - y })
-                                  : PixelRect{ 0, y, c->from->Width(), end - y };
+        ? CoveredColumns(*c->to, { c->rect.x, y, c->rect.width, end - y })
+        : PixelRect{ 0, y, c->from->Width(), end - y };
       for (int row = y; row < end && !columns.Empty(); ++row)
       {
         const std::size_t begin = static_cast<std::size_t>(row) * width + columns.x;
@@ -157,12 +154,8 @@ struct BandCopy
 
 // Shades `rect` of `complete` serially, then of `arriving` while BandCopy brings the words in
 // (every word it does not copy holds `stale`), and expects the same image and count.
-void ExpectShadingWhileArrivingEqualsSerial(const ShadingKernel& kernel,
-  FrameBuffer& complete,
-  FrameBuffer& arriving,
-  const PixelRect& rect,
-  bool opens,
-  bool coveredColumnsOnly,
+void ExpectShadingWhileArrivingEqualsSerial(const ShadingKernel& kernel, FrameBuffer& complete,
+  FrameBuffer& arriving, const PixelRect& rect, bool opens, bool coveredColumnsOnly,
   std::uint32_t stale)
 {
   SerialRunner one;
@@ -560,9 +553,9 @@ TEST(ShadingKernel, UncoveredPixelsTakeTheBackgroundWordOnlyWhileOneIsSet)
         backgroundPixels += inside && !covered ? 1 : 0;
         const std::uint32_t shaded = reference.Output()[i];
         ASSERT_EQ(filled.Output()[i],
-          !inside   ? Before
-          : covered ? shaded
-                    : Background)
+          !inside     ? Before
+            : covered ? shaded
+                      : Background)
           << "width " << width << " pixel " << x << "," << y;
         ASSERT_EQ(kept.Output()[i], inside && covered ? shaded : Before)
           << "width " << width << " pixel " << x << "," << y;
@@ -646,10 +639,8 @@ constexpr double ColorScale = 1.5 * 0.8;
 TEST(ShadingKernel, PowBasedSourcesAgreeWithTheTableWithinItsBound)
 {
   const double bound = SpecularTable().ErrorBound();
-  for (auto source : { test::PowerSource::StdPow,
-         test::PowerSource::VectorExpLog,
-         test::PowerSource::PolynomialExpLog,
-         test::PowerSource::CompilerPowf })
+  for (auto source : { test::PowerSource::StdPow, test::PowerSource::VectorExpLog,
+         test::PowerSource::PolynomialExpLog, test::PowerSource::CompilerPowf })
   {
     for (unsigned seed : { 11u, 12u })
     {

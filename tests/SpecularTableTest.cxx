@@ -65,15 +65,13 @@ float ValueOf(const SpecularTable& table, float s, tableshade::SpecularRow row, 
 
 const char* NameOf(Form form)
 {
-  return form == Form::Lookup   ? "compact form, wide"
-         : form == Form::Narrow ? "compact form, narrow"
-                                : "octave form";
+  return form == Form::Lookup ? "compact form, wide"
+    : form == Form::Narrow    ? "compact form, narrow"
+                              : "octave form";
 }
 
-double WorstError(SpecularTable& table,
-  float n,
-  const std::vector<float>& samples,
-  Form form = Form::Lookup)
+double WorstError(
+  SpecularTable& table, float n, const std::vector<float>& samples, Form form = Form::Lookup)
 {
   const auto row = table.RowFor(n);
   double worst = 0.0;
@@ -91,8 +89,8 @@ double WorstError(SpecularTable& table,
 std::vector<float> LastPiece(const SpecularTable& table, tableshade::SpecularRow row, Form form)
 {
   const double start = std::max(0.0, static_cast<double>(table.CompactRows()[row].start));
-  const double width = (1.0 - start) / SpecularTable::CompactPieces(
-                                         form == Form::Narrow ? Shape::Narrow : Shape::Wide);
+  const double width = (1.0 - start) /
+    SpecularTable::CompactPieces(form == Form::Narrow ? Shape::Narrow : Shape::Wide);
   std::vector<float> s;
   for (int i = 0; i <= 4096; ++i)
   {
@@ -105,9 +103,8 @@ TEST(SpecularTable, ErrorWithinHalfAnEightBitStepForEveryExponent)
 {
   SpecularTable table;
   const std::vector<float> samples = DenseS();
-  std::vector<float> exponents = {
-    0.001f, 0.01f, 0.1f, 0.5f, 1.0f, 1.5f, 2.0f, 7.3f, 40.0f, 64.0f, 100.0f, 127.9f, 128.0f
-  };
+  std::vector<float> exponents = { 0.001f, 0.01f, 0.1f, 0.5f, 1.0f, 1.5f, 2.0f, 7.3f, 40.0f, 64.0f,
+    100.0f, 127.9f, 128.0f };
   for (float n = 0.0f; n <= 128.0f; n += 0.25f)
   {
     exponents.push_back(n);
@@ -126,16 +123,11 @@ TEST(SpecularTable, ErrorWithinHalfAnEightBitStepForEveryExponent)
   for (float n : { 1.0f, 40.0f, 128.0f })
   {
     std::printf("resolution %d: worst |table - s^n| at n = %g: %.4f/255 compact, %.4f/255 octave\n",
-      table.Resolution(),
-      n,
-      WorstError(table, n, samples, Form::Lookup) * 255.0,
+      table.Resolution(), n, WorstError(table, n, samples, Form::Lookup) * 255.0,
       WorstError(table, n, samples, Form::Octave) * 255.0);
   }
   std::printf("resolution %d: worst over all n: %.4f/255, bound %.4f/255, %zu bytes per row\n",
-    table.Resolution(),
-    worstOverall * 255.0,
-    table.ErrorBound() * 255.0,
-    table.BytesPerRow());
+    table.Resolution(), worstOverall * 255.0, table.ErrorBound() * 255.0, table.BytesPerRow());
 }
 
 // Every exponent from 1 to 128 and 0 has a compact form, each shape within its own bound; the
@@ -182,11 +174,8 @@ TEST(SpecularTable, CompactFormWithinItsBoundForEveryExponentItServes)
       worstOverall = std::max(worstOverall, worst);
       EXPECT_LE(worst, SpecularTable::CompactErrorBound) << "n = " << n;
     }
-    std::printf("%s: worst over %zu + 1024 exponents %.4f/255, bound %.4f/255\n",
-      NameOf(form),
-      exponents.size(),
-      worstOverall * 255.0,
-      SpecularTable::CompactErrorBound * 255.0);
+    std::printf("%s: worst over %zu + 1024 exponents %.4f/255, bound %.4f/255\n", NameOf(form),
+      exponents.size(), worstOverall * 255.0, SpecularTable::CompactErrorBound * 255.0);
     // The error peaks at the cut-off and in the last piece near n = 1, both about the cut-off
     // value: a bound much above it would hide a poor fit.
     EXPECT_GE(worstOverall, 0.9 * SpecularTable::CompactCutoff);

@@ -36,8 +36,9 @@ public:
     const char* pass = text != nullptr ? std::strstr(text, "vtkTableShadingPass") : nullptr;
     const char* stack = text != nullptr ? std::strstr(text, "stack trace") : nullptr;
     const bool passes = pass != nullptr && (stack == nullptr || pass < stack);
-    if (text != nullptr && (std::strstr(text, "Error in cache state") != nullptr ||
-                             (glError && (VtkOwnErrorOrigin == nullptr || passes))))
+    if (text != nullptr &&
+      (std::strstr(text, "Error in cache state") != nullptr ||
+        (glError && (VtkOwnErrorOrigin == nullptr || passes))))
     {
       ADD_FAILURE() << "VTK reported: " << text;
     }

@@ -50,8 +50,7 @@ std::vector<unsigned char> GrabRGBA(vtkRenderWindow* window)
   return Grab(window, true);
 }
 
-Agreement CompareImages(const std::vector<unsigned char>& a,
-  const std::vector<unsigned char>& b,
+Agreement CompareImages(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b,
   const unsigned char* background)
 {
   Agreement result;
@@ -85,14 +84,14 @@ Agreement CompareImages(const std::vector<unsigned char>& a,
 ::testing::AssertionResult WithinSpec(const Agreement& agreement, long leastCompared)
 {
   if (agreement.compared > leastCompared && agreement.maxDifference <= 2 &&
-      agreement.shareWithin1 >= 99.5)
+    agreement.shareWithin1 >= 99.5)
   {
     return ::testing::AssertionSuccess();
   }
   return ::testing::AssertionFailure()
-         << "max " << agreement.maxDifference << "/255, " << agreement.shareWithin1 << "% of "
-         << agreement.compared << " pixels within 1/255 (SPEC: 2/255, 99.5%, over more than "
-         << leastCompared << " pixels)";
+    << "max " << agreement.maxDifference << "/255, " << agreement.shareWithin1 << "% of "
+    << agreement.compared << " pixels within 1/255 (SPEC: 2/255, 99.5%, over more than "
+    << leastCompared << " pixels)";
 }
 
 int TestMultisamples()
@@ -118,9 +117,8 @@ long CoveredPixels(vtkRenderer* renderer)
     std::count_if(depth.begin(), depth.end(), [](float z) { return z < 1.0f; }));
 }
 
-::testing::AssertionResult ShadedWhatVtkCovered(vtkTableShadingPass* pass,
-  long vtkCovered,
-  ExpectedShading expected)
+::testing::AssertionResult ShadedWhatVtkCovered(
+  vtkTableShadingPass* pass, long vtkCovered, ExpectedShading expected)
 {
   const long covered = static_cast<long>(pass->GetLastCoveredPixels());
   const long lit = static_cast<long>(pass->GetLastLitPixels());
@@ -136,21 +134,21 @@ long CoveredPixels(vtkRenderer* renderer)
     return ::testing::AssertionFailure() << "the pass shaded " << covered << " pixels of "
                                          << vtkCovered << " VTK covers; none expected";
   }
-  const bool coveredAsExpected =
-    expected.covered >= 1.0 ? covered >= vtkCovered && covered <= vtkCovered + edges
-                            : covered <= vtkCovered + edges && covered > 0 &&
-                                static_cast<double>(covered) >= expected.covered * vtkCovered;
-  const bool litAsExpected = expected.lit >= 1.0   ? lit == covered
-                             : expected.lit <= 0.0 ? lit == 0
-                                                   : lit > 0 && lit >= expected.lit * covered;
+  const bool coveredAsExpected = expected.covered >= 1.0
+    ? covered >= vtkCovered && covered <= vtkCovered + edges
+    : covered <= vtkCovered + edges && covered > 0 &&
+      static_cast<double>(covered) >= expected.covered * vtkCovered;
+  const bool litAsExpected = expected.lit >= 1.0 ? lit == covered
+    : expected.lit <= 0.0                        ? lit == 0
+                                                 : lit > 0 && lit >= expected.lit * covered;
   if (coveredAsExpected && litAsExpected)
   {
     return ::testing::AssertionSuccess();
   }
   return ::testing::AssertionFailure()
-         << "the pass shaded " << covered << " pixels (" << lit << " lit, " << edges
-         << " edge pixels) where VTK covers " << vtkCovered
-         << "; expected shares: " << expected.covered << " covered, " << expected.lit << " lit";
+    << "the pass shaded " << covered << " pixels (" << lit << " lit, " << edges
+    << " edge pixels) where VTK covers " << vtkCovered << "; expected shares: " << expected.covered
+    << " covered, " << expected.lit << " lit";
 }
 
 } // namespace tableshade::test

@@ -32,8 +32,7 @@ struct Agreement
 
 /// Compares two RGB images pixel by pixel. With `background` set, pixels equal to it in both
 /// images are left out (SPEC's "covered pixels"); without, every pixel counts.
-Agreement CompareImages(const std::vector<unsigned char>& a,
-  const std::vector<unsigned char>& b,
+Agreement CompareImages(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b,
   const unsigned char* background = nullptr);
 
 /// SPEC's tolerance: every channel within 2/255, at least 99.5% of the compared pixels within
@@ -60,9 +59,8 @@ struct ExpectedShading
 /// Whether the pass's last frame table-shaded what VTK's own frame of the scene covered
 /// (`vtkCovered`, CoveredPixels() after it) as `expected` says. Every pass-vs-VTK comparison
 /// asks it, so that a pass that leaves the drawing to VTK cannot pass one by matching VTK.
-::testing::AssertionResult ShadedWhatVtkCovered(vtkTableShadingPass* pass,
-  long vtkCovered,
-  ExpectedShading expected = {});
+::testing::AssertionResult ShadedWhatVtkCovered(
+  vtkTableShadingPass* pass, long vtkCovered, ExpectedShading expected = {});
 
 } // namespace tableshade::test
 

@@ -74,10 +74,8 @@ int ParseInteger(const std::string& option, const std::string& text, int low, in
   return static_cast<int>(value);
 }
 
-std::array<double, 3> ParseTriple(const std::string& option,
-  const std::string& text,
-  double low,
-  double high)
+std::array<double, 3> ParseTriple(
+  const std::string& option, const std::string& text, double low, double high)
 {
   const std::vector<std::string> parts = Split(text, ',');
   std::array<double, 3> values{};
@@ -99,7 +97,7 @@ std::array<double, 2> ParsePair(const std::string& option, const std::string& te
   const std::vector<std::string> parts = Split(text, ',');
   std::array<double, 2> values{};
   if (parts.size() != 2 || !ToNumber(parts[0], values[0]) || !ToNumber(parts[1], values[1]) ||
-      !(values[0] < values[1]))
+    !(values[0] < values[1]))
   {
     throw UsageError("bad " + option + " '" + text + "': expected LO,HI with LO < HI");
   }
@@ -116,8 +114,8 @@ std::array<int, 2> ParseSize(const std::string& option, const std::string& text)
   double width = 0.0;
   double height = 0.0;
   if (parts.size() != 2 || !ToNumber(parts[0], width) || !ToNumber(parts[1], height) || width < 1 ||
-      height < 1 || width > 16384 || height > 16384 || width != std::floor(width) ||
-      height != std::floor(height))
+    height < 1 || width > 16384 || height > 16384 || width != std::floor(width) ||
+    height != std::floor(height))
   {
     throw UsageError("bad " + option + " '" + text + "': expected WxH, each 1..16384");
   }

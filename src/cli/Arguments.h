@@ -37,10 +37,8 @@ private:
 
 double ParseNumber(const std::string& option, const std::string& text, double low, double high);
 int ParseInteger(const std::string& option, const std::string& text, int low, int high);
-std::array<double, 3> ParseTriple(const std::string& option,
-  const std::string& text,
-  double low,
-  double high);
+std::array<double, 3> ParseTriple(
+  const std::string& option, const std::string& text, double low, double high);
 std::array<double, 2> ParsePair(const std::string& option, const std::string& text);
 std::array<int, 2> ParseSize(const std::string& option, const std::string& text);
 

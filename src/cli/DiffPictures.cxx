@@ -17,22 +17,15 @@ constexpr int LegendHeight = 30;
 constexpr int LabelHeight = 14;
 
 // Viridis at nine evenly spaced points.
-constexpr std::array<std::array<float, 3>, 9> Viridis = { { { 68, 1, 84 },
-  { 71, 44, 122 },
-  { 59, 81, 139 },
-  { 44, 113, 142 },
-  { 33, 144, 141 },
-  { 39, 173, 129 },
-  { 92, 200, 99 },
-  { 170, 220, 50 },
-  { 253, 231, 37 } } };
+constexpr std::array<std::array<float, 3>, 9> Viridis = { { { 68, 1, 84 }, { 71, 44, 122 },
+  { 59, 81, 139 }, { 44, 113, 142 }, { 33, 144, 141 }, { 39, 173, 129 }, { 92, 200, 99 },
+  { 170, 220, 50 }, { 253, 231, 37 } } };
 
 void ScaleColor(int difference, unsigned char* rgb)
 {
   const float t = std::clamp(std::log2(static_cast<float>(std::max(difference, 1))) /
-                               std::log2(static_cast<float>(ScaleTop)),
-    0.0f,
-    1.0f);
+      std::log2(static_cast<float>(ScaleTop)),
+    0.0f, 1.0f);
   const float at = t * (Viridis.size() - 1);
   const std::size_t low = std::min<std::size_t>(static_cast<std::size_t>(at), Viridis.size() - 2);
   const float w = at - static_cast<float>(low);
@@ -152,9 +145,9 @@ void DrawLegend(RgbImage& image)
   }
   for (int tick = 1; tick <= ScaleTop; tick *= 2)
   {
-    const int x =
-      margin + static_cast<int>(std::log2(static_cast<float>(tick)) /
-                                std::log2(static_cast<float>(ScaleTop)) * (barWidth - 1));
+    const int x = margin +
+      static_cast<int>(std::log2(static_cast<float>(tick)) /
+        std::log2(static_cast<float>(ScaleTop)) * (barWidth - 1));
     DrawText(
       image, std::to_string(tick) + (tick == ScaleTop ? "+" : ""), std::max(0, x - 3), barTop + 10);
   }
@@ -203,9 +196,8 @@ RgbImage SideBySide(const RgbImage& a, const RgbImage& b, const RgbImage& heatma
   sheet.height = std::max({ a.height, b.height, heatmap.height }) + LabelHeight;
   sheet.pixels.assign(3 * static_cast<std::size_t>(sheet.width) * sheet.height, 32);
   int left = 0;
-  const std::pair<const RgbImage*, const char*> panels[] = {
-    { &a, "A" }, { &b, "B" }, { &heatmap, "difference" }
-  };
+  const std::pair<const RgbImage*, const char*> panels[] = { { &a, "A" }, { &b, "B" },
+    { &heatmap, "difference" } };
   for (const auto& [panel, label] : panels)
   {
     // Top-aligned under the labels.

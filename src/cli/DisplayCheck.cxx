@@ -28,7 +28,7 @@ void CheckDisplay()
   if (display == nullptr)
   {
     throw UsageError(std::string("cannot connect to the X display '") + name +
-                     "' (DISPLAY): start that X server, or run the command under xvfb-run -a");
+      "' (DISPLAY): start that X server, or run the command under xvfb-run -a");
   }
   XCloseDisplay(display);
 #endif

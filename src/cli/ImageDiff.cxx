@@ -13,15 +13,14 @@
 
 namespace tableshade::cli
 {
-ImageDifference DiffImages(const RgbImage& first,
-  const RgbImage& second,
-  const std::array<int, 3>* background)
+ImageDifference DiffImages(
+  const RgbImage& first, const RgbImage& second, const std::array<int, 3>* background)
 {
   if (first.width != second.width || first.height != second.height)
   {
     throw UsageError("images differ in size: " + std::to_string(first.width) + "x" +
-                     std::to_string(first.height) + " and " + std::to_string(second.width) + "x" +
-                     std::to_string(second.height));
+      std::to_string(first.height) + " and " + std::to_string(second.width) + "x" +
+      std::to_string(second.height));
   }
   ImageDifference result;
   long within = 0;
@@ -158,14 +157,10 @@ int RunDiff(int argc, char** argv, int first)
     }
   }
   std::printf("max difference %d/255, %.3f%% of %ld pixels within 1/255, PSNR %.2f dB\n",
-    d.maxDifference,
-    d.shareWithin1,
-    d.comparedPixels,
-    d.psnr);
+    d.maxDifference, d.shareWithin1, d.comparedPixels, d.psnr);
   if (hasBackground)
   {
-    std::printf("covered (unlike the background): %ld pixels in A, %ld in B\n",
-      d.coveredPixels[0],
+    std::printf("covered (unlike the background): %ld pixels in A, %ld in B\n", d.coveredPixels[0],
       d.coveredPixels[1]);
   }
   bool failed = false;

@@ -21,9 +21,8 @@ struct ImageDifference
 
 /// Compares two images of the same size. With `background` set, pixels equal to it in both
 /// images are left out: SPEC's "covered pixels"; and each image's pixels unlike it are counted.
-ImageDifference DiffImages(const RgbImage& a,
-  const RgbImage& b,
-  const std::array<int, 3>* background);
+ImageDifference DiffImages(
+  const RgbImage& a, const RgbImage& b, const std::array<int, 3>* background);
 
 /// `tableshade diff A.png B.png [--max D] [--within1 P] [--background R,G,B]
 /// [--heatmap OUT.png] [--side-by-side OUT.png]` (B the reference).

@@ -77,7 +77,7 @@ std::string OutputTarget(const std::string& path)
     if (!S_ISREG(info.st_mode))
     {
       throw UsageError("cannot write '" + path + "': it is not a regular file (" +
-                       NonRegularKind(info.st_mode) + "), and the command does not replace one");
+        NonRegularKind(info.st_mode) + "), and the command does not replace one");
     }
     return target;
   }
@@ -92,7 +92,7 @@ void RefuseOutputOverInput(const std::string& output, const std::string& input)
   {
   };
   if (stat(output.c_str(), &out) == 0 && stat(input.c_str(), &in) == 0 && out.st_dev == in.st_dev &&
-      out.st_ino == in.st_ino)
+    out.st_ino == in.st_ino)
   {
     throw UsageError(
       "the output '" + output + "' is the input '" + input + "': choose another output");
@@ -115,10 +115,8 @@ void RefuseSameOutputs(const std::string& a, const std::string& b)
   }
 }
 
-void WriteFileAtomically(const std::string& target,
-  const std::string& shown,
-  const void* data,
-  std::size_t size)
+void WriteFileAtomically(
+  const std::string& target, const std::string& shown, const void* data, std::size_t size)
 {
   std::string temporary = Directory(target) + "/." + Base(target) + ".tableshade-XXXXXX";
   const int fd = mkstemp(&temporary[0]);
@@ -147,8 +145,7 @@ void WriteFileAtomically(const std::string& target,
   {
     const int error = !written ? writeError : errno;
     unlink(temporary.c_str());
-    throw UsageError(
-      "cannot write '" + shown + "': " +
+    throw UsageError("cannot write '" + shown + "': " +
       (written && closed && !replaceable ? std::string("it is no longer a regular file")
                                          : std::string(std::strerror(error))));
   }

@@ -24,10 +24,8 @@ void RefuseSameOutputs(const std::string& a, const std::string& b);
 /// Writes `size` bytes to a new file beside `target` and renames it over `target`, so that a
 /// failed write (a full disk, a file size limit) leaves what `target` held as it was, and
 /// removes only the file it made. Throws a one-line UsageError "cannot write 'shown': reason".
-void WriteFileAtomically(const std::string& target,
-  const std::string& shown,
-  const void* data,
-  std::size_t size);
+void WriteFileAtomically(
+  const std::string& target, const std::string& shown, const void* data, std::size_t size);
 
 } // namespace tableshade::cli
 

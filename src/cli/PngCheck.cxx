@@ -21,7 +21,7 @@ constexpr std::size_t PieceBytes = 1 << 16;
 std::uint32_t BigEndian(const unsigned char* bytes)
 {
   return static_cast<std::uint32_t>(bytes[0]) << 24 | static_cast<std::uint32_t>(bytes[1]) << 16 |
-         static_cast<std::uint32_t>(bytes[2]) << 8 | bytes[3];
+    static_cast<std::uint32_t>(bytes[2]) << 8 | bytes[3];
 }
 
 // The filtered rows the header declares, pass by pass (one pass, or Adam7's seven): how many,
@@ -38,23 +38,16 @@ std::uint64_t RowBytes(std::uint64_t columns, int bits)
   return 1 + (columns * static_cast<std::uint64_t>(bits) + 7) / 8;
 }
 
-std::vector<RowRun> DeclaredRows(std::uint64_t width,
-  std::uint64_t height,
-  int bits,
-  bool interlaced)
+std::vector<RowRun> DeclaredRows(
+  std::uint64_t width, std::uint64_t height, int bits, bool interlaced)
 {
   if (!interlaced)
   {
     return { { height, RowBytes(width, bits) } };
   }
   // Adam7: each pass's first column and row, and its steps.
-  const int passes[7][4] = { { 0, 0, 8, 8 },
-    { 4, 0, 8, 8 },
-    { 0, 4, 4, 8 },
-    { 2, 0, 4, 4 },
-    { 0, 2, 2, 4 },
-    { 1, 0, 2, 2 },
-    { 0, 1, 1, 2 } };
+  const int passes[7][4] = { { 0, 0, 8, 8 }, { 4, 0, 8, 8 }, { 0, 4, 4, 8 }, { 2, 0, 4, 4 },
+    { 0, 2, 2, 4 }, { 1, 0, 2, 2 }, { 0, 1, 1, 2 } };
   std::vector<RowRun> runs;
   for (const auto& pass : passes)
   {
@@ -108,7 +101,7 @@ public:
       if (result != Z_OK && result != Z_STREAM_END && result != Z_BUF_ERROR)
       {
         return std::string("its image data is corrupt (zlib: ") +
-               (this->Stream.msg != nullptr ? this->Stream.msg : "error") + ")";
+          (this->Stream.msg != nullptr ? this->Stream.msg : "error") + ")";
       }
       const std::string rows =
         this->CheckRows(this->Output.data(), this->Output.size() - this->Stream.avail_out);
@@ -130,7 +123,7 @@ public:
     if (!this->Ended || this->Inflated != this->Expected)
     {
       return "its image data holds " + std::to_string(this->Inflated) + " of the " +
-             std::to_string(this->Expected) + " bytes its header declares";
+        std::to_string(this->Expected) + " bytes its header declares";
     }
     return "";
   }
@@ -198,8 +191,7 @@ void CheckPngBytes(const std::string& path, const unsigned char* bytes, std::siz
     const std::uint64_t length = BigEndian(bytes + offset);
     const unsigned char* kind = bytes + offset + 4;
     const std::string type(reinterpret_cast<const char*>(kind), 4);
-    const bool letters = std::all_of(kind,
-      kind + 4,
+    const bool letters = std::all_of(kind, kind + 4,
       [](unsigned char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); });
     if (!letters)
     {
@@ -247,7 +239,7 @@ void CheckPngBytes(const std::string& path, const unsigned char* bytes, std::siz
       if (width == 0 || height == 0 || width > 0x7FFFFFFFu || height > 0x7FFFFFFFu)
       {
         refuse("corrupt PNG file (an image of " + std::to_string(width) + "x" +
-               std::to_string(height) + " pixels)");
+          std::to_string(height) + " pixels)");
       }
       // VTK's reader expands a palette to RGB; the comparisons take 8-bit RGB(A).
       const bool palette = colorType == 3 && (depth == 1 || depth == 2 || depth == 4 || depth == 8);
@@ -258,8 +250,8 @@ void CheckPngBytes(const std::string& path, const unsigned char* bytes, std::siz
       if (width * height > static_cast<std::uint64_t>(MaximumPngPixels))
       {
         refuse("a " + std::to_string(width) + "x" + std::to_string(height) +
-               " image, more than the " + std::to_string(MaximumPngPixels) +
-               " pixels the command reads");
+          " image, more than the " + std::to_string(MaximumPngPixels) +
+          " pixels the command reads");
       }
       if (body[10] != 0 || body[11] != 0 || body[12] > 1)
       {

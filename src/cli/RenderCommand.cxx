@@ -146,9 +146,8 @@ vtkSmartPointer<vtkActor> MakeSphere(const double bounds[6], bool inFront, doubl
 {
   const double size =
     std::max({ bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4] });
-  const double center[3] = {
-    0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5])
-  };
+  const double center[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
+    0.5 * (bounds[4] + bounds[5]) };
   vtkNew<vtkSphereSource> source;
   source->SetThetaResolution(64);
   source->SetPhiResolution(32);
@@ -184,9 +183,7 @@ void WriteWindow(vtkRenderWindow* window, const std::string& path)
   const vtkIdType values = static_cast<vtkIdType>(size[0]) * size[1] * 3;
   vtkNew<vtkUnsignedCharArray> pixels;
   pixels->SetNumberOfComponents(3);
-  pixels->SetArray(window->GetPixelData(0, 0, size[0] - 1, size[1] - 1, 0),
-    values,
-    0,
+  pixels->SetArray(window->GetPixelData(0, 0, size[0] - 1, size[1] - 1, 0), values, 0,
     vtkAbstractArray::VTK_DATA_ARRAY_DELETE);
   vtkNew<vtkImageData> image;
   image->SetDimensions(size[0], size[1], 1);
@@ -198,8 +195,7 @@ void WriteWindow(vtkRenderWindow* window, const std::string& path)
 void WriteStats(vtkTableShadingPass* pass, const std::string& path)
 {
   const int* region = pass->GetLastShadedRegion();
-  const std::string text =
-    "covered " + std::to_string(pass->GetLastCoveredPixels()) + "\nlit " +
+  const std::string text = "covered " + std::to_string(pass->GetLastCoveredPixels()) + "\nlit " +
     std::to_string(pass->GetLastLitPixels()) + "\nregion " + std::to_string(region[0]) + " " +
     std::to_string(region[1]) + " " + std::to_string(region[2]) + " " + std::to_string(region[3]) +
     "\nmultisamples " + std::to_string(pass->GetLastMultisamples()) + "\nread_back_bytes " +
@@ -425,9 +421,8 @@ RenderOptions ParseRenderOptions(int argc, char** argv, int first)
 namespace
 {
 // One window showing the scene, shaded by `pass`, or by VTK itself where it is null.
-vtkSmartPointer<vtkRenderWindow> MakeWindow(vtkPolyData* mesh,
-  const RenderOptions& options,
-  vtkTableShadingPass* pass)
+vtkSmartPointer<vtkRenderWindow> MakeWindow(
+  vtkPolyData* mesh, const RenderOptions& options, vtkTableShadingPass* pass)
 {
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(options.background[0], options.background[1], options.background[2]);
@@ -494,22 +489,16 @@ struct StageTimes
     std::fprintf(stderr,
       " (G-buffer %.2f, read-back %.2f, shade %.2f, composite %.2f; %lld pixels covered in a "
       "%dx%d region)",
-      Median(this->stages[0]),
-      Median(this->stages[1]),
-      Median(this->stages[2]),
-      Median(this->stages[3]),
-      static_cast<long long>(pass->GetLastCoveredPixels()),
-      region[2],
+      Median(this->stages[0]), Median(this->stages[1]), Median(this->stages[2]),
+      Median(this->stages[3]), static_cast<long long>(pass->GetLastCoveredPixels()), region[2],
       region[3]);
   }
 };
 
 // The pass's window and VTK's own, in one process, a frame of each in turn (which goes first
 // alternates): both see the same machine, and each pair gives one ratio.
-void CompareFrames(vtkRenderWindow* passWindow,
-  vtkRenderWindow* nativeWindow,
-  vtkTableShadingPass* pass,
-  const RenderOptions& options)
+void CompareFrames(vtkRenderWindow* passWindow, vtkRenderWindow* nativeWindow,
+  vtkTableShadingPass* pass, const RenderOptions& options)
 {
   std::vector<double> passTimes;
   std::vector<double> nativeTimes;
@@ -537,11 +526,7 @@ void CompareFrames(vtkRenderWindow* passWindow,
   std::fprintf(stderr,
     "compare %dx%d, %d frame pairs: pass median frame %.2f ms, native median frame %.2f ms, "
     "median ratio %.3f",
-    options.width,
-    options.height,
-    options.frames,
-    Median(passTimes),
-    Median(nativeTimes),
+    options.width, options.height, options.frames, Median(passTimes), Median(nativeTimes),
     Median(ratios));
   stages.Print(pass);
   std::fprintf(stderr, "\n");
@@ -583,7 +568,7 @@ int RunRender(const RenderOptions& options)
 
   vtkNew<vtkTableShadingPass> pass;
   pass->SetSpecularModel(options.model == "reflection" ? vtkTableShadingPass::REFLECTION
-                         : options.model == "vtk"      ? vtkTableShadingPass::AS_VTK
+      : options.model == "vtk"                         ? vtkTableShadingPass::AS_VTK
                                                        : vtkTableShadingPass::HALFWAY);
   pass->SetLocalViewer(options.viewer == "local");
   pass->SetTableResolution(options.tableResolution);
@@ -621,7 +606,7 @@ int RunRender(const RenderOptions& options)
   if (!passErrors.message.empty())
   {
     throw UsageError("cannot render at " + std::to_string(options.width) + "x" +
-                     std::to_string(options.height) + ": " + passErrors.message);
+      std::to_string(options.height) + ": " + passErrors.message);
   }
   for (const std::string& message : messages)
   {
@@ -629,12 +614,8 @@ int RunRender(const RenderOptions& options)
   }
   if (!options.compare && options.frames > 1)
   {
-    std::fprintf(stderr,
-      "%s %dx%d, %d frames: median frame %.2f ms",
-      options.native ? "native" : "pass",
-      options.width,
-      options.height,
-      options.frames,
+    std::fprintf(stderr, "%s %dx%d, %d frames: median frame %.2f ms",
+      options.native ? "native" : "pass", options.width, options.height, options.frames,
       Median(frameTimes));
     if (!options.native)
     {

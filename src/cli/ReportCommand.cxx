@@ -165,8 +165,7 @@ int RunReport(int argc, char** argv, int first)
   std::vector<Result> results;
   const auto options = std::filesystem::directory_options::skip_permission_denied;
   for (auto it = std::filesystem::recursive_directory_iterator(directory, options, error);
-       !error && it != std::filesystem::recursive_directory_iterator();
-       it.increment(error))
+       !error && it != std::filesystem::recursive_directory_iterator(); it.increment(error))
   {
     if (it->path().extension() == ".result" && it->is_regular_file(error))
     {
@@ -178,12 +177,11 @@ int RunReport(int argc, char** argv, int first)
     throw UsageError("cannot read '" + directory + "': " + error.message());
   }
   // Failures first, then by name.
-  std::sort(results.begin(),
-    results.end(),
+  std::sort(results.begin(), results.end(),
     [](Result& a, Result& b)
     {
       return std::make_pair(a["status"] != "fail", a["name"]) <
-             std::make_pair(b["status"] != "fail", b["name"]);
+        std::make_pair(b["status"] != "fail", b["name"]);
     });
   const auto failed =
     std::count_if(results.begin(), results.end(), [](Result& r) { return r["status"] == "fail"; });
@@ -206,9 +204,7 @@ int RunReport(int argc, char** argv, int first)
   html << "</body></html>\n";
   const std::string page = html.str();
   WriteFileAtomically(OutputTarget(output), output, page.data(), page.size());
-  std::printf("%s: %lld of %zu tests failed\n",
-    output.c_str(),
-    static_cast<long long>(failed),
+  std::printf("%s: %lld of %zu tests failed\n", output.c_str(), static_cast<long long>(failed),
     results.size());
   return 0;
 }

@@ -64,8 +64,7 @@ RgbImage ReadRgbPng(const std::string& path)
   if (static_cast<std::uint64_t>(file.size) > MaximumPngBytes)
   {
     throw UsageError("cannot read '" + path + "': a PNG file of " + std::to_string(file.size) +
-                     " bytes, more than the " + std::to_string(MaximumPngBytes) +
-                     " the command reads");
+      " bytes, more than the " + std::to_string(MaximumPngBytes) + " the command reads");
   }
   // The bytes are read once, then checked and decoded: libpng, under VTK's reader, crashed on
   // truncated and corrupt files and aborted on huge ones, also on a file that changed between
@@ -86,7 +85,7 @@ RgbImage ReadRgbPng(const std::string& path)
   }
   vtkImageData* data = reader->GetOutput();
   if (data == nullptr || data->GetNumberOfPoints() == 0 ||
-      data->GetScalarType() != VTK_UNSIGNED_CHAR || data->GetNumberOfScalarComponents() < 3)
+    data->GetScalarType() != VTK_UNSIGNED_CHAR || data->GetNumberOfScalarComponents() < 3)
   {
     throw UsageError(
       "cannot read '" + path + "': expected an 8-bit RGB or RGBA PNG, or one with a palette");
@@ -115,8 +114,7 @@ void WriteRgbPng(const RgbImage& image, const std::string& path)
   vtkNew<vtkUnsignedCharArray> pixels;
   pixels->SetNumberOfComponents(3);
   pixels->SetArray(const_cast<unsigned char*>(image.pixels.data()),
-    static_cast<vtkIdType>(image.pixels.size()),
-    1);
+    static_cast<vtkIdType>(image.pixels.size()), 1);
   vtkNew<vtkImageData> data;
   data->SetDimensions(image.width, image.height, 1);
   data->GetPointData()->SetScalars(pixels);
@@ -135,9 +133,7 @@ void WritePng(vtkImageData* image, const std::string& path)
   {
     throw UsageError("cannot write '" + path + "': the PNG could not be encoded");
   }
-  WriteFileAtomically(OutputTarget(path),
-    path,
-    png->GetPointer(0),
+  WriteFileAtomically(OutputTarget(path), path, png->GetPointer(0),
     static_cast<std::size_t>(png->GetNumberOfValues()));
 }
 

@@ -89,12 +89,8 @@ int LastCovered(const std::uint32_t* row, int from, int to, std::uint32_t tag)
 } // namespace
 
 // Columns [first, last] of rect's rows; each row is scanned only outside the span so far.
-void CoveredSpan(const std::uint32_t* flags,
-  std::size_t width,
-  std::uint32_t tag,
-  const PixelRect& rect,
-  int* first,
-  int* last)
+void CoveredSpan(const std::uint32_t* flags, std::size_t width, std::uint32_t tag,
+  const PixelRect& rect, int* first, int* last)
 {
   const int x1 = rect.x + rect.width;
   *first = x1;
@@ -141,9 +137,8 @@ PixelRect CoveredColumns(const FrameBuffer& frame, const PixelRect& rect)
   int first = 0;
   int last = 0;
   detail::DispatchCoveredSpan(frame, clipped, &first, &last);
-  return {
-    last >= first ? first : clipped.x, clipped.y, std::max(last - first + 1, 0), clipped.height
-  };
+  return { last >= first ? first : clipped.x, clipped.y, std::max(last - first + 1, 0),
+    clipped.height };
 }
 } // namespace tableshade
 #endif

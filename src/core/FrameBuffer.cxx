@@ -45,11 +45,8 @@ GBufferPixel FrameBuffer::Pixel(int x, int y) const
 void FrameBuffer::SetPixel(int x, int y, const GBufferPixel& pixel)
 {
   const std::size_t i = this->Index(x, y);
-  packing::PackPixel(pixel,
-    this->FrameTag_,
-    this->Surface_.data() + SurfaceWords * i,
-    this->Flags_[i],
-    this->Depth_[i]);
+  packing::PackPixel(pixel, this->FrameTag_, this->Surface_.data() + SurfaceWords * i,
+    this->Flags_[i], this->Depth_[i]);
 }
 
 void FrameBuffer::ClearInputs()

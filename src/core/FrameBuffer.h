@@ -79,7 +79,7 @@ private:
   std::size_t Index(int x, int y) const
   {
     return static_cast<std::size_t>(y) * static_cast<std::size_t>(this->Width_) +
-           static_cast<std::size_t>(x);
+      static_cast<std::size_t>(x);
   }
 
   int Width_ = 0;

@@ -34,11 +34,8 @@ glm::vec3 UnpackTriple(std::uint32_t word, std::uint32_t blueLow)
 }
 } // namespace
 
-void PackPixel(const GBufferPixel& pixel,
-  std::uint32_t frameTag,
-  std::uint32_t surface[4],
-  std::uint32_t& flags,
-  std::uint32_t& depth)
+void PackPixel(const GBufferPixel& pixel, std::uint32_t frameTag, std::uint32_t surface[4],
+  std::uint32_t& flags, std::uint32_t& depth)
 {
   const glm::vec2 octahedral = OctahedralEncode(pixel.normal);
   surface[0] = QuantizeSnorm(octahedral.x) | QuantizeSnorm(octahedral.y) << 16;
@@ -60,10 +57,8 @@ void PackPixel(const GBufferPixel& pixel,
   flags |= pixel.lit && l1 > 0.0f && std::isfinite(l1) ? LitBit : 0u;
 }
 
-GBufferPixel UnpackPixel(const std::uint32_t surface[4],
-  std::uint32_t flags,
-  std::uint32_t depth,
-  std::uint32_t frameTag)
+GBufferPixel UnpackPixel(
+  const std::uint32_t surface[4], std::uint32_t flags, std::uint32_t depth, std::uint32_t frameTag)
 {
   GBufferPixel pixel;
   pixel.covered = frameTag != 0 && (flags >> FrameTagShift) == frameTag;

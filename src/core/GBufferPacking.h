@@ -124,17 +124,12 @@ inline glm::vec3 OctahedralDecode(const glm::vec2& p)
 
 /// Writes `pixel` as the GPU would in the frame tagged `frameTag` (1 .. MaximumFrameTag):
 /// 4 surface words, the flags word and the depth word.
-void PackPixel(const GBufferPixel& pixel,
-  std::uint32_t frameTag,
-  std::uint32_t surface[4],
-  std::uint32_t& flags,
-  std::uint32_t& depth);
+void PackPixel(const GBufferPixel& pixel, std::uint32_t frameTag, std::uint32_t surface[4],
+  std::uint32_t& flags, std::uint32_t& depth);
 /// The pixel the words describe (quantised as they travelled), as the frame tagged `frameTag`
 /// sees it: covered only when written in that frame.
-GBufferPixel UnpackPixel(const std::uint32_t surface[4],
-  std::uint32_t flags,
-  std::uint32_t depth,
-  std::uint32_t frameTag);
+GBufferPixel UnpackPixel(
+  const std::uint32_t surface[4], std::uint32_t flags, std::uint32_t depth, std::uint32_t frameTag);
 } // namespace packing
 
 } // namespace tableshade

@@ -143,8 +143,8 @@ HWY_INLINE Rows RowsOf(DI di, VI row, hn::Mask<DI> needed)
 // The shape is the one whose pieces fill a register: 16 cubics with 16 lanes, 8 quintics with 8.
 constexpr bool PiecesInRegisters = HWY_ARCH_X86 && !HWY_HAVE_SCALABLE && hn::MaxLanes(DF()) >= 8;
 constexpr SpecularTable::CompactShape Shape = hn::MaxLanes(DF()) >= 16
-                                                ? SpecularTable::CompactShape::Wide
-                                                : SpecularTable::CompactShape::Narrow;
+  ? SpecularTable::CompactShape::Wide
+  : SpecularTable::CompactShape::Narrow;
 static_assert(!PiecesInRegisters || SpecularTable::CompactPieces(Shape) == hn::MaxLanes(DF()),
   "a coefficient's pieces fill one register");
 
@@ -158,7 +158,7 @@ HWY_INLINE VF PieceCoefficient(DF d, const float* pieces, VI piece)
 // fills a register (Shape), looked up by permutes. Otherwise (and on narrower targets): split s
 // into octave and mantissa by its float bits, interpolate the mantissa factor, multiply by the
 // octave factor (see SpecularTable.h). `UseCompact` false measures the octave form alone.
-template<bool UseCompact>
+template <bool UseCompact>
 struct TablePower
 {
   const SpanInputs& in;
@@ -263,8 +263,7 @@ struct TablePower
       rows.uniform >= 0
         ? hn::GatherIndex(
             di, words + static_cast<std::size_t>(rows.uniform) * this->in.intervals, index)
-        : hn::GatherIndex(di,
-            words,
+        : hn::GatherIndex(di, words,
             hn::Add(hn::Mul(rows.lanes, hn::Set(di, static_cast<std::int32_t>(this->in.intervals))),
               index)));
     const VF low = hn::ConvertTo(d, hn::BitCast(di, hn::And(samples, hn::Set(du, 0xFFFFu))));
@@ -286,8 +285,7 @@ struct TablePower
     if (lanes > 1 && rows.uniform >= 0 && hn::AllTrue(di, hn::Gt(wanted, hn::Set(di, Top - lanes))))
     {
       const float* top = this->in.octave +
-                         static_cast<std::size_t>(rows.uniform) * SpecularTable::OctaveCount +
-                         (Top - lanes + 1);
+        static_cast<std::size_t>(rows.uniform) * SpecularTable::OctaveCount + (Top - lanes + 1);
       return hn::TableLookupLanes(
         hn::LoadU(d, top), hn::IndicesFromVec(d, hn::Sub(wanted, hn::Set(di, Top - lanes + 1))));
     }
@@ -311,8 +309,7 @@ HWY_INLINE Vec3 ColorTriple(DF d, hn::Vec<DU> word, hn::Vec<DU> flags, int blueL
   const auto blue = hn::Or(hn::ShiftLeft<4>(hn::ShiftRight<24>(word)),
     hn::And(hn::ShiftRightSame(flags, blueLowShift), hn::Set(du, 0xFu)));
   return { ColorChannel(d, hn::And(word, mask)),
-    ColorChannel(d, hn::And(hn::ShiftRight<12>(word), mask)),
-    ColorChannel(d, blue) };
+    ColorChannel(d, hn::And(hn::ShiftRight<12>(word), mask)), ColorChannel(d, blue) };
 }
 
 // The octahedral normal: two 16-bit signed normalised values, x in the low half.
@@ -327,8 +324,7 @@ HWY_INLINE Vec3 OctahedralNormal(DF d, hn::Vec<DU> word)
   const VF z = hn::Sub(hn::Sub(one, hn::Abs(x)), hn::Abs(y));
   const MF lower = hn::Lt(z, hn::Zero(d));
   return { hn::IfThenElse(lower, hn::CopySignToAbs(hn::Sub(one, hn::Abs(y)), x), x),
-    hn::IfThenElse(lower, hn::CopySignToAbs(hn::Sub(one, hn::Abs(x)), y), y),
-    z };
+    hn::IfThenElse(lower, hn::CopySignToAbs(hn::Sub(one, hn::Abs(x)), y), y), z };
 }
 
 // The depth word as a fraction of DepthScale; u32 is converted in two exact halves.
@@ -358,7 +354,7 @@ HWY_INLINE hn::Vec<DU> ToRgba8(DF d, const VF color[3])
 }
 
 // Stores `count` lanes without touching the pixels after them, which another task may own.
-template<typename D>
+template <typename D>
 HWY_INLINE void StoreFirst(D d, hn::Vec<D> v, std::size_t count, hn::TFromD<D>* to)
 {
   if (count == hn::Lanes(d))
@@ -391,11 +387,8 @@ HWY_INLINE void StoreCovered(hn::Vec<DU> rgba, MF covered, std::size_t count, st
 }
 
 // The linear colors (tests, benchmarks) are written whole: 0 where nothing is covered.
-HWY_INLINE void StoreLinear(const SpanInputs& in,
-  std::size_t i,
-  std::size_t count,
-  const VF color[3],
-  MF covered)
+HWY_INLINE void StoreLinear(
+  const SpanInputs& in, std::size_t i, std::size_t count, const VF color[3], MF covered)
 {
   const DF d;
   if (in.linear[0] != nullptr)
@@ -407,11 +400,8 @@ HWY_INLINE void StoreLinear(const SpanInputs& in,
   }
 }
 
-HWY_INLINE void StoreResult(const SpanInputs& in,
-  std::size_t i,
-  std::size_t count,
-  const VF color[3],
-  MF covered)
+HWY_INLINE void StoreResult(
+  const SpanInputs& in, std::size_t i, std::size_t count, const VF color[3], MF covered)
 {
   const DF d;
   const DU du;
@@ -463,22 +453,19 @@ HWY_INLINE Vec3 ViewPosition(const SpanInputs& in, const SpanConstants& span, st
     ndcY = hn::MulAdd(hn::Add(y, half), span.yScale, hn::Neg(one));
   }
   const VF ndcX = hn::MulAdd(hn::Add(x, half), span.xScale, hn::Neg(one));
-  const VF ndcZ =
-    in.needDepth
-      ? hn::MulAdd(WindowDepth(d, hn::LoadU(du, in.depth + i)), hn::Set(d, 2.0f), hn::Neg(one))
-      : zero;
+  const VF ndcZ = in.needDepth
+    ? hn::MulAdd(WindowDepth(d, hn::LoadU(du, in.depth + i)), hn::Set(d, 2.0f), hn::Neg(one))
+    : zero;
   const auto transformed = [&](int r)
   {
-    return hn::MulAdd(hn::Set(d, m[r]),
-      ndcX,
+    return hn::MulAdd(hn::Set(d, m[r]), ndcX,
       hn::MulAdd(
         hn::Set(d, m[4 + r]), ndcY, hn::MulAdd(hn::Set(d, m[8 + r]), ndcZ, hn::Set(d, m[12 + r]))));
   };
   const VF w = transformed(3);
   const MF usable = hn::Ne(w, zero);
   const VF inverseW = hn::IfThenElseZero(usable, hn::Div(one, hn::IfThenElse(usable, w, one)));
-  return { hn::Mul(transformed(0), inverseW),
-    hn::Mul(transformed(1), inverseW),
+  return { hn::Mul(transformed(0), inverseW), hn::Mul(transformed(1), inverseW),
     hn::Mul(transformed(2), inverseW) };
 }
 
@@ -493,13 +480,8 @@ struct SurfaceLanes
 };
 
 // The normal, the point and the direction to the viewer, and the rows of the specular powers.
-HWY_INLINE SurfaceLanes DecodeSurface(const SpanInputs& in,
-  const SpanConstants& span,
-  std::size_t i,
-  int x0,
-  hn::Vec<DU> flags,
-  hn::Vec<DU> normalWord,
-  MF shaded)
+HWY_INLINE SurfaceLanes DecodeSurface(const SpanInputs& in, const SpanConstants& span,
+  std::size_t i, int x0, hn::Vec<DU> flags, hn::Vec<DU> normalWord, MF shaded)
 {
   const DF d;
   const DI di;
@@ -511,29 +493,27 @@ HWY_INLINE SurfaceLanes DecodeSurface(const SpanInputs& in,
   lanes.unit = Scale(normal, ReciprocalSqrt(d, Dot(normal, normal)));
   lanes.position = in.needPosition ? ViewPosition(in, span, i, x0) : Vec3{ zero, zero, zero };
   const Vec3 viewDirection{ zero, zero, hn::Set(d, 1.0f) };
-  lanes.toViewer =
-    in.perPixelViewer
-      ? NormalizedOr(d,
-          { hn::Neg(lanes.position.x), hn::Neg(lanes.position.y), hn::Neg(lanes.position.z) },
-          viewDirection)
-      : viewDirection;
+  lanes.toViewer = in.perPixelViewer
+    ? NormalizedOr(d,
+        { hn::Neg(lanes.position.x), hn::Neg(lanes.position.y), hn::Neg(lanes.position.z) },
+        viewDirection)
+    : viewDirection;
   // Row field: table row + 1, 0 for none.
   const VI rowField =
     hn::Sub(hn::BitCast(di, hn::And(flags, hn::Set(du, packing::RowFieldMask))), hn::Set(di, 1));
   const auto rowUsable =
     hn::And(hn::Gt(rowField, hn::Set(di, -1)), hn::Lt(rowField, span.rowLimit));
   lanes.hasSpecular = hn::RebindMask(d, rowUsable);
-  lanes.specularRows = RowsOf(di,
-    hn::IfThenElseZero(rowUsable, rowField),
+  lanes.specularRows = RowsOf(di, hn::IfThenElseZero(rowUsable, rowField),
     hn::RebindMask(di, hn::And(shaded, lanes.hasSpecular)));
   return lanes;
 }
 
 // A positional light's direction from each lane's point, and its attenuation: distance, and the
 // spot's cone and falloff.
-template<typename Power>
-HWY_INLINE VF
-PositionalLight(const PreparedLight& light, const Vec3& position, const Power& power, Vec3& toLight)
+template <typename Power>
+HWY_INLINE VF PositionalLight(
+  const PreparedLight& light, const Vec3& position, const Power& power, Vec3& toLight)
 {
   const DF d;
   const DI di;
@@ -543,8 +523,7 @@ PositionalLight(const PreparedLight& light, const Vec3& position, const Power& p
     hn::Sub(hn::Set(d, light.position[2]), position.z) };
   const VF distance = hn::Sqrt(Dot(offset, offset));
   toLight = NormalizedOr(d, offset, { zero, zero, zero });
-  const VF denominator = hn::MulAdd(hn::Mul(distance, distance),
-    hn::Set(d, light.attenuation[2]),
+  const VF denominator = hn::MulAdd(hn::Mul(distance, distance), hn::Set(d, light.attenuation[2]),
     hn::MulAdd(distance, hn::Set(d, light.attenuation[1]), hn::Set(d, light.attenuation[0])));
   VF attenuation = hn::IfThenElseZero(hn::Gt(denominator, zero),
     hn::Min(hn::Div(hn::Set(d, 1.0f), denominator), hn::Set(d, ShadingKernel::AttenuationLimit)));
@@ -559,11 +538,8 @@ PositionalLight(const PreparedLight& light, const Vec3& position, const Power& p
 }
 
 // The base s of the specular power: N.H / |H| (halfway model), or R.V (reflection model).
-HWY_INLINE VF SpecularBase(const SpanInputs& in,
-  const PreparedLight& light,
-  const SurfaceLanes& surface,
-  const Vec3& toLight,
-  VF cosine)
+HWY_INLINE VF SpecularBase(const SpanInputs& in, const PreparedLight& light,
+  const SurfaceLanes& surface, const Vec3& toLight, VF cosine)
 {
   const DF d;
   const Vec3& unit = surface.unit;
@@ -574,9 +550,8 @@ HWY_INLINE VF SpecularBase(const SpanInputs& in,
   }
   if (in.model == SpecularModel::Halfway)
   {
-    const Vec3 halfway{
-      hn::Add(toLight.x, toViewer.x), hn::Add(toLight.y, toViewer.y), hn::Add(toLight.z, toViewer.z)
-    };
+    const Vec3 halfway{ hn::Add(toLight.x, toViewer.x), hn::Add(toLight.y, toViewer.y),
+      hn::Add(toLight.z, toViewer.z) };
     const VF halfwayLengthSquared = Dot(halfway, halfway);
     const MF usable = hn::Gt(halfwayLengthSquared, hn::Zero(d));
     return hn::IfThenElseZero(usable,
@@ -584,8 +559,7 @@ HWY_INLINE VF SpecularBase(const SpanInputs& in,
         ReciprocalSqrt(d, hn::IfThenElse(usable, halfwayLengthSquared, hn::Set(d, 1.0f)))));
   }
   const VF twice = hn::Add(cosine, cosine);
-  const Vec3 reflected{ hn::MulSub(twice, unit.x, toLight.x),
-    hn::MulSub(twice, unit.y, toLight.y),
+  const Vec3 reflected{ hn::MulSub(twice, unit.x, toLight.x), hn::MulSub(twice, unit.y, toLight.y),
     hn::MulSub(twice, unit.z, toLight.z) };
   return Dot(reflected, toViewer);
 }
@@ -599,13 +573,8 @@ HWY_INLINE void AddWeighted(VF weight, const float color[3], Vec3& sum)
 }
 
 // ambient + diffuse x diffuse sum + specular x specular sum where shaded, the ambient elsewhere.
-HWY_INLINE void Combine(MF shaded,
-  const Vec3& ambient,
-  const Vec3& diffuse,
-  const Vec3& specular,
-  const Vec3& diffuseSum,
-  const Vec3& specularSum,
-  VF color[3])
+HWY_INLINE void Combine(MF shaded, const Vec3& ambient, const Vec3& diffuse, const Vec3& specular,
+  const Vec3& diffuseSum, const Vec3& specularSum, VF color[3])
 {
   color[0] = hn::IfThenElse(shaded,
     hn::MulAdd(specular.x, specularSum.x, hn::MulAdd(diffuse.x, diffuseSum.x, ambient.x)),
@@ -618,7 +587,7 @@ HWY_INLINE void Combine(MF shaded,
     ambient.z);
 }
 
-template<typename Power>
+template <typename Power>
 ShadedPixels ShadeSpanWith(const SpanInputs& in, int row, int xBegin, int xEnd, const Power& power)
 {
   const DF d;
@@ -699,12 +668,8 @@ ShadedPixels ShadeSpanWith(const SpanInputs& in, int row, int xBegin, int xEnd, 
       AddWeighted(specularWeight, light.color, specularSum);
     }
     VF color[3];
-    Combine(shaded,
-      ambient,
-      ColorTriple(d, diffuseWord, flags, packing::BlueLowShift[1]),
-      ColorTriple(d, specularWord, flags, packing::BlueLowShift[2]),
-      diffuseSum,
-      specularSum,
+    Combine(shaded, ambient, ColorTriple(d, diffuseWord, flags, packing::BlueLowShift[1]),
+      ColorTriple(d, specularWord, flags, packing::BlueLowShift[2]), diffuseSum, specularSum,
       color);
     StoreResult(in, i, count, color, covered);
   }

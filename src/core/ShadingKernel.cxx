@@ -137,11 +137,8 @@ std::size_t ShadingKernel::ActiveLightCount() const
   return this->Lights_.size();
 }
 
-void ShadingKernel::Prepare(FrameBuffer& frame,
-  const Light* lights,
-  std::size_t lightCount,
-  const ShadingSettings& settings,
-  const ViewProjection& view)
+void ShadingKernel::Prepare(FrameBuffer& frame, const Light* lights, std::size_t lightCount,
+  const ShadingSettings& settings, const ViewProjection& view)
 {
   this->Settings_ = settings;
   this->Lights_.clear();
@@ -205,26 +202,21 @@ void ShadingKernel::Prepare(FrameBuffer& frame,
   this->NeedPosition_ = this->NeedDepth_ || this->PerPixelViewer_;
 }
 
-bool ShadingKernel::ReadsDepth(bool positionalLights,
-  const ShadingSettings& settings,
-  const ViewProjection& view)
+bool ShadingKernel::ReadsDepth(
+  bool positionalLights, const ShadingSettings& settings, const ViewProjection& view)
 {
   return positionalLights ||
-         (settings.localViewer && !EyeIsProjectionCentre(glm::inverse(view.projection)));
+    (settings.localViewer && !EyeIsProjectionCentre(glm::inverse(view.projection)));
 }
 
-ShadedPixels ShadingKernel::ShadeRect(FrameBuffer& frame,
-  const PixelRect& rect,
-  LinearImage* linear) const
+ShadedPixels ShadingKernel::ShadeRect(
+  FrameBuffer& frame, const PixelRect& rect, LinearImage* linear) const
 {
   return this->ShadeRectPlaced(frame, rect, nullptr, linear, {});
 }
 
-ShadedPixels ShadingKernel::ShadeRectPlaced(FrameBuffer& frame,
-  const PixelRect& rect,
-  detail::SpanShader shader,
-  LinearImage* linear,
-  const RecordPlacement& placement) const
+ShadedPixels ShadingKernel::ShadeRectPlaced(FrameBuffer& frame, const PixelRect& rect,
+  detail::SpanShader shader, LinearImage* linear, const RecordPlacement& placement) const
 {
   const PixelRect clipped = rect.ClippedTo(frame.Width(), frame.Height());
   if (clipped.Empty())
@@ -274,19 +266,14 @@ ShadedPixels ShadingKernel::ShadeRectPlaced(FrameBuffer& frame,
   return counts;
 }
 
-ShadedPixels ShadingKernel::Shade(FrameBuffer& frame,
-  TaskRunner& runner,
-  const PixelRect& rect,
-  LinearImage* linear) const
+ShadedPixels ShadingKernel::Shade(
+  FrameBuffer& frame, TaskRunner& runner, const PixelRect& rect, LinearImage* linear) const
 {
   return this->ShadeWith(frame, runner, rect, nullptr, linear);
 }
 
-ShadedPixels ShadingKernel::ShadeWith(FrameBuffer& frame,
-  TaskRunner& runner,
-  const PixelRect& rect,
-  detail::SpanShader shader,
-  LinearImage* linear) const
+ShadedPixels ShadingKernel::ShadeWith(FrameBuffer& frame, TaskRunner& runner, const PixelRect& rect,
+  detail::SpanShader shader, LinearImage* linear) const
 {
   const PixelRect clipped = rect.ClippedTo(frame.Width(), frame.Height());
   if (clipped.Empty())
@@ -299,12 +286,8 @@ ShadedPixels ShadingKernel::ShadeWith(FrameBuffer& frame,
   return { task.covered.load(), task.lit.load() };
 }
 
-ShadedPixels ShadingKernel::ShadeWhile(FrameBuffer& frame,
-  TaskRunner& runner,
-  const PixelRect& rect,
-  RowGate& gate,
-  TaskFunction lead,
-  void* leadContext) const
+ShadedPixels ShadingKernel::ShadeWhile(FrameBuffer& frame, TaskRunner& runner,
+  const PixelRect& rect, RowGate& gate, TaskFunction lead, void* leadContext) const
 {
   const PixelRect clipped = rect.ClippedTo(frame.Width(), frame.Height());
   gate.Close();
@@ -315,13 +298,8 @@ ShadedPixels ShadingKernel::ShadeWhile(FrameBuffer& frame,
   return { task.covered.load(), task.lit.load() };
 }
 
-ShadedPixels ShadingKernel::ShadeRecords(FrameBuffer& records,
-  int rows,
-  const SpecularTable& table,
-  const std::uint32_t* pixels,
-  int viewWidth,
-  int viewHeight,
-  TaskRunner& runner) const
+ShadedPixels ShadingKernel::ShadeRecords(FrameBuffer& records, int rows, const SpecularTable& table,
+  const std::uint32_t* pixels, int viewWidth, int viewHeight, TaskRunner& runner) const
 {
   const PixelRect all =
     PixelRect{ 0, 0, records.Width(), rows }.ClippedTo(records.Width(), records.Height());
@@ -329,15 +307,8 @@ ShadedPixels ShadingKernel::ShadeRecords(FrameBuffer& records,
   {
     return {};
   }
-  ShadeTask task{ this,
-    &records,
-    nullptr,
-    all,
-    nullptr,
-    nullptr,
-    { &table, pixels, viewWidth, viewHeight },
-    { 0 },
-    { 0 } };
+  ShadeTask task{ this, &records, nullptr, all, nullptr, nullptr,
+    { &table, pixels, viewWidth, viewHeight }, { 0 }, { 0 } };
   const int taskCount = (all.height + RowsPerTask - 1) / RowsPerTask;
   runner.Run(taskCount, &ShadeTask::Run, &task);
   return { task.covered.load(), task.lit.load() };

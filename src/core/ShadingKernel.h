@@ -56,15 +56,10 @@ public:
   ShadingKernel(ShadingKernel&& other) noexcept;
   ShadingKernel& operator=(ShadingKernel&& other) noexcept;
 
-  void Prepare(FrameBuffer& frame,
-    const Light* lights,
-    std::size_t lightCount,
-    const ShadingSettings& settings,
-    const ViewProjection& view);
-  void Prepare(FrameBuffer& frame,
-    const std::vector<Light>& lights,
-    const ShadingSettings& settings,
-    const ViewProjection& view)
+  void Prepare(FrameBuffer& frame, const Light* lights, std::size_t lightCount,
+    const ShadingSettings& settings, const ViewProjection& view);
+  void Prepare(FrameBuffer& frame, const std::vector<Light>& lights,
+    const ShadingSettings& settings, const ViewProjection& view)
   {
     this->Prepare(frame, lights.data(), lights.size(), settings, view);
   }
@@ -78,24 +73,17 @@ public:
   /// the uncovered ones keep their value or take the background word (SetBackground); with
   /// `linear` (sized like the frame), also writes the colors before rounding there, 0 where
   /// uncovered. Returns how many pixels are covered, and how many of those are lit.
-  ShadedPixels ShadeRect(FrameBuffer& frame,
-    const PixelRect& rect,
-    LinearImage* linear = nullptr) const;
+  ShadedPixels ShadeRect(
+    FrameBuffer& frame, const PixelRect& rect, LinearImage* linear = nullptr) const;
   /// The same, RowsPerTask rows per task of `runner`.
-  ShadedPixels Shade(FrameBuffer& frame,
-    TaskRunner& runner,
-    const PixelRect& rect,
+  ShadedPixels Shade(FrameBuffer& frame, TaskRunner& runner, const PixelRect& rect,
     LinearImage* linear = nullptr) const;
   /// The same with the table, while `lead(leadContext, 0)` runs on the calling thread and
   /// makes the frame's rows ready, opening `gate` (closed here first) as it goes: each task
   /// waits for its own rows, so that the runner's other threads shade the bands already there.
   /// Once the lead returns every row counts as ready. The lead must not throw.
-  ShadedPixels ShadeWhile(FrameBuffer& frame,
-    TaskRunner& runner,
-    const PixelRect& rect,
-    RowGate& gate,
-    TaskFunction lead,
-    void* leadContext) const;
+  ShadedPixels ShadeWhile(FrameBuffer& frame, TaskRunner& runner, const PixelRect& rect,
+    RowGate& gate, TaskFunction lead, void* leadContext) const;
   /// Shades the whole frame.
   ShadedPixels Shade(FrameBuffer& frame, TaskRunner& runner, LinearImage* linear = nullptr) const
   {
@@ -108,13 +96,8 @@ public:
   /// the kernel was prepared with). The records' tag is `records.FrameTag()`. `pixels` holds a
   /// word for each record of those rows and RecordPadding more. Used for the further surfaces
   /// of multisampled pixels, packed apart from the frame.
-  ShadedPixels ShadeRecords(FrameBuffer& records,
-    int rows,
-    const SpecularTable& table,
-    const std::uint32_t* pixels,
-    int viewWidth,
-    int viewHeight,
-    TaskRunner& runner) const;
+  ShadedPixels ShadeRecords(FrameBuffer& records, int rows, const SpecularTable& table,
+    const std::uint32_t* pixels, int viewWidth, int viewHeight, TaskRunner& runner) const;
   /// The words a record pixel array holds past the records (a vector's reach).
   static constexpr std::size_t RecordPadding = 64;
   /// Whether the prepared frame's shading reads the depth words: positional lights need the
@@ -125,9 +108,8 @@ public:
   /// What ReadsDepth() will say once a frame with these settings and view is prepared, given
   /// whether any of its lights is positional: known before the lights' positions are, e.g. to
   /// leave the depth words undrawn. Lights that Prepare() drops can only make it read less.
-  static bool ReadsDepth(bool positionalLights,
-    const ShadingSettings& settings,
-    const ViewProjection& view);
+  static bool ReadsDepth(
+    bool positionalLights, const ShadingSettings& settings, const ViewProjection& view);
   /// Lights that survived preparation (switched-off and degenerate lights are dropped).
   std::size_t ActiveLightCount() const;
 
@@ -139,16 +121,10 @@ private:
     int viewWidth = 0;
     int viewHeight = 0;
   };
-  ShadedPixels ShadeRectPlaced(FrameBuffer& frame,
-    const PixelRect& rect,
-    detail::SpanShader shader,
-    LinearImage* linear,
-    const RecordPlacement& placement) const;
-  ShadedPixels ShadeWith(FrameBuffer& frame,
-    TaskRunner& runner,
-    const PixelRect& rect,
-    detail::SpanShader shader,
-    LinearImage* linear) const;
+  ShadedPixels ShadeRectPlaced(FrameBuffer& frame, const PixelRect& rect, detail::SpanShader shader,
+    LinearImage* linear, const RecordPlacement& placement) const;
+  ShadedPixels ShadeWith(FrameBuffer& frame, TaskRunner& runner, const PixelRect& rect,
+    detail::SpanShader shader, LinearImage* linear) const;
   friend struct detail::KernelAccess;
   friend struct detail::ShadeTask;
 

@@ -90,9 +90,10 @@ SpecularTable::SpecularTable(int resolution)
 std::size_t SpecularTable::BytesPerRow() const
 {
   return sizeof(std::uint32_t) * static_cast<std::size_t>(this->Resolution_) +
-         sizeof(float) * (OctaveCount + CompactFloatsPerRow(CompactShape::Wide) +
-                           CompactFloatsPerRow(CompactShape::Narrow)) +
-         sizeof(CompactRow);
+    sizeof(float) *
+    (OctaveCount + CompactFloatsPerRow(CompactShape::Wide) +
+      CompactFloatsPerRow(CompactShape::Narrow)) +
+    sizeof(CompactRow);
 }
 
 float SpecularTable::CanonicalExponent(float n)
@@ -123,8 +124,7 @@ SpecularRow SpecularTable::RowFor(float n)
   const float canonical = CanonicalExponent(n);
   if (this->Exponents_.size() >= static_cast<std::size_t>(MaximumRows))
   {
-    const auto nearest = std::min_element(this->Exponents_.begin(),
-      this->Exponents_.end(),
+    const auto nearest = std::min_element(this->Exponents_.begin(), this->Exponents_.end(),
       [canonical](float a, float b) { return std::abs(a - canonical) < std::abs(b - canonical); });
     return static_cast<SpecularRow>(nearest - this->Exponents_.begin());
   }
@@ -139,9 +139,9 @@ SpecularRow SpecularTable::RowFor(float n)
   constexpr std::size_t NarrowFloats = CompactFloatsPerRow(CompactShape::Narrow);
   this->WideCoefficients_.resize((row + 1) * WideFloats);
   this->NarrowCoefficients_.resize((row + 1) * NarrowFloats);
-  this->CompactRows_.push_back(BuildCompactRow(canonical,
-    this->WideCoefficients_.data() + row * WideFloats,
-    this->NarrowCoefficients_.data() + row * NarrowFloats));
+  this->CompactRows_.push_back(
+    BuildCompactRow(canonical, this->WideCoefficients_.data() + row * WideFloats,
+      this->NarrowCoefficients_.data() + row * NarrowFloats));
   return static_cast<SpecularRow>(row);
 }
 
@@ -206,14 +206,12 @@ SpecularTable::CompactRow SpecularTable::BuildCompactRow(float n, float* wide, f
   return row;
 }
 
-void SpecularTable::BuildCompactPieces(double n,
-  float scale,
-  CompactShape shape,
-  float* coefficients)
+void SpecularTable::BuildCompactPieces(
+  double n, float scale, CompactShape shape, float* coefficients)
 {
   constexpr int MaximumNodes = 6;
   static_assert(CompactDegree(CompactShape::Narrow) < MaximumNodes &&
-                CompactDegree(CompactShape::Wide) < MaximumNodes);
+    CompactDegree(CompactShape::Wide) < MaximumNodes);
   const int pieces = CompactPieces(shape);
   const int nodes = CompactDegree(shape) + 1;
   const double pi = std::acos(-1.0);
@@ -293,7 +291,7 @@ float SpecularTable::Lookup(float s, SpecularRow row, CompactShape shape) const
   const float t = x - static_cast<float>(piece);
   const int pieces = CompactPieces(shape);
   const float* c = this->CompactCoefficients(shape) +
-                   row * static_cast<std::size_t>(CompactFloatsPerRow(shape)) + piece;
+    row * static_cast<std::size_t>(CompactFloatsPerRow(shape)) + piece;
   float value = c[CompactDegree(shape) * pieces];
   for (int k = CompactDegree(shape) - 1; k >= 0; --k)
   {

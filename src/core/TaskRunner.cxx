@@ -4,11 +4,8 @@
 namespace tableshade
 {
 
-void TaskRunner::RunWhile(TaskFunction lead,
-  void* leadContext,
-  int count,
-  TaskFunction function,
-  void* context)
+void TaskRunner::RunWhile(
+  TaskFunction lead, void* leadContext, int count, TaskFunction function, void* context)
 {
   lead(leadContext, 0);
   this->Run(count, function, context);
@@ -59,11 +56,8 @@ void ThreadPool::Run(int count, TaskFunction function, void* context)
   this->Join();
 }
 
-void ThreadPool::RunWhile(TaskFunction lead,
-  void* leadContext,
-  int count,
-  TaskFunction function,
-  void* context)
+void ThreadPool::RunWhile(
+  TaskFunction lead, void* leadContext, int count, TaskFunction function, void* context)
 {
   if (count <= 0 || this->Workers_.empty())
   {

@@ -29,11 +29,8 @@ public:
   /// has any) start on the tasks, then runs the tasks left and returns when all have finished.
   /// Tasks may wait for what the lead does; a runner without threads runs them after it. The
   /// lead must not throw, nor run tasks on this runner.
-  virtual void RunWhile(TaskFunction lead,
-    void* leadContext,
-    int count,
-    TaskFunction function,
-    void* context);
+  virtual void RunWhile(
+    TaskFunction lead, void* leadContext, int count, TaskFunction function, void* context);
   virtual int ThreadCount() const = 0;
 };
 
@@ -57,11 +54,8 @@ public:
   ThreadPool& operator=(const ThreadPool&) = delete;
 
   void Run(int count, TaskFunction function, void* context) override;
-  void RunWhile(TaskFunction lead,
-    void* leadContext,
-    int count,
-    TaskFunction function,
-    void* context) override;
+  void RunWhile(
+    TaskFunction lead, void* leadContext, int count, TaskFunction function, void* context) override;
   int ThreadCount() const override { return static_cast<int>(this->Workers_.size()) + 1; }
 
 private:

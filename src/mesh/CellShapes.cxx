@@ -90,8 +90,8 @@ bool FitsDegrees(int type, vtkIdType points, const double* degrees)
     case VTK_BEZIER_HEXAHEDRON:
       return points == (p[0] + 1) * (p[1] + 1) * (p[2] + 1);
     default: // the wedges: one order across the triangle, and VTK's 21-point quadratic one
-      return p[0] == p[1] && (points == TriangleCount(p[0]) * (p[2] + 1) ||
-                               (points == 21 && p[0] == 2 && p[2] == 2));
+      return p[0] == p[1] &&
+        (points == TriangleCount(p[0]) * (p[2] + 1) || (points == 21 && p[0] == 2 && p[2] == 2));
   }
 }
 
@@ -264,7 +264,7 @@ std::string CellShapeProblem(vtkUnstructuredGrid* grid)
   }
   vtkDataArray* degrees = grid->GetCellData()->GetHigherOrderDegrees();
   if (degrees != nullptr &&
-      (degrees->GetNumberOfComponents() != 3 || degrees->GetNumberOfTuples() < count))
+    (degrees->GetNumberOfComponents() != 3 || degrees->GetNumberOfTuples() < count))
   {
     return "its higher-order degrees are not three for each cell";
   }
@@ -280,12 +280,12 @@ std::string CellShapeProblem(vtkUnstructuredGrid* grid)
     if (!PointCountFits(type, size, degrees ? cellDegrees : nullptr))
     {
       return "cell " + std::to_string(cell) + " has " + std::to_string(size) +
-             " points, which a cell of type " + std::to_string(type) + " cannot have";
+        " points, which a cell of type " + std::to_string(type) + " cannot have";
     }
     if (type == VTK_POLYHEDRON && !PolyhedronFacesFit(grid, cell))
     {
       return "polyhedron " + std::to_string(cell) +
-             "'s faces are missing, run past the face stream or name points not its own";
+        "'s faces are missing, run past the face stream or name points not its own";
     }
   }
   return "";

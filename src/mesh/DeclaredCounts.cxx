@@ -38,25 +38,16 @@ std::string CountText(double count)
 void Refuse(const std::string& path, const std::string& what, double count, double size, bool xml)
 {
   throw InputError("cannot read '" + path + "': its header declares " + what + " " +
-                   CountText(count) + ", more than a file of " + CountText(size) +
-                   " bytes can hold" + (xml ? " compressed" : ""));
+    CountText(count) + ", more than a file of " + CountText(size) + " bytes can hold" +
+    (xml ? " compressed" : ""));
 }
 
 // The keywords of a legacy file after which come counts of points, cells or values.
 bool CountsFollow(const std::string& keyword)
 {
-  static const char* const keywords[] = { "POINTS",
-    "VERTICES",
-    "LINES",
-    "POLYGONS",
-    "TRIANGLE_STRIPS",
-    "CELLS",
-    "CELL_TYPES",
-    "POINT_DATA",
-    "CELL_DATA",
-    "X_COORDINATES",
-    "Y_COORDINATES",
-    "Z_COORDINATES" };
+  static const char* const keywords[] = { "POINTS", "VERTICES", "LINES", "POLYGONS",
+    "TRIANGLE_STRIPS", "CELLS", "CELL_TYPES", "POINT_DATA", "CELL_DATA", "X_COORDINATES",
+    "Y_COORDINATES", "Z_COORDINATES" };
   for (const char* candidate : keywords)
   {
     if (keyword == candidate)
@@ -81,7 +72,7 @@ std::string Upper(std::string text)
 bool CellBlock(const std::string& keyword)
 {
   return keyword == "VERTICES" || keyword == "LINES" || keyword == "POLYGONS" ||
-         keyword == "TRIANGLE_STRIPS" || keyword == "CELLS";
+    keyword == "TRIANGLE_STRIPS" || keyword == "CELLS";
 }
 
 // The next integer of a cell block: a word of an ASCII file, a big-endian int32 of a binary one.
@@ -259,7 +250,7 @@ struct BinaryLayout
 // Walks the attributes of the tag that starts at `at` in `text`, giving each name and value to
 // `visit` until it returns true; returns where the tag ends (its '>'), or npos. Values may hold
 // '>' (VTK's writer leaves it unescaped in array names) and names follow any white space.
-template<typename Visit>
+template <typename Visit>
 std::size_t WalkTag(const std::string& text, std::size_t at, Visit visit)
 {
   static const char* const space = " \t\r\n";
@@ -306,8 +297,7 @@ std::size_t WalkTag(const std::string& text, std::size_t at, Visit visit)
 std::optional<std::string> TagAttribute(const std::string& text, std::size_t at, const char* name)
 {
   std::optional<std::string> found;
-  WalkTag(text,
-    at,
+  WalkTag(text, at,
     [&](const std::string& attribute, const std::string& value)
     {
       if (attribute == name)
@@ -378,11 +368,8 @@ double FirstWord(const std::string& bytes, const BinaryLayout& layout)
 
 // A compressed header that starts `bytes` (raw, at least its first word) and has `room` bytes
 // from its start to the end of its data: the block sizes it declares must fit there.
-void CheckBlockHeader(const std::string& path,
-  const std::string& array,
-  const std::string& bytes,
-  double room,
-  const BinaryLayout& layout)
+void CheckBlockHeader(const std::string& path, const std::string& array, const std::string& bytes,
+  double room, const BinaryLayout& layout)
 {
   if (bytes.size() < static_cast<std::size_t>(layout.wordSize))
   {
@@ -393,8 +380,8 @@ void CheckBlockHeader(const std::string& path,
   {
     const std::string which = array.empty() ? "an unnamed array" : "its array '" + array + "'";
     throw InputError("cannot read '" + path + "': " + which + " declares " + CountText(blocks) +
-                     " compressed blocks, more than the " + CountText(std::max(0.0, room)) +
-                     " bytes after it can hold");
+      " compressed blocks, more than the " + CountText(std::max(0.0, room)) +
+      " bytes after it can hold");
   }
 }
 
@@ -446,14 +433,13 @@ struct ArrayPlace
 ArrayPlace PlaceOf(const std::string& text, std::size_t at)
 {
   ArrayPlace place;
-  place.tagEnd = WalkTag(text,
-    at,
+  place.tagEnd = WalkTag(text, at,
     [&](const std::string& attribute, const std::string& value)
     {
-      std::string* field = attribute == "format"   ? &place.format
-                           : attribute == "Name"   ? &place.name
-                           : attribute == "offset" ? &place.offset
-                                                   : nullptr;
+      std::string* field = attribute == "format" ? &place.format
+        : attribute == "Name"                    ? &place.name
+        : attribute == "offset"                  ? &place.offset
+                                                 : nullptr;
       if (field != nullptr && field->empty())
       {
         *field = value;
@@ -467,12 +453,8 @@ ArrayPlace PlaceOf(const std::string& text, std::size_t at)
 // sizes the block list from it before reading the list (4294967295 blocks declared in a 28 KB
 // .vtp: 16.8 GB resident and 80 s before VTK gave up). Inline base64 arrays and raw or base64
 // appended ones; a header that cannot be decoded is left to VTK.
-void CheckBlockCounts(std::ifstream& file,
-  const std::string& path,
-  const std::string& text,
-  const BinaryLayout& layout,
-  std::streamoff appendedTag,
-  double size)
+void CheckBlockCounts(std::ifstream& file, const std::string& path, const std::string& text,
+  const BinaryLayout& layout, std::streamoff appendedTag, double size)
 {
   if (layout.compressor.empty())
   {

@@ -11,7 +11,7 @@ namespace
 
 // Calls `step(done)` (a read or a write of what is left after `done` bytes) until `size` bytes
 // have gone, retrying interrupted calls; false where one fails or the other end is closed.
-template<typename Step>
+template <typename Step>
 bool TransferAll(size_t size, const Step& step)
 {
   size_t done = 0;

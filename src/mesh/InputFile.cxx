@@ -31,8 +31,8 @@ FileIdentity IdentityOf(const struct stat& info)
 bool FileIdentity::operator==(const FileIdentity& other) const
 {
   return this->device == other.device && this->inode == other.inode && this->size == other.size &&
-         this->modifiedNanoseconds == other.modifiedNanoseconds &&
-         this->changedNanoseconds == other.changedNanoseconds;
+    this->modifiedNanoseconds == other.modifiedNanoseconds &&
+    this->changedNanoseconds == other.changedNanoseconds;
 }
 
 FileIdentity CheckReadableFile(const std::string& path)
@@ -44,10 +44,10 @@ FileIdentity CheckReadableFile(const std::string& path)
   {
     const int error = errno;
     throw InputError("cannot read '" + path + "': " +
-                     (error == ELOOP     ? std::string("a loop of symbolic links")
-                       : error == ENOENT ? std::string("no such file")
-                       : error == EACCES ? std::string("permission denied")
-                                         : std::string(std::strerror(error))));
+      (error == ELOOP       ? std::string("a loop of symbolic links")
+          : error == ENOENT ? std::string("no such file")
+          : error == EACCES ? std::string("permission denied")
+                            : std::string(std::strerror(error))));
   }
   if (S_ISDIR(info.st_mode))
   {
@@ -56,7 +56,7 @@ FileIdentity CheckReadableFile(const std::string& path)
   if (!S_ISREG(info.st_mode))
   {
     throw InputError("cannot read '" + path + "': it is not a regular file (" +
-                     NonRegularKind(info.st_mode) + ")");
+      NonRegularKind(info.st_mode) + ")");
   }
   if (access(path.c_str(), R_OK) != 0)
   {
@@ -71,10 +71,10 @@ FileIdentity CheckReadableFile(const std::string& path)
 
 const char* NonRegularKind(mode_t mode)
 {
-  return S_ISDIR(mode)    ? "a directory"
-         : S_ISFIFO(mode) ? "a pipe"
-         : S_ISSOCK(mode) ? "a socket"
-                          : "a device";
+  return S_ISDIR(mode) ? "a directory"
+    : S_ISFIFO(mode)   ? "a pipe"
+    : S_ISSOCK(mode)   ? "a socket"
+                       : "a device";
 }
 
 FileIdentity CurrentIdentity(const std::string& path)

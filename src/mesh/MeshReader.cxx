@@ -62,9 +62,7 @@ std::string Extension(const std::string& path)
     return "";
   }
   std::string extension = path.substr(dot);
-  std::transform(extension.begin(),
-    extension.end(),
-    extension.begin(),
+  std::transform(extension.begin(), extension.end(), extension.begin(),
     [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return extension;
 }
@@ -148,7 +146,7 @@ void CheckCells(vtkDataObject* data, const std::string& path)
     if (cells != nullptr && !cells->IsValid())
     {
       throw InputError("cannot read '" + path +
-                       "': its cell offsets are out of order or run past the connectivity");
+        "': its cell offsets are out of order or run past the connectivity");
     }
     if (!PointIdsInRange(cells, points))
     {
@@ -196,14 +194,14 @@ void CheckSurfaceSize(vtkDataSet* dataset, const std::string& path)
     solid += cells[i] > 0.0 ? 1 : 0;
   }
   const double quads = solid == 3
-                         ? 2.0 * (cells[0] * cells[1] + cells[1] * cells[2] + cells[0] * cells[2])
-                         : extended[0] * extended[1] * extended[2];
+    ? 2.0 * (cells[0] * cells[1] + cells[1] * cells[2] + cells[0] * cells[2])
+    : extended[0] * extended[1] * extended[2];
   if (quads > MaximumCells)
   {
     std::ostringstream count;
     count << std::setprecision(3) << quads;
     throw InputError("cannot render '" + path + "': its surface would have " + count.str() +
-                     " cells, more than the 20000000 the command renders");
+      " cells, more than the 20000000 the command renders");
   }
 }
 
@@ -232,7 +230,7 @@ void CheckBinaryStl(const std::string& path)
   if (start != "solid" && size < 84 + 50 * triangles)
   {
     throw InputError("cannot read '" + path + "': truncated binary STL (" +
-                     std::to_string(triangles) + " triangles announced)");
+      std::to_string(triangles) + " triangles announced)");
   }
   // vtkSTLReader trusts a binary file's length over its count (many files hold a bogus one) and
   // reads every triangle the length implies: a sparse 2 GB file of zeros held 43 million.
@@ -240,8 +238,8 @@ void CheckBinaryStl(const std::string& path)
   if (start != "solid" && static_cast<double>(std::max(implied, triangles)) > MaximumCells)
   {
     throw InputError("cannot read '" + path + "': a binary STL of " +
-                     std::to_string(std::max(implied, triangles)) +
-                     " triangles, more than the 20000000 the command renders");
+      std::to_string(std::max(implied, triangles)) +
+      " triangles, more than the 20000000 the command renders");
   }
 }
 
@@ -262,8 +260,8 @@ void CheckFormatStart(const std::string& path, const std::string& extension)
     const std::string first = start.substr(0, start.find('\n'));
     const std::size_t word = first.find_first_not_of(" \t\r");
     if (first.size() == start.size() || word == std::string::npos ||
-        first.compare(word, 3, "ply") != 0 ||
-        first.find_first_not_of(" \t\r", word + 3) != std::string::npos)
+      first.compare(word, 3, "ply") != 0 ||
+      first.find_first_not_of(" \t\r", word + 3) != std::string::npos)
     {
       refuse("a PLY");
     }
@@ -333,7 +331,7 @@ vtkSmartPointer<vtkPolyData> ReadMeshFile(const std::string& path)
   if (!reader)
   {
     throw InputError("cannot read '" + path + "': unknown extension '" + extension +
-                     "' (expected .vtp .vtk .ply .stl .obj .vtu .vti .vts .vtr)");
+      "' (expected .vtp .vtk .ply .stl .obj .vtu .vti .vts .vtr)");
   }
   CheckBeforeReading(path, extension);
   ErrorCatcher errors;
@@ -353,7 +351,7 @@ vtkSmartPointer<vtkPolyData> ReadMeshFile(const std::string& path)
     // vtkDataReader warns so where a file holds less data than it declares, and keeps the
     // array at the declared size, unfilled (ASCII, then binary).
     if (message.find("mismatch of datasize") != std::string::npos ||
-        message.find("Error reading binary data") != std::string::npos)
+      message.find("Error reading binary data") != std::string::npos)
     {
       throw InputError("cannot read '" + path + "': " + message);
     }

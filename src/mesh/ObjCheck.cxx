@@ -47,8 +47,8 @@ bool NextLine(std::streambuf& file, std::string& line, long long number, const s
     if (c == '\0' || line.size() == LongestLine)
     {
       throw InputError("cannot read '" + path + "': not an OBJ file (line " +
-                       std::to_string(number) +
-                       (c == '\0' ? " holds binary data)" : " is longer than 262144 bytes)"));
+        std::to_string(number) +
+        (c == '\0' ? " holds binary data)" : " is longer than 262144 bytes)"));
     }
     line.push_back(static_cast<char>(c));
   }
@@ -87,9 +87,8 @@ bool Names(const std::string& index, long long total, long long defined)
 // What is wrong with the vertex references of a face, line or point ("v", "v/vt", "v//vn",
 // "v/vt/vn"), or nothing: each must name what the file has, all in the same form (vtkOBJReader
 // crashed on "f 1/ 2//1 3//1", a face with normals for some of its vertices).
-std::string ReferenceProblem(std::istringstream& words,
-  const ObjCounts& counts,
-  const ObjCounts& defined)
+std::string ReferenceProblem(
+  std::istringstream& words, const ObjCounts& counts, const ObjCounts& defined)
 {
   int firstForm = -1;
   for (std::string reference; words >> reference;)
@@ -112,8 +111,8 @@ std::string ReferenceProblem(std::istringstream& words,
       return "mixes the forms v, v/vt, v//vn and v/vt/vn";
     }
     if (vertex.empty() || !Names(vertex, counts.vertices, defined.vertices) ||
-        !Names(texture, counts.textureCoordinates, defined.textureCoordinates) ||
-        !Names(normal, counts.normals, defined.normals))
+      !Names(texture, counts.textureCoordinates, defined.textureCoordinates) ||
+      !Names(normal, counts.normals, defined.normals))
     {
       return "names a vertex, texture coordinate or normal the file does not have";
     }
@@ -144,7 +143,7 @@ void CheckObjFile(const std::string& path)
     if (!problem.empty())
     {
       throw InputError("cannot read '" + path + "': corrupt OBJ (line " + std::to_string(number) +
-                       " " + problem + ")");
+        " " + problem + ")");
     }
   }
 }

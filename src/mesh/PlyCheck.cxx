@@ -27,7 +27,7 @@ int PlyScalarBytes(const std::string& type)
     return 2;
   }
   if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" ||
-      type == "float32")
+    type == "float32")
   {
     return 4;
   }
@@ -182,9 +182,8 @@ bool ReadHeaderLine(const std::vector<std::string>& words, PlyLayout& layout)
   {
     const auto integer = [](const std::string& type)
     { return type.find("float") == std::string::npos && type != "double"; };
-    PlyLayout::Property list{
-      words[4], integer(words[2]) ? PlyScalarBytes(words[2]) : 0, PlyScalarBytes(words[3])
-    };
+    PlyLayout::Property list{ words[4], integer(words[2]) ? PlyScalarBytes(words[2]) : 0,
+      PlyScalarBytes(words[3]) };
     list.itemSigned = words[3][0] != 'u';
     list.itemInteger = integer(words[3]);
     properties.push_back(list);
@@ -218,15 +217,15 @@ void CheckReadable(const PlyLayout& layout, const std::string& path)
     if (element.count > 0 && element.properties.empty())
     {
       throw InputError("cannot read '" + path + "': the PLY element '" + Printable(element.name) +
-                       "' has items but no properties");
+        "' has items but no properties");
     }
   }
   const PlyLayout::Property* indices = layout.FaceIndices();
   if (layout.Find("face") != nullptr &&
-      (indices == nullptr || indices->itemBytes == 0 || !indices->itemInteger))
+    (indices == nullptr || indices->itemBytes == 0 || !indices->itemInteger))
   {
     throw InputError("cannot read '" + path +
-                     "': the PLY header's face element has no vertex_indices list of integers");
+      "': the PLY header's face element has no vertex_indices list of integers");
   }
 }
 
@@ -250,7 +249,7 @@ PlyLayout ReadPlyHeader(std::ifstream& file, const std::string& path)
     if (!ended && (words.empty() || line.size() > LongestLine || !ReadHeaderLine(words, layout)))
     {
       throw InputError("cannot read '" + path + "': corrupt PLY header (line " +
-                       std::to_string(number) + ": '" + Printable(line) + "')");
+        std::to_string(number) + ": '" + Printable(line) + "')");
     }
   }
   if (!ended)
@@ -284,11 +283,8 @@ unsigned long long ReadPlyCount(std::ifstream& file, int bytes, bool bigEndian)
 
 // Reads a face's `count` point indices; false where one does not name one of `points` vertices
 // (VTK's reader uses them as they are: it crashed on one past the end) or the file ends.
-bool IndicesInRange(std::ifstream& file,
-  const PlyLayout::Property& indices,
-  unsigned long long count,
-  bool bigEndian,
-  unsigned long long points)
+bool IndicesInRange(std::ifstream& file, const PlyLayout::Property& indices,
+  unsigned long long count, bool bigEndian, unsigned long long points)
 {
   const int bits = 8 * indices.itemBytes;
   for (unsigned long long k = 0; k < count; ++k)
@@ -381,7 +377,7 @@ void WalkBinaryPly(std::ifstream& file, const PlyLayout& layout, const std::stri
         else if (!IndicesInRange(file, property, count, layout.bigEndian, points))
         {
           throw InputError("cannot read '" + path + "': face " + std::to_string(e) +
-                           " names a vertex the file does not have, or the file ends");
+            " names a vertex the file does not have, or the file ends");
         }
       }
     }
@@ -395,7 +391,7 @@ bool NamesVertex(const std::string& word, unsigned long long points)
   errno = 0;
   const long long value = std::strtoll(word.c_str(), &end, 10);
   return *end == '\0' && errno == 0 && value >= 0 &&
-         static_cast<unsigned long long>(value) < points;
+    static_cast<unsigned long long>(value) < points;
 }
 
 // An ASCII body holds each element on a line of its own: a value for each scalar property, and
@@ -407,8 +403,7 @@ void WalkAsciiPly(std::ifstream& file, const PlyLayout& layout, const std::strin
     [&](const PlyLayout::Element& element, unsigned long long item, const std::string& why)
   {
     return InputError("cannot read '" + path + "': corrupt ASCII PLY (" + element.name + " " +
-                      std::to_string(item) + " of " + std::to_string(element.count) + ": " + why +
-                      ")");
+      std::to_string(item) + " of " + std::to_string(element.count) + ": " + why + ")");
   };
   const PlyLayout::Property* faceIndices = layout.FaceIndices();
   const unsigned long long points = layout.VertexCount();
@@ -446,7 +441,7 @@ void WalkAsciiPly(std::ifstream& file, const PlyLayout& layout, const std::strin
         char* end = nullptr;
         const double number = std::strtod(word.c_str(), &end);
         if (*end != '\0' || !(number >= 0.0) || number != std::floor(number) ||
-            number > static_cast<double>(line.size()))
+          number > static_cast<double>(line.size()))
         {
           throw corrupt(element, item, "a list count of '" + Printable(word) + "'");
         }

@@ -47,9 +47,9 @@ bool PutArray(int fd, vtkDataArray* array)
   const std::string name = array->GetName() != nullptr ? array->GetName() : "";
   const int64_t size = ByteCount(array, array->GetNumberOfValues());
   return PutInt(fd, array->GetDataType()) && PutInt(fd, static_cast<int64_t>(name.size())) &&
-         WriteAll(fd, name.data(), name.size()) && PutInt(fd, array->GetNumberOfComponents()) &&
-         PutInt(fd, array->GetNumberOfTuples()) &&
-         (size == 0 || WriteAll(fd, array->GetVoidPointer(0), static_cast<size_t>(size)));
+    WriteAll(fd, name.data(), name.size()) && PutInt(fd, array->GetNumberOfComponents()) &&
+    PutInt(fd, array->GetNumberOfTuples()) &&
+    (size == 0 || WriteAll(fd, array->GetVoidPointer(0), static_cast<size_t>(size)));
 }
 
 bool PutArrays(int fd, vtkDataSetAttributes* data)
@@ -98,7 +98,7 @@ struct RecordReader
     const int64_t components = this->Int();
     const int64_t tuples = this->Int();
     this->ok = this->ok && components >= 1 && components <= MaximumComponents && tuples >= 0 &&
-               tuples <= MaximumValues / components;
+      tuples <= MaximumValues / components;
     auto array = vtk::TakeSmartPointer(
       this->ok ? vtkDataArray::CreateDataArray(static_cast<int>(type)) : nullptr);
     if (array == nullptr)

@@ -13,10 +13,10 @@ std::size_t Utf8Length(const std::string& text, std::size_t at)
 {
   const auto byte = [&text](std::size_t i) { return static_cast<unsigned char>(text[i]); };
   const unsigned char lead = byte(at);
-  const std::size_t length = lead >= 0xF0 && lead <= 0xF4   ? 4
-                             : lead >= 0xE0                 ? 3
-                             : lead >= 0xC2 && lead <= 0xDF ? 2
-                                                            : 0;
+  const std::size_t length = lead >= 0xF0 && lead <= 0xF4 ? 4
+    : lead >= 0xE0                                        ? 3
+    : lead >= 0xC2 && lead <= 0xDF                        ? 2
+                                                          : 0;
   if (length == 0 || at + length > text.size())
   {
     return 0;
@@ -46,7 +46,7 @@ std::uint32_t CodePoint(const std::string& text, std::size_t at, std::size_t len
 bool Unsafe(std::uint32_t code)
 {
   return (code >= 0x80 && code <= 0x9F) || code == 0x2028 || code == 0x2029 ||
-         (code >= 0x202A && code <= 0x202E) || (code >= 0x2066 && code <= 0x2069);
+    (code >= 0x202A && code <= 0x202E) || (code >= 0x2066 && code <= 0x2069);
 }
 } // namespace
 

@@ -22,7 +22,7 @@ std::string MessageText(std::string text)
     const std::size_t origin = text.find(" (0x");
     const std::size_t reason = text.find("): ");
     if (origin != std::string::npos && reason != std::string::npos && origin < reason &&
-        text.find_first_of(" \n") == origin)
+      text.find_first_of(" \n") == origin)
     {
       text.erase(0, reason + 3);
     }

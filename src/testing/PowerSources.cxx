@@ -60,7 +60,7 @@ struct StdPower
 // s^n of a pow-based source, for measurement only: `PositivePower` gives b^n for b in (0, 1];
 // s <= 0 goes in as 1 and its result is set afterwards (0^n: 0, except 0^0 = 1). Vectorised
 // pows take a slow path, or need a guard, for a zero base.
-template<typename PositivePower>
+template <typename PositivePower>
 struct PowBasedPower
 {
   const SpanInputs& in;
@@ -106,11 +106,9 @@ struct PolynomialExpLog
       hn::Sub(hn::BitCast(d, hn::Sub(hn::BitCast(di, lifted), hn::ShiftLeft<23>(exponent))),
         hn::Set(d, 1.0f));
     const VF p = hn::MulAdd(
-      hn::MulAdd(hn::MulAdd(hn::Set(d, -3.226235908e-1f), f, hn::Set(d, 5.101832372e-1f)),
-        f,
+      hn::MulAdd(hn::MulAdd(hn::Set(d, -3.226235908e-1f), f, hn::Set(d, 5.101832372e-1f)), f,
         hn::Set(d, -7.246998474e-1f)),
-      f,
-      hn::Set(d, 1.442307054e+0f));
+      f, hn::Set(d, 1.442307054e+0f));
     const VF wholeExponent = hn::ConvertTo(
       d, hn::IfThenElse(hn::RebindMask(di, tiny), hn::Sub(exponent, hn::Set(di, 64)), exponent));
     const VF log2Base = hn::MulAdd(f, p, wholeExponent);
@@ -120,10 +118,8 @@ struct PolynomialExpLog
     const VF r = hn::Sub(x, k);
     const VF q =
       hn::MulAdd(hn::MulAdd(hn::MulAdd(hn::Set(d, 5.583828295e-2f), r, hn::Set(d, 2.426394785e-1f)),
-                   r,
-                   hn::Set(d, 6.931367339e-1f)),
-        r,
-        hn::Set(d, 9.999245570e-1f));
+                   r, hn::Set(d, 6.931367339e-1f)),
+        r, hn::Set(d, 9.999245570e-1f));
     return hn::BitCast(d, hn::Add(hn::BitCast(di, q), hn::ShiftLeft<23>(hn::ConvertTo(di, k))));
   }
 };
@@ -167,12 +163,8 @@ ShadedPixels ShadeSpanCompilerPowf(const SpanInputs& in, int row, int xBegin, in
 
 // For tests: the table source's s^n over arrays, vector by vector as the kernel takes it, every
 // lane of `count` needed (the last vector is padded with lanes that are not).
-void LookUpTablePowersOn(const SpanInputs& in,
-  const float* s,
-  const std::int32_t* rows,
-  std::size_t count,
-  bool compact,
-  float* out)
+void LookUpTablePowersOn(const SpanInputs& in, const float* s, const std::int32_t* rows,
+  std::size_t count, bool compact, float* out)
 {
   const DF d;
   const DI di;
@@ -212,19 +204,13 @@ namespace detail
 // The testing library's way into ShadingKernel's private span-shader hook.
 struct KernelAccess
 {
-  static ShadedPixels ShadeRect(const ShadingKernel& kernel,
-    FrameBuffer& frame,
-    const PixelRect& rect,
-    SpanShader shader,
-    LinearImage* linear)
+  static ShadedPixels ShadeRect(const ShadingKernel& kernel, FrameBuffer& frame,
+    const PixelRect& rect, SpanShader shader, LinearImage* linear)
   {
     return kernel.ShadeRectPlaced(frame, rect, shader, linear, {});
   }
-  static ShadedPixels Shade(const ShadingKernel& kernel,
-    FrameBuffer& frame,
-    TaskRunner& runner,
-    SpanShader shader,
-    LinearImage* linear)
+  static ShadedPixels Shade(const ShadingKernel& kernel, FrameBuffer& frame, TaskRunner& runner,
+    SpanShader shader, LinearImage* linear)
   {
     return kernel.ShadeWith(frame, runner, { 0, 0, frame.Width(), frame.Height() }, shader, linear);
   }
@@ -286,30 +272,20 @@ detail::SpanShader ShaderFor(PowerSource power)
 }
 } // namespace
 
-ShadedPixels ShadeRect(const ShadingKernel& kernel,
-  FrameBuffer& frame,
-  const PixelRect& rect,
-  PowerSource power,
-  LinearImage* linear)
+ShadedPixels ShadeRect(const ShadingKernel& kernel, FrameBuffer& frame, const PixelRect& rect,
+  PowerSource power, LinearImage* linear)
 {
   return detail::KernelAccess::ShadeRect(kernel, frame, rect, ShaderFor(power), linear);
 }
 
-ShadedPixels Shade(const ShadingKernel& kernel,
-  FrameBuffer& frame,
-  TaskRunner& runner,
-  PowerSource power,
-  LinearImage* linear)
+ShadedPixels Shade(const ShadingKernel& kernel, FrameBuffer& frame, TaskRunner& runner,
+  PowerSource power, LinearImage* linear)
 {
   return detail::KernelAccess::Shade(kernel, frame, runner, ShaderFor(power), linear);
 }
 
-void LookUpTablePowers(const SpecularTable& table,
-  const float* s,
-  const std::int32_t* rows,
-  std::size_t count,
-  PowerSource power,
-  float* out)
+void LookUpTablePowers(const SpecularTable& table, const float* s, const std::int32_t* rows,
+  std::size_t count, PowerSource power, float* out)
 {
   detail::SpanInputs inputs{};
   detail::SetTableInputs(table, inputs);

@@ -26,26 +26,16 @@ enum class PowerSource
 };
 
 /// kernel.ShadeRect(frame, rect, linear) with s^n from `power`.
-ShadedPixels ShadeRect(const ShadingKernel& kernel,
-  FrameBuffer& frame,
-  const PixelRect& rect,
-  PowerSource power,
-  LinearImage* linear = nullptr);
+ShadedPixels ShadeRect(const ShadingKernel& kernel, FrameBuffer& frame, const PixelRect& rect,
+  PowerSource power, LinearImage* linear = nullptr);
 /// kernel.Shade(frame, runner, linear) with s^n from `power`.
-ShadedPixels Shade(const ShadingKernel& kernel,
-  FrameBuffer& frame,
-  TaskRunner& runner,
-  PowerSource power,
-  LinearImage* linear = nullptr);
+ShadedPixels Shade(const ShadingKernel& kernel, FrameBuffer& frame, TaskRunner& runner,
+  PowerSource power, LinearImage* linear = nullptr);
 
 /// s^n of rows[i] at s[i], as the kernel's Table or OctaveTable source looks it up on the
 /// dispatched target, vector by vector.
-void LookUpTablePowers(const SpecularTable& table,
-  const float* s,
-  const std::int32_t* rows,
-  std::size_t count,
-  PowerSource power,
-  float* out);
+void LookUpTablePowers(const SpecularTable& table, const float* s, const std::int32_t* rows,
+  std::size_t count, PowerSource power, float* out);
 /// The form the dispatched target's Table source takes for rows with a compact form: the shape
 /// that fills its registers, or none (the octave form).
 std::optional<SpecularTable::CompactShape> TablePowersCompactShape();

@@ -37,17 +37,12 @@ double PowerOf(double s, double n)
 }
 
 // The pixel's view-space point, from its window coordinates and depth.
-glm::dvec3 ViewPoint(const FrameBuffer& frame,
-  const ViewProjection& view,
-  int x,
-  int y,
-  double depth)
+glm::dvec3 ViewPoint(
+  const FrameBuffer& frame, const ViewProjection& view, int x, int y, double depth)
 {
   const glm::dmat4 inverse = glm::inverse(glm::dmat4(view.projection));
   const glm::dvec4 ndc(2.0 * (x + 0.5) / frame.Width() - 1.0,
-    2.0 * (y + 0.5) / frame.Height() - 1.0,
-    2.0 * depth - 1.0,
-    1.0);
+    2.0 * (y + 0.5) / frame.Height() - 1.0, 2.0 * depth - 1.0, 1.0);
   const glm::dvec4 homogeneous = inverse * ndc;
   return glm::dvec3(homogeneous) / homogeneous.w;
 }
@@ -62,9 +57,8 @@ struct Illumination
   double spotFactor = 1.0;
 };
 
-Illumination PositionalIllumination(const Light& light,
-  const glm::dvec3& position,
-  bool& nearDiscontinuity)
+Illumination PositionalIllumination(
+  const Light& light, const glm::dvec3& position, bool& nearDiscontinuity)
 {
   Illumination result;
   const glm::dvec3 offset = glm::dvec3(light.position) - position;
@@ -117,9 +111,7 @@ Illumination IlluminationOf(const Light& light, const glm::dvec3& position, bool
 }
 
 // The base of the specular power: element 5, s = (N.H) / (|N| |H|), or VTK's s = R.V.
-double SpecularBaseOf(SpecularModel model,
-  const glm::dvec3& normal,
-  const glm::dvec3& toLight,
+double SpecularBaseOf(SpecularModel model, const glm::dvec3& normal, const glm::dvec3& toLight,
   const glm::dvec3& toViewer)
 {
   if (model == SpecularModel::Halfway)
@@ -134,12 +126,8 @@ double SpecularBaseOf(SpecularModel model,
 }
 } // namespace
 
-ReferencePixel ReferenceShade(const FrameBuffer& frame,
-  const std::vector<Light>& lights,
-  const ShadingSettings& settings,
-  const ViewProjection& view,
-  int x,
-  int y)
+ReferencePixel ReferenceShade(const FrameBuffer& frame, const std::vector<Light>& lights,
+  const ShadingSettings& settings, const ViewProjection& view, int x, int y)
 {
   const GBufferPixel pixel = frame.Pixel(x, y);
   const glm::dvec3 ambient(pixel.ambient);

@@ -32,12 +32,8 @@ struct ReferencePixel
  * The method written out plainly in double precision with std::pow, pixel by pixel: the yardstick
  * ShadingKernel and the render pass are tested against. It shares no code with the kernel.
  */
-ReferencePixel ReferenceShade(const FrameBuffer& frame,
-  const std::vector<Light>& lights,
-  const ShadingSettings& settings,
-  const ViewProjection& view,
-  int x,
-  int y);
+ReferencePixel ReferenceShade(const FrameBuffer& frame, const std::vector<Light>& lights,
+  const ShadingSettings& settings, const ViewProjection& view, int x, int y);
 
 } // namespace tableshade::test
 

@@ -50,8 +50,8 @@ SyntheticScene MakeSphereScene(FrameBuffer& frame)
   };
   SyntheticScene scene;
   const float aspect = frame.Height() > 0
-                         ? static_cast<float>(frame.Width()) / static_cast<float>(frame.Height())
-                         : 1.0f;
+    ? static_cast<float>(frame.Width()) / static_cast<float>(frame.Height())
+    : 1.0f;
   scene.view.projection = glm::perspective(glm::radians(30.0f), aspect, 1.0f, 100.0f);
 
   Light key;
@@ -83,9 +83,7 @@ SyntheticScene MakeSphereScene(FrameBuffer& frame)
     for (int x = 0; x < frame.Width(); ++x)
     {
       const glm::vec4 ndc(2.0f * (x + 0.5f) / frame.Width() - 1.0f,
-        2.0f * (y + 0.5f) / frame.Height() - 1.0f,
-        1.0f,
-        1.0f);
+        2.0f * (y + 0.5f) / frame.Height() - 1.0f, 1.0f, 1.0f);
       const glm::vec4 far = inverse * ndc;
       const glm::vec3 ray = glm::normalize(glm::vec3(far) / far.w);
       float nearest = std::numeric_limits<float>::infinity();

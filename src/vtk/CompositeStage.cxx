@@ -52,8 +52,8 @@ void main()
 bool ClearsToOneColor(vtkRenderer* renderer, vtkRenderWindow* window)
 {
   return std::strcmp(renderer->GetClassName(), "vtkOpenGLRenderer") == 0 && window->GetErase() &&
-         renderer->GetErase() && !renderer->Transparent() && !renderer->GetGradientBackground() &&
-         !renderer->GetTexturedBackground();
+    renderer->GetErase() && !renderer->Transparent() && !renderer->GetGradientBackground() &&
+    !renderer->GetTexturedBackground();
 }
 
 // The clear color as the driver stored it in the target: its pixel at the viewport's origin.
@@ -81,34 +81,27 @@ void CompositeStage::Release()
 // which holds 1.0 where nothing is covered, as the window does once vtkOpenGLRenderer::Clear()
 // has cleared it (unless the depth is preserved). PrepareTargets gave the G-buffer's depth the
 // target's format.
-CompositeStage::Choice CompositeStage::Choose(vtkRenderer* renderer,
-  vtkRenderWindow* window,
-  const WindowTarget& target,
-  const Viewport& viewport,
-  const GBufferStage& gbuffer,
+CompositeStage::Choice CompositeStage::Choose(vtkRenderer* renderer, vtkRenderWindow* window,
+  const WindowTarget& target, const Viewport& viewport, const GBufferStage& gbuffer,
   bool sharedDepth) const
 {
   Choice choice;
   choice.copy = !gbuffer.Covered().Empty() &&
-                (sharedDepth || (target.Copyable() && window->GetErase() && renderer->GetErase() &&
-                                  !renderer->GetPreserveDepthBuffer()));
+    (sharedDepth ||
+      (target.Copyable() && window->GetErase() && renderer->GetErase() &&
+        !renderer->GetPreserveDepthBuffer()));
   // Only for the direct upload, whose target is linear RGBA8 (UploadableColor): the pixel read
   // back is then the very word the upload writes.
-  choice.background =
-    choice.copy && this->TargetColor != nullptr && gbuffer.Skyboxes().empty() &&
-        ClearsToOneColor(renderer, window)
-      ? std::optional<std::uint32_t>(StoredClearColor(target, viewport.x, viewport.y))
-      : std::nullopt;
+  choice.background = choice.copy && this->TargetColor != nullptr && gbuffer.Skyboxes().empty() &&
+      ClearsToOneColor(renderer, window)
+    ? std::optional<std::uint32_t>(StoredClearColor(target, viewport.x, viewport.y))
+    : std::nullopt;
   choice.readWindowColor = choice.copy && !choice.background;
   return choice;
 }
 
-void CompositeStage::Composite(vtkOpenGLRenderWindow* window,
-  bool copy,
-  int originX,
-  int originY,
-  GBufferStage& gbuffer,
-  const tableshade::FrameBuffer& frame)
+void CompositeStage::Composite(vtkOpenGLRenderWindow* window, bool copy, int originX, int originY,
+  GBufferStage& gbuffer, const tableshade::FrameBuffer& frame)
 {
   const tableshade::PixelRect& r = gbuffer.Covered();
   const GBufferTargets& targets = gbuffer.Targets();
@@ -121,13 +114,7 @@ void CompositeStage::Composite(vtkOpenGLRenderWindow* window,
   destination->Activate();
   {
     const ScopedRowLayout layout(state, ScopedRowLayout::Upload, targets.Width());
-    glTexSubImage2D(GL_TEXTURE_2D,
-      0,
-      r.x,
-      r.y,
-      r.width,
-      r.height,
-      GL_RGBA,
+    glTexSubImage2D(GL_TEXTURE_2D, 0, r.x, r.y, r.width, r.height, GL_RGBA,
       GL_UNSIGNED_INT_8_8_8_8_REV,
       frame.Output() + static_cast<std::size_t>(r.y) * targets.Width() + r.x);
   }
@@ -148,10 +135,8 @@ void CompositeStage::Composite(vtkOpenGLRenderWindow* window,
 
 // A blit, which drivers do as a copy when the formats match, with the G-buffer's own depth
 // unless the target's depth was drawn into directly.
-void CompositeStage::CopyInto(vtkOpenGLState* state,
-  const GBufferStage& gbuffer,
-  int originX,
-  int originY)
+void CompositeStage::CopyInto(
+  vtkOpenGLState* state, const GBufferStage& gbuffer, int originX, int originY)
 {
   const tableshade::PixelRect& r = gbuffer.Covered();
   const bool withDepth = gbuffer.Targets().HasOwnDepth();
@@ -171,16 +156,9 @@ void CompositeStage::CopyInto(vtkOpenGLState* state,
   vtkOpenGLFramebufferObject* source = gbuffer.Targets().CompositeSource();
   source->Bind(GL_READ_FRAMEBUFFER);
   source->ActivateReadBuffer(0);
-  state->vtkglBlitFramebuffer(r.x,
-    r.y,
-    r.x + r.width,
-    r.y + r.height,
-    originX + r.x,
-    originY + r.y,
-    originX + r.x + r.width,
-    originY + r.y + r.height,
-    withDepth ? GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT : GL_COLOR_BUFFER_BIT,
-    GL_NEAREST);
+  state->vtkglBlitFramebuffer(r.x, r.y, r.x + r.width, r.y + r.height, originX + r.x, originY + r.y,
+    originX + r.x + r.width, originY + r.y + r.height,
+    withDepth ? GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT : GL_COLOR_BUFFER_BIT, GL_NEAREST);
   state->PopReadFramebufferBinding();
 }
 

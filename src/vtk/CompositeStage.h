@@ -55,20 +55,12 @@ public:
   /// null: the direct upload's destination.
   void SetTargetColor(vtkTextureObject* color) { this->TargetColor = color; }
   /// Chooses this frame's composite, once the G-buffer's covered rectangle is known.
-  Choice Choose(vtkRenderer* renderer,
-    vtkRenderWindow* window,
-    const WindowTarget& target,
-    const Viewport& viewport,
-    const GBufferStage& gbuffer,
-    bool sharedDepth) const;
+  Choice Choose(vtkRenderer* renderer, vtkRenderWindow* window, const WindowTarget& target,
+    const Viewport& viewport, const GBufferStage& gbuffer, bool sharedDepth) const;
   /// Composites the shaded output of `frame` into the window, whose viewport starts at
   /// (originX, originY); the scissor is the covered rectangle's.
-  void Composite(vtkOpenGLRenderWindow* window,
-    bool copy,
-    int originX,
-    int originY,
-    GBufferStage& gbuffer,
-    const tableshade::FrameBuffer& frame);
+  void Composite(vtkOpenGLRenderWindow* window, bool copy, int originX, int originY,
+    GBufferStage& gbuffer, const tableshade::FrameBuffer& frame);
 
   /// Without a window at hand the quad's GL objects are left to the context's destruction.
   void Release();

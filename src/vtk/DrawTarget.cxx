@@ -70,8 +70,7 @@ bool IsRgba8(GLenum attachment)
   glGetFramebufferAttachmentParameteriv(
     GL_DRAW_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, &componentType);
   const GLenum sizes[4] = { GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE,
-    GL_FRAMEBUFFER_ATTACHMENT_GREEN_SIZE,
-    GL_FRAMEBUFFER_ATTACHMENT_BLUE_SIZE,
+    GL_FRAMEBUFFER_ATTACHMENT_GREEN_SIZE, GL_FRAMEBUFFER_ATTACHMENT_BLUE_SIZE,
     GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE };
   for (const GLenum size : sizes)
   {
@@ -89,8 +88,8 @@ bool IsRgba8(GLenum attachment)
 bool MatchesGBuffer(vtkTextureObject* texture, int width, int height)
 {
   return texture != nullptr && texture->GetTarget() == GL_TEXTURE_2D &&
-         texture->GetSamples() == 0 && texture->GetWidth() == static_cast<unsigned int>(width) &&
-         texture->GetHeight() == static_cast<unsigned int>(height);
+    texture->GetSamples() == 0 && texture->GetWidth() == static_cast<unsigned int>(width) &&
+    texture->GetHeight() == static_cast<unsigned int>(height);
 }
 } // namespace
 
@@ -143,17 +142,14 @@ WindowTarget QueryDrawFramebuffer()
   return target;
 }
 
-vtkOpenGLFramebufferObject* VtkTarget(const vtkRenderState* s,
-  vtkOpenGLRenderWindow* window,
-  const WindowTarget& target,
-  int x,
-  int y)
+vtkOpenGLFramebufferObject* VtkTarget(
+  const vtkRenderState* s, vtkOpenGLRenderWindow* window, const WindowTarget& target, int x, int y)
 {
-  vtkOpenGLFramebufferObject* framebuffer =
-    s->GetFrameBuffer() != nullptr ? vtkOpenGLFramebufferObject::SafeDownCast(s->GetFrameBuffer())
-                                   : window->GetRenderFramebuffer();
+  vtkOpenGLFramebufferObject* framebuffer = s->GetFrameBuffer() != nullptr
+    ? vtkOpenGLFramebufferObject::SafeDownCast(s->GetFrameBuffer())
+    : window->GetRenderFramebuffer();
   if (framebuffer == nullptr || target.framebuffer == 0 || !target.rgba8 || x != 0 || y != 0 ||
-      framebuffer->GetFBOIndex() != target.framebuffer)
+    framebuffer->GetFBOIndex() != target.framebuffer)
   {
     return nullptr;
   }
@@ -167,13 +163,11 @@ vtkTextureObject* ShareableDepth(vtkOpenGLFramebufferObject* framebuffer, int wi
   return MatchesGBuffer(depth, width, height) ? depth : nullptr;
 }
 
-vtkTextureObject* UploadableColor(vtkOpenGLFramebufferObject* framebuffer,
-  const WindowTarget& target,
-  int width,
-  int height)
+vtkTextureObject* UploadableColor(
+  vtkOpenGLFramebufferObject* framebuffer, const WindowTarget& target, int width, int height)
 {
   if (framebuffer == nullptr || target.colorBuffer < GL_COLOR_ATTACHMENT0 ||
-      target.colorBuffer >= GL_COLOR_ATTACHMENT0 + 16)
+    target.colorBuffer >= GL_COLOR_ATTACHMENT0 + 16)
   {
     return nullptr;
   }

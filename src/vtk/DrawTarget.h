@@ -49,11 +49,8 @@ WindowTarget QueryDrawFramebuffer();
 /// VTK's framebuffer object that the composite draws into (the window's render framebuffer or
 /// an enclosing pass's), when it is bound for drawing, its color copyable, and it holds the
 /// G-buffer at its origin (x, y). Null otherwise.
-vtkOpenGLFramebufferObject* VtkTarget(const vtkRenderState* s,
-  vtkOpenGLRenderWindow* window,
-  const WindowTarget& target,
-  int x,
-  int y);
+vtkOpenGLFramebufferObject* VtkTarget(
+  const vtkRenderState* s, vtkOpenGLRenderWindow* window, const WindowTarget& target, int x, int y);
 
 /// The depth texture of VtkTarget, when the G-buffer can be drawn against it in place of its
 /// own.
@@ -62,10 +59,8 @@ vtkTextureObject* ShareableDepth(vtkOpenGLFramebufferObject* framebuffer, int wi
 /// The color texture that VtkTarget draws into, when the shaded color can be uploaded into it
 /// in place of a blit: linear, since an upload stores the bytes as they are where drawing (and
 /// the blit) would encode them for an sRGB texture.
-vtkTextureObject* UploadableColor(vtkOpenGLFramebufferObject* framebuffer,
-  const WindowTarget& target,
-  int width,
-  int height);
+vtkTextureObject* UploadableColor(
+  vtkOpenGLFramebufferObject* framebuffer, const WindowTarget& target, int width, int height);
 
 } // namespace tableshade::rendering
 

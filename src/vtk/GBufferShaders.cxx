@@ -156,14 +156,13 @@ void DropAlphaTestOfOpaqueProps(std::string& fragmentShader)
 {
   // The opacity is set once; the color is written once, with that alpha, and read only by the
   // test (no texture or other step changes it).
-  const bool opaqueAlpha = std::any_of(std::begin(OpaqueStepAlphas),
-                             std::end(OpaqueStepAlphas),
+  const bool opaqueAlpha = std::any_of(std::begin(OpaqueStepAlphas), std::end(OpaqueStepAlphas),
                              [&fragmentShader](const char* alpha)
                              { return fragmentShader.find(alpha) != std::string::npos; }) &&
-                           Occurrences(fragmentShader, "opacity =") == 1 &&
-                           Occurrences(fragmentShader, "opacity *=") == 0 &&
-                           Occurrences(fragmentShader, "gl_FragData[0]") == 2 &&
-                           Occurrences(fragmentShader, ", opacity);") == 1;
+    Occurrences(fragmentShader, "opacity =") == 1 &&
+    Occurrences(fragmentShader, "opacity *=") == 0 &&
+    Occurrences(fragmentShader, "gl_FragData[0]") == 2 &&
+    Occurrences(fragmentShader, ", opacity);") == 1;
   const std::size_t test = fragmentShader.find(AlphaTest);
   if (opaqueAlpha && test != std::string::npos)
   {
@@ -176,9 +175,8 @@ void DropAlphaTestOfOpaqueProps(std::string& fragmentShader)
 // Where VTK computes them from the material's uniforms alone (no scalars, textures, back-face
 // property or edges), the vertex stage packs them instead and hands them on flat. Returns
 // false, changing nothing, where the shaders do not have that form.
-bool PackMaterialPerVertex(std::string& vertexShader,
-  const std::string& geometryShader,
-  std::string& fragmentShader)
+bool PackMaterialPerVertex(
+  std::string& vertexShader, const std::string& geometryShader, std::string& fragmentShader)
 {
   const char* const uniformColors[] = {
     "vec3 ambientColor = ambientIntensity * ambientColorUniform;",
@@ -200,13 +198,8 @@ bool PackMaterialPerVertex(std::string& vertexShader,
     uniform = uniform && fragmentShader.find(color) != std::string::npos;
   }
   // The declarations added below must not meet ones of the same names.
-  for (const char* name : { "ambientIntensity",
-         "ambientColorUniform",
-         "diffuseIntensity",
-         "diffuseColorUniform",
-         "specularIntensity",
-         "specularColorUniform",
-         "tableMaterial" })
+  for (const char* name : { "ambientIntensity", "ambientColorUniform", "diffuseIntensity",
+         "diffuseColorUniform", "specularIntensity", "specularColorUniform", "tableMaterial" })
   {
     uniform = uniform && vertexShader.find(name) == std::string::npos;
   }
@@ -218,10 +211,8 @@ bool PackMaterialPerVertex(std::string& vertexShader,
   }
   vertexShader.insert(body + 1, VertexMaterialImpl);
   vertexShader.insert(main, std::string(VertexMaterialDeclarations) + ColorPacking);
-  vtkShaderProgram::Substitute(fragmentShader,
-    "//VTK::TableShade::Dec",
-    "flat in uvec4 tableMaterial;\n//VTK::TableShade::Dec",
-    false);
+  vtkShaderProgram::Substitute(fragmentShader, "//VTK::TableShade::Dec",
+    "flat in uvec4 tableMaterial;\n//VTK::TableShade::Dec", false);
   return true;
 }
 } // namespace
@@ -234,18 +225,14 @@ const char* IntegerOutputsPrelude()
 void MarkGBufferSites(std::string& fragmentShader)
 {
   // After the texture step, so that nothing modulates the packed values afterwards.
-  vtkShaderProgram::Substitute(fragmentShader,
-    "//VTK::TCoord::Impl",
-    "//VTK::TCoord::Impl\n  //VTK::TableShade::Impl\n",
-    false);
+  vtkShaderProgram::Substitute(fragmentShader, "//VTK::TCoord::Impl",
+    "//VTK::TCoord::Impl\n  //VTK::TableShade::Impl\n", false);
   vtkShaderProgram::Substitute(
     fragmentShader, "//VTK::Light::Dec", "//VTK::Light::Dec\n//VTK::TableShade::Dec\n", false);
 }
 
-void WriteGBuffer(std::string& vertexShader,
-  const std::string& geometryShader,
-  std::string& fragmentShader,
-  const GBufferShaderOptions& options)
+void WriteGBuffer(std::string& vertexShader, const std::string& geometryShader,
+  std::string& fragmentShader, const GBufferShaderOptions& options)
 {
   // A lit shader has a per-fragment normal and the material's colors; then the mapper's own
   // lighting result is replaced by the ambient term and the G-buffer. An unlit one (lighting
@@ -253,20 +240,18 @@ void WriteGBuffer(std::string& vertexShader,
   // does VTK's physically based shading, which is not the Phong model the table computes.
   const bool physicallyBased = fragmentShader.find("metallicUniform") != std::string::npos;
   const bool lit = !physicallyBased &&
-                   fragmentShader.find("normalVCVSOutput") != std::string::npos &&
-                   fragmentShader.find("specularColor") != std::string::npos &&
-                   fragmentShader.find("ambientColor") != std::string::npos;
+    fragmentShader.find("normalVCVSOutput") != std::string::npos &&
+    fragmentShader.find("specularColor") != std::string::npos &&
+    fragmentShader.find("ambientColor") != std::string::npos;
   if (lit)
   {
     vtkShaderProgram::Substitute(fragmentShader, "//VTK::TableShade::Impl", PackLit, false);
     // A texture that VTK multiplies onto the lit color (vtkOpenGLPolyDataMapper's TCoord::Impl,
     // e.g. vtkImageActor's slice) multiplies every term here, ambient to specular: the same sum.
-    const bool modulated =
-      fragmentShader.find("gl_FragData[0] * tcolor") != std::string::npos ||
+    const bool modulated = fragmentShader.find("gl_FragData[0] * tcolor") != std::string::npos ||
       fragmentShader.find("clamp(gl_FragData[0],0.0,1.0) * tcolor") != std::string::npos;
     const bool frontOnly = fragmentShader.find("showTexturesOnBackface") != std::string::npos;
-    const char* modulation =
-      !modulated  ? "vec3(1.0)"
+    const char* modulation = !modulated ? "vec3(1.0)"
       : frontOnly ? "(gl_FrontFacing || showTexturesOnBackface) ? tcolor.rgb : vec3(1.0)"
                   : "tcolor.rgb";
     vtkShaderProgram::Substitute(
@@ -274,11 +259,9 @@ void WriteGBuffer(std::string& vertexShader,
     // Where the caller counts few vertices (GBufferShaderOptions), the material is packed once
     // a vertex instead of once a fragment.
     const bool perVertex = !modulated && options.fewVertices && !options.userCode &&
-                           PackMaterialPerVertex(vertexShader, geometryShader, fragmentShader);
-    vtkShaderProgram::Substitute(fragmentShader,
-      "//VTK::TableShade::Material",
-      perVertex ? VertexMaterial : FragmentMaterial,
-      false);
+      PackMaterialPerVertex(vertexShader, geometryShader, fragmentShader);
+    vtkShaderProgram::Substitute(fragmentShader, "//VTK::TableShade::Material",
+      perVertex ? VertexMaterial : FragmentMaterial, false);
   }
   else
   {
@@ -288,10 +271,8 @@ void WriteGBuffer(std::string& vertexShader,
   {
     DropAlphaTestOfOpaqueProps(fragmentShader);
   }
-  vtkShaderProgram::Substitute(fragmentShader,
-    "//VTK::TableShade::Dec",
-    std::string(ColorPacking) + PackingDeclarations,
-    false);
+  vtkShaderProgram::Substitute(fragmentShader, "//VTK::TableShade::Dec",
+    std::string(ColorPacking) + PackingDeclarations, false);
   vtkShaderProgram::Substitute(fragmentShader, "gl_FragData[", "tableVtkColor[", true);
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::System::Dec", PackingExtension, false);
 }

@@ -43,10 +43,8 @@ void MarkGBufferSites(std::string& fragmentShader);
 
 /// After VTK's substitutions: the fragment shader writes the G-buffer's targets; VTK's own
 /// color becomes the packed ambient term (or, unlit, the whole color).
-void WriteGBuffer(std::string& vertexShader,
-  const std::string& geometryShader,
-  std::string& fragmentShader,
-  const GBufferShaderOptions& options);
+void WriteGBuffer(std::string& vertexShader, const std::string& geometryShader,
+  std::string& fragmentShader, const GBufferShaderOptions& options);
 
 } // namespace tableshade::rendering
 

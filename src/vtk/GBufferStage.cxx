@@ -102,14 +102,14 @@ bool DrawsLinesOrPoints(vtkProp* prop)
   }
   vtkProperty* property = actor->GetProperty();
   if (property->GetRepresentation() != VTK_SURFACE || property->GetEdgeVisibility() ||
-      property->GetVertexVisibility())
+    property->GetVertexVisibility())
   {
     return true;
   }
   vtkPolyDataMapper* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
   vtkPolyData* input = mapper != nullptr ? mapper->GetInput() : nullptr;
   if (input == nullptr && mapper != nullptr && mapper->GetNumberOfInputConnections(0) > 0 &&
-      mapper->GetInputDataObject(0, 0) == nullptr)
+    mapper->GetInputDataObject(0, 0) == nullptr)
   {
     // Before its first draw the mapper has no input yet: the pipeline runs now rather than in
     // the draw (once; composite inputs are not polygonal data and are taken as surfaces).
@@ -124,15 +124,9 @@ bool DrawsLinesOrPoints(vtkProp* prop)
 // A vtkActor without a mapper draws through parts of its own, as these do.
 bool IsAnnotation(vtkProp* prop)
 {
-  static const char* const classes[] = { "vtkCubeAxesActor",
-    "vtkPolarAxesActor",
-    "vtkGridAxesActor3D",
-    "vtkGridAxesActor2D",
-    "vtkAxisActor",
-    "vtkAxisFollower",
-    "vtkProp3DAxisFollower",
-    "vtkTextActor3D",
-    "vtkBillboardTextActor3D" };
+  static const char* const classes[] = { "vtkCubeAxesActor", "vtkPolarAxesActor",
+    "vtkGridAxesActor3D", "vtkGridAxesActor2D", "vtkAxisActor", "vtkAxisFollower",
+    "vtkProp3DAxisFollower", "vtkTextActor3D", "vtkBillboardTextActor3D" };
   for (const char* name : classes)
   {
     if (prop->IsA(name))
@@ -151,15 +145,13 @@ bool HasUserShaderCode(vtkProp* prop)
 {
   vtkShaderProperty* shaders = prop != nullptr ? prop->GetShaderProperty() : nullptr;
   return shaders != nullptr &&
-         (shaders->HasVertexShaderCode() || shaders->HasFragmentShaderCode() ||
-           shaders->HasGeometryShaderCode() || shaders->GetNumberOfShaderReplacements() > 0);
+    (shaders->HasVertexShaderCode() || shaders->HasFragmentShaderCode() ||
+      shaders->HasGeometryShaderCode() || shaders->GetNumberOfShaderReplacements() > 0);
 }
 } // namespace
 
-std::string GBufferStage::PrepareTargets(vtkOpenGLRenderWindow* window,
-  int width,
-  int height,
-  int windowDepth)
+std::string GBufferStage::PrepareTargets(
+  vtkOpenGLRenderWindow* window, int width, int height, int windowDepth)
 {
   bool resized = false;
   std::string problem = this->Targets_.Prepare(window, width, height, windowDepth, resized);
@@ -171,10 +163,7 @@ std::string GBufferStage::PrepareTargets(vtkOpenGLRenderWindow* window,
 }
 
 std::string GBufferStage::PrepareDepthAndSamples(vtkOpenGLRenderWindow* window,
-  const WindowTarget& target,
-  int width,
-  int height,
-  vtkTextureObject* sharedDepth)
+  const WindowTarget& target, int width, int height, vtkTextureObject* sharedDepth)
 {
   this->Targets_.AttachDepth(sharedDepth != nullptr ? sharedDepth : this->Targets_.OwnDepth());
   std::string problem;
@@ -184,11 +173,8 @@ std::string GBufferStage::PrepareDepthAndSamples(vtkOpenGLRenderWindow* window,
 
 // A multisampled target gets a multisampled G-buffer of as many samples, where the GL has them;
 // otherwise the single-sampled one, whose composite writes all samples of a pixel alike.
-void GBufferStage::PrepareSamples(vtkOpenGLRenderWindow* window,
-  const WindowTarget& target,
-  int width,
-  int height,
-  std::string& problem)
+void GBufferStage::PrepareSamples(vtkOpenGLRenderWindow* window, const WindowTarget& target,
+  int width, int height, std::string& problem)
 {
   const int targetSamples = target.samples;
   const int lastSamples = this->Samples_;
@@ -203,8 +189,7 @@ void GBufferStage::PrepareSamples(vtkOpenGLRenderWindow* window,
   {
     if (this->UnsupportedSamples != targetSamples)
     {
-      vtkGenericWarningMacro(
-        "vtkTableShadingPass: a target of "
+      vtkGenericWarningMacro("vtkTableShadingPass: a target of "
         << targetSamples
         << " samples is shaded single-sampled (the GL holds fewer samples in integer or depth "
            "textures, or more than 8 are asked): its edges are not antialiased.");
@@ -216,9 +201,8 @@ void GBufferStage::PrepareSamples(vtkOpenGLRenderWindow* window,
   {
     return;
   }
-  vtkTextureObject* const targets[TargetCount] = {
-    this->Targets_.Target(0), this->Targets_.Target(1), this->Targets_.Target(2)
-  };
+  vtkTextureObject* const targets[TargetCount] = { this->Targets_.Target(0),
+    this->Targets_.Target(1), this->Targets_.Target(2) };
   std::string shortage;
   if (this->Multisampled_.Prepare(
         window, width, height, this->Samples_, target.depthFormat, targets, shortage))
@@ -293,10 +277,8 @@ void GBufferStage::ChooseAlphaTest(const vtkRenderState* s, bool ownSteps)
 // G-buffer took the target's, PrepareSamples). There the G-buffer starts from the target's
 // depth where that was not cleared, and the composite copies it back; elsewhere the composite
 // writes each sample's depth, depth-tested against the target's.
-void GBufferStage::ChooseSampleDepth(vtkRenderer* renderer,
-  vtkRenderWindow* window,
-  const WindowTarget& target,
-  const Viewport& viewport)
+void GBufferStage::ChooseSampleDepth(vtkRenderer* renderer, vtkRenderWindow* window,
+  const WindowTarget& target, const Viewport& viewport)
 {
   const bool copyable =
     this->Samples_ > 0 && target.depthFormat >= 0 && viewport.x == 0 && viewport.y == 0;
@@ -314,12 +296,8 @@ void GBufferStage::LoadTargetDepth(vtkOpenGLState* state, const WindowTarget& ta
   }
 }
 
-void GBufferStage::BeginDraw(const vtkRenderState* s,
-  vtkRenderState& gbufferState,
-  int width,
-  int height,
-  bool clearDepth,
-  bool clearFlags)
+void GBufferStage::BeginDraw(const vtkRenderState* s, vtkRenderState& gbufferState, int width,
+  int height, bool clearDepth, bool clearFlags)
 {
   vtkOpenGLFramebufferObject* gbuffer = this->DrawFramebuffer();
   vtkOpenGLState* state = gbuffer->GetContext()->GetState();
@@ -366,16 +344,11 @@ void GBufferStage::EndDraw()
   glFinish();
 }
 
-const tableshade::PixelRect& GBufferStage::FindCovered(const glm::mat4& worldToDisplay,
-  int width,
-  int height)
+const tableshade::PixelRect& GBufferStage::FindCovered(
+  const glm::mat4& worldToDisplay, int width, int height)
 {
-  this->Covered_ = ProjectedBounds(this->Props.data(),
-    static_cast<int>(this->Props.size()),
-    this->BoundsOfProps,
-    worldToDisplay,
-    width,
-    height);
+  this->Covered_ = ProjectedBounds(this->Props.data(), static_cast<int>(this->Props.size()),
+    this->BoundsOfProps, worldToDisplay, width, height);
   return this->Covered_;
 }
 
@@ -392,11 +365,8 @@ void GBufferStage::MarkShaders(std::string& fragmentShader, vtkAbstractMapper* m
   }
 }
 
-void GBufferStage::WriteShaders(std::string& vertexShader,
-  std::string& geometryShader,
-  std::string& fragmentShader,
-  vtkAbstractMapper* mapper,
-  vtkProp* prop) const
+void GBufferStage::WriteShaders(std::string& vertexShader, std::string& geometryShader,
+  std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop) const
 {
   vtkOpenGLPolyDataMapper* polyDataMapper = vtkOpenGLPolyDataMapper::SafeDownCast(mapper);
   if (polyDataMapper == nullptr)
@@ -411,19 +381,17 @@ void GBufferStage::WriteShaders(std::string& vertexShader,
   // holds all its blocks.
   vtkOpenGLVertexBufferObjectGroup* vertices = polyDataMapper->GetVBOs();
   const int vertexCount = vertices != nullptr ? vertices->GetNumberOfTuples("vertexMC") : 0;
-  options.fewVertices =
-    vertexCount > 0 && static_cast<vtkIdType>(vertexCount) * 8 <
-                         static_cast<vtkIdType>(this->Targets_.Width()) * this->Targets_.Height();
+  options.fewVertices = vertexCount > 0 &&
+    static_cast<vtkIdType>(vertexCount) * 8 <
+      static_cast<vtkIdType>(this->Targets_.Width()) * this->Targets_.Height();
   // DropAlphaTest is off while any actor of the frame, assembly parts included, is forced
   // opaque; the opacity argument holds for actors only.
   options.dropAlphaTest = this->DropAlphaTest && vtkActor::SafeDownCast(prop) != nullptr;
   WriteGBuffer(vertexShader, geometryShader, fragmentShader, options);
 }
 
-void GBufferStage::SetShaderParameters(vtkShaderProgram* program,
-  vtkAbstractMapper* mapper,
-  vtkProp* prop,
-  tableshade::FrameBuffer& frame)
+void GBufferStage::SetShaderParameters(vtkShaderProgram* program, vtkAbstractMapper* mapper,
+  vtkProp* prop, tableshade::FrameBuffer& frame)
 {
   if (!this->Targets_.Exist())
   {
@@ -444,14 +412,14 @@ void GBufferStage::SetShaderParameters(vtkShaderProgram* program,
     const auto rowField = [&table](vtkProperty* property)
     {
       return property != nullptr
-               ? table.RowFor(static_cast<float>(property->GetSpecularPower())) + 1
-               : 0;
+        ? table.RowFor(static_cast<float>(property->GetSpecularPower())) + 1
+        : 0;
     };
     vtkActor* actor = vtkActor::SafeDownCast(prop);
     const int front = actor != nullptr ? rowField(actor->GetProperty()) : 0;
     const int back = actor != nullptr && actor->GetBackfaceProperty() != nullptr
-                       ? rowField(actor->GetBackfaceProperty())
-                       : front;
+      ? rowField(actor->GetBackfaceProperty())
+      : front;
     program->SetUniformi("tableRowFront", front);
     program->SetUniformi("tableRowBack", back);
   }

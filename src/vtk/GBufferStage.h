@@ -53,17 +53,12 @@ public:
   /// target's own where `sharedDepth`, else its own) and prepares the multisampled G-buffer
   /// for a multisampled target. Each returns why its targets could not be had, or "".
   std::string PrepareTargets(vtkOpenGLRenderWindow* window, int width, int height, int windowDepth);
-  std::string PrepareDepthAndSamples(vtkOpenGLRenderWindow* window,
-    const WindowTarget& target,
-    int width,
-    int height,
-    vtkTextureObject* sharedDepth);
+  std::string PrepareDepthAndSamples(vtkOpenGLRenderWindow* window, const WindowTarget& target,
+    int width, int height, vtkTextureObject* sharedDepth);
   void SortProps(const vtkRenderState* s);
   bool NextFrameClearsFlags(tableshade::FrameBuffer& frame);
   void ChooseAlphaTest(const vtkRenderState* s, bool ownSteps);
-  void ChooseSampleDepth(vtkRenderer* renderer,
-    vtkRenderWindow* window,
-    const WindowTarget& target,
+  void ChooseSampleDepth(vtkRenderer* renderer, vtkRenderWindow* window, const WindowTarget& target,
     const Viewport& viewport);
   /// Whether the draw writes the depth-word target: whenever the shading reads the depth words.
   void SetDrawsDepthWords(bool draws) { this->DrawsDepthWords_ = draws; }
@@ -76,12 +71,8 @@ public:
   /// framebuffer; EndDraw() waits for the draw. FindCovered() then takes the props' rectangle
   /// and Classify() the multisampled G-buffer's samples.
   void LoadTargetDepth(vtkOpenGLState* state, const WindowTarget& target);
-  void BeginDraw(const vtkRenderState* s,
-    vtkRenderState& gbufferState,
-    int width,
-    int height,
-    bool clearDepth,
-    bool clearFlags);
+  void BeginDraw(const vtkRenderState* s, vtkRenderState& gbufferState, int width, int height,
+    bool clearDepth, bool clearFlags);
   void EndDraw();
   const tableshade::PixelRect& FindCovered(const glm::mat4& worldToDisplay, int width, int height);
   void Classify(vtkOpenGLRenderWindow* window, std::uint32_t frameTag);
@@ -92,14 +83,9 @@ public:
   /// and rewritten after them to write the G-buffer, and the uniforms and draw buffers of each
   /// draw (the table rows of `frame`'s table).
   void MarkShaders(std::string& fragmentShader, vtkAbstractMapper* mapper) const;
-  void WriteShaders(std::string& vertexShader,
-    std::string& geometryShader,
-    std::string& fragmentShader,
-    vtkAbstractMapper* mapper,
-    vtkProp* prop) const;
-  void SetShaderParameters(vtkShaderProgram* program,
-    vtkAbstractMapper* mapper,
-    vtkProp* prop,
+  void WriteShaders(std::string& vertexShader, std::string& geometryShader,
+    std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop) const;
+  void SetShaderParameters(vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp* prop,
     tableshade::FrameBuffer& frame);
   /// Changes when the mappers must rebuild their shaders (the alpha test dropped or kept).
   vtkMTimeType ShaderStageMTime() const { return this->ShaderStage.GetMTime(); }
@@ -129,11 +115,8 @@ public:
   vtkOpenGLFramebufferObject* ReadFramebuffer() const;
 
 private:
-  void PrepareSamples(vtkOpenGLRenderWindow* window,
-    const WindowTarget& target,
-    int width,
-    int height,
-    std::string& problem);
+  void PrepareSamples(vtkOpenGLRenderWindow* window, const WindowTarget& target, int width,
+    int height, std::string& problem);
 
   GBufferTargets Targets_;
   // The G-buffer of a multisampled target, drawn in this frame when Samples_ > 0.

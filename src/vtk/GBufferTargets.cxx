@@ -10,11 +10,8 @@
 namespace tableshade::rendering
 {
 
-std::string GBufferTargets::Prepare(vtkOpenGLRenderWindow* window,
-  int width,
-  int height,
-  int windowDepth,
-  bool& resized)
+std::string GBufferTargets::Prepare(
+  vtkOpenGLRenderWindow* window, int width, int height, int windowDepth, bool& resized)
 {
   const int depthFormat = windowDepth >= 0 ? windowDepth : this->DepthFormat;
   resized = width != this->Width_ || height != this->Height_;
@@ -33,9 +30,8 @@ std::string GBufferTargets::Prepare(vtkOpenGLRenderWindow* window,
     this->Shaded_->Allocate2D(width, height, 4, VTK_UNSIGNED_CHAR);
     this->TargetsWindow = window;
     window->GetState()->PushFramebufferBindings();
-    vtkTextureObject* const targets[TargetCount] = {
-      this->Targets[0], this->Targets[1], this->Targets[2]
-    };
+    vtkTextureObject* const targets[TargetCount] = { this->Targets[0], this->Targets[1],
+      this->Targets[2] };
     this->GBuffer = MakeFramebuffer(window, targets, TargetCount, this->Depth);
     vtkTextureObject* const shaded = this->Shaded_;
     this->CompositeSource_ = MakeFramebuffer(window, &shaded, 1, this->Depth);

@@ -29,11 +29,8 @@ public:
   /// depth target takes the window's depth format where a copy can use it (windowDepth >= 0).
   /// Returns why they are incomplete (out of memory), or ""; `resized` says whether their size
   /// changed.
-  std::string Prepare(vtkOpenGLRenderWindow* window,
-    int width,
-    int height,
-    int windowDepth,
-    bool& resized);
+  std::string Prepare(
+    vtkOpenGLRenderWindow* window, int width, int height, int windowDepth, bool& resized);
   void Release(vtkWindow* w);
 
   /// Whether the targets exist, and the window whose context holds them. Weak: a window

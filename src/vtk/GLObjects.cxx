@@ -50,9 +50,7 @@ void ReleaseFramebuffer(vtkSmartPointer<vtkOpenGLFramebufferObject>& framebuffer
 }
 
 vtkSmartPointer<vtkOpenGLFramebufferObject> MakeFramebuffer(vtkOpenGLRenderWindow* window,
-  vtkTextureObject* const* colors,
-  unsigned int count,
-  vtkTextureObject* depth)
+  vtkTextureObject* const* colors, unsigned int count, vtkTextureObject* depth)
 {
   auto framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
   framebuffer->SetContext(window);
@@ -78,9 +76,8 @@ const char* Incomplete(vtkOpenGLFramebufferObject* framebuffer)
 
 void DrawBuffers(unsigned int count)
 {
-  const GLenum buffers[4] = {
-    GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2, GL_COLOR_ATTACHMENT3
-  };
+  const GLenum buffers[4] = { GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2,
+    GL_COLOR_ATTACHMENT3 };
   glDrawBuffers(static_cast<GLsizei>(count), buffers);
 }
 

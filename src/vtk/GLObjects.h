@@ -26,15 +26,13 @@ vtkSmartPointer<vtkTextureObject> MakeTexture(vtkOpenGLRenderWindow* window, int
 void AllocateUnsigned(vtkTextureObject* texture, int width, int height, bool four);
 
 void ReleaseTexture(vtkSmartPointer<vtkTextureObject>& texture, vtkWindow* window);
-void ReleaseFramebuffer(vtkSmartPointer<vtkOpenGLFramebufferObject>& framebuffer,
-  vtkWindow* window);
+void ReleaseFramebuffer(
+  vtkSmartPointer<vtkOpenGLFramebufferObject>& framebuffer, vtkWindow* window);
 
 /// A framebuffer of `window` with `count` color targets and, if given, a depth target; it is
 /// left bound (the caller pushes and pops the bindings).
 vtkSmartPointer<vtkOpenGLFramebufferObject> MakeFramebuffer(vtkOpenGLRenderWindow* window,
-  vtkTextureObject* const* colors,
-  unsigned int count,
-  vtkTextureObject* depth);
+  vtkTextureObject* const* colors, unsigned int count, vtkTextureObject* depth);
 
 /// What GL says of `framebuffer`, bound for drawing here, when it is incomplete; else null.
 const char* Incomplete(vtkOpenGLFramebufferObject* framebuffer);
@@ -45,17 +43,14 @@ void DrawBuffers(unsigned int count);
 
 /// The program of `quad`, made on first use from the code `fragment()` gives (only then: the
 /// steady frames build no string), ready to draw; null where it did not compile.
-template<typename Code>
-vtkShaderProgram* ReadyQuad(vtkOpenGLRenderWindow* window,
-  vtkOpenGLQuadHelper*& quad,
-  Code fragment)
+template <typename Code>
+vtkShaderProgram* ReadyQuad(
+  vtkOpenGLRenderWindow* window, vtkOpenGLQuadHelper*& quad, Code fragment)
 {
   if (quad == nullptr)
   {
     quad = new vtkOpenGLQuadHelper(window,
-      vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(),
-      fragment().c_str(),
-      "");
+      vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fragment().c_str(), "");
   }
   else
   {

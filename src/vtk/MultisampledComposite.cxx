@@ -30,16 +30,15 @@ bool MultisampledGBuffer::SampleMasks()
 std::string MultisampledGBuffer::CompositeCode(bool masked, bool slots) const
 {
   return std::string("//VTK::System::Dec\n") +
-         (masked ? "#if __VERSION__ < 400\n#extension GL_ARB_sample_shading : require\n#endif\n"
-                   "#define MASKED\n"
-                 : "") +
-         (slots ? "#define SLOTS\n" : "") + "#define SAMPLES " + std::to_string(this->Samples_) +
-         "\n" + SampleCompositeShader;
+    (masked ? "#if __VERSION__ < 400\n#extension GL_ARB_sample_shading : require\n#endif\n"
+              "#define MASKED\n"
+            : "") +
+    (slots ? "#define SLOTS\n" : "") + "#define SAMPLES " + std::to_string(this->Samples_) + "\n" +
+    SampleCompositeShader;
 }
 
-void MultisampledGBuffer::SetCompositeInputs(vtkShaderProgram* program,
-  vtkTextureObject* shadedColor,
-  const PixelRect& covered)
+void MultisampledGBuffer::SetCompositeInputs(
+  vtkShaderProgram* program, vtkTextureObject* shadedColor, const PixelRect& covered)
 {
   const bool slots = this->Slots_.Count() > 0 && this->SlotColors;
   // Without slots no sample shows another surface than its pixel's first: never read.
@@ -59,10 +58,8 @@ void MultisampledGBuffer::SetCompositeInputs(vtkShaderProgram* program,
   program->SetUniform2i("coveredTo", to);
 }
 
-void MultisampledGBuffer::Composite(vtkOpenGLRenderWindow* window,
-  vtkTextureObject* shadedColor,
-  const PixelRect& covered,
-  bool copyDepth)
+void MultisampledGBuffer::Composite(vtkOpenGLRenderWindow* window, vtkTextureObject* shadedColor,
+  const PixelRect& covered, bool copyDepth)
 {
   const bool slots = this->Slots_.Count() > 0 && this->SlotColors;
   bool masked = copyDepth && SampleMasks() && !this->MaskedFailed;
@@ -81,8 +78,8 @@ void MultisampledGBuffer::Composite(vtkOpenGLRenderWindow* window,
           window->GetShaderCache()->ReadyShaderProgram(SlotPointShader, code.c_str(), "");
       }
       points = this->SlotPointsProgram != nullptr && this->SlotPointsProgram->GetCompiled()
-                 ? this->SlotPointsProgram
-                 : nullptr;
+        ? this->SlotPointsProgram
+        : nullptr;
     }
     if (program == nullptr || (slots && points == nullptr))
     {
@@ -198,16 +195,9 @@ void MultisampledGBuffer::CopyDepth(vtkOpenGLState* state, const PixelRect& cove
   state->vtkglDisable(GL_SCISSOR_TEST);
   state->PushReadFramebufferBinding();
   this->Multisampled->Bind(GL_READ_FRAMEBUFFER);
-  state->vtkglBlitFramebuffer(covered.x,
-    covered.y,
-    covered.x + covered.width,
-    covered.y + covered.height,
-    covered.x,
-    covered.y,
-    covered.x + covered.width,
-    covered.y + covered.height,
-    GL_DEPTH_BUFFER_BIT,
-    GL_NEAREST);
+  state->vtkglBlitFramebuffer(covered.x, covered.y, covered.x + covered.width,
+    covered.y + covered.height, covered.x, covered.y, covered.x + covered.width,
+    covered.y + covered.height, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
   state->PopReadFramebufferBinding();
 }
 

@@ -45,13 +45,8 @@ int MultisampledGBuffer::SupportedSamples(int samples)
   return samples <= integerSamples && samples <= depthSamples ? samples : 0;
 }
 
-bool MultisampledGBuffer::Prepare(vtkOpenGLRenderWindow* window,
-  int width,
-  int height,
-  int samples,
-  int depthFormat,
-  vtkTextureObject* const targets[TargetCount],
-  std::string& problem)
+bool MultisampledGBuffer::Prepare(vtkOpenGLRenderWindow* window, int width, int height, int samples,
+  int depthFormat, vtkTextureObject* const targets[TargetCount], std::string& problem)
 {
   problem.clear();
   depthFormat = depthFormat >= 0 ? depthFormat : vtkTextureObject::Float32;
@@ -64,7 +59,7 @@ bool MultisampledGBuffer::Prepare(vtkOpenGLRenderWindow* window,
   const bool sameTargets =
     this->Classified && this->Classified->GetColorAttachmentAsTextureObject(0) == targets[0];
   if (this->Multisampled && sameTargets && width == this->Width && height == this->Height &&
-      samples == this->Samples_ && depthFormat == this->DepthFormat_)
+    samples == this->Samples_ && depthFormat == this->DepthFormat_)
   {
     return false;
   }
@@ -95,13 +90,11 @@ bool MultisampledGBuffer::Prepare(vtkOpenGLRenderWindow* window,
 
   vtkOpenGLState* state = window->GetState();
   state->PushFramebufferBindings();
-  vtkTextureObject* const sampleTargets[TargetCount] = {
-    this->SampleTargets[0], this->SampleTargets[1], this->SampleTargets[2]
-  };
+  vtkTextureObject* const sampleTargets[TargetCount] = { this->SampleTargets[0],
+    this->SampleTargets[1], this->SampleTargets[2] };
   this->Multisampled = MakeFramebuffer(window, sampleTargets, TargetCount, this->SampleDepth);
-  vtkTextureObject* const classified[TargetCount + 1] = {
-    targets[0], targets[1], targets[2], this->SampleMap
-  };
+  vtkTextureObject* const classified[TargetCount + 1] = { targets[0], targets[1], targets[2],
+    this->SampleMap };
   this->Classified = MakeFramebuffer(window, classified, TargetCount + 1, nullptr);
   for (vtkOpenGLFramebufferObject* framebuffer :
     { this->Multisampled.Get(), this->Classified.Get() })
@@ -119,10 +112,8 @@ bool MultisampledGBuffer::Prepare(vtkOpenGLRenderWindow* window,
   return true;
 }
 
-void MultisampledGBuffer::Classify(vtkOpenGLRenderWindow* window,
-  const PixelRect& covered,
-  std::uint32_t frameTag,
-  bool compareWords)
+void MultisampledGBuffer::Classify(vtkOpenGLRenderWindow* window, const PixelRect& covered,
+  std::uint32_t frameTag, bool compareWords)
 {
   vtkOpenGLState* state = window->GetState();
   this->Classified->Bind();
@@ -182,23 +173,15 @@ void MultisampledGBuffer::LoadDepth(vtkOpenGLState* state, unsigned int framebuf
   state->PushFramebufferBindings();
   this->Multisampled->Bind(GL_DRAW_FRAMEBUFFER);
   state->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
-  state->vtkglBlitFramebuffer(0,
-    0,
-    this->Width,
-    this->Height,
-    0,
-    0,
-    this->Width,
-    this->Height,
-    GL_DEPTH_BUFFER_BIT,
-    GL_NEAREST);
+  state->vtkglBlitFramebuffer(0, 0, this->Width, this->Height, 0, 0, this->Width, this->Height,
+    GL_DEPTH_BUFFER_BIT, GL_NEAREST);
   state->PopFramebufferBindings();
 }
 
 std::string MultisampledGBuffer::WithSamples(const char* code) const
 {
   return std::string(IntegerOutputsPrelude()) + "#define SAMPLES " +
-         std::to_string(this->Samples_) + "\n" + code;
+    std::to_string(this->Samples_) + "\n" + code;
 }
 
 void MultisampledGBuffer::ReleaseQuads()
@@ -219,17 +202,9 @@ void MultisampledGBuffer::Release(vtkWindow* window)
 {
   static_assert(TargetCount == 3, "every target is released below");
   this->ReleaseQuads();
-  for (auto* texture : { &this->SampleTargets[0],
-         &this->SampleTargets[1],
-         &this->SampleTargets[2],
-         &this->SampleDepth,
-         &this->SampleMap,
-         &this->SlotPixels,
-         &this->SlotRecords,
-         &this->SlotTargets[0],
-         &this->SlotTargets[1],
-         &this->SlotTargets[2],
-         &this->SlotColors })
+  for (auto* texture : { &this->SampleTargets[0], &this->SampleTargets[1], &this->SampleTargets[2],
+         &this->SampleDepth, &this->SampleMap, &this->SlotPixels, &this->SlotRecords,
+         &this->SlotTargets[0], &this->SlotTargets[1], &this->SlotTargets[2], &this->SlotColors })
   {
     ReleaseTexture(*texture, window);
   }

@@ -69,13 +69,8 @@ public:
   /// format (a vtkTextureObject one: the target's, which CopyDepth needs, or -1) changes.
   /// `targets` are the pass's single-sampled ones, which Classify() writes. Returns whether
   /// they were (re)allocated; `problem` says why they are incomplete, or stays empty.
-  bool Prepare(vtkOpenGLRenderWindow* window,
-    int width,
-    int height,
-    int samples,
-    int depthFormat,
-    vtkTextureObject* const targets[TargetCount],
-    std::string& problem);
+  bool Prepare(vtkOpenGLRenderWindow* window, int width, int height, int samples, int depthFormat,
+    vtkTextureObject* const targets[TargetCount], std::string& problem);
   int Samples() const { return this->Samples_; }
   /// What the geometry draws into.
   vtkOpenGLFramebufferObject* DrawFramebuffer() const { return this->Multisampled; }
@@ -87,9 +82,7 @@ public:
   /// its depth: the surfaces are then drawn against it, as VTK draws them.
   void LoadDepth(vtkOpenGLState* state, unsigned int framebuffer);
   /// Classifies the pixels of `covered` (G-buffer coordinates): binds ReadFramebuffer().
-  void Classify(vtkOpenGLRenderWindow* window,
-    const PixelRect& covered,
-    std::uint32_t frameTag,
+  void Classify(vtkOpenGLRenderWindow* window, const PixelRect& covered, std::uint32_t frameTag,
     bool compareDepthWords);
   /// The edge pixels' slots, filled from the read-back flags.
   ExtraRecordSlots& Slots() { return this->Slots_; }
@@ -101,11 +94,8 @@ public:
   /// Gathers the slots' surfaces on the GPU, reads them back, shades them with `kernel` (as
   /// prepared for the frame, whose table is `table`) and uploads their colors. Returns how
   /// many pixels whose first sample shows no surface they covered, and lit.
-  ShadedPixels ShadeExtraRecords(vtkOpenGLRenderWindow* window,
-    const ShadingKernel& kernel,
-    const SpecularTable& table,
-    TaskRunner& runner,
-    bool readDepth);
+  ShadedPixels ShadeExtraRecords(vtkOpenGLRenderWindow* window, const ShadingKernel& kernel,
+    const SpecularTable& table, TaskRunner& runner, bool readDepth);
   /// Writes every sample of `covered` its own surface's color (the first sample's surface's
   /// from the single-sampled `shadedColor`, the others' from the compact list) and depth into
   /// the draw framebuffer, whose viewport is the G-buffer's; samples no surface covers keep
@@ -113,10 +103,8 @@ public:
   /// format, and its viewport starts at its origin) the depth is copied sample for sample, and
   /// where the GL writes sample masks one draw writes each pixel's first surface and one point
   /// a slot the others; otherwise a draw a sample writes color and depth.
-  void Composite(vtkOpenGLRenderWindow* window,
-    vtkTextureObject* shadedColor,
-    const PixelRect& covered,
-    bool copyDepth);
+  void Composite(vtkOpenGLRenderWindow* window, vtkTextureObject* shadedColor,
+    const PixelRect& covered, bool copyDepth);
   /// The last frame's edge pixels: those whose samples do not all show one surface.
   std::size_t LastEdgePixels() const { return this->Slots_.MixedCount(); }
   /// Bytes the last frame read back of the compact list.
@@ -133,9 +121,8 @@ private:
   // Whether the GL writes gl_SampleMask (GL 4.0, ARB_sample_shading).
   static bool SampleMasks();
   std::string CompositeCode(bool masked, bool slots) const;
-  void SetCompositeInputs(vtkShaderProgram* program,
-    vtkTextureObject* shadedColor,
-    const PixelRect& covered);
+  void SetCompositeInputs(
+    vtkShaderProgram* program, vtkTextureObject* shadedColor, const PixelRect& covered);
 
   int Width = 0;
   int Height = 0;

@@ -75,9 +75,8 @@ bool MultisampledGBuffer::PrepareSlotTargets(vtkOpenGLRenderWindow* window, int 
   {
     vtkOpenGLState* state = window->GetState();
     state->PushFramebufferBindings();
-    vtkTextureObject* const slotTargets[TargetCount] = {
-      this->SlotTargets[0], this->SlotTargets[1], this->SlotTargets[2]
-    };
+    vtkTextureObject* const slotTargets[TargetCount] = { this->SlotTargets[0], this->SlotTargets[1],
+      this->SlotTargets[2] };
     this->Gathered = MakeFramebuffer(window, slotTargets, TargetCount, nullptr);
     state->PopFramebufferBindings();
   }
@@ -86,10 +85,7 @@ bool MultisampledGBuffer::PrepareSlotTargets(vtkOpenGLRenderWindow* window, int 
 }
 
 ShadedPixels MultisampledGBuffer::ShadeExtraRecords(vtkOpenGLRenderWindow* window,
-  const ShadingKernel& kernel,
-  const SpecularTable& table,
-  TaskRunner& runner,
-  bool readDepth)
+  const ShadingKernel& kernel, const SpecularTable& table, TaskRunner& runner, bool readDepth)
 {
   this->SlotBytesRead = 0;
   const int rows = this->Slots_.Rows(SlotWidth);
@@ -100,7 +96,7 @@ ShadedPixels MultisampledGBuffer::ShadeExtraRecords(vtkOpenGLRenderWindow* windo
   vtkShaderProgram* program =
     ReadyQuad(window, this->GatherQuad, [this] { return this->WithSamples(SampleGatherShader); });
   if (program == nullptr || !this->PrepareSlotTargets(window, rows) ||
-      !this->Slots_.Pad(SlotWidth, ShadingKernel::RecordPadding))
+    !this->Slots_.Pad(SlotWidth, ShadingKernel::RecordPadding))
   {
     // The composite gives the edge pixels' samples their first surface instead.
     this->Slots_.Drop();
@@ -209,14 +205,7 @@ ShadedPixels MultisampledGBuffer::ShadeExtraRecords(vtkOpenGLRenderWindow* windo
   {
     const ScopedRowLayout layout(state, ScopedRowLayout::Upload, SlotWidth);
     this->SlotColors->Activate();
-    glTexSubImage2D(GL_TEXTURE_2D,
-      0,
-      0,
-      0,
-      SlotWidth,
-      rows,
-      GL_RGBA,
-      GL_UNSIGNED_INT_8_8_8_8_REV,
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, SlotWidth, rows, GL_RGBA, GL_UNSIGNED_INT_8_8_8_8_REV,
       this->Records.Output());
     this->SlotColors->Deactivate();
   }

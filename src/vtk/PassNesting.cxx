@@ -37,8 +37,8 @@ struct Walk
   bool Enter(vtkRenderPass* pass)
   {
     if (this->count == this->seen.size() ||
-        std::find(this->seen.begin(), this->seen.begin() + this->count, pass) !=
-          this->seen.begin() + this->count)
+      std::find(this->seen.begin(), this->seen.begin() + this->count, pass) !=
+        this->seen.begin() + this->count)
     {
       return false;
     }
@@ -48,13 +48,12 @@ struct Walk
 };
 
 // The passes `pass` hands the drawing to, each given to `visit` until it returns true.
-template<typename Visit>
+template <typename Visit>
 bool AnyDelegate(vtkRenderPass* pass, const Visit& visit)
 {
   const auto any = [&visit](std::initializer_list<vtkRenderPass*> passes)
   {
-    return std::any_of(passes.begin(),
-      passes.end(),
+    return std::any_of(passes.begin(), passes.end(),
       [&visit](vtkRenderPass* next) { return next != nullptr && visit(next); });
   };
   if (auto* processing = vtkImageProcessingPass::SafeDownCast(pass))
@@ -71,12 +70,8 @@ bool AnyDelegate(vtkRenderPass* pass, const Visit& visit)
   }
   if (auto* steps = vtkRenderStepsPass::SafeDownCast(pass))
   {
-    return any({ steps->GetCameraPass(),
-      steps->GetLightsPass(),
-      steps->GetOpaquePass(),
-      steps->GetTranslucentPass(),
-      steps->GetVolumetricPass(),
-      steps->GetOverlayPass(),
+    return any({ steps->GetCameraPass(), steps->GetLightsPass(), steps->GetOpaquePass(),
+      steps->GetTranslucentPass(), steps->GetVolumetricPass(), steps->GetOverlayPass(),
       steps->GetPostProcessPass() });
   }
   if (auto* sequence = vtkSequencePass::SafeDownCast(pass))
@@ -100,7 +95,7 @@ bool AnyDelegate(vtkRenderPass* pass, const Visit& visit)
 }
 
 // Whether `pass`, or one it hands the drawing to, satisfies `found`.
-template<typename Found>
+template <typename Found>
 bool AnyInDelegation(vtkRenderPass* pass, const Found& found, Walk& walk)
 {
   if (pass == nullptr || !walk.Enter(pass))
@@ -108,8 +103,8 @@ bool AnyInDelegation(vtkRenderPass* pass, const Found& found, Walk& walk)
     return false;
   }
   return found(pass) ||
-         AnyDelegate(pass,
-           [&found, &walk](vtkRenderPass* next) { return AnyInDelegation(next, found, walk); });
+    AnyDelegate(
+      pass, [&found, &walk](vtkRenderPass* next) { return AnyInDelegation(next, found, walk); });
 }
 
 } // namespace
@@ -117,10 +112,10 @@ bool AnyInDelegation(vtkRenderPass* pass, const Found& found, Walk& walk)
 bool DrawsThroughHooks(vtkRenderPass* pass)
 {
   return vtkSSAOPass::SafeDownCast(pass) != nullptr ||
-         vtkValuePass::SafeDownCast(pass) != nullptr ||
-         vtkHiddenLineRemovalPass::SafeDownCast(pass) != nullptr ||
-         vtkLightingMapPass::SafeDownCast(pass) != nullptr ||
-         (pass != nullptr && pass->IsA("vtkTableShadingPass"));
+    vtkValuePass::SafeDownCast(pass) != nullptr ||
+    vtkHiddenLineRemovalPass::SafeDownCast(pass) != nullptr ||
+    vtkLightingMapPass::SafeDownCast(pass) != nullptr ||
+    (pass != nullptr && pass->IsA("vtkTableShadingPass"));
 }
 
 bool DelegatesTo(vtkRenderPass* from, vtkRenderPass* target)
@@ -146,9 +141,8 @@ vtkRenderPass* UnsuitableDelegateIn(vtkRenderPass* from)
   return unsuitable;
 }
 
-NestingProblem FindNestingProblem(vtkRenderPass* self,
-  vtkRenderPass* delegate,
-  const vtkRenderState* s)
+NestingProblem FindNestingProblem(
+  vtkRenderPass* self, vtkRenderPass* delegate, const vtkRenderState* s)
 {
   if (DelegatesTo(delegate, self))
   {
@@ -174,15 +168,15 @@ std::string NestingMessage(const NestingProblem& problem)
              "as VTK draws without a delegate, not table-shaded.";
     case NestingProblem::UnsuitableDelegate:
       return std::string("vtkTableShadingPass hands the drawing to a ") +
-             problem.other->GetClassName() +
-             ", which draws an image of what it renders, or through shader hooks of its own, "
-             "not the surfaces the G-buffer captures: the delegate draws the frame, not "
-             "table-shaded.";
+        problem.other->GetClassName() +
+        ", which draws an image of what it renders, or through shader hooks of its own, "
+        "not the surfaces the G-buffer captures: the delegate draws the frame, not "
+        "table-shaded.";
     case NestingProblem::InsideHookPass:
     default:
       return std::string("vtkTableShadingPass is drawn inside a ") + problem.other->GetClassName() +
-             ", whose shader hooks the G-buffer's cannot share: the frame is drawn as VTK draws "
-             "it, not table-shaded.";
+        ", whose shader hooks the G-buffer's cannot share: the frame is drawn as VTK draws "
+        "it, not table-shaded.";
   }
 }
 

@@ -54,9 +54,8 @@ struct NestingProblem
 };
 
 /// The first problem of the three, in that order, or none.
-NestingProblem FindNestingProblem(vtkRenderPass* self,
-  vtkRenderPass* delegate,
-  const vtkRenderState* s);
+NestingProblem FindNestingProblem(
+  vtkRenderPass* self, vtkRenderPass* delegate, const vtkRenderState* s);
 
 /// What the pass's error says of a refused arrangement of passes (not None).
 std::string NestingMessage(const NestingProblem& problem);

@@ -18,12 +18,8 @@
 namespace tableshade::rendering
 {
 
-tableshade::PixelRect ProjectedBounds(vtkProp* const* props,
-  int propCount,
-  PropBoundsCache& boundsOfProps,
-  const glm::mat4& worldToClip,
-  int width,
-  int height)
+tableshade::PixelRect ProjectedBounds(vtkProp* const* props, int propCount,
+  PropBoundsCache& boundsOfProps, const glm::mat4& worldToClip, int width, int height)
 {
   const tableshade::PixelRect whole{ 0, 0, width, height };
   vtkBoundingBox box;
@@ -52,8 +48,7 @@ tableshade::PixelRect ProjectedBounds(vtkProp* const* props,
     if (vtkActor* actor = vtkActor::SafeDownCast(prop))
     {
       vtkProperty* property = actor->GetProperty();
-      widest = std::max({ widest,
-        static_cast<double>(property->GetLineWidth()),
+      widest = std::max({ widest, static_cast<double>(property->GetLineWidth()),
         static_cast<double>(property->GetPointSize()) });
     }
   }

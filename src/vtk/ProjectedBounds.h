@@ -17,12 +17,8 @@ class PropBoundsCache;
 /// The pixels of a width x height viewport that the props can cover: their bounding boxes
 /// projected by the matrix the mappers use, widened by the widest line or point. The whole
 /// viewport when a prop has no bounds or a box reaches behind the eye.
-tableshade::PixelRect ProjectedBounds(vtkProp* const* props,
-  int propCount,
-  PropBoundsCache& boundsOfProps,
-  const glm::mat4& worldToClip,
-  int width,
-  int height);
+tableshade::PixelRect ProjectedBounds(vtkProp* const* props, int propCount,
+  PropBoundsCache& boundsOfProps, const glm::mat4& worldToClip, int width, int height);
 
 } // namespace tableshade::rendering
 

@@ -17,8 +17,8 @@ namespace tableshade::rendering
 bool PropBoundsCache::Key::operator==(const Key& other) const
 {
   return this->prop == other.prop && this->propTime == other.propTime &&
-         this->mapper == other.mapper && this->mapperTime == other.mapperTime &&
-         this->input == other.input && this->inputTime == other.inputTime;
+    this->mapper == other.mapper && this->mapperTime == other.mapperTime &&
+    this->input == other.input && this->inputTime == other.inputTime;
 }
 
 bool PropBoundsCache::KeyOf(vtkProp* prop, Key& key)
@@ -45,7 +45,7 @@ bool PropBoundsCache::KeyOf(vtkProp* prop, Key& key)
   // A glyph mapper's second input, a composite mapper's blocks: not in the key.
   vtkMapper* mapper = actor->GetMapper();
   if (mapper == nullptr || mapper->GetNumberOfInputPorts() != 1 ||
-      mapper->GetNumberOfInputConnections(0) != 1)
+    mapper->GetNumberOfInputConnections(0) != 1)
   {
     return false;
   }

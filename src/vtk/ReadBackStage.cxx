@@ -33,9 +33,8 @@ void ReadBackStage::SetWindowColor(bool read, const WindowTarget& window, int or
   this->WindowOrigin[1] = originY;
 }
 
-void ReadBackStage::Begin(GBufferStage& gbuffer,
-  tableshade::FrameBuffer& frame,
-  const tableshade::ShadingKernel& kernel)
+void ReadBackStage::Begin(
+  GBufferStage& gbuffer, tableshade::FrameBuffer& frame, const tableshade::ShadingKernel& kernel)
 {
   this->Source = &gbuffer;
   this->Frame = &frame;
@@ -75,11 +74,8 @@ void ReadBackStage::Read()
     const int bandRows = Task * ((tasks + MaximumBands - 1) / MaximumBands);
     // An integer target's pixels of `part` into `plane`, `words` a pixel; it stays the read
     // buffer.
-    const auto readTarget = [this, width](unsigned int target,
-                              const tableshade::PixelRect& part,
-                              GLenum format,
-                              std::size_t words,
-                              std::uint32_t* plane)
+    const auto readTarget = [this, width](unsigned int target, const tableshade::PixelRect& part,
+                              GLenum format, std::size_t words, std::uint32_t* plane)
     {
       glReadBuffer(GL_COLOR_ATTACHMENT0 + target);
       if (!part.Empty())
@@ -107,10 +103,7 @@ void ReadBackStage::Read()
       {
         readTarget(DepthWordTarget, columns, GL_RED_INTEGER, 1, frame.Depth());
       }
-      readTarget(SurfaceTarget,
-        columns,
-        GL_RGBA_INTEGER,
-        tableshade::FrameBuffer::SurfaceWords,
+      readTarget(SurfaceTarget, columns, GL_RGBA_INTEGER, tableshade::FrameBuffer::SurfaceWords,
         frame.Surface());
       this->Gate_.Open(y + rows);
     }

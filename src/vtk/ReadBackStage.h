@@ -32,9 +32,8 @@ public:
   void SetWindowColor(bool read, const WindowTarget& window, int originX, int originY);
   /// This frame's source and destination, before the shading starts: the read-back reads what
   /// `kernel` (as prepared for the frame) needs.
-  void Begin(GBufferStage& gbuffer,
-    tableshade::FrameBuffer& frame,
-    const tableshade::ShadingKernel& kernel);
+  void Begin(
+    GBufferStage& gbuffer, tableshade::FrameBuffer& frame, const tableshade::ShadingKernel& kernel);
   /// Reads the frame's bands, opening the gate to each: ShadingKernel::ShadeWhile's lead, with
   /// the stage as `context`.
   static void ReadBands(void* context, int);

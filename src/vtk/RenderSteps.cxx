@@ -199,8 +199,8 @@ int DrawAsVtkDoes(const std::vector<vtkProp*>& props, const vtkRenderState* s)
   for (vtkProp* prop : props)
   {
     rendered += s->GetRequiredKeys() == nullptr
-                  ? prop->RenderOpaqueGeometry(s->GetRenderer())
-                  : prop->RenderFilteredOpaqueGeometry(s->GetRenderer(), s->GetRequiredKeys());
+      ? prop->RenderOpaqueGeometry(s->GetRenderer())
+      : prop->RenderFilteredOpaqueGeometry(s->GetRenderer(), s->GetRequiredKeys());
   }
   return rendered;
 }

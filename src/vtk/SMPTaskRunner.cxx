@@ -15,9 +15,7 @@ void SMPTaskRunner::Run(int count, tableshade::TaskFunction function, void* cont
     this->Pool->Run(count, function, context);
     return;
   }
-  vtkSMPTools::For(0,
-    count,
-    1,
+  vtkSMPTools::For(0, count, 1,
     [function, context](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType i = begin; i < end; ++i)
@@ -27,11 +25,8 @@ void SMPTaskRunner::Run(int count, tableshade::TaskFunction function, void* cont
     });
 }
 
-void SMPTaskRunner::RunWhile(tableshade::TaskFunction lead,
-  void* leadContext,
-  int count,
-  tableshade::TaskFunction function,
-  void* context)
+void SMPTaskRunner::RunWhile(tableshade::TaskFunction lead, void* leadContext, int count,
+  tableshade::TaskFunction function, void* context)
 {
   if (this->UsePool())
   {

@@ -21,11 +21,8 @@ public:
   void Run(int count, tableshade::TaskFunction function, void* context) override;
   /// Only threads of the runner's own can start while the calling thread leads:
   /// vtkSMPTools::For returns when its tasks are done.
-  void RunWhile(tableshade::TaskFunction lead,
-    void* leadContext,
-    int count,
-    tableshade::TaskFunction function,
-    void* context) override;
+  void RunWhile(tableshade::TaskFunction lead, void* leadContext, int count,
+    tableshade::TaskFunction function, void* context) override;
   int ThreadCount() const override;
 
 private:

@@ -53,19 +53,15 @@ std::string ShadingStage::Resize(int width, int height)
   return "";
 }
 
-bool ShadingStage::ReadsDepth(vtkRenderer* renderer,
-  const tableshade::ShadingSettings& settings,
+bool ShadingStage::ReadsDepth(vtkRenderer* renderer, const tableshade::ShadingSettings& settings,
   const tableshade::ViewProjection& view)
 {
   return tableshade::ShadingKernel::ReadsDepth(AnyPositionalLight(renderer), settings, view);
 }
 
-ShadedFrame ShadingStage::ShadeWhileReading(vtkRenderer* renderer,
-  vtkCamera* camera,
-  const tableshade::ShadingSettings& settings,
-  const tableshade::ViewProjection& view,
-  const tableshade::PixelRect& covered,
-  ReadBackStage& readBack)
+ShadedFrame ShadingStage::ShadeWhileReading(vtkRenderer* renderer, vtkCamera* camera,
+  const tableshade::ShadingSettings& settings, const tableshade::ViewProjection& view,
+  const tableshade::PixelRect& covered, ReadBackStage& readBack)
 {
   this->CollectLights(renderer, camera);
   this->Kernel_.Prepare(this->Frame_, this->Lights, settings, view);
@@ -78,8 +74,8 @@ ShadedFrame ShadingStage::ShadeWhileReading(vtkRenderer* renderer,
   return result;
 }
 
-tableshade::ShadedPixels ShadingStage::ShadeEdgeSurfaces(vtkOpenGLRenderWindow* window,
-  MultisampledGBuffer& multisampled)
+tableshade::ShadedPixels ShadingStage::ShadeEdgeSurfaces(
+  vtkOpenGLRenderWindow* window, MultisampledGBuffer& multisampled)
 {
   return multisampled.ShadeExtraRecords(
     window, this->Kernel_, this->Frame_.Table(), this->Runner, this->Kernel_.ReadsDepth());

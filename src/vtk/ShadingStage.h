@@ -52,22 +52,18 @@ public:
   /// Whether this frame's shading reads the depth words, known before the draw: the renderer's
   /// lights are taken as positional when any is, switched on or not (code run during the draw
   /// may switch one on).
-  static bool ReadsDepth(vtkRenderer* renderer,
-    const tableshade::ShadingSettings& settings,
+  static bool ReadsDepth(vtkRenderer* renderer, const tableshade::ShadingSettings& settings,
     const tableshade::ViewProjection& view);
 
   /// Prepares the lights and the kernel, then shades `covered` band by band as `readBack`
   /// (begun for this frame) reads the G-buffer into the frame buffer on this thread.
-  ShadedFrame ShadeWhileReading(vtkRenderer* renderer,
-    vtkCamera* camera,
-    const tableshade::ShadingSettings& settings,
-    const tableshade::ViewProjection& view,
-    const tableshade::PixelRect& covered,
-    ReadBackStage& readBack);
+  ShadedFrame ShadeWhileReading(vtkRenderer* renderer, vtkCamera* camera,
+    const tableshade::ShadingSettings& settings, const tableshade::ViewProjection& view,
+    const tableshade::PixelRect& covered, ReadBackStage& readBack);
   /// Multisampled: gathers, reads back and shades the edge pixels' other surfaces. Returns the
   /// pixels whose first sample shows no surface they covered, and lit.
-  tableshade::ShadedPixels ShadeEdgeSurfaces(vtkOpenGLRenderWindow* window,
-    MultisampledGBuffer& multisampled);
+  tableshade::ShadedPixels ShadeEdgeSurfaces(
+    vtkOpenGLRenderWindow* window, MultisampledGBuffer& multisampled);
 
   tableshade::FrameBuffer& Frame() { return this->Frame_; }
   const tableshade::FrameBuffer& Frame() const { return this->Frame_; }

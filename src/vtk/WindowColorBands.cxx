@@ -8,10 +8,8 @@
 namespace tableshade::rendering
 {
 
-WindowColorBands::WindowColorBands(bool enabled,
-  const WindowTarget& window,
-  int originX,
-  int originY)
+WindowColorBands::WindowColorBands(
+  bool enabled, const WindowTarget& window, int originX, int originY)
   : Enabled(enabled)
   , Window(window.framebuffer)
   , OriginX(originX)
@@ -37,20 +35,14 @@ WindowColorBands::~WindowColorBands()
   }
 }
 
-void WindowColorBands::Read(const tableshade::PixelRect& band,
-  std::uint32_t* output,
-  int rowLength) const
+void WindowColorBands::Read(
+  const tableshade::PixelRect& band, std::uint32_t* output, int rowLength) const
 {
   if (this->Enabled)
   {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, this->Window);
-    glReadPixels(this->OriginX + band.x,
-      this->OriginY + band.y,
-      band.width,
-      band.height,
-      GL_RGBA,
-      GL_UNSIGNED_INT_8_8_8_8_REV,
-      output + static_cast<std::size_t>(band.y) * rowLength + band.x);
+    glReadPixels(this->OriginX + band.x, this->OriginY + band.y, band.width, band.height, GL_RGBA,
+      GL_UNSIGNED_INT_8_8_8_8_REV, output + static_cast<std::size_t>(band.y) * rowLength + band.x);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(this->Bound));
   }
 }

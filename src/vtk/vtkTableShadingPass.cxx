@@ -53,8 +53,8 @@ using tableshade::rendering::WindowTarget;
 
 namespace
 {
-double Milliseconds(std::chrono::steady_clock::time_point from,
-  std::chrono::steady_clock::time_point to)
+double Milliseconds(
+  std::chrono::steady_clock::time_point from, std::chrono::steady_clock::time_point to)
 {
   return std::chrono::duration<double, std::milli>(to - from).count();
 }
@@ -104,19 +104,14 @@ struct vtkTableShadingPass::Internals
     this->GBuffer.Release(w);
   }
 
-  bool PrepareFrame(const vtkRenderState* s,
-    vtkOpenGLRenderWindow* window,
-    const WindowTarget& target,
-    const Viewport& viewport,
-    bool ownSteps);
+  bool PrepareFrame(const vtkRenderState* s, vtkOpenGLRenderWindow* window,
+    const WindowTarget& target, const Viewport& viewport, bool ownSteps);
 };
 
 // Prepares the GPU targets and the CPU frame buffer for a frame of `viewport`'s size, and picks
 // the G-buffer's depth. Returns whether that is the target's own (ShareableDepth).
 bool vtkTableShadingPass::Internals::PrepareFrame(const vtkRenderState* s,
-  vtkOpenGLRenderWindow* window,
-  const WindowTarget& target,
-  const Viewport& viewport,
+  vtkOpenGLRenderWindow* window, const WindowTarget& target, const Viewport& viewport,
   bool ownSteps)
 {
   const int width = viewport.width;
@@ -374,12 +369,8 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
     // The G-buffer stage: the ambient pass and the G-buffer in one draw of the geometry.
     gbuffer.ChooseSampleDepth(renderer, window, target, viewport);
     gbuffer.LoadTargetDepth(state, target);
-    rendered += this->DrawGBuffer(s,
-      geometry,
-      viewport.width,
-      viewport.height,
-      !sharedDepth && !gbuffer.LoadsSampleDepth(),
-      clearFlags);
+    rendered += this->DrawGBuffer(s, geometry, viewport.width, viewport.height,
+      !sharedDepth && !gbuffer.LoadsSampleDepth(), clearFlags);
     this->CheckGLError("drawing the G-buffer");
     // The props' rectangle, from bounds the draw has brought up to date. The key matrices (the
     // very ones the mappers use) are stored transposed for OpenGL.
@@ -419,9 +410,9 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
     }
     this->CheckGLError("reading the G-buffer back");
     this->LastMultisamples = gbuffer.Samples();
-    this->LastEdgeReadBackBytes =
-      gbuffer.Samples() > 0 ? static_cast<vtkIdType>(gbuffer.Multisampled().LastSlotBytesRead())
-                            : 0;
+    this->LastEdgeReadBackBytes = gbuffer.Samples() > 0
+      ? static_cast<vtkIdType>(gbuffer.Multisampled().LastSlotBytesRead())
+      : 0;
     this->LastReadBackBytes =
       static_cast<vtkIdType>(impl.ReadBack.BytesRead()) + this->LastEdgeReadBackBytes;
     this->LastEdgePixels =
@@ -463,12 +454,8 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
 
 // Draws the G-buffer inside the pass's own PreRender() and PostRender(), which give the props
 // the pass's shader hooks. Returns how many props were drawn.
-int vtkTableShadingPass::DrawGBuffer(const vtkRenderState* s,
-  vtkRenderPass* geometry,
-  int width,
-  int height,
-  bool clearDepth,
-  bool clearFlags)
+int vtkTableShadingPass::DrawGBuffer(const vtkRenderState* s, vtkRenderPass* geometry, int width,
+  int height, bool clearDepth, bool clearFlags)
 {
   vtkRenderState gbufferState(s->GetRenderer());
   this->Impl->GBuffer.BeginDraw(s, gbufferState, width, height, clearDepth, clearFlags);
@@ -526,20 +513,15 @@ void vtkTableShadingPass::ReleaseGraphicsResources(vtkWindow* w)
   }
 }
 
-bool vtkTableShadingPass::PreReplaceShaderValues(std::string&,
-  std::string&,
-  std::string& fragmentShader,
-  vtkAbstractMapper* mapper,
-  vtkProp*)
+bool vtkTableShadingPass::PreReplaceShaderValues(
+  std::string&, std::string&, std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp*)
 {
   this->Impl->GBuffer.MarkShaders(fragmentShader, mapper);
   return true;
 }
 
 bool vtkTableShadingPass::PostReplaceShaderValues(std::string& vertexShader,
-  std::string& geometryShader,
-  std::string& fragmentShader,
-  vtkAbstractMapper* mapper,
+  std::string& geometryShader, std::string& fragmentShader, vtkAbstractMapper* mapper,
   vtkProp* prop)
 {
   this->Impl->GBuffer.WriteShaders(vertexShader, geometryShader, fragmentShader, mapper, prop);
@@ -551,10 +533,8 @@ vtkMTimeType vtkTableShadingPass::GetShaderStageMTime()
   return this->Impl->GBuffer.ShaderStageMTime();
 }
 
-bool vtkTableShadingPass::SetShaderParameters(vtkShaderProgram* program,
-  vtkAbstractMapper* mapper,
-  vtkProp* prop,
-  vtkOpenGLVertexArrayObject*)
+bool vtkTableShadingPass::SetShaderParameters(
+  vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp* prop, vtkOpenGLVertexArrayObject*)
 {
   this->Impl->GBuffer.SetShaderParameters(program, mapper, prop, this->Impl->Shading.Frame());
   return true;

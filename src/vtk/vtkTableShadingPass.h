@@ -191,19 +191,11 @@ public:
   /**
    * Shader hooks through which the mappers write the G-buffer.
    */
-  bool PreReplaceShaderValues(std::string& vertexShader,
-    std::string& geometryShader,
-    std::string& fragmentShader,
-    vtkAbstractMapper* mapper,
-    vtkProp* prop) override;
-  bool PostReplaceShaderValues(std::string& vertexShader,
-    std::string& geometryShader,
-    std::string& fragmentShader,
-    vtkAbstractMapper* mapper,
-    vtkProp* prop) override;
-  bool SetShaderParameters(vtkShaderProgram* program,
-    vtkAbstractMapper* mapper,
-    vtkProp* prop,
+  bool PreReplaceShaderValues(std::string& vertexShader, std::string& geometryShader,
+    std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop) override;
+  bool PostReplaceShaderValues(std::string& vertexShader, std::string& geometryShader,
+    std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop) override;
+  bool SetShaderParameters(vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp* prop,
     vtkOpenGLVertexArrayObject* VAO = nullptr) override;
   ///@}
 
@@ -257,12 +249,8 @@ private:
   // `ownSteps`, the pass's standard steps unshaded.
   void RenderUnshaded(const vtkRenderState* s, bool ownSteps);
   tableshade::ShadingSettings Settings(vtkRenderer* renderer) const;
-  int DrawGBuffer(const vtkRenderState* s,
-    vtkRenderPass* geometry,
-    int width,
-    int height,
-    bool clearDepth,
-    bool clearFlags);
+  int DrawGBuffer(const vtkRenderState* s, vtkRenderPass* geometry, int width, int height,
+    bool clearDepth, bool clearFlags);
 
   struct Internals;
   std::unique_ptr<Internals> Impl;

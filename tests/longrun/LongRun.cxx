@@ -97,11 +97,7 @@ int main(int argc, char* argv[])
   const long growth = secondHalfPeak - firstHalfPeak;
   std::printf("%d frames: %d errors; peak resident %ld KiB in the first half, %ld KiB in the "
               "second (%+ld KiB)\n",
-    frames,
-    errors,
-    firstHalfPeak,
-    secondHalfPeak,
-    growth);
+    frames, errors, firstHalfPeak, secondHalfPeak, growth);
   // Mesa and VTK move the peak by a megabyte or two from run to run; a leak of the pass's
   // buffers on resize would be megabytes at each of the ~140 resizes.
   const long allowedKiB = 6 * 1024;
