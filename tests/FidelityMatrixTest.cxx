@@ -623,7 +623,7 @@ std::vector<Cell> Cells()
         s.bunny->GetProperty()->SetSpecularPower(0.0);
         s.bunny->GetProperty()->SetSpecular(0.3);
       },
-      "4: SpecularPower 0 with the headlight (VTK's 0^0 = 1)" });
+      nullptr });
   }
   // Clipping ranges, with a positional light: positions come from the depth.
   const double ranges[][2] = { { 1e-5, 1e3 }, { 1e-6, 1e6 }, { 1e-9, 1e12 } };

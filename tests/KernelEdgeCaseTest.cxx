@@ -81,6 +81,31 @@ TEST(KernelEdgeCases, HeadOnHeadlightGivesAmbientPlusDiffusePlusFullSpecular)
   EXPECT_NEAR(c.x, Ambient + Diffuse + Specular * 1.0f, 1e-6f);
 }
 
+// VTK's headlight takes pow(max(0, N.z), SpecularPower): at SpecularPower 0 a pixel facing away
+// from the light gets the whole specular term (pow(0, 0) = 1), and only its ambient otherwise.
+TEST(KernelEdgeCases, ZeroPowerFacingAwayGivesTheWholeSpecularTermOnlyWhereAsked)
+{
+  for (const bool asked : { false, true })
+  {
+    for (const float power : { 0.0f, 20.0f })
+    {
+      OnePixel p;
+      p.settings.localViewer = false;
+      p.settings.zeroPowerFacingAway = asked;
+      p.pixel.normal = { 0.0f, 0.6f, -0.8f };
+      p.pixel.row = p.frame.Table().RowFor(power);
+      const glm::vec3 c = p.Shade();
+      const float expected = asked && power == 0.0f ? Ambient + Specular : Ambient;
+      EXPECT_NEAR(c.x, expected, 1e-6f) << "asked " << asked << ", power " << power;
+    }
+  }
+  // Facing the light, power 0 gives the whole specular term either way.
+  OnePixel facing;
+  facing.settings.localViewer = false;
+  facing.pixel.row = facing.frame.Table().RowFor(0.0f);
+  EXPECT_NEAR(facing.Shade().x, Ambient + Diffuse + Specular, 1e-6f);
+}
+
 TEST(KernelEdgeCases, ZeroLengthAndNonFiniteNormalsShadeAsAmbient)
 {
   // The packing marks such pixels unlit (the G-buffer shader does the same).

@@ -277,16 +277,12 @@ TEST(PassRobustness, SpecularPowerAndCoefficientsAtTheirLimits)
   {
     for (const double specular : { 0.0, 1.0 })
     {
-      if (tableshade::test::TestMultisamples() > 0 && power <= 0.0 && specular > 0.0)
-      {
-        // Open (issue 26): VTK's headlight adds 0^0 = 1 of specular on back-facing pixels too,
-        // the pass nothing. Single-sampled that stays inside SPEC's share; with the edge pixels
-        // of 4 samples it does not (64/255, 99.42% within 1/255).
-        continue;
-      }
       SCOPED_TRACE(
         "specular power " + std::to_string(power) + ", specular " + std::to_string(specular));
       Rig rig(Sphere());
+      // VTK's headlight adds pow(0, 0) = 1 of specular where the surface faces away too; VTK's
+      // look (AsVTK) does the same, the patent's halfway model does not.
+      rig.pass->SetSpecularModelToAsVTK();
       rig.actor->GetProperty()->SetSpecularPower(power); // VTK clamps to [0, 128]
       rig.actor->GetProperty()->SetSpecular(specular);
       rig.ExpectLikeNative();

@@ -653,6 +653,15 @@ ShadedPixels ShadeSpanWith(const SpanInputs& in, int row, int xBegin, int xEnd, 
       }
       const VF cosine = Dot(surface.unit, toLight);
       const MF lit = hn::And(hn::Gt(cosine, zero), hn::Gt(attenuation, zero));
+      if (in.zeroPowerRow >= 0)
+      {
+        // VTK's headlight: pow(0, 0) = 1 of specular where the surface faces away.
+        const MF zeroPower =
+          hn::RebindMask(d, hn::Eq(surface.specularRows.lanes, hn::Set(DI(), in.zeroPowerRow)));
+        const MF facingAway =
+          hn::AndNot(lit, hn::And(shaded, hn::And(surface.hasSpecular, zeroPower)));
+        AddWeighted(hn::IfThenElseZero(facingAway, attenuation), light.color, specularSum);
+      }
       if (hn::AllFalse(d, lit))
       {
         continue;

@@ -24,6 +24,10 @@ struct ShadingSettings
   /// in parallel projection too, as VTK 9's shaders take it. Infinite viewer: V is the view
   /// direction for every pixel (OpenGL's default, VTK's headlight path).
   bool localViewer = true;
+  /// VTK's headlight shader takes pow(max(0, N.z), SpecularPower) whether or not the surface
+  /// faces the light, so SpecularPower 0 gives the whole specular term (GLSL's pow(0, 0) = 1)
+  /// on pixels facing away too. On: the same, for a lone headlight (AsVTK sets it).
+  bool zeroPowerFacingAway = false;
 };
 
 /// What the kernel needs of the camera to rebuild view-space positions from depth.

@@ -487,6 +487,7 @@ tableshade::ShadingSettings vtkTableShadingPass::Settings(vtkRenderer* renderer)
     settings.model =
       headlightPath ? tableshade::SpecularModel::Halfway : tableshade::SpecularModel::Reflection;
     settings.localViewer = !headlightPath;
+    settings.zeroPowerFacingAway = headlightPath;
     return settings;
   }
   settings.model = this->SpecularModel == REFLECTION ? tableshade::SpecularModel::Reflection
