@@ -406,6 +406,8 @@ std::vector<Cell> Cells()
     const char* gap;
     const char* multisampledGap = nullptr; // a gap of multisampled windows only
   };
+  // Measured: the G-buffer's 12-bit colors cover [0, 1]; with [-0.25, 1.25] these cells gave
+  // 21/255 and 17/255, with [-1, 2] still 9/255, so more headroom alone does not close them.
   const char* extrapolated = "MSAA: vertex colors extrapolated past a triangle's edge (GL "
                              "interpolates at the pixel's centre) are clamped by the G-buffer";
   const Factor factors[] = {
