@@ -107,6 +107,9 @@ vtkSmartPointer<vtkPolyData> Bunny()
   return bunny;
 }
 
+// The renderers' background, 0.1, 0.2, 0.3, as VTK writes it.
+constexpr unsigned char Background[3] = { 26, 51, 76 };
+
 struct Scene
 {
   vtkNew<vtkRenderWindow> window;
@@ -251,15 +254,29 @@ struct Scene
     this->renderer->SetPass(nullptr);
     this->window->Render();
     const std::vector<unsigned char> native = GrabRGB(this->window);
-    const long vtkCovered = tableshade::test::CoveredPixels(this->renderer);
+    // At extreme clipping ranges VTK's 24-bit depth cannot tell its surfaces from the far
+    // plane: there the pixels unlike the background are the ones VTK drew.
+    const long vtkCovered = this->clipping[1] > 0.0
+      ? UnlikeBackground(native)
+      : tableshade::test::CoveredPixels(this->renderer);
     this->renderer->SetPass(this->pass);
     this->window->Render();
     const std::vector<unsigned char> table = GrabRGB(this->window);
     shaded = tableshade::test::ShadedWhatVtkCovered(this->pass, vtkCovered, this->expected);
     this->Dump(table, "pass");
     this->Dump(native, "vtk");
-    const unsigned char background[3] = { 26, 51, 76 };
-    return CompareImages(table, native, background);
+    return CompareImages(table, native, Background);
+  }
+
+  static long UnlikeBackground(const std::vector<unsigned char>& rgb)
+  {
+    long count = 0;
+    for (std::size_t i = 0; i + 2 < rgb.size(); i += 3)
+    {
+      count +=
+        rgb[i] != Background[0] || rgb[i + 1] != Background[1] || rgb[i + 2] != Background[2];
+    }
+    return count;
   }
 };
 
@@ -396,6 +413,19 @@ std::vector<Cell> Cells()
     {
       cells.push_back({ std::string(r.name) + "Msaa" + std::to_string(samples), samples, false,
         Lights::Kit, r.change, samples > 0 ? r.gap : nullptr });
+    }
+  }
+  // Imposters under a positional light: their points are where VTK's shader puts them (on
+  // the sphere or tube), not on the quad it rasterizes.
+  for (const Representation& r : representations)
+  {
+    const std::string name = r.name;
+    if (name == "PointsAsSpheres" || name == "LinesAsTubes")
+    {
+      cells.push_back({ name + "SpotMsaa0", 0, false, Lights::Spot, r.change,
+        name == "PointsAsSpheres" ? "2: VTK lights a point sprite's every fragment at the point's "
+                                    "centre (its vertexVC), the pass on each pixel's ray"
+                                  : nullptr });
     }
   }
   // Each other factor against the base (perspective, light kit), with and without samples.
@@ -642,7 +672,7 @@ std::vector<Cell> Cells()
           s.clipping[0] = nearPlane;
           s.clipping[1] = farPlane;
         },
-        "4: positions from the window depth at wide clipping ranges" });
+        nullptr });
     }
   }
   return cells;

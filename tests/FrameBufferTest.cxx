@@ -48,7 +48,7 @@ TEST(FrameBuffer, PixelsRoundTripThroughThePacking)
   GBufferPixel pixel;
   pixel.covered = true;
   pixel.lit = true;
-  pixel.depth = 0.25f;
+  pixel.viewZ = -0.25f;
   pixel.normal = { 0.0f, 0.0f, -3.0f };
   pixel.ambient = { 0.1f, 0.2f, 0.3f };
   pixel.diffuse = { 0.4f, 0.5f, 0.6f };
@@ -59,7 +59,7 @@ TEST(FrameBuffer, PixelsRoundTripThroughThePacking)
   EXPECT_TRUE(back.covered);
   EXPECT_TRUE(back.lit);
   EXPECT_EQ(back.row, 17);
-  EXPECT_NEAR(back.depth, 0.25f, 1e-7f);
+  EXPECT_EQ(back.viewZ, -0.25f);
   EXPECT_NEAR(back.normal.z, -1.0f, 1e-6f);
   EXPECT_NEAR(back.specular.b, 0.9f, 0.5f / 4095.0f + 1e-7f);
   EXPECT_FALSE(frame.Pixel(3, 3).covered);

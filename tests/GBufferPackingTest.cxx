@@ -32,7 +32,7 @@ TEST(GBufferPacking, EveryFieldRoundTripsWithinItsQuantisation)
     GBufferPixel pixel;
     pixel.covered = unit(random) < 0.5f;
     pixel.lit = unit(random) < 0.5f;
-    pixel.depth = unit(random);
+    pixel.viewZ = -std::ldexp(unit(random), static_cast<int>(unit(random) * 80.0f) - 40);
     pixel.ambient = { unit(random), unit(random), unit(random) };
     pixel.diffuse = { unit(random), unit(random), unit(random) };
     pixel.specular = { unit(random), unit(random), unit(random) };
@@ -41,7 +41,7 @@ TEST(GBufferPacking, EveryFieldRoundTripsWithinItsQuantisation)
     ASSERT_EQ(back.covered, pixel.covered);
     ASSERT_EQ(back.lit, pixel.lit);
     ASSERT_EQ(back.row, pixel.row);
-    ASSERT_NEAR(back.depth, pixel.depth, 1e-7f);
+    ASSERT_EQ(back.viewZ, pixel.viewZ); // a float's bits: exact at any clipping range
     for (int c = 0; c < 3; ++c)
     {
       ASSERT_NEAR(back.ambient[c], pixel.ambient[c], colorStep);
@@ -72,18 +72,15 @@ TEST(GBufferPacking, OutOfRangeValuesAreClamped)
 {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   GBufferPixel pixel;
-  pixel.depth = nan;
+  pixel.viewZ = nan;
   pixel.ambient = { 7.0f, -1.0f, nan };
   pixel.normal = { nan, 0.0f, 1.0f };
   pixel.row = MaximumRows + 5;
   const GBufferPixel back = RoundTrip(pixel);
-  EXPECT_EQ(back.depth, 1.0f);
+  EXPECT_TRUE(std::isnan(back.viewZ)); // kept as it is: the kernel gives a finite result
   EXPECT_EQ(back.ambient, glm::vec3(1.0f, 0.0f, 0.0f));
   EXPECT_EQ(back.row, -1);
   EXPECT_TRUE(std::isfinite(glm::length(back.normal)));
-  GBufferPixel far;
-  far.depth = 2.0f;
-  EXPECT_EQ(RoundTrip(far).depth, 1.0f);
 }
 
 TEST(GBufferPacking, OctahedralNormalsKeepTheirDirection)

@@ -39,7 +39,7 @@ struct OnePixel
     this->view.projection = glm::perspective(glm::radians(30.0f), 1.0f, 1.0f, 10.0f);
     this->pixel.covered = true;
     this->pixel.lit = true;
-    this->pixel.depth = 0.9f;
+    this->pixel.viewZ = -4.0f;
     this->pixel.normal = { 0.0f, 0.0f, 1.0f };
     this->pixel.ambient = glm::vec3(Ambient);
     this->pixel.diffuse = glm::vec3(Diffuse);
@@ -158,14 +158,19 @@ TEST(KernelEdgeCases, NonFiniteInputsGiveFiniteOutput)
   p.pixel.ambient.r = NaN;
   p.pixel.diffuse.g = Inf;
   p.pixel.specular.b = -Inf;
-  p.pixel.depth = 0.5f;
+  p.pixel.viewZ = -2.0f;
   const glm::vec3 c = p.Shade();
   ExpectUnitInterval(c);
   EXPECT_EQ(c.y, 1.0f);
 
-  OnePixel q;
-  q.pixel.depth = NaN;
-  ExpectUnitInterval(q.Shade());
+  for (const float z : { NaN, Inf, -Inf, 0.0f, 1e30f })
+  {
+    OnePixel q;
+    q.pixel.viewZ = z;
+    q.lights[0].positional = true; // the depth word is read
+    q.lights[0].position = { 0.0f, 0.0f, 1.0f };
+    ExpectUnitInterval(q.Shade());
+  }
 }
 
 TEST(KernelEdgeCases, BrokenLightsAreSwitchedOff)

@@ -36,6 +36,36 @@ namespace
 {
 using tableshade::GBufferPixel;
 
+// The view-space z of the window's pixel (x, y) at window depth `depth`: on the pixel's ray, as
+// the camera projects (the viewport is the whole window).
+double ViewZOfWindowDepth(vtkRenderer* renderer, int x, int y, double depth)
+{
+  const int* size = renderer->GetRenderWindow()->GetSize();
+  vtkNew<vtkMatrix4x4> inverse;
+  inverse->DeepCopy(renderer->GetActiveCamera()->GetProjectionTransformMatrix(
+    static_cast<double>(size[0]) / size[1], -1.0, 1.0));
+  inverse->Invert();
+  const double ndc[4] = { 2.0 * (x + 0.5) / size[0] - 1.0, 2.0 * (y + 0.5) / size[1] - 1.0,
+    2.0 * depth - 1.0, 1.0 };
+  double view[4];
+  inverse->MultiplyPoint(ndc, view);
+  return view[2] / view[3];
+}
+
+// The depth word holds VTK's own vertexVC.z; the window's 24-bit depth gives the same z to
+// within its precision.
+::testing::AssertionResult SameViewZ(
+  vtkRenderer* renderer, int x, int y, float viewZ, float windowDepth)
+{
+  const double expected = ViewZOfWindowDepth(renderer, x, y, windowDepth);
+  if (viewZ < 0.0f && std::abs(viewZ - expected) <= 1e-3 * std::abs(expected))
+  {
+    return ::testing::AssertionSuccess();
+  }
+  return ::testing::AssertionFailure() << "pixel " << x << "," << y << ": view z " << viewZ
+                                       << ", from the window's depth " << expected;
+}
+
 bool InRegion(const int region[4], int x, int y)
 {
   return x >= region[0] && y >= region[1] && x < region[0] + region[2] && y < region[1] + region[3];
@@ -115,10 +145,9 @@ TEST(PassGBuffer, CapturesAmbientNormalsMaterialAndDepth)
       }
       ++covered;
       ASSERT_TRUE(pixel.lit) << "pixel " << x << "," << y;
-      // The window's depth buffer holds the same depth, in 24 bits.
-      ASSERT_NEAR(pixel.depth, windowDepth[static_cast<std::size_t>(y) * 96 + x], 1.0e-6f)
-        << "pixel " << x << "," << y;
-      ASSERT_LT(pixel.depth, 1.0f);
+      // The window's depth buffer holds the same surface, in 24 bits.
+      ASSERT_TRUE(SameViewZ(
+        scene.renderer, x, y, pixel.viewZ, windowDepth[static_cast<std::size_t>(y) * 96 + x]));
       // Octahedral normals are not unit length; the kernel divides by |N|.
       const glm::vec3 n = pixel.normal;
       ASSERT_GT(glm::length(n), 0.5f) << "pixel " << x << "," << y;
@@ -165,7 +194,7 @@ public:
   vtkLight* SwitchOn = nullptr;
 };
 
-// Every covered pixel's depth word against the window's depth buffer, the same depth in 24 bits.
+// Every covered pixel's depth word against the window's depth buffer, the same surface in 24 bits.
 void ExpectDepthWordsOfTheWindow(SphereScene& scene, const char* what)
 {
   const int size = scene.window->GetSize()[0];
@@ -181,8 +210,9 @@ void ExpectDepthWordsOfTheWindow(SphereScene& scene, const char* what)
       if (pixel.covered)
       {
         ++covered;
-        ASSERT_NEAR(pixel.depth, windowDepth[static_cast<std::size_t>(y) * size + x], 1.0e-6f)
-          << what << ", pixel " << x << "," << y;
+        ASSERT_TRUE(SameViewZ(
+          scene.renderer, x, y, pixel.viewZ, windowDepth[static_cast<std::size_t>(y) * size + x]))
+          << what;
       }
     }
   }

@@ -85,7 +85,7 @@ RandomFrame MakeRandomFrame(FrameBuffer& frame, std::mt19937& random, int maxLig
       pixel.ambient = Color(random, 0.3f);
       pixel.diffuse = Color(random, 0.8f);
       pixel.specular = Color(random, 0.8f);
-      pixel.depth = Uniform(random, 0.05f, 0.999f);
+      pixel.viewZ = -Uniform(random, 0.6f, 39.0f); // inside the clipping range, 0.5 to 40
       pixel.row = rows[std::uniform_int_distribution<int>(0, 7)(random)];
       frame.SetPixel(x, y, pixel);
     }

@@ -2,6 +2,7 @@
 #include "GBufferPacking.h"
 
 #include <algorithm>
+#include <cstring>
 
 // Implementation notes.
 //
@@ -47,8 +48,7 @@ void PackPixel(const GBufferPixel& pixel, std::uint32_t frameTag, std::uint32_t 
     surface[1 + c] = PackTriple(*colors[c], blueLow);
     flags |= blueLow << BlueLowShift[c];
   }
-  const float z = std::isnan(pixel.depth) ? 1.0f : std::clamp(pixel.depth, 0.0f, 1.0f);
-  depth = static_cast<std::uint32_t>(z * DepthScale);
+  std::memcpy(&depth, &pixel.viewZ, sizeof depth);
   const bool hasRow = pixel.row >= 0 && pixel.row < MaximumRows;
   flags |= hasRow ? static_cast<std::uint32_t>(pixel.row + 1) : 0u;
   flags |= pixel.covered ? (frameTag & MaximumFrameTag) << FrameTagShift : 0u;
@@ -63,7 +63,7 @@ GBufferPixel UnpackPixel(
   GBufferPixel pixel;
   pixel.covered = frameTag != 0 && (flags >> FrameTagShift) == frameTag;
   pixel.lit = (flags & LitBit) != 0;
-  pixel.depth = static_cast<float>(depth) * (1.0f / DepthScale);
+  std::memcpy(&pixel.viewZ, &depth, sizeof depth);
   pixel.normal =
     OctahedralDecode(glm::vec2(SnormValue(surface[0] & 0xFFFFu), SnormValue(surface[0] >> 16)));
   glm::vec3* colors[3] = { &pixel.ambient, &pixel.diffuse, &pixel.specular };

@@ -20,8 +20,9 @@ struct GBufferPixel
   bool covered = false;
   /// False for surfaces drawn without lighting (their color is `ambient`, nothing is added).
   bool lit = false;
-  /// Window depth in [0, 1].
-  float depth = 1.0f;
+  /// The surface's view-space z (negative in front of the eye), as VTK's fragment shader has
+  /// it; the kernel reads it only for positional lights.
+  float viewZ = 0.0f;
   /// View-space normal; any length (it travels as a direction).
   glm::vec3 normal{ 0.0f, 0.0f, 1.0f };
   glm::vec3 ambient{ 0.0f };
@@ -46,7 +47,7 @@ struct GBufferPixel
  *                ExtraRecordsShift)
  *              | the low 4 bits of the three blues at BlueLowShift[0..2]
  *              | the frame tag (4 bits at FrameTagShift)
- *   depth      window depth as an unsigned fraction of DepthScale
+ *   depth      the surface's view-space z, a float's bits (VTK's vertexVC.z)
  *
  * A pixel is covered when its frame tag is the frame's; a normal of zero or non-finite length
  * marks the surface unlit. The GLSL that writes these words (src/vtk) must agree with this
@@ -71,8 +72,6 @@ constexpr std::uint32_t ManyExtraRecords = 3u;
 constexpr int FrameTagShift = 28;
 constexpr std::uint32_t MaximumFrameTag = 15u;
 constexpr int BlueLowShift[3] = { 16, 20, 24 };
-/// The largest float below 2^32: depth 1 maps to a value an unsigned integer holds.
-constexpr float DepthScale = 4294967040.0f;
 constexpr float SnormScale = 32767.0f;
 
 inline std::uint32_t QuantizeColor(float v)

@@ -327,17 +327,6 @@ HWY_INLINE Vec3 OctahedralNormal(DF d, hn::Vec<DU> word)
     hn::IfThenElse(lower, hn::CopySignToAbs(hn::Sub(one, hn::Abs(x)), y), y), z };
 }
 
-// The depth word as a fraction of DepthScale; u32 is converted in two exact halves.
-HWY_INLINE VF WindowDepth(DF d, hn::Vec<DU> word)
-{
-  const DU du;
-  const DI di;
-  const VF high = hn::ConvertTo(d, hn::BitCast(di, hn::ShiftRight<16>(word)));
-  const VF low = hn::ConvertTo(d, hn::BitCast(di, hn::And(word, hn::Set(du, 0xFFFFu))));
-  return hn::Mul(
-    hn::MulAdd(high, hn::Set(d, 65536.0f), low), hn::Set(d, 1.0f / packing::DepthScale));
-}
-
 // Colors in [0, 1] to opaque RGBA8 words, rounded to nearest as OpenGL converts them.
 HWY_INLINE hn::Vec<DU> ToRgba8(DF d, const VF color[3])
 {
@@ -431,7 +420,8 @@ struct SpanConstants
   bool anySpecular;
 };
 
-// The view-space point of each lane's pixel: at its depth where the depth words are read, else
+// The view-space point of each lane's pixel: where the depth words are read, the point of its
+// ray at the word's view-space z (VTK's own vertexVC.z, as precise at any clipping range), else
 // the point of its ray at ndc z = 0. Without positional lights, and with the eye at the
 // projection's centre, only the direction to the viewer is needed, the same for every point of
 // the pixel's ray: that point serves, and the depth words are not read (ReadsDepth()).
@@ -453,20 +443,37 @@ HWY_INLINE Vec3 ViewPosition(const SpanInputs& in, const SpanConstants& span, st
     ndcY = hn::MulAdd(hn::Add(y, half), span.yScale, hn::Neg(one));
   }
   const VF ndcX = hn::MulAdd(hn::Add(x, half), span.xScale, hn::Neg(one));
-  const VF ndcZ = in.needDepth
-    ? hn::MulAdd(WindowDepth(d, hn::LoadU(du, in.depth + i)), hn::Set(d, 2.0f), hn::Neg(one))
-    : zero;
-  const auto transformed = [&](int r)
+  // The ray's points at ndc z = 0 and 1.
+  const auto unprojected = [&](VF ndcZ)
   {
-    return hn::MulAdd(hn::Set(d, m[r]), ndcX,
-      hn::MulAdd(
-        hn::Set(d, m[4 + r]), ndcY, hn::MulAdd(hn::Set(d, m[8 + r]), ndcZ, hn::Set(d, m[12 + r]))));
+    const auto transformed = [&](int r)
+    {
+      return hn::MulAdd(hn::Set(d, m[r]), ndcX,
+        hn::MulAdd(hn::Set(d, m[4 + r]), ndcY,
+          hn::MulAdd(hn::Set(d, m[8 + r]), ndcZ, hn::Set(d, m[12 + r]))));
+    };
+    const VF w = transformed(3);
+    const MF usable = hn::Ne(w, zero);
+    const VF inverseW = hn::IfThenElseZero(usable, hn::Div(one, hn::IfThenElse(usable, w, one)));
+    return Vec3{ hn::Mul(transformed(0), inverseW), hn::Mul(transformed(1), inverseW),
+      hn::Mul(transformed(2), inverseW) };
   };
-  const VF w = transformed(3);
-  const MF usable = hn::Ne(w, zero);
-  const VF inverseW = hn::IfThenElseZero(usable, hn::Div(one, hn::IfThenElse(usable, w, one)));
-  return { hn::Mul(transformed(0), inverseW), hn::Mul(transformed(1), inverseW),
-    hn::Mul(transformed(2), inverseW) };
+  const Vec3 onRay = unprojected(zero);
+  if (!in.needDepth)
+  {
+    return onRay;
+  }
+  const Vec3 farther = unprojected(one);
+  const Vec3 along{ hn::Sub(farther.x, onRay.x), hn::Sub(farther.y, onRay.y),
+    hn::Sub(farther.z, onRay.z) };
+  const VF z = hn::BitCast(d, hn::LoadU(du, in.depth + i));
+  // A word that is no finite z (a fuzzed frame) gives the ray's point at ndc z = 0.
+  const MF usable =
+    hn::And(hn::Ne(along.z, zero), IsFiniteLane(d, hn::Div(hn::Sub(z, onRay.z), along.z)));
+  const VF t =
+    hn::IfThenElseZero(usable, hn::Div(hn::Sub(z, onRay.z), hn::IfThenElse(usable, along.z, one)));
+  return { hn::MulAdd(along.x, t, onRay.x), hn::MulAdd(along.y, t, onRay.y),
+    hn::MulAdd(along.z, t, onRay.z) };
 }
 
 // One vector of covered pixels as the lights see them: decoded from the G-buffer words.

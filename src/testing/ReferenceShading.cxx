@@ -36,15 +36,22 @@ double PowerOf(double s, double n)
   return std::pow(std::clamp(s, 0.0, 1.0), n);
 }
 
-// The pixel's view-space point, from its window coordinates and depth.
+// The pixel's view-space point: on its ray, at the surface's view-space z.
 glm::dvec3 ViewPoint(
-  const FrameBuffer& frame, const ViewProjection& view, int x, int y, double depth)
+  const FrameBuffer& frame, const ViewProjection& view, int x, int y, double viewZ)
 {
   const glm::dmat4 inverse = glm::inverse(glm::dmat4(view.projection));
-  const glm::dvec4 ndc(2.0 * (x + 0.5) / frame.Width() - 1.0,
-    2.0 * (y + 0.5) / frame.Height() - 1.0, 2.0 * depth - 1.0, 1.0);
-  const glm::dvec4 homogeneous = inverse * ndc;
-  return glm::dvec3(homogeneous) / homogeneous.w;
+  const auto unprojected = [&](double ndcZ)
+  {
+    const glm::dvec4 homogeneous = inverse *
+      glm::dvec4(
+        2.0 * (x + 0.5) / frame.Width() - 1.0, 2.0 * (y + 0.5) / frame.Height() - 1.0, ndcZ, 1.0);
+    return glm::dvec3(homogeneous) / homogeneous.w;
+  };
+  const glm::dvec3 onRay = unprojected(0.0);
+  const glm::dvec3 along = unprojected(1.0) - onRay;
+  const double t = (viewZ - onRay.z) / along.z;
+  return std::isfinite(t) ? onRay + t * along : onRay;
 }
 
 // How one light reaches a point: the unit direction to it, and the attenuation and spot factor
@@ -149,7 +156,7 @@ ReferencePixel ReferenceShade(const FrameBuffer& frame, const std::vector<Light>
     pixel.row >= 0 && static_cast<std::size_t>(pixel.row) < frame.Table().RowCount();
   const double exponent =
     hasSpecular ? frame.Table().RowExponent(static_cast<SpecularRow>(pixel.row)) : 0.0;
-  const glm::dvec3 position = ViewPoint(frame, view, x, y, pixel.depth);
+  const glm::dvec3 position = ViewPoint(frame, view, x, y, pixel.viewZ);
   glm::dvec3 toViewer(0.0, 0.0, 1.0);
   if (settings.localViewer && Usable(position))
   {

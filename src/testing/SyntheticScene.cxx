@@ -103,11 +103,10 @@ SyntheticScene MakeSphereScene(FrameBuffer& frame)
       }
       const Sphere& sphere = spheres[hit];
       const glm::vec3 point = nearest * ray;
-      const glm::vec4 clip = scene.view.projection * glm::vec4(point, 1.0f);
       GBufferPixel pixel;
       pixel.covered = true;
       pixel.lit = true;
-      pixel.depth = 0.5f * (clip.z / clip.w) + 0.5f;
+      pixel.viewZ = point.z;
       // A non-unit normal, as interpolation leaves them: the kernel must divide by |N|.
       pixel.normal = (point - sphere.center) * (0.7f + 0.2f * hit);
       pixel.ambient = Ambient * sphere.color;

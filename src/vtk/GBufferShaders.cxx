@@ -19,6 +19,7 @@ namespace
 const char* const PackingExtension = R"(//VTK::System::Dec
 #if __VERSION__ < 330 && !defined(GL_ES)
 #extension GL_ARB_explicit_attrib_location : require
+#extension GL_ARB_shader_bit_encoding : require
 #endif
 #ifdef GL_ES
 precision highp int;
@@ -54,10 +55,6 @@ uint tableSnorm16(float v)
 {
   return uint(int(floor(clamp(v, -1.0, 1.0) * 32767.0 + 0.5))) & 0xFFFFu;
 }
-uint tableDepth()
-{
-  return uint(clamp(gl_FragCoord.z, 0.0, 1.0) * 4294967040.0);
-}
 uint tableCovered()
 {
   return uint(tableFrameTag) << 28u;
@@ -83,7 +80,7 @@ const char* const PackLit = R"(
     tableSurface = uvec4(tableOctahedral(normalVCVSOutput), tableA.x, tableD.x, tableS.x);
     tableFlags = tableRow | tableCovered() | (tableLit ? 8192u : 0u) | (tableA.y << 16u) |
       (tableD.y << 20u) | (tableS.y << 24u);
-    tableDepthWord = tableDepth();
+    tableDepthWord = floatBitsToUint(//VTK::TableShade::ViewZ);
   }
 )";
 
@@ -122,7 +119,7 @@ const char* const PackUnlit = R"(
     uvec2 tableA = tableTriple(tableVtkColor[0].rgb);
     tableSurface = uvec4(0u, tableA.x, 0u, 0u);
     tableFlags = tableCovered() | (tableA.y << 16u);
-    tableDepthWord = tableDepth();
+    tableDepthWord = floatBitsToUint(//VTK::TableShade::ViewZ);
   }
 )";
 
@@ -271,6 +268,12 @@ void WriteGBuffer(std::string& vertexShader, const std::string& geometryShader,
   {
     DropAlphaTestOfOpaqueProps(fragmentShader);
   }
+  // The surface's view-space z as VTK's own lighting has it (vertexVC, which imposters move onto
+  // the sphere or tube they draw). VTK declares vertexVC wherever it lights; without it (no
+  // light) the depth words are never read, and a perspective's 1/w stands in.
+  const bool hasVertexVC = fragmentShader.find("vec4 vertexVC") != std::string::npos;
+  vtkShaderProgram::Substitute(fragmentShader, "//VTK::TableShade::ViewZ",
+    hasVertexVC ? "vertexVC.z" : "-1.0 / gl_FragCoord.w", true);
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::TableShade::Dec",
     std::string(ColorPacking) + PackingDeclarations, false);
   vtkShaderProgram::Substitute(fragmentShader, "gl_FragData[", "tableVtkColor[", true);
