@@ -106,7 +106,56 @@ struct vtkTableShadingPass::Internals
 
   bool PrepareFrame(const vtkRenderState* s, vtkOpenGLRenderWindow* window,
     const WindowTarget& target, const Viewport& viewport, bool ownSteps);
+  // What the pass reports of the frame just shaded (its Last* getters).
+  void RecordFrame(vtkTableShadingPass& pass, const ShadedFrame& result,
+    std::chrono::steady_clock::time_point start, std::chrono::steady_clock::time_point drawn);
+  // The props the G-buffer leaves to VTK, drawn as VTK draws them, depth-tested against the
+  // composite (the skyboxes here only where they did not go first). Returns how many drew.
+  int DrawLeftToVtk(
+    const vtkRenderState* s, vtkOpenGLState* state, const Viewport& viewport, bool skyboxesDrawn);
 };
+
+void vtkTableShadingPass::Internals::RecordFrame(vtkTableShadingPass& pass,
+  const ShadedFrame& result, std::chrono::steady_clock::time_point start,
+  std::chrono::steady_clock::time_point drawn)
+{
+  const tableshade::PixelRect& covered = this->GBuffer.Covered();
+  pass.LastShadedRegion[0] = covered.x;
+  pass.LastShadedRegion[1] = covered.y;
+  pass.LastShadedRegion[2] = covered.width;
+  pass.LastShadedRegion[3] = covered.height;
+  const bool multisampled = this->GBuffer.Samples() > 0;
+  pass.LastMultisamples = this->GBuffer.Samples();
+  pass.LastEdgeReadBackBytes =
+    multisampled ? static_cast<vtkIdType>(this->GBuffer.Multisampled().LastSlotBytesRead()) : 0;
+  pass.LastReadBackBytes =
+    static_cast<vtkIdType>(this->ReadBack.BytesRead()) + pass.LastEdgeReadBackBytes;
+  pass.LastEdgePixels =
+    multisampled ? static_cast<vtkIdType>(this->GBuffer.Multisampled().LastEdgePixels()) : 0;
+  pass.LastCoveredPixels = static_cast<vtkIdType>(result.pixels.covered);
+  pass.LastLitPixels = static_cast<vtkIdType>(result.pixels.lit);
+  pass.StageTimes[0] = Milliseconds(start, drawn);
+  pass.StageTimes[1] = Milliseconds(result.prepared, result.read);
+  pass.StageTimes[2] =
+    Milliseconds(drawn, result.prepared) + Milliseconds(result.read, result.shaded);
+}
+
+int vtkTableShadingPass::Internals::DrawLeftToVtk(
+  const vtkRenderState* s, vtkOpenGLState* state, const Viewport& viewport, bool skyboxesDrawn)
+{
+  int rendered = 0;
+  if (!skyboxesDrawn && !this->GBuffer.Skyboxes().empty())
+  {
+    state->vtkglScissor(viewport.x, viewport.y, viewport.width, viewport.height);
+    rendered += DrawAsVtkDoes(this->GBuffer.Skyboxes(), s);
+  }
+  if (!this->GBuffer.DrawnByVtk().empty())
+  {
+    state->vtkglScissor(viewport.x, viewport.y, viewport.width, viewport.height);
+    rendered += DrawAsVtkDoes(this->GBuffer.DrawnByVtk(), s);
+  }
+  return rendered;
+}
 
 // Prepares the GPU targets and the CPU frame buffer for a frame of `viewport`'s size, and picks
 // the G-buffer's depth. Returns whether that is the target's own (ShareableDepth).
@@ -382,10 +431,6 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
       this->CheckGLError("classifying the G-buffer's samples");
     }
     const Clock::time_point drawn = Clock::now();
-    this->LastShadedRegion[0] = covered.x;
-    this->LastShadedRegion[1] = covered.y;
-    this->LastShadedRegion[2] = covered.width;
-    this->LastShadedRegion[3] = covered.height;
     const CompositeStage::Choice composite =
       impl.Composite.Choose(renderer, window, target, viewport, gbuffer, sharedDepth);
     copy = composite.copy;
@@ -409,20 +454,7 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
                       "shades it with the depth words of an earlier frame, the next with its own.");
     }
     this->CheckGLError("reading the G-buffer back");
-    this->LastMultisamples = gbuffer.Samples();
-    this->LastEdgeReadBackBytes = gbuffer.Samples() > 0
-      ? static_cast<vtkIdType>(gbuffer.Multisampled().LastSlotBytesRead())
-      : 0;
-    this->LastReadBackBytes =
-      static_cast<vtkIdType>(impl.ReadBack.BytesRead()) + this->LastEdgeReadBackBytes;
-    this->LastEdgePixels =
-      gbuffer.Samples() > 0 ? static_cast<vtkIdType>(gbuffer.Multisampled().LastEdgePixels()) : 0;
-    this->LastCoveredPixels = static_cast<vtkIdType>(result.pixels.covered);
-    this->LastLitPixels = static_cast<vtkIdType>(result.pixels.lit);
-    this->StageTimes[0] = Milliseconds(start, drawn);
-    this->StageTimes[1] = Milliseconds(result.prepared, result.read);
-    this->StageTimes[2] =
-      Milliseconds(drawn, result.prepared) + Milliseconds(result.read, result.shaded);
+    impl.RecordFrame(*this, result, start, drawn);
   }
   state->PopFramebufferBindings();
   const Clock::time_point compositeStart = Clock::now();
@@ -438,18 +470,7 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
   this->CheckGLError("compositing");
   this->StageTimes[3] = Milliseconds(compositeStart, Clock::now());
 
-  // What the G-buffer leaves to VTK, drawn as VTK draws it, depth-tested against the composite.
-  if (!skyboxesFirst && !gbuffer.Skyboxes().empty())
-  {
-    state->vtkglScissor(viewport.x, viewport.y, viewport.width, viewport.height);
-    rendered += DrawAsVtkDoes(gbuffer.Skyboxes(), s);
-  }
-  if (!gbuffer.DrawnByVtk().empty())
-  {
-    state->vtkglScissor(viewport.x, viewport.y, viewport.width, viewport.height);
-    rendered += DrawAsVtkDoes(gbuffer.DrawnByVtk(), s);
-  }
-  return rendered;
+  return rendered + impl.DrawLeftToVtk(s, state, viewport, skyboxesFirst);
 }
 
 // Draws the G-buffer inside the pass's own PreRender() and PostRender(), which give the props
