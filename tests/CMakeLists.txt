@@ -165,7 +165,7 @@ if(TARGET TableShade::Rendering)
     TABLESHADE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   vtk_module_autoinit(TARGETS tableshade_fidelity_tests
     MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType)
-  gtest_discover_tests(tableshade_fidelity_tests PROPERTIES LABELS "fidelity"
+  gtest_discover_tests(tableshade_fidelity_tests NO_PRETTY_VALUES PROPERTIES LABELS "fidelity"
     SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]" DISCOVERY_TIMEOUT 60)
 endif()
 

@@ -52,6 +52,7 @@
 #include <cstdlib>
 #include <functional>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -304,6 +305,12 @@ struct Cell
   return ::testing::AssertionFailure()
     << "FXAA on: max " << agreement.maxDifference << "/255, " << agreement.shareWithin1
     << "% within 1/255 of " << agreement.compared << " pixels";
+}
+
+// gtest prints a cell by its name.
+void PrintTo(const Cell& cell, std::ostream* out)
+{
+  *out << cell.name;
 }
 
 void RunCell(const Cell& cell)
