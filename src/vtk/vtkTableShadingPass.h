@@ -109,12 +109,9 @@ public:
 
   ///@{
   /**
-   * Intervals per row of the table's octave form (rounded up to a power of two, clamped to
-   * [16, 65536]; default 1024), whose error is at most 128 * 127 / (32 R^2): 0.12/255 at the
-   * default, and within 0.5/255 from 512 up. That form serves specular powers in (0, 1), and
-   * CPUs whose vectors hold fewer than 8 floats (no AVX2). Powers of 0 and from 1 up take the
-   * table's compact form on AVX2 and AVX-512: 8 quintic or 16 cubic pieces per row (one vector
-   * register a coefficient), within 0.05/255 at any resolution.
+   * Intervals per row of the table's octave form, rounded up to a power of two; default 1024.
+   * More intervals make specular powers below 1, and CPUs without AVX2, more accurate (the
+   * README's "The table" gives the error bounds).
    */
   vtkSetClampMacro(TableResolution, int, 16, 65536);
   vtkGetMacro(TableResolution, int);

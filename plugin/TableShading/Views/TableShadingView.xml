@@ -51,11 +51,8 @@
                          default_values="1024">
         <IntRangeDomain name="range" min="16" max="65536" />
         <Documentation>
-          Intervals per row of the table's octave form (rounded up to a power of two), whose
-          largest error is 128 * 127 / (32 R^2): 0.12/255 at the default 1024. That form serves
-          specular powers between 0 and 1, and CPUs without AVX2. Powers of 0 and from 1 up take
-          the table's compact form on AVX2 and AVX-512 (8 quintic or 16 cubic pieces, one
-          vector register a coefficient), within 0.05/255 at every resolution.
+          Intervals per row of the table's octave form, rounded up to a power of two. More
+          intervals make specular powers below 1, and CPUs without AVX2, more accurate.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="TableResolutionInfo"
@@ -74,8 +71,8 @@
         <BooleanDomain name="bool" />
         <Documentation>
           The vector to the viewer goes from each surface point to the eye (on, as VTK's
-          light-kit shading) or is the view direction everywhere (off, as VTK's headlight-only
-          shading). Parallel projections always use the view direction.
+          light-kit shading, in parallel projection too) or is the view direction everywhere
+          (off, as VTK's headlight-only shading).
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="TableShadedPixels"
