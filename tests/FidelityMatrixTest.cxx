@@ -44,6 +44,7 @@
 #include <vtkTextureMapToSphere.h>
 #include <vtkTransform.h>
 #include <vtkUnsignedCharArray.h>
+#include <vtkVersionMacros.h>
 
 #include <gtest/gtest.h>
 
@@ -280,6 +281,15 @@ struct Scene
     return count;
   }
 };
+
+// VTK 9.1's shaders take pow(max(0.0, s), SpecularPower), which at SpecularPower 0 is pow(0, 0)
+// where s <= 0: undefined in GLSL, so VTK 9.1's own image there is the driver's. VTK 9.2 takes
+// max(1e-6, s) (headlight) and max(1e-5, s) (other lights), giving 1, as the pass does.
+#if VTK_VERSION_NUMBER < VTK_VERSION_CHECK(9, 2, 0)
+const char* const VtkPowZeroZero = "VTK 9.1 computes pow(0, 0), undefined in GLSL";
+#else
+const char* const VtkPowZeroZero = nullptr;
+#endif
 
 // A cell's change to the base scene.
 using Change = std::function<void(Scene&)>;
@@ -599,7 +609,7 @@ std::vector<Cell> Cells()
         s.bunny->GetProperty()->SetSpecularPower(0.0);
         s.bunny->GetProperty()->SetSpecular(0.3);
       },
-      nullptr },
+      VtkPowZeroZero },
     { "SpecularPowerOne", [](Scene& s) { s.bunny->GetProperty()->SetSpecularPower(1.0); },
       nullptr },
     { "FXAA",
@@ -652,7 +662,8 @@ std::vector<Cell> Cells()
         Lights::Kit, f.change, samples > 0 && f.multisampledGap ? f.multisampledGap : f.gap });
     }
   }
-  // SpecularPower 0 under the headlight alone: VTK adds pow(max(0, N.z), 0) = 1 on every pixel.
+  // SpecularPower 0 under the headlight alone: VTK 9.2 adds pow(max(1e-6, N.z), 0) = 1 on every
+  // pixel.
   for (int samples : { 0, 4 })
   {
     cells.push_back({ "HeadlightSpecularPowerZeroMsaa" + std::to_string(samples), samples, false,
@@ -662,7 +673,7 @@ std::vector<Cell> Cells()
         s.bunny->GetProperty()->SetSpecularPower(0.0);
         s.bunny->GetProperty()->SetSpecular(0.3);
       },
-      nullptr });
+      VtkPowZeroZero });
   }
   // Clipping ranges, with a positional light: positions come from the depth.
   const double ranges[][2] = { { 1e-5, 1e3 }, { 1e-6, 1e6 }, { 1e-9, 1e12 } };

@@ -30,6 +30,7 @@
 #include <vtkSphereSource.h>
 #include <vtkToneMappingPass.h>
 #include <vtkUnsignedCharArray.h>
+#include <vtkVersionMacros.h>
 #include <vtkWindowToImageFilter.h>
 
 #include <gtest/gtest.h>
@@ -277,11 +278,19 @@ TEST(PassRobustness, SpecularPowerAndCoefficientsAtTheirLimits)
   {
     for (const double specular : { 0.0, 1.0 })
     {
+#if VTK_VERSION_NUMBER < VTK_VERSION_CHECK(9, 2, 0)
+      if (power <= 0.0 && specular > 0.0)
+      {
+        // VTK 9.1's headlight takes pow(max(0.0, N.z), 0): pow(0, 0), undefined in GLSL, where
+        // the surface faces away; its image there is the driver's (9.2 takes max(1e-6, N.z)).
+        continue;
+      }
+#endif
       SCOPED_TRACE(
         "specular power " + std::to_string(power) + ", specular " + std::to_string(specular));
       Rig rig(Sphere());
-      // VTK's headlight adds pow(0, 0) = 1 of specular where the surface faces away too; VTK's
-      // look (AsVTK) does the same, the patent's halfway model does not.
+      // VTK 9.2's headlight adds pow(1e-6, 0) = 1 of specular where the surface faces away too;
+      // VTK's look (AsVTK) does the same, the patent's halfway model does not.
       rig.pass->SetSpecularModelToAsVTK();
       rig.actor->GetProperty()->SetSpecularPower(power); // VTK clamps to [0, 128]
       rig.actor->GetProperty()->SetSpecular(specular);

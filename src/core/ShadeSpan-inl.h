@@ -662,7 +662,7 @@ ShadedPixels ShadeSpanWith(const SpanInputs& in, int row, int xBegin, int xEnd, 
       const MF lit = hn::And(hn::Gt(cosine, zero), hn::Gt(attenuation, zero));
       if (in.zeroPowerRow >= 0)
       {
-        // VTK's headlight: pow(0, 0) = 1 of specular where the surface faces away.
+        // VTK 9.2's headlight: pow(1e-6, 0) = 1 of specular where the surface faces away.
         const MF zeroPower =
           hn::RebindMask(d, hn::Eq(surface.specularRows.lanes, hn::Set(DI(), in.zeroPowerRow)));
         const MF facingAway =

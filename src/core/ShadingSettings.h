@@ -24,9 +24,9 @@ struct ShadingSettings
   /// in parallel projection too, as VTK 9's shaders take it. Infinite viewer: V is the view
   /// direction for every pixel (OpenGL's default, VTK's headlight path).
   bool localViewer = true;
-  /// VTK's headlight shader takes pow(max(0, N.z), SpecularPower) whether or not the surface
-  /// faces the light, so SpecularPower 0 gives the whole specular term (GLSL's pow(0, 0) = 1)
-  /// on pixels facing away too. On: the same, for a lone headlight (AsVTK sets it).
+  /// VTK 9.2's headlight shader takes pow(max(1e-6, N.z), SpecularPower) whether or not the
+  /// surface faces the light, so SpecularPower 0 gives the whole specular term on pixels
+  /// facing away too. On: the same, for a lone headlight (AsVTK sets it).
   bool zeroPowerFacingAway = false;
 };
 
