@@ -443,37 +443,41 @@ HWY_INLINE Vec3 ViewPosition(const SpanInputs& in, const SpanConstants& span, st
     ndcY = hn::MulAdd(hn::Add(y, half), span.yScale, hn::Neg(one));
   }
   const VF ndcX = hn::MulAdd(hn::Add(x, half), span.xScale, hn::Neg(one));
-  // The ray's points at ndc z = 0 and 1.
-  const auto unprojected = [&](VF ndcZ)
+  // The pixel's ray in homogeneous view coordinates: base + ndcZ * m's third column.
+  const auto atZero = [&](int r)
   {
-    const auto transformed = [&](int r)
-    {
-      return hn::MulAdd(hn::Set(d, m[r]), ndcX,
-        hn::MulAdd(hn::Set(d, m[4 + r]), ndcY,
-          hn::MulAdd(hn::Set(d, m[8 + r]), ndcZ, hn::Set(d, m[12 + r]))));
-    };
-    const VF w = transformed(3);
-    const MF usable = hn::Ne(w, zero);
-    const VF inverseW = hn::IfThenElseZero(usable, hn::Div(one, hn::IfThenElse(usable, w, one)));
-    return Vec3{ hn::Mul(transformed(0), inverseW), hn::Mul(transformed(1), inverseW),
-      hn::Mul(transformed(2), inverseW) };
+    return hn::MulAdd(
+      hn::Set(d, m[r]), ndcX, hn::MulAdd(hn::Set(d, m[4 + r]), ndcY, hn::Set(d, m[12 + r])));
   };
-  const Vec3 onRay = unprojected(zero);
+  const VF bx = atZero(0);
+  const VF by = atZero(1);
+  const VF bz = atZero(2);
+  const VF bw = atZero(3);
   if (!in.needDepth)
   {
-    return onRay;
+    // The ray's point at ndc z = 0.
+    const MF usable = hn::Ne(bw, zero);
+    const VF inverseW = hn::IfThenElseZero(usable, hn::Div(one, hn::IfThenElse(usable, bw, one)));
+    return { hn::Mul(bx, inverseW), hn::Mul(by, inverseW), hn::Mul(bz, inverseW) };
   }
-  const Vec3 farther = unprojected(one);
-  const Vec3 along{ hn::Sub(farther.x, onRay.x), hn::Sub(farther.y, onRay.y),
-    hn::Sub(farther.z, onRay.z) };
+  // The ray's point at view-space z = Z (the depth word): solving (bz + t cz) / (bw + t cw) = Z
+  // for t leaves x = (bx (cz - Z cw) + cx (Z bw - bz)) / (bw cz - bz cw), and y alike.
+  const VF cx = hn::Set(d, m[8]);
+  const VF cy = hn::Set(d, m[9]);
+  const VF cz = hn::Set(d, m[10]);
+  const VF cw = hn::Set(d, m[11]);
   const VF z = hn::BitCast(d, hn::LoadU(du, in.depth + i));
-  // A word that is no finite z (a fuzzed frame) gives the ray's point at ndc z = 0.
-  const MF usable =
-    hn::And(hn::Ne(along.z, zero), IsFiniteLane(d, hn::Div(hn::Sub(z, onRay.z), along.z)));
-  const VF t =
-    hn::IfThenElseZero(usable, hn::Div(hn::Sub(z, onRay.z), hn::IfThenElse(usable, along.z, one)));
-  return { hn::MulAdd(along.x, t, onRay.x), hn::MulAdd(along.y, t, onRay.y),
-    hn::MulAdd(along.z, t, onRay.z) };
+  const VF denominator = hn::MulSub(bw, cz, hn::Mul(bz, cw));
+  const VF alongZ = hn::NegMulAdd(z, cw, cz); // cz - Z cw
+  const VF acrossZ = hn::MulSub(z, bw, bz);   // Z bw - bz
+  const MF divisible = hn::Ne(denominator, zero);
+  const VF inverse =
+    hn::IfThenElseZero(divisible, hn::Div(one, hn::IfThenElse(divisible, denominator, one)));
+  const VF px = hn::Mul(hn::MulAdd(bx, alongZ, hn::Mul(cx, acrossZ)), inverse);
+  const VF py = hn::Mul(hn::MulAdd(by, alongZ, hn::Mul(cy, acrossZ)), inverse);
+  // A word that is no finite z (a fuzzed frame) gives no finite point: such lanes are then lit
+  // by no positional light, and their viewer falls back to the view direction.
+  return { px, py, z };
 }
 
 // One vector of covered pixels as the lights see them: decoded from the G-buffer words.
