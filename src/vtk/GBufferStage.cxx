@@ -125,7 +125,7 @@ bool DrawsLinesOrPoints(vtkProp* prop)
 bool IsAnnotation(vtkProp* prop)
 {
   static const char* const classes[] = { "vtkCubeAxesActor", "vtkPolarAxesActor",
-    "vtkGridAxesActor3D", "vtkGridAxesActor2D", "vtkAxisActor", "vtkAxisFollower",
+    "vtkGridAxes3DActor", "vtkGridAxes2DActor", "vtkAxisActor", "vtkAxisFollower",
     "vtkProp3DAxisFollower", "vtkTextActor3D", "vtkBillboardTextActor3D" };
   for (const char* name : classes)
   {

@@ -22,6 +22,14 @@ add_test(NAME paraview_view
 set_tests_properties(paraview_view PROPERTIES LABELS "paraview" TIMEOUT 180
   ENVIRONMENT "${python_env}" FAIL_REGULAR_EXPRESSION "FAILED")
 
+# Issue 26's matrix through ParaView: the table view (As VTK) against the standard Render View.
+add_test(NAME paraview_fidelity_matrix
+  COMMAND "${TABLESHADE_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/fidelity_matrix.py"
+    --plugin "$<TARGET_FILE:TableShading>" --tableshade "$<TARGET_FILE:tableshade>"
+    --bunny "${bunny}" --out "${work}/fidelity")
+set_tests_properties(paraview_fidelity_matrix PROPERTIES LABELS "paraview;fidelity" TIMEOUT 300
+  ENVIRONMENT "${python_env}" FAIL_REGULAR_EXPRESSION "FAILED")
+
 if(TABLESHADE_MPIEXEC)
   add_test(NAME paraview_two_ranks
     COMMAND ${CMAKE_COMMAND} -DPVBATCH=${TABLESHADE_PVBATCH} -DMPIEXEC=${TABLESHADE_MPIEXEC}
