@@ -49,6 +49,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -356,6 +357,26 @@ void RunCell(const Cell& cell)
   EXPECT_TRUE(shaded) << cell.name;
 }
 
+// The bunny colored by direct RGB point scalars, channel c varying over `spread[c]` values from
+// `base[c]` (blue downwards).
+void UseDirectColors(Scene& scene, const std::array<int, 3>& base, const std::array<int, 3>& spread)
+{
+  vtkNew<vtkPolyData> copy;
+  copy->ShallowCopy(Bunny());
+  vtkNew<vtkUnsignedCharArray> rgb;
+  rgb->SetName("RGB");
+  rgb->SetNumberOfComponents(3);
+  for (vtkIdType i = 0; i < copy->GetNumberOfPoints(); ++i)
+  {
+    rgb->InsertNextTuple3(base[0] + (i * 37) % spread[0], base[1] + (i * 11) % spread[1],
+      base[2] - (i * 7) % spread[2]);
+  }
+  copy->GetPointData()->SetScalars(rgb);
+  scene.bunnyMapper->SetInputData(copy);
+  scene.bunnyMapper->ScalarVisibilityOn();
+  scene.bunnyMapper->SetColorModeToDirectScalars();
+}
+
 void SetRepresentation(Scene& scene, int representation)
 {
   for (vtkActor* actor : { scene.bunny.Get(), scene.sphere.Get() })
@@ -484,39 +505,13 @@ std::vector<Cell> Cells()
       },
       nullptr },
     { "DirectRgbScalars",
-      [](Scene& s)
-      {
-        vtkNew<vtkPolyData> copy;
-        copy->ShallowCopy(Bunny());
-        vtkNew<vtkUnsignedCharArray> rgb;
-        rgb->SetName("RGB");
-        rgb->SetNumberOfComponents(3);
-        for (vtkIdType i = 0; i < copy->GetNumberOfPoints(); ++i)
-        {
-          rgb->InsertNextTuple3(100 + (i * 37) % 156, 90 + (i * 11) % 160, 200 - (i * 7) % 120);
-        }
-        copy->GetPointData()->SetScalars(rgb);
-        s.bunnyMapper->SetInputData(copy);
-        s.bunnyMapper->ScalarVisibilityOn();
-        s.bunnyMapper->SetColorModeToDirectScalars();
+      [](Scene& s) {
+        UseDirectColors(s, { 100, 90, 200 }, { 156, 160, 120 });
       },
       nullptr, extrapolated },
     { "DirectRgbScalarsMidRange",
-      [](Scene& s)
-      {
-        vtkNew<vtkPolyData> copy;
-        copy->ShallowCopy(Bunny());
-        vtkNew<vtkUnsignedCharArray> rgb;
-        rgb->SetName("RGB");
-        rgb->SetNumberOfComponents(3);
-        for (vtkIdType i = 0; i < copy->GetNumberOfPoints(); ++i)
-        {
-          rgb->InsertNextTuple3(110 + (i * 37) % 40, 100 + (i * 11) % 40, 120 - (i * 7) % 40);
-        }
-        copy->GetPointData()->SetScalars(rgb);
-        s.bunnyMapper->SetInputData(copy);
-        s.bunnyMapper->ScalarVisibilityOn();
-        s.bunnyMapper->SetColorModeToDirectScalars();
+      [](Scene& s) {
+        UseDirectColors(s, { 110, 100, 120 }, { 40, 40, 40 });
       },
       nullptr },
     { "Texture",
