@@ -86,7 +86,8 @@ tableshade_make_vtk_root() {
   fi
   echo "tableshade: making the Debian 12 root with Debian's VTK 9.1 in $TABLESHADE_VTK_ROOT (once; about 3.5 GB)" >&2
   if ! tableshade_installed debootstrap; then
-    apt-get install -y -qq --no-remove debootstrap >/dev/null
+    apt-get install -y -qq --no-remove debootstrap >/dev/null 2>&1 ||
+      { apt-get update -qq && apt-get install -y -qq --no-remove debootstrap >/dev/null; }
   fi
   TABLESHADE_VTK_ROOT=$partial tableshade_vtk_root_unmounted
   rm -rf "$partial"
@@ -120,7 +121,8 @@ tableshade_copy_into_vtk_root() {
   rm -rf "$destination"
   mkdir -p "$destination"
   (cd "$TABLESHADE_ROOT" && git ls-files -z --cached --others --exclude-standard |
-    tar --null --files-from=- --create --file=- 2>/dev/null) | tar -x -C "$destination"
+    tar --null --files-from=- --ignore-failed-read --create --file=- 2>/dev/null) |
+    tar -x -C "$destination"
 }
 
 # The second configuration's test command: test.sh in the root (its ctest arguments as given
