@@ -65,7 +65,7 @@ struct SpanInputs
   bool needDepth;    // the surface's own point (positional lights), from its depth
   bool perPixelViewer;
   SpecularModel model;
-  std::int32_t zeroPowerRow; // the row of exponent 0 where it lights pixels facing away, else -1
+  std::int32_t zeroPowerRow;   // the row of exponent 0 where it lights pixels facing away, else -1
   float inverseProjection[16]; // column-major
 };
 
