@@ -250,11 +250,14 @@ ShadedPixels ShadingKernel::ShadeRectPlaced(FrameBuffer& frame, const PixelRect&
   in.needDepth = this->NeedDepth_;
   in.perPixelViewer = this->PerPixelViewer_;
   in.model = this->Settings_.model;
-  bool zeroPowerFound = false;
-  const SpecularRow zeroPower = table.FindRow(0.0f, zeroPowerFound);
-  in.zeroPowerRow = this->Settings_.zeroPowerFacingAway && zeroPowerFound
-    ? static_cast<std::int32_t>(zeroPower)
-    : -1;
+  in.zeroPowerRow = -1;
+  if (this->Settings_.zeroPowerFacingAway)
+  {
+    // Looked for only where asked: the search runs over the table's rows.
+    bool zeroPowerFound = false;
+    const SpecularRow zeroPower = table.FindRow(0.0f, zeroPowerFound);
+    in.zeroPowerRow = zeroPowerFound ? static_cast<std::int32_t>(zeroPower) : -1;
+  }
   for (int column = 0; column < 4; ++column)
   {
     for (int row = 0; row < 4; ++row)
