@@ -403,8 +403,6 @@ std::vector<Cell> Cells()
     }
   }
   // Representations x multisamples.
-  const char* linesAndPoints =
-    "5: in multisampled windows, actors with lines or points are left to VTK";
   struct Representation
   {
     const char* name;
@@ -419,15 +417,15 @@ std::vector<Cell> Cells()
         s.bunny->GetProperty()->EdgeVisibilityOn();
         s.bunny->GetProperty()->SetEdgeColor(0.2, 0.2, 0.2);
       },
-      linesAndPoints },
-    { "Wireframe", [](Scene& s) { SetRepresentation(s, VTK_WIREFRAME); }, linesAndPoints },
+      nullptr },
+    { "Wireframe", [](Scene& s) { SetRepresentation(s, VTK_WIREFRAME); }, nullptr },
     { "Points",
       [](Scene& s)
       {
         SetRepresentation(s, VTK_POINTS);
         s.bunny->GetProperty()->SetPointSize(3.0);
       },
-      linesAndPoints },
+      nullptr },
     { "PointsAsSpheres",
       [](Scene& s)
       {
@@ -435,7 +433,7 @@ std::vector<Cell> Cells()
         s.bunny->GetProperty()->SetPointSize(6.0);
         s.bunny->GetProperty()->RenderPointsAsSpheresOn();
       },
-      linesAndPoints },
+      nullptr },
     { "LinesAsTubes",
       [](Scene& s)
       {
@@ -443,7 +441,7 @@ std::vector<Cell> Cells()
         s.bunny->GetProperty()->SetLineWidth(4.0);
         s.bunny->GetProperty()->RenderLinesAsTubesOn();
       },
-      linesAndPoints },
+      nullptr },
   };
   for (int samples : { 0, 4 })
   {

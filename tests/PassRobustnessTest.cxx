@@ -255,21 +255,44 @@ TEST(PassRobustness, LinesAndVerticesRenderAsVtkRendersThem)
     lines->InsertNextCell(2, line);
     vertices->InsertNextCell(1, &i);
   }
-  vtkNew<vtkPolyData> wires;
-  wires->SetPoints(sphere->GetPoints());
-  wires->SetLines(lines);
-  // Lines and points without normals are drawn without lighting: VTK's color, none lit.
-  // Multisampled, VTK draws them itself (DrawsLinesOrPoints in the pass).
-  const tableshade::test::ExpectedShading expected{ 1.0, 0.0,
-    tableshade::test::TestMultisamples() > 0 };
-  Rig lineRig(wires);
-  lineRig.ExpectLikeNative(expected);
-  vtkNew<vtkPolyData> dots;
-  dots->SetPoints(sphere->GetPoints());
-  dots->SetVerts(vertices);
-  Rig dotRig(dots);
-  dotRig.actor->GetProperty()->SetPointSize(3);
-  dotRig.ExpectLikeNative(expected);
+  for (const bool normals : { false, true })
+  {
+    vtkNew<vtkPolyData> wires;
+    wires->SetPoints(sphere->GetPoints());
+    wires->SetLines(lines);
+    vtkNew<vtkPolyData> dots;
+    dots->SetPoints(sphere->GetPoints());
+    dots->SetVerts(vertices);
+    if (normals)
+    {
+      wires->GetPointData()->SetNormals(sphere->GetPointData()->GetNormals());
+      dots->GetPointData()->SetNormals(sphere->GetPointData()->GetNormals());
+    }
+    // Lines and points without normals are drawn without lighting: VTK's color, none lit.
+    const tableshade::test::ExpectedShading expected{ 1.0, normals ? 1.0 : 0.0 };
+    for (const float width : { 1.0f, 2.0f, 3.0f, 6.0f })
+    {
+      SCOPED_TRACE(
+        std::string(normals ? "with" : "without") + " normals, width " + std::to_string(width));
+      Rig lineRig(wires);
+      lineRig.actor->GetProperty()->SetLineWidth(width);
+      lineRig.ExpectLikeNative(expected);
+      Rig dotRig(dots);
+      dotRig.actor->GetProperty()->SetPointSize(width);
+      dotRig.ExpectLikeNative(expected);
+      if (normals)
+      {
+        Rig tubeRig(wires);
+        tubeRig.actor->GetProperty()->SetLineWidth(width);
+        tubeRig.actor->GetProperty()->RenderLinesAsTubesOn();
+        tubeRig.ExpectLikeNative(expected);
+        Rig sphereRig(dots);
+        sphereRig.actor->GetProperty()->SetPointSize(width);
+        sphereRig.actor->GetProperty()->RenderPointsAsSpheresOn();
+        sphereRig.ExpectLikeNative(expected);
+      }
+    }
+  }
 }
 
 TEST(PassRobustness, SpecularPowerAndCoefficientsAtTheirLimits)
@@ -740,8 +763,7 @@ TEST(PassRobustness, PolygonsWithManyVerticesAndTriangleStrips)
   vtkNew<vtkRegularPolygonSource> polygon;
   polygon->SetNumberOfSides(500); // one cell, 500 vertices
   polygon->SetNormal(0.3, 0.2, 1.0);
-  // The polygon alone: its outline as a polyline would be a line cell, which multisampled
-  // frames leave to VTK with the whole prop (LinesAndVerticesRenderAsVtkRendersThem).
+  // The polygon alone, without its outline polyline: every pixel it covers is the polygon's.
   polygon->GeneratePolylineOff();
   polygon->Update();
   // Without point normals the normals come from the fragments' derivatives, which the fan's

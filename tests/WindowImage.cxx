@@ -125,15 +125,6 @@ long CoveredPixels(vtkRenderer* renderer)
   // Multisampled, the pass counts a pixel any of whose samples is covered, VTK's resolved depth
   // one sample's: the pass's count may exceed it by the edge pixels, those whose samples differ.
   const long edges = static_cast<long>(pass->GetLastEdgePixels());
-  if (expected.drawnByVtk)
-  {
-    if (covered == 0 && vtkCovered > 0)
-    {
-      return ::testing::AssertionSuccess();
-    }
-    return ::testing::AssertionFailure() << "the pass shaded " << covered << " pixels of "
-                                         << vtkCovered << " VTK covers; none expected";
-  }
   const bool coveredAsExpected = expected.covered >= 1.0
     ? covered >= vtkCovered && covered <= vtkCovered + edges
     : covered <= vtkCovered + edges && covered > 0 &&

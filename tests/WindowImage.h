@@ -51,9 +51,6 @@ struct ExpectedShading
 {
   double covered = 1.0;
   double lit = 1.0;
-  /// The pass leaves the whole scene to VTK (multisampled lines and points): it shades nothing
-  /// of what VTK covers.
-  bool drawnByVtk = false;
 };
 
 /// Whether the pass's last frame table-shaded what VTK's own frame of the scene covered

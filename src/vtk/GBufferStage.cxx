@@ -12,8 +12,6 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkOpenGLVertexBufferObjectGroup.h"
-#include "vtkPolyData.h"
-#include "vtkPolyDataMapper.h"
 #include "vtkProp3DCollection.h"
 #include "vtkPropAssembly.h"
 #include "vtkPropCollection.h"
@@ -86,37 +84,6 @@ bool IsDrawFramebuffer(vtkOpenGLState* state, vtkOpenGLFramebufferObject* frameb
   unsigned int buffer = 0;
   state->GetCurrentDrawFramebufferState(binding, buffer);
   return binding == framebuffer->GetFBOIndex();
-}
-
-// Whether `prop` is an actor that draws lines or points: a wireframe or points representation,
-// edges or vertices shown, or line or vertex cells in its polygonal mapper's input. llvmpipe
-// rasterizes multisampled lines and points into the G-buffer's integer targets wider than into
-// VTK's color target, so in multisampled frames VTK draws them itself, after the composite,
-// depth-tested against its surfaces.
-bool DrawsLinesOrPoints(vtkProp* prop)
-{
-  vtkActor* actor = vtkActor::SafeDownCast(prop);
-  if (actor == nullptr)
-  {
-    return false;
-  }
-  vtkProperty* property = actor->GetProperty();
-  if (property->GetRepresentation() != VTK_SURFACE || property->GetEdgeVisibility() ||
-    property->GetVertexVisibility())
-  {
-    return true;
-  }
-  vtkPolyDataMapper* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
-  vtkPolyData* input = mapper != nullptr ? mapper->GetInput() : nullptr;
-  if (input == nullptr && mapper != nullptr && mapper->GetNumberOfInputConnections(0) > 0 &&
-    mapper->GetInputDataObject(0, 0) == nullptr)
-  {
-    // Before its first draw the mapper has no input yet: the pipeline runs now rather than in
-    // the draw (once; composite inputs are not polygonal data and are taken as surfaces).
-    mapper->Update();
-    input = mapper->GetInput();
-  }
-  return input != nullptr && (input->GetNumberOfLines() > 0 || input->GetNumberOfVerts() > 0);
 }
 
 // Whether `prop` is one of VTK's annotation props: axes (cube, polar, grid axes, an axis) and 3D
@@ -231,7 +198,7 @@ void GBufferStage::SortProps(const vtkRenderState* s)
     {
       this->Skyboxes_.push_back(prop);
     }
-    else if (IsAnnotation(prop) || (this->Samples_ > 0 && DrawsLinesOrPoints(prop)))
+    else if (IsAnnotation(prop))
     {
       this->DrawnByVtk_.push_back(prop);
     }

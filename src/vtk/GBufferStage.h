@@ -105,8 +105,7 @@ public:
   /// and composited.
   const tableshade::PixelRect& Covered() const { return this->Covered_; }
   /// The props the G-buffer leaves to VTK: the skyboxes; annotation props, such as axes and 3D
-  /// text, which draw lines and blended text with shaders of their own; and in multisampled
-  /// frames the actors that draw lines or points.
+  /// text, which draw lines and blended text with shaders of their own.
   const std::vector<vtkProp*>& Skyboxes() const { return this->Skyboxes_; }
   const std::vector<vtkProp*>& DrawnByVtk() const { return this->DrawnByVtk_; }
   /// The framebuffer this frame's geometry draws into, and the one its single-sampled words are
