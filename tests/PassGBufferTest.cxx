@@ -10,6 +10,7 @@
 #include <vtkCommand.h>
 #include <vtkCullerCollection.h>
 #include <vtkLight.h>
+#include <vtkMapper.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
@@ -20,8 +21,11 @@
 #include <vtkRenderStepsPass.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkShader.h>
+#include <vtkShaderProgram.h>
 #include <vtkSmartPointer.h>
 #include <vtkSphereSource.h>
+#include <vtkVersionMacros.h>
 #include <vtk_glew.h>
 
 #include <glm/geometric.hpp>
@@ -30,6 +34,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 namespace
@@ -564,6 +569,87 @@ TEST(PassGBuffer, MatchesTheReferenceOnTheCapturedGBuffer)
     compared, worst * 255.0);
   EXPECT_GT(compared, 128 * 128 / 5);
   EXPECT_EQ(scene.pass->GetLastLitPixels(), scene.pass->GetLastCoveredPixels());
+}
+
+// Collects the fragment code of the G-buffer's shaders (those writing tableSurface) as the
+// mapper binds them.
+class GBufferShaderProbe : public vtkCommand
+{
+public:
+  static GBufferShaderProbe* New() { return new GBufferShaderProbe; }
+  void Execute(vtkObject*, unsigned long, void* data) override
+  {
+    auto* program = static_cast<vtkShaderProgram*>(data);
+    const std::string code = program->GetFragmentShader()->GetSource();
+    if (code.find("tableSurface") != std::string::npos)
+    {
+      this->Sources.push_back(code);
+    }
+  }
+  std::vector<std::string> Sources;
+};
+
+// ParaView's coincident-topology default, lines and points offset from faces, for one scope:
+// the settings are vtkMapper's process-wide ones.
+struct ParaViewCoincidentOffsets
+{
+  int mode = vtkMapper::GetResolveCoincidentTopology();
+  double lineFactor = 0.0;
+  double lineUnits = 0.0;
+  double pointUnits = 0.0;
+  ParaViewCoincidentOffsets()
+  {
+    vtkMapper::GetResolveCoincidentTopologyLineOffsetParameters(lineFactor, lineUnits);
+    vtkMapper::GetResolveCoincidentTopologyPointOffsetParameter(pointUnits);
+    vtkMapper::SetResolveCoincidentTopologyToPolygonOffset();
+    vtkMapper::SetResolveCoincidentTopologyLineOffsetParameters(0.0, -4.0);
+    vtkMapper::SetResolveCoincidentTopologyPointOffsetParameter(-8.0);
+  }
+  ~ParaViewCoincidentOffsets()
+  {
+    vtkMapper::SetResolveCoincidentTopology(this->mode);
+    vtkMapper::SetResolveCoincidentTopologyLineOffsetParameters(lineFactor, lineUnits);
+    vtkMapper::SetResolveCoincidentTopologyPointOffsetParameter(pointUnits);
+  }
+};
+
+// VTK 9.2's imposters under a coincident offset take the depth's slope from gl_FragDepth
+// before writing it (undefined in GLSL: under ParaView's defaults which imposter was in front
+// changed from frame to frame). The G-buffer's shader writes it first.
+TEST(PassGBuffer, ImpostersUnderACoincidentOffsetWriteTheDepthBeforeReadingIt)
+{
+  const ParaViewCoincidentOffsets offsets;
+  for (const bool tubes : { false, true })
+  {
+    SphereScene scene;
+    vtkProperty* property = scene.actor->GetProperty();
+    property->SetRepresentation(tubes ? VTK_WIREFRAME : VTK_POINTS);
+    property->SetLineWidth(4.0);
+    property->SetPointSize(8.0);
+    property->SetRenderLinesAsTubes(tubes);
+    property->SetRenderPointsAsSpheres(!tubes);
+    vtkNew<GBufferShaderProbe> probe;
+    scene.mapper->AddObserver(vtkCommand::UpdateShaderEvent, probe);
+    scene.window->Render();
+    ASSERT_FALSE(probe->Sources.empty()) << (tubes ? "tubes" : "spheres");
+    int readingDepth = 0;
+    for (const std::string& code : probe->Sources)
+    {
+      const std::size_t read =
+        std::min(code.find("dFdx(gl_FragDepth)"), code.find("dFdy(gl_FragDepth)"));
+      if (read != std::string::npos)
+      {
+        ++readingDepth;
+        EXPECT_LT(code.find("gl_FragDepth =", code.find("void main()")), read)
+          << (tubes ? "tubes" : "spheres") << ": gl_FragDepth read before it is written";
+      }
+    }
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 2, 0)
+    EXPECT_GT(readingDepth, 0) << (tubes ? "tubes" : "spheres")
+                               << ": VTK 9.2's imposter code reads gl_FragDepth's slope";
+#endif
+    EXPECT_GT(scene.pass->GetLastCoveredPixels(), 0);
+  }
 }
 
 } // namespace

@@ -167,6 +167,26 @@ void DropAlphaTestOfOpaqueProps(std::string& fragmentShader)
   }
 }
 
+// VTK 9.2's imposters (points as spheres, lines as tubes) under a coincident-topology offset
+// take the depth's slope from gl_FragDepth before they write it, which GLSL leaves undefined:
+// llvmpipe reads garbage there, now and then NaN, so which imposter is in front changes from
+// frame to frame. The G-buffer's shader starts gl_FragDepth at the rasterized depth, whose slope
+// is the one VTK means; it writes gl_FragDepth anyway, so no early depth test is lost.
+void DefineDepthBeforeItIsRead(std::string& fragmentShader)
+{
+  if (fragmentShader.find("dFdx(gl_FragDepth)") == std::string::npos &&
+    fragmentShader.find("dFdy(gl_FragDepth)") == std::string::npos)
+  {
+    return;
+  }
+  const std::size_t main = fragmentShader.find("void main()");
+  const std::size_t body = main == std::string::npos ? main : fragmentShader.find('{', main);
+  if (body != std::string::npos)
+  {
+    fragmentShader.insert(body + 1, "\n  gl_FragDepth = gl_FragCoord.z;");
+  }
+}
+
 // Packing the three colors of a material is the costliest part of the G-buffer shader's own
 // work that could be told apart (more than the normal or depth words).
 // Where VTK computes them from the material's uniforms alone (no scalars, textures, back-face
@@ -268,6 +288,7 @@ void WriteGBuffer(std::string& vertexShader, const std::string& geometryShader,
   {
     DropAlphaTestOfOpaqueProps(fragmentShader);
   }
+  DefineDepthBeforeItIsRead(fragmentShader);
   // The surface's view-space z as VTK's own lighting has it (vertexVC, which imposters move onto
   // the sphere or tube they draw). VTK declares vertexVC wherever it lights; without it (no
   // light) the depth words are never read, and a perspective's 1/w stands in.

@@ -11,6 +11,7 @@ import argparse
 import os
 
 from paraview.simple import AddLight, CreateView
+from vtkmodules.vtkRenderingCore import vtkMapper
 
 import tableshade_paraview as ts
 
@@ -27,9 +28,22 @@ FXAA_LIMITS = ["--max", "24", "--within1", "99.5"]
 
 KNOWN_GAPS = {
     "SpecularPowerOne": "13/255 on a pixel of the scanned mesh (ParaView's SpecularPower 1)",
-    "LinesAsTubes": "2: ParaView's tubes: VTK's striped tube shading is not what the G-buffer "
-                    "takes (215/255, 68% within 1/255)",
 }
+
+# ParaView offsets faces from lines and points (its coincident-topology default). VTK 9.2's
+# imposter shaders then take the depth's slope from gl_FragDepth before writing it, which GLSL
+# leaves undefined: on llvmpipe the standard view's tubes come out striped (215/255 against the
+# table view), the same in every run. The G-buffer's copy writes gl_FragDepth first
+# (PassGBuffer's ImpostersUnderACoincidentOffsetWriteTheDepthBeforeReadingIt); before it did,
+# which sphere was in front changed from frame to frame. So the imposter cells run without the
+# offsets, where VTK's own image is defined, and the ...ParaViewOffsets cells with them: there
+# the table view is compared with that defined image (the offsets move the bunny's imposters as
+# a whole) and renders three times more, every frame the same. The offsets are vtkMapper's
+# process-wide settings, set here directly: the settings proxy would be saved into the user's
+# ParaView settings file.
+REFERENCE = {"PointsAsSpheresParaViewOffsets": "PointsAsSpheres",
+             "LinesAsTubesParaViewOffsets": "LinesAsTubes"}
+default_coincident = vtkMapper.GetResolveCoincidentTopology()
 
 ts.load_plugin(args.plugin)
 table = CreateView("RenderViewWithTableShading")
@@ -71,6 +85,10 @@ def axes_grid(v, d):
 headlights = {}
 
 
+def no_coincident_offsets(v, d):
+    vtkMapper.SetResolveCoincidentTopologyToOff()
+
+
 def headlight_only(v, d):
     """ParaView's light kit off and one headlight on (an additional light), which VTK shades
     with its headlight path. The light stays: these cells come last."""
@@ -79,6 +97,11 @@ def headlight_only(v, d):
         headlights[v] = AddLight(view=v)
         headlights[v].Coords = "Headlight"
 
+
+spheres = [bunny_display("Representation", "Points"), bunny_display("PointSize", 8.0),
+           bunny_display("RenderPointsAsSpheres", 1)]
+tubes = [bunny_display("Representation", "Wireframe"), bunny_display("LineWidth", 4.0),
+         bunny_display("RenderLinesAsTubes", 1)]
 
 CELLS = [
     ("Base", []),
@@ -89,12 +112,10 @@ CELLS = [
     ("SurfaceWithEdges", [bunny_display("Representation", "Surface With Edges")]),
     ("Wireframe", [bunny_display("Representation", "Wireframe")]),
     ("Points", [bunny_display("Representation", "Points"), bunny_display("PointSize", 3.0)]),
-    ("PointsAsSpheres", [bunny_display("Representation", "Points"),
-                         bunny_display("PointSize", 8.0),
-                         bunny_display("RenderPointsAsSpheres", 1)]),
-    ("LinesAsTubes", [bunny_display("Representation", "Wireframe"),
-                      bunny_display("LineWidth", 4.0),
-                      bunny_display("RenderLinesAsTubes", 1)]),
+    ("PointsAsSpheres", [no_coincident_offsets] + spheres),
+    ("LinesAsTubes", [no_coincident_offsets] + tubes),
+    ("PointsAsSpheresParaViewOffsets", spheres),
+    ("LinesAsTubesParaViewOffsets", tubes),
     ("AxesGrid", [axes_grid]),
     ("DataAxesGrid", [data_axes_grid]),
     ("PolarAxes", [polar_axes]),
@@ -134,6 +155,7 @@ def restore():
         for name, value in base_state[v]["display"].items():
             setattr(displays[v][0], name, value)
         v.AxesGrid.Visibility = 0
+        vtkMapper.SetResolveCoincidentTopology(default_coincident)
         displays[v][0].DataAxesGrid.GridAxesVisibility = 0
         displays[v][0].PolarAxes.Visibility = 0
 
@@ -148,8 +170,20 @@ for name, setters in CELLS:
     b = os.path.join(args.out, name + "_standard.png")
     ts.screenshot(table, a)
     shaded = ts.table_shaded_pixels(table)
+    if name in REFERENCE:
+        with open(a, "rb") as f:
+            first = f.read()
+        for frame in range(1, 4):
+            again = os.path.join(args.out, "%s_table_%d.png" % (name, frame))
+            ts.screenshot(table, again)
+            with open(again, "rb") as f:
+                if f.read() != first:
+                    failures.append("%s: the table view's frame %d differs from its first" %
+                                    (name, frame))
     ts.screenshot(standard, b)
     limits = FXAA_LIMITS if table.UseFXAA else ts.SPEC_LIMITS
+    if name in REFERENCE:
+        b = os.path.join(args.out, REFERENCE[name] + "_standard.png")
     ok, worst, within = ts.diff(args.tableshade, a, b, limits=False)
     within_tolerance = worst <= int(limits[1]) and within >= float(limits[3])
     # The table view must have shaded: a cell it leaves wholly to VTK proves nothing.
