@@ -451,17 +451,30 @@ std::vector<Cell> Cells()
         Lights::Kit, r.change, samples > 0 ? r.gap : nullptr });
     }
   }
-  // Imposters under a positional light: their points are where VTK's shader puts them (on
-  // the sphere or tube), not on the quad it rasterizes.
+  // Imposters under a positional light: their points are where VTK's shader puts them (a
+  // sprite's centre, a tube's quad), not on the pixel's ray.
   for (const Representation& r : representations)
   {
     const std::string name = r.name;
     if (name == "PointsAsSpheres" || name == "LinesAsTubes")
     {
-      cells.push_back({ name + "SpotMsaa0", 0, false, Lights::Spot, r.change,
-        name == "PointsAsSpheres" ? "2: VTK lights a point sprite's every fragment at the point's "
-                                    "centre (its vertexVC), the pass on each pixel's ray"
-                                  : nullptr });
+      cells.push_back({ name + "SpotMsaa0", 0, false, Lights::Spot, r.change, nullptr });
+    }
+  }
+  // Large sprites, where the centre VTK lights them at is far from the pixel.
+  const Change largeSprites = [](Scene& s)
+  {
+    SetRepresentation(s, VTK_POINTS);
+    s.bunny->GetProperty()->SetPointSize(30.0);
+    s.bunny->GetProperty()->RenderPointsAsSpheresOn();
+  };
+  for (int samples : { 0, 4 })
+  {
+    for (Lights lights : { Lights::Kit, Lights::Spot })
+    {
+      cells.push_back({ std::string("LargePointsAsSpheres") + LightsName(lights) + "Msaa" +
+          std::to_string(samples),
+        samples, false, lights, largeSprites, nullptr });
     }
   }
   // Each other factor against the base (perspective, light kit), with and without samples.

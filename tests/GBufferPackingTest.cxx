@@ -22,6 +22,41 @@ GBufferPixel RoundTrip(const GBufferPixel& pixel)
   return UnpackPixel(surface, flags, depth, 7);
 }
 
+// A point sprite's class travels above its row in frames with sprites; other frames read the
+// whole row field, and rows at or past MaximumRowsWithSprites carry no class.
+TEST(GBufferPacking, SpriteClassesTravelAboveTheRow)
+{
+  for (int spriteClass = 0; spriteClass < SpriteClasses; ++spriteClass)
+  {
+    for (const int row : { -1, 0, 7, MaximumRowsWithSprites - 1 })
+    {
+      GBufferPixel pixel;
+      pixel.covered = true;
+      pixel.lit = true;
+      pixel.row = row;
+      pixel.spriteClass = spriteClass;
+      std::uint32_t surface[4];
+      std::uint32_t flags = 0;
+      std::uint32_t depth = 0;
+      PackPixel(pixel, 3, surface, flags, depth);
+      const GBufferPixel back = UnpackPixel(surface, flags, depth, 3, true);
+      EXPECT_EQ(back.row, row) << spriteClass;
+      EXPECT_EQ(back.spriteClass, spriteClass) << row;
+      EXPECT_EQ(UnpackPixel(surface, flags, depth, 3, false).spriteClass, 0);
+    }
+  }
+  GBufferPixel high;
+  high.covered = true;
+  high.row = MaximumRowsWithSprites;
+  high.spriteClass = 2;
+  std::uint32_t surface[4];
+  std::uint32_t flags = 0;
+  std::uint32_t depth = 0;
+  PackPixel(high, 3, surface, flags, depth);
+  EXPECT_EQ(UnpackPixel(surface, flags, depth, 3, false).row, MaximumRowsWithSprites);
+  EXPECT_EQ((flags >> SpriteClassShift) & SpriteClassMask, 0u);
+}
+
 TEST(GBufferPacking, EveryFieldRoundTripsWithinItsQuantisation)
 {
   std::mt19937 random(5);

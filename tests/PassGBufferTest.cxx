@@ -649,6 +649,10 @@ TEST(PassGBuffer, ImpostersUnderACoincidentOffsetWriteTheDepthBeforeReadingIt)
                                << ": VTK 9.2's imposter code reads gl_FragDepth's slope";
 #endif
     EXPECT_GT(scene.pass->GetLastCoveredPixels(), 0);
+    // The sprites, 8 pixels wide, are of the frame's first class (lit at their centres).
+    const tableshade::PointSprites& sprites = scene.pass->GetFrameBuffer().Sprites();
+    EXPECT_EQ(sprites.radius[1], tubes ? 0.0f : 4.0f);
+    EXPECT_EQ(sprites.radius[2], 0.0f);
   }
 }
 

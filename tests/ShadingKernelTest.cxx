@@ -88,6 +88,58 @@ TEST(ShadingKernel, MatchesDoublePrecisionReferenceOnRandomScenes)
   EXPECT_LT(result.skipped, result.compared / 100);
 }
 
+// VTK lights a point sprite's every pixel at the sprite's centre (PointSprites): the kernel as
+// the reference does, for sprites of three radii among other surfaces; and the centre matters.
+TEST(ShadingKernel, PointSpritesAreLitAtTheirCentresAsTheReferenceIs)
+{
+  std::mt19937 random(20261222);
+  Comparison result;
+  long moved = 0;
+  long spritePixels = 0;
+  for (int scene = 0; scene < 20; ++scene)
+  {
+    FrameBuffer frame;
+    frame.Resize(40, 30);
+    const test::RandomFrame randomScene = test::MakeRandomFrame(frame, random, 8);
+    ASSERT_LT(frame.Table().RowCount(), static_cast<std::size_t>(packing::MaximumRowsWithSprites));
+    PointSprites sprites;
+    sprites.radius = { 0.0f, 3.5f, 12.0f, 40.0f };
+    std::uniform_int_distribution<int> spriteClass(0, packing::SpriteClasses - 1);
+    for (int y = 0; y < frame.Height(); ++y)
+    {
+      for (int x = 0; x < frame.Width(); ++x)
+      {
+        GBufferPixel pixel = frame.Pixel(x, y);
+        pixel.spriteClass = spriteClass(random);
+        spritePixels += pixel.covered && pixel.spriteClass > 0 ? 1 : 0;
+        frame.SetPixel(x, y, pixel);
+      }
+    }
+    frame.SetSprites(sprites);
+    Compare(frame, randomScene, result);
+    if (HasFatalFailure())
+    {
+      return;
+    }
+    // The same words with the centres next to the pixels: the image must change.
+    FrameBuffer nearby = frame;
+    nearby.SetSprites({ { 0.0f, 1e-4f, 1e-4f, 1e-4f } });
+    ShadingKernel kernel;
+    kernel.Prepare(frame, randomScene.lights, randomScene.settings, randomScene.view);
+    kernel.ShadeRect(frame, { 0, 0, frame.Width(), frame.Height() });
+    kernel.ShadeRect(nearby, { 0, 0, frame.Width(), frame.Height() });
+    for (std::size_t i = 0; i < frame.PixelCount(); ++i)
+    {
+      moved += frame.Output()[i] != nearby.Output()[i] ? 1 : 0;
+    }
+  }
+  std::printf("point sprites: %ld sprite pixels, %ld pixels changed by their centres, worst "
+              "difference from the reference %.3f/255\n",
+    spritePixels, moved, result.worst * 255.0);
+  EXPECT_GT(result.compared, 15000);
+  EXPECT_GT(moved, spritePixels / 4);
+}
+
 TEST(ShadingKernel, ThreadedShadingEqualsSerialBitForBit)
 {
   std::mt19937 random(7);

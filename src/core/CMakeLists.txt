@@ -28,6 +28,7 @@ install(FILES
   Light.h
   LinearImage.h
   PixelRect.h
+  PointSprites.h
   RowGate.h
   ShadedPixels.h
   ShadingKernel.h

@@ -38,8 +38,8 @@ void FrameBuffer::Resize(int width, int height)
 GBufferPixel FrameBuffer::Pixel(int x, int y) const
 {
   const std::size_t i = this->Index(x, y);
-  return packing::UnpackPixel(
-    this->Surface_.data() + SurfaceWords * i, this->Flags_[i], this->Depth_[i], this->FrameTag_);
+  return packing::UnpackPixel(this->Surface_.data() + SurfaceWords * i, this->Flags_[i],
+    this->Depth_[i], this->FrameTag_, this->Sprites_.Any());
 }
 
 void FrameBuffer::SetPixel(int x, int y, const GBufferPixel& pixel)

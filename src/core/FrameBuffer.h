@@ -3,6 +3,7 @@
 #define TABLESHADE_FRAME_BUFFER_H
 
 #include "GBufferPacking.h"
+#include "PointSprites.h"
 #include "SpecularTable.h"
 
 #include <cstddef>
@@ -65,6 +66,11 @@ public:
   /// starts over at 1 instead, and returns false (a GPU target must then be cleared too).
   bool NextFrameTag();
 
+  /// This frame's point sprites: which row fields carry a sprite class, and each class's
+  /// radius. None after construction; the G-buffer's writer sets them every frame.
+  const PointSprites& Sprites() const { return this->Sprites_; }
+  void SetSprites(const PointSprites& sprites) { this->Sprites_ = sprites; }
+
   GBufferPixel Pixel(int x, int y) const;
   void SetPixel(int x, int y, const GBufferPixel& pixel);
   /// Every pixel background (flags words zeroed, tag 1).
@@ -86,6 +92,7 @@ private:
   int Height_ = 0;
   std::uint64_t AllocationCount_ = 0;
   std::uint32_t FrameTag_ = 1;
+  PointSprites Sprites_;
   std::vector<std::uint32_t> Surface_;
   std::vector<std::uint32_t> Flags_;
   std::vector<std::uint32_t> Depth_;

@@ -51,14 +51,17 @@ void PackPixel(const GBufferPixel& pixel, std::uint32_t frameTag, std::uint32_t 
   std::memcpy(&depth, &pixel.viewZ, sizeof depth);
   const bool hasRow = pixel.row >= 0 && pixel.row < MaximumRows;
   flags |= hasRow ? static_cast<std::uint32_t>(pixel.row + 1) : 0u;
+  const bool sprite = pixel.spriteClass > 0 && pixel.spriteClass < SpriteClasses &&
+    pixel.row < MaximumRowsWithSprites;
+  flags |= sprite ? static_cast<std::uint32_t>(pixel.spriteClass) << SpriteClassShift : 0u;
   flags |= pixel.covered ? (frameTag & MaximumFrameTag) << FrameTagShift : 0u;
   // Without a direction to shade with, a surface is taken as unlit (the G-buffer shader agrees).
   const float l1 = std::abs(pixel.normal.x) + std::abs(pixel.normal.y) + std::abs(pixel.normal.z);
   flags |= pixel.lit && l1 > 0.0f && std::isfinite(l1) ? LitBit : 0u;
 }
 
-GBufferPixel UnpackPixel(
-  const std::uint32_t surface[4], std::uint32_t flags, std::uint32_t depth, std::uint32_t frameTag)
+GBufferPixel UnpackPixel(const std::uint32_t surface[4], std::uint32_t flags, std::uint32_t depth,
+  std::uint32_t frameTag, bool spriteFields)
 {
   GBufferPixel pixel;
   pixel.covered = frameTag != 0 && (flags >> FrameTagShift) == frameTag;
@@ -71,7 +74,9 @@ GBufferPixel UnpackPixel(
   {
     *colors[c] = UnpackTriple(surface[1 + c], (flags >> BlueLowShift[c]) & 0xFu);
   }
-  pixel.row = static_cast<int>(flags & RowFieldMask) - 1;
+  pixel.row = static_cast<int>(flags & (spriteFields ? SpriteRowFieldMask : RowFieldMask)) - 1;
+  pixel.spriteClass =
+    spriteFields ? static_cast<int>((flags >> SpriteClassShift) & SpriteClassMask) : 0;
   return pixel;
 }
 

@@ -32,6 +32,9 @@ struct GBufferPixel
   glm::vec3 specular{ 0.0f };
   /// The SpecularTable row of the specular power, or -1 for no specular term.
   int row = -1;
+  /// Of VTK's point sprites (points as spheres): the sprite's class, 1 to 3, whose radius the
+  /// frame holds (PointSprites); 0 for every other surface.
+  int spriteClass = 0;
 };
 
 /**
@@ -42,7 +45,8 @@ struct GBufferPixel
  *   surface.y  ambient   r | g << 12 | (b >> 4) << 24        (12-bit colors)
  *   surface.z  diffuse   r | g << 12 | (b >> 4) << 24
  *   surface.w  specular  r | g << 12 | (b >> 4) << 24
- *   flags      row field (12 bits: table row + 1, 0 = no specular) | LitBit
+ *   flags      row field (12 bits: table row + 1, 0 = no specular; in a frame with point
+ *                sprites, 10 bits and the sprite class above them) | LitBit
  *              | of a multisampled pixel: MixedBit, and its other surfaces (2 bits at
  *                ExtraRecordsShift)
  *              | the low 4 bits of the three blues at BlueLowShift[0..2]
@@ -61,6 +65,14 @@ constexpr std::uint32_t RowFieldMask = 0xFFFu;
 constexpr int MaximumRows = SpecularTable::MaximumRows;
 static_assert(MaximumRows + 1 <= static_cast<int>(RowFieldMask), "row field too narrow");
 constexpr std::uint32_t LitBit = 1u << 13;
+/// VTK lights a point sprite's every pixel at the sprite's centre. In a frame with sprites
+/// (PointSprites) a sprite pixel's row field holds its class at SpriteClassShift, the row + 1
+/// in the bits below: rows then stay below MaximumRowsWithSprites.
+constexpr int SpriteClassShift = 10;
+constexpr std::uint32_t SpriteClassMask = 3u;
+constexpr int SpriteClasses = 4; // class 0: no sprite
+constexpr std::uint32_t SpriteRowFieldMask = (1u << SpriteClassShift) - 1u;
+constexpr int MaximumRowsWithSprites = static_cast<int>(SpriteRowFieldMask) - 1;
 /// In a multisampled frame, a pixel whose samples do not all show its first sample's surface
 /// (the GPU's classification writes it).
 constexpr std::uint32_t MixedBit = 1u << 12;
@@ -126,9 +138,10 @@ inline glm::vec3 OctahedralDecode(const glm::vec2& p)
 void PackPixel(const GBufferPixel& pixel, std::uint32_t frameTag, std::uint32_t surface[4],
   std::uint32_t& flags, std::uint32_t& depth);
 /// The pixel the words describe (quantised as they travelled), as the frame tagged `frameTag`
-/// sees it: covered only when written in that frame.
-GBufferPixel UnpackPixel(
-  const std::uint32_t surface[4], std::uint32_t flags, std::uint32_t depth, std::uint32_t frameTag);
+/// sees it: covered only when written in that frame. `spriteFields`: the frame has point
+/// sprites, whose row fields carry their class.
+GBufferPixel UnpackPixel(const std::uint32_t surface[4], std::uint32_t flags, std::uint32_t depth,
+  std::uint32_t frameTag, bool spriteFields = false);
 } // namespace packing
 
 } // namespace tableshade

@@ -425,7 +425,11 @@ struct SpanConstants
 // the point of its ray at ndc z = 0. Without positional lights, and with the eye at the
 // projection's centre, only the direction to the viewer is needed, the same for every point of
 // the pixel's ray: that point serves, and the depth words are not read (ReadsDepth()).
-HWY_INLINE Vec3 ViewPosition(const SpanInputs& in, const SpanConstants& span, std::size_t i, int x0)
+// With Shifted, `shiftX` and `shiftY` move the pixel (in pixels) to where VTK lights it: a point
+// sprite's centre. Without, they are not read, and the frame pays nothing for sprites.
+template <bool Shifted>
+HWY_INLINE Vec3 ViewPosition(
+  const SpanInputs& in, const SpanConstants& span, std::size_t i, int x0, VF shiftX, VF shiftY)
 {
   const DF d;
   const DU du;
@@ -441,6 +445,11 @@ HWY_INLINE Vec3 ViewPosition(const SpanInputs& in, const SpanConstants& span, st
     x = hn::ConvertTo(d, hn::BitCast(DI(), hn::And(at, hn::Set(du, 0xFFFFu))));
     const VF y = hn::ConvertTo(d, hn::BitCast(DI(), hn::ShiftRight<16>(at)));
     ndcY = hn::MulAdd(hn::Add(y, half), span.yScale, hn::Neg(one));
+  }
+  if (Shifted)
+  {
+    x = hn::Add(x, shiftX);
+    ndcY = hn::MulAdd(shiftY, span.yScale, ndcY);
   }
   const VF ndcX = hn::MulAdd(hn::Add(x, half), span.xScale, hn::Neg(one));
   // The pixel's ray in homogeneous view coordinates: base + ndcZ * m's third column.
@@ -480,6 +489,26 @@ HWY_INLINE Vec3 ViewPosition(const SpanInputs& in, const SpanConstants& span, st
   return { px, py, z };
 }
 
+// The view-space point VTK lights each lane's pixel at in a frame with point sprites: a sprite's
+// centre, where VTK's sprite normal (the pixel's offset from the centre over the radius) points
+// back from.
+HWY_INLINE Vec3 SpritePosition(const SpanInputs& in, const SpanConstants& span, std::size_t i,
+  int x0, hn::Vec<DU> flags, const Vec3& unit)
+{
+  const DF d;
+  const DU du;
+  const auto spriteClass = hn::And(
+    hn::ShiftRight<packing::SpriteClassShift>(flags), hn::Set(du, packing::SpriteClassMask));
+  VF radius = hn::Zero(d);
+  for (std::uint32_t c = 1; c < static_cast<std::uint32_t>(packing::SpriteClasses); ++c)
+  {
+    radius = hn::IfThenElse(hn::RebindMask(d, hn::Eq(spriteClass, hn::Set(du, c))),
+      hn::Set(d, in.spriteRadii[c]), radius);
+  }
+  return ViewPosition<true>(
+    in, span, i, x0, hn::Neg(hn::Mul(radius, unit.x)), hn::Neg(hn::Mul(radius, unit.y)));
+}
+
 // One vector of covered pixels as the lights see them: decoded from the G-buffer words.
 struct SurfaceLanes
 {
@@ -491,6 +520,8 @@ struct SurfaceLanes
 };
 
 // The normal, the point and the direction to the viewer, and the rows of the specular powers.
+// Sprites: the frame has point sprites (compiled apart, so that other frames pay nothing).
+template <bool Sprites>
 HWY_INLINE SurfaceLanes DecodeSurface(const SpanInputs& in, const SpanConstants& span,
   std::size_t i, int x0, hn::Vec<DU> flags, hn::Vec<DU> normalWord, MF shaded)
 {
@@ -502,7 +533,16 @@ HWY_INLINE SurfaceLanes DecodeSurface(const SpanInputs& in, const SpanConstants&
   const Vec3 normal = OctahedralNormal(d, normalWord);
   // The decoded normal has |N|_1 = 1, so |N| is in [1/sqrt(3), 1]: never zero.
   lanes.unit = Scale(normal, ReciprocalSqrt(d, Dot(normal, normal)));
-  lanes.position = in.needPosition ? ViewPosition(in, span, i, x0) : Vec3{ zero, zero, zero };
+  if constexpr (Sprites)
+  {
+    lanes.position = in.needPosition ? SpritePosition(in, span, i, x0, flags, lanes.unit)
+                                     : Vec3{ zero, zero, zero };
+  }
+  else
+  {
+    lanes.position =
+      in.needPosition ? ViewPosition<false>(in, span, i, x0, zero, zero) : Vec3{ zero, zero, zero };
+  }
   const Vec3 viewDirection{ zero, zero, hn::Set(d, 1.0f) };
   lanes.toViewer = in.perPixelViewer
     ? NormalizedOr(d,
@@ -510,8 +550,10 @@ HWY_INLINE SurfaceLanes DecodeSurface(const SpanInputs& in, const SpanConstants&
         viewDirection)
     : viewDirection;
   // Row field: table row + 1, 0 for none.
+  constexpr std::uint32_t rowFieldMask =
+    Sprites ? packing::SpriteRowFieldMask : packing::RowFieldMask;
   const VI rowField =
-    hn::Sub(hn::BitCast(di, hn::And(flags, hn::Set(du, packing::RowFieldMask))), hn::Set(di, 1));
+    hn::Sub(hn::BitCast(di, hn::And(flags, hn::Set(du, rowFieldMask))), hn::Set(di, 1));
   const auto rowUsable =
     hn::And(hn::Gt(rowField, hn::Set(di, -1)), hn::Lt(rowField, span.rowLimit));
   lanes.hasSpecular = hn::RebindMask(d, rowUsable);
@@ -598,8 +640,8 @@ HWY_INLINE void Combine(MF shaded, const Vec3& ambient, const Vec3& diffuse, con
     ambient.z);
 }
 
-template <typename Power>
-ShadedPixels ShadeSpanWith(const SpanInputs& in, int row, int xBegin, int xEnd, const Power& power)
+template <bool Sprites, typename Power>
+ShadedPixels ShadeSpanOf(const SpanInputs& in, int row, int xBegin, int xEnd, const Power& power)
 {
   const DF d;
   const DU du;
@@ -649,7 +691,7 @@ ShadedPixels ShadeSpanWith(const SpanInputs& in, int row, int xBegin, int xEnd, 
       continue;
     }
     counts.lit += hn::CountTrue(d, hn::And(shaded, inSpan));
-    const SurfaceLanes surface = DecodeSurface(in, span, i, x0, flags, normalWord, shaded);
+    const SurfaceLanes surface = DecodeSurface<Sprites>(in, span, i, x0, flags, normalWord, shaded);
     Vec3 diffuseSum{ zero, zero, zero };
     Vec3 specularSum{ zero, zero, zero };
     // Each light's diffuse and specular weights, times its color, added to the sums.
@@ -694,6 +736,13 @@ ShadedPixels ShadeSpanWith(const SpanInputs& in, int row, int xBegin, int xEnd, 
     StoreResult(in, i, count, color, covered);
   }
   return counts;
+}
+
+template <typename Power>
+ShadedPixels ShadeSpanWith(const SpanInputs& in, int row, int xBegin, int xEnd, const Power& power)
+{
+  return in.sprites ? ShadeSpanOf<true>(in, row, xBegin, xEnd, power)
+                    : ShadeSpanOf<false>(in, row, xBegin, xEnd, power);
 }
 
 } // namespace HWY_NAMESPACE

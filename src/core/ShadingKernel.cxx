@@ -251,6 +251,11 @@ ShadedPixels ShadingKernel::ShadeRectPlaced(FrameBuffer& frame, const PixelRect&
   in.perPixelViewer = this->PerPixelViewer_;
   in.model = this->Settings_.model;
   in.zeroPowerRow = -1;
+  in.sprites = frame.Sprites().Any();
+  for (int c = 0; c < packing::SpriteClasses; ++c)
+  {
+    in.spriteRadii[c] = frame.Sprites().radius[c];
+  }
   if (this->Settings_.zeroPowerFacingAway)
   {
     // Looked for only where asked: the search runs over the table's rows.

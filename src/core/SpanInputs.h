@@ -4,6 +4,7 @@
 #ifndef TABLESHADE_SPAN_INPUTS_H
 #define TABLESHADE_SPAN_INPUTS_H
 
+#include "GBufferPacking.h"
 #include "ShadedPixels.h"
 #include "ShadingSettings.h"
 #include "SpecularTable.h"
@@ -65,7 +66,9 @@ struct SpanInputs
   bool needDepth;    // the surface's own point (positional lights), from its depth
   bool perPixelViewer;
   SpecularModel model;
-  std::int32_t zeroPowerRow;   // the row of exponent 0 where it lights pixels facing away, else -1
+  std::int32_t zeroPowerRow; // the row of exponent 0 where it lights pixels facing away, else -1
+  bool sprites;              // the row fields carry point sprite classes (PointSprites)
+  float spriteRadii[packing::SpriteClasses];
   float inverseProjection[16]; // column-major
 };
 

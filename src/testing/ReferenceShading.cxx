@@ -36,16 +36,17 @@ double PowerOf(double s, double n)
   return std::pow(std::clamp(s, 0.0, 1.0), n);
 }
 
-// The pixel's view-space point: on its ray, at the surface's view-space z.
-glm::dvec3 ViewPoint(
-  const FrameBuffer& frame, const ViewProjection& view, int x, int y, double viewZ)
+// The pixel's view-space point: on its ray, at the surface's view-space z. A point sprite's
+// pixels are lit at its centre, `shift` pixels away.
+glm::dvec3 ViewPoint(const FrameBuffer& frame, const ViewProjection& view, int x, int y,
+  double viewZ, const glm::dvec2& shift)
 {
   const glm::dmat4 inverse = glm::inverse(glm::dmat4(view.projection));
   const auto unprojected = [&](double ndcZ)
   {
     const glm::dvec4 homogeneous = inverse *
-      glm::dvec4(
-        2.0 * (x + 0.5) / frame.Width() - 1.0, 2.0 * (y + 0.5) / frame.Height() - 1.0, ndcZ, 1.0);
+      glm::dvec4(2.0 * (x + 0.5 + shift.x) / frame.Width() - 1.0,
+        2.0 * (y + 0.5 + shift.y) / frame.Height() - 1.0, ndcZ, 1.0);
     return glm::dvec3(homogeneous) / homogeneous.w;
   };
   const glm::dvec3 onRay = unprojected(0.0);
@@ -156,7 +157,10 @@ ReferencePixel ReferenceShade(const FrameBuffer& frame, const std::vector<Light>
     pixel.row >= 0 && static_cast<std::size_t>(pixel.row) < frame.Table().RowCount();
   const double exponent =
     hasSpecular ? frame.Table().RowExponent(static_cast<SpecularRow>(pixel.row)) : 0.0;
-  const glm::dvec3 position = ViewPoint(frame, view, x, y, pixel.viewZ);
+  const double radius = pixel.spriteClass > 0 ? frame.Sprites().radius[pixel.spriteClass] : 0.0;
+  const glm::dvec3 unit = normal / glm::length(normal);
+  const glm::dvec3 position =
+    ViewPoint(frame, view, x, y, pixel.viewZ, -radius * glm::dvec2(unit.x, unit.y));
   glm::dvec3 toViewer(0.0, 0.0, 1.0);
   if (settings.localViewer && Usable(position))
   {

@@ -76,13 +76,16 @@ const char* const PackLit = R"(
     float tableL1 = abs(normalVCVSOutput.x) + abs(normalVCVSOutput.y) + abs(normalVCVSOutput.z);
     bool tableLit = tableL1 > 0.0 && !isinf(tableL1) && !isnan(tableL1);
     //VTK::TableShade::Material
-    uint tableRow = uint(gl_FrontFacing ? tableRowFront : tableRowBack) & 4095u;
+    uint tableRow = //VTK::TableShade::RowField
     tableSurface = uvec4(tableOctahedral(normalVCVSOutput), tableA.x, tableD.x, tableS.x);
     tableFlags = tableRow | tableCovered() | (tableLit ? 8192u : 0u) | (tableA.y << 16u) |
       (tableD.y << 20u) | (tableS.y << 24u);
     tableDepthWord = floatBitsToUint(//VTK::TableShade::ViewZ);
   }
 )";
+
+// The row field of a lit fragment: the table row + 1 of its face's specular power.
+const char* const SpecularRowField = "uint(gl_FrontFacing ? tableRowFront : tableRowBack) & 4095u;";
 
 const char* const FragmentMaterial = R"(uvec2 tableA = tableTriple(ambientColor * tableModulation);
     uvec2 tableD = tableTriple(diffuseColor * tableModulation);
@@ -187,6 +190,23 @@ void DefineDepthBeforeItIsRead(std::string& fragmentShader)
   }
 }
 
+// VTK's point sprites (points as spheres, gl_PointCoord) are lit at the sprite's centre: their
+// row field carries the sprite's class (GBufferPacking.h), which the stage sets per actor
+// (tableSpriteClass, 0 where the frame cannot hold it).
+void MarkPointSprites(std::string& fragmentShader)
+{
+  if (fragmentShader.find("gl_PointCoord") == std::string::npos)
+  {
+    return;
+  }
+  vtkShaderProgram::Substitute(fragmentShader, SpecularRowField,
+    "(uint(gl_FrontFacing ? tableRowFront : tableRowBack) & 4095u) |\n"
+    "      (uint(tableSpriteClass) << 10u);",
+    false);
+  vtkShaderProgram::Substitute(fragmentShader, "uniform int tableRowBack;",
+    "uniform int tableRowBack;\nuniform int tableSpriteClass;", false);
+}
+
 // Packing the three colors of a material is the costliest part of the G-buffer shader's own
 // work that could be told apart (more than the normal or depth words).
 // Where VTK computes them from the material's uniforms alone (no scalars, textures, back-face
@@ -263,6 +283,8 @@ void WriteGBuffer(std::string& vertexShader, const std::string& geometryShader,
   if (lit)
   {
     vtkShaderProgram::Substitute(fragmentShader, "//VTK::TableShade::Impl", PackLit, false);
+    vtkShaderProgram::Substitute(
+      fragmentShader, "//VTK::TableShade::RowField", SpecularRowField, false);
     // A texture that VTK multiplies onto the lit color (vtkOpenGLPolyDataMapper's TCoord::Impl,
     // e.g. vtkImageActor's slice) multiplies every term here, ambient to specular: the same sum.
     const bool modulated = fragmentShader.find("gl_FragData[0] * tcolor") != std::string::npos ||
@@ -289,14 +311,15 @@ void WriteGBuffer(std::string& vertexShader, const std::string& geometryShader,
     DropAlphaTestOfOpaqueProps(fragmentShader);
   }
   DefineDepthBeforeItIsRead(fragmentShader);
-  // The surface's view-space z as VTK's own lighting has it (vertexVC, which imposters move onto
-  // the sphere or tube they draw). VTK declares vertexVC wherever it lights; without it (no
-  // light) the depth words are never read, and a perspective's 1/w stands in.
+  // The surface's view-space z as VTK's own lighting has it (vertexVC: a point sprite's centre,
+  // a tube's point on the quad it rasterizes). VTK declares vertexVC wherever it lights;
+  // without it (no light) the depth words are never read, and a perspective's 1/w stands in.
   const bool hasVertexVC = fragmentShader.find("vec4 vertexVC") != std::string::npos;
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::TableShade::ViewZ",
     hasVertexVC ? "vertexVC.z" : "-1.0 / gl_FragCoord.w", true);
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::TableShade::Dec",
     std::string(ColorPacking) + PackingDeclarations, false);
+  MarkPointSprites(fragmentShader);
   vtkShaderProgram::Substitute(fragmentShader, "gl_FragData[", "tableVtkColor[", true);
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::System::Dec", PackingExtension, false);
 }

@@ -300,15 +300,44 @@ void GBufferStage::BeginDraw(const vtkRenderState* s, vtkRenderState& gbufferSta
   // Until a polygonal mapper draws (SetShaderParameters), only the surface target is a draw
   // buffer: a delegate's glClear, undefined on integer targets, cannot touch the other targets.
   DrawIntoTargets(state, 1);
+  this->Sprites = tableshade::PointSprites();
+  this->SpritesFit = true;
   // A state naming the G-buffer, so that a delegate's camera pass draws into its origin.
   gbufferState.SetPropArrayAndCount(this->Props.data(), static_cast<int>(this->Props.size()));
   gbufferState.SetRequiredKeys(s->GetRequiredKeys());
   gbufferState.SetFrameBuffer(gbuffer);
 }
 
-void GBufferStage::EndDraw()
+void GBufferStage::EndDraw(tableshade::FrameBuffer& frame)
 {
   glFinish();
+  frame.SetSprites(this->Sprites);
+}
+
+int GBufferStage::SpriteClass(float pointSize, const tableshade::SpecularTable& table)
+{
+  if (!this->SpritesFit || !(pointSize > 0.0f))
+  {
+    return 0;
+  }
+  // Every prop makes at most two rows, front and back: with room for all of them, every row
+  // field of the frame fits below the class bits.
+  if (table.RowCount() + 2 * this->Props.size() >=
+    static_cast<std::size_t>(tableshade::packing::MaximumRowsWithSprites))
+  {
+    this->SpritesFit = false;
+    return 0;
+  }
+  const float radius = 0.5f * pointSize;
+  for (int c = 1; c < tableshade::packing::SpriteClasses; ++c)
+  {
+    if (this->Sprites.radius[c] == radius || this->Sprites.radius[c] == 0.0f)
+    {
+      this->Sprites.radius[c] = radius;
+      return c;
+    }
+  }
+  return 0;
 }
 
 const tableshade::PixelRect& GBufferStage::FindCovered(
@@ -389,6 +418,13 @@ void GBufferStage::SetShaderParameters(vtkShaderProgram* program, vtkAbstractMap
       : front;
     program->SetUniformi("tableRowFront", front);
     program->SetUniformi("tableRowBack", back);
+    if (program->IsUniformUsed("tableSpriteClass"))
+    {
+      // VTK has set this draw's point size already (the sprites' diameter in pixels).
+      GLfloat pointSize = 0.0f;
+      glGetFloatv(GL_POINT_SIZE, &pointSize);
+      program->SetUniformi("tableSpriteClass", this->SpriteClass(pointSize, table));
+    }
   }
   if (polyData && program != nullptr && program->IsUniformUsed("tableFrameTag"))
   {

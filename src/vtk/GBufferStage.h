@@ -68,12 +68,13 @@ public:
   /// The draw. LoadTargetDepth() starts a multisampled G-buffer from the target's kept depth
   /// (ChooseSampleDepth). BeginDraw() binds the G-buffer width x height from its origin,
   /// clears what needs clearing, and fills `gbufferState` with the G-buffer's props and
-  /// framebuffer; EndDraw() waits for the draw. FindCovered() then takes the props' rectangle
-  /// and Classify() the multisampled G-buffer's samples.
+  /// framebuffer; EndDraw() waits for the draw and gives `frame` the point sprites drawn.
+  /// FindCovered() then takes the props' rectangle and Classify() the multisampled G-buffer's
+  /// samples.
   void LoadTargetDepth(vtkOpenGLState* state, const WindowTarget& target);
   void BeginDraw(const vtkRenderState* s, vtkRenderState& gbufferState, int width, int height,
     bool clearDepth, bool clearFlags);
-  void EndDraw();
+  void EndDraw(tableshade::FrameBuffer& frame);
   const tableshade::PixelRect& FindCovered(const glm::mat4& worldToDisplay, int width, int height);
   void Classify(vtkOpenGLRenderWindow* window, std::uint32_t frameTag);
   ///@}
@@ -87,6 +88,9 @@ public:
     std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop) const;
   void SetShaderParameters(vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp* prop,
     tableshade::FrameBuffer& frame);
+  /// The class of this frame's point sprites drawn `pointSize` pixels wide, assigned on first
+  /// use: 0 where the frame's row fields cannot hold one (GBufferPacking.h).
+  int SpriteClass(float pointSize, const tableshade::SpecularTable& table);
   /// Changes when the mappers must rebuild their shaders (the alpha test dropped or kept).
   vtkMTimeType ShaderStageMTime() const { return this->ShaderStage.GetMTime(); }
   ///@}
@@ -141,6 +145,10 @@ private:
   // it, so that the mappers rebuild their shaders.
   bool DropAlphaTest = false;
   vtkTimeStamp ShaderStage;
+  // This frame's point sprite classes (radius in pixels by class), assigned as sprite actors
+  // draw; whether the frame's rows leave room for the classes in the row fields.
+  tableshade::PointSprites Sprites;
+  bool SpritesFit = false;
 };
 
 } // namespace tableshade::rendering

@@ -30,6 +30,7 @@ class vtkWindow;
 
 namespace tableshade
 {
+struct PointSprites;
 class ShadingKernel;
 class SpecularTable;
 class TaskRunner;
@@ -92,10 +93,11 @@ public:
     return static_cast<std::size_t>(SlotWidth) * static_cast<std::size_t>(this->MaxRows);
   }
   /// Gathers the slots' surfaces on the GPU, reads them back, shades them with `kernel` (as
-  /// prepared for the frame, whose table is `table`) and uploads their colors. Returns how
-  /// many pixels whose first sample shows no surface they covered, and lit.
+  /// prepared for the frame, whose table is `table` and point sprites `sprites`) and uploads
+  /// their colors. Returns how many pixels whose first sample shows no surface they covered,
+  /// and lit.
   ShadedPixels ShadeExtraRecords(vtkOpenGLRenderWindow* window, const ShadingKernel& kernel,
-    const SpecularTable& table, TaskRunner& runner, bool readDepth);
+    const SpecularTable& table, const PointSprites& sprites, TaskRunner& runner, bool readDepth);
   /// Writes every sample of `covered` its own surface's color (the first sample's surface's
   /// from the single-sampled `shadedColor`, the others' from the compact list) and depth into
   /// the draw framebuffer, whose viewport is the G-buffer's; samples no surface covers keep

@@ -85,7 +85,8 @@ bool MultisampledGBuffer::PrepareSlotTargets(vtkOpenGLRenderWindow* window, int 
 }
 
 ShadedPixels MultisampledGBuffer::ShadeExtraRecords(vtkOpenGLRenderWindow* window,
-  const ShadingKernel& kernel, const SpecularTable& table, TaskRunner& runner, bool readDepth)
+  const ShadingKernel& kernel, const SpecularTable& table, const PointSprites& sprites,
+  TaskRunner& runner, bool readDepth)
 {
   this->SlotBytesRead = 0;
   const int rows = this->Slots_.Rows(SlotWidth);
@@ -190,6 +191,7 @@ ShadedPixels MultisampledGBuffer::ShadeExtraRecords(vtkOpenGLRenderWindow* windo
   }
   state->PopFramebufferBindings();
 
+  this->Records.SetSprites(sprites);
   kernel.ShadeRecords(
     this->Records, rows, table, this->Slots_.Pixels(), this->Width, this->Height, runner);
   ShadedPixels firstUncovered;

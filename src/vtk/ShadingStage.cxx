@@ -77,8 +77,8 @@ ShadedFrame ShadingStage::ShadeWhileReading(vtkRenderer* renderer, vtkCamera* ca
 tableshade::ShadedPixels ShadingStage::ShadeEdgeSurfaces(
   vtkOpenGLRenderWindow* window, MultisampledGBuffer& multisampled)
 {
-  return multisampled.ShadeExtraRecords(
-    window, this->Kernel_, this->Frame_.Table(), this->Runner, this->Kernel_.ReadsDepth());
+  return multisampled.ShadeExtraRecords(window, this->Kernel_, this->Frame_.Table(),
+    this->Frame_.Sprites(), this->Runner, this->Kernel_.ReadsDepth());
 }
 
 void ShadingStage::CollectLights(vtkRenderer* renderer, vtkCamera* camera)

@@ -484,7 +484,7 @@ int vtkTableShadingPass::DrawGBuffer(const vtkRenderState* s, vtkRenderPass* geo
   geometry->Render(&gbufferState);
   const int rendered = geometry->GetNumberOfRenderedProps();
   this->PostRender(&gbufferState);
-  this->Impl->GBuffer.EndDraw();
+  this->Impl->GBuffer.EndDraw(this->Impl->Shading.Frame());
   return rendered;
 }
 
