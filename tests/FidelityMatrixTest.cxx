@@ -255,6 +255,9 @@ struct Scene
       vtkErrors.emplace(this->vtkOwnErrors);
     }
     this->renderer->SetPass(nullptr);
+    // Twice: vtkPolarAxesActor lays its labels out from the frame before (its first frame
+    // differs from its second by 229/255 on 3 pixels), and the pass's frame comes after these.
+    this->window->Render();
     this->window->Render();
     const std::vector<unsigned char> native = GrabRGB(this->window);
     // At extreme clipping ranges VTK's 24-bit depth cannot tell its surfaces from the far
@@ -649,7 +652,7 @@ std::vector<Cell> Cells()
         s.renderer->AddActor(axes);
         s.expected.covered = 0.5;
       },
-      "3: polar axes' labels at a surface's silhouette (3 pixels)" },
+      nullptr },
     { "AxesActor",
       [](Scene& s)
       {
