@@ -471,6 +471,34 @@ std::vector<Cell> Cells()
     s.bunny->GetProperty()->SetPointSize(30.0);
     s.bunny->GetProperty()->RenderPointsAsSpheresOn();
   };
+  // Sprites of eight sizes in one frame: one more than the frame's sprite classes, so the last
+  // steps aside.
+  const Change manySizes = [](Scene& s)
+  {
+    SetRepresentation(s, VTK_POINTS);
+    s.bunny->GetProperty()->SetPointSize(4.0);
+    s.bunny->GetProperty()->RenderPointsAsSpheresOn();
+    for (int k = 1; k < 8; ++k)
+    {
+      vtkNew<vtkSphereSource> source;
+      source->SetCenter(-0.09 + 0.026 * k, 0.2, 0.02);
+      source->SetRadius(0.01);
+      source->SetThetaResolution(6);
+      source->SetPhiResolution(4);
+      vtkNew<vtkPolyDataMapper> mapper;
+      mapper->SetInputConnection(source->GetOutputPort());
+      vtkNew<vtkActor> actor;
+      actor->SetMapper(mapper);
+      actor->GetProperty()->SetRepresentationToPoints();
+      actor->GetProperty()->SetPointSize(4.0f + 4.0f * k);
+      actor->GetProperty()->RenderPointsAsSpheresOn();
+      actor->GetProperty()->SetSpecular(0.5);
+      actor->GetProperty()->SetSpecularPower(30.0);
+      s.renderer->AddActor(actor);
+    }
+    // The largest size, without a class, keeps VTK's own color, unlit.
+    s.expected.lit = 0.5;
+  };
   for (int samples : { 0, 4 })
   {
     for (Lights lights : { Lights::Kit, Lights::Spot })
@@ -479,6 +507,8 @@ std::vector<Cell> Cells()
           std::to_string(samples),
         samples, false, lights, largeSprites, nullptr });
     }
+    cells.push_back({ "PointsAsSpheresOfEightSizesSpotMsaa" + std::to_string(samples), samples,
+      false, Lights::Spot, manySizes, nullptr });
   }
   // Each other factor against the base (perspective, light kit), with and without samples.
   struct Factor

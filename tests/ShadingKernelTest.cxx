@@ -89,7 +89,7 @@ TEST(ShadingKernel, MatchesDoublePrecisionReferenceOnRandomScenes)
 }
 
 // VTK lights a point sprite's every pixel at the sprite's centre (PointSprites): the kernel as
-// the reference does, for sprites of three radii among other surfaces; and the centre matters.
+// the reference does, for sprites of seven radii among other surfaces; and the centre matters.
 TEST(ShadingKernel, PointSpritesAreLitAtTheirCentresAsTheReferenceIs)
 {
   std::mt19937 random(20261222);
@@ -103,7 +103,7 @@ TEST(ShadingKernel, PointSpritesAreLitAtTheirCentresAsTheReferenceIs)
     const test::RandomFrame randomScene = test::MakeRandomFrame(frame, random, 8);
     ASSERT_LT(frame.Table().RowCount(), static_cast<std::size_t>(packing::MaximumRowsWithSprites));
     PointSprites sprites;
-    sprites.radius = { 0.0f, 3.5f, 12.0f, 40.0f };
+    sprites.radius = { 0.0f, 3.5f, 12.0f, 40.0f, 0.5f, 7.0f, 20.0f, 64.0f };
     std::uniform_int_distribution<int> spriteClass(0, packing::SpriteClasses - 1);
     for (int y = 0; y < frame.Height(); ++y)
     {
@@ -123,7 +123,10 @@ TEST(ShadingKernel, PointSpritesAreLitAtTheirCentresAsTheReferenceIs)
     }
     // The same words with the centres next to the pixels: the image must change.
     FrameBuffer nearby = frame;
-    nearby.SetSprites({ { 0.0f, 1e-4f, 1e-4f, 1e-4f } });
+    PointSprites close;
+    close.radius.fill(1e-4f);
+    close.radius[0] = 0.0f;
+    nearby.SetSprites(close);
     ShadingKernel kernel;
     kernel.Prepare(frame, randomScene.lights, randomScene.settings, randomScene.view);
     kernel.ShadeRect(frame, { 0, 0, frame.Width(), frame.Height() });

@@ -32,7 +32,7 @@ struct GBufferPixel
   glm::vec3 specular{ 0.0f };
   /// The SpecularTable row of the specular power, or -1 for no specular term.
   int row = -1;
-  /// Of VTK's point sprites (points as spheres): the sprite's class, 1 to 3, whose radius the
+  /// Of VTK's point sprites (points as spheres): the sprite's class, 1 to 7, whose radius the
   /// frame holds (PointSprites); 0 for every other surface.
   int spriteClass = 0;
 };
@@ -46,7 +46,7 @@ struct GBufferPixel
  *   surface.z  diffuse   r | g << 12 | (b >> 4) << 24
  *   surface.w  specular  r | g << 12 | (b >> 4) << 24
  *   flags      row field (12 bits: table row + 1, 0 = no specular; in a frame with point
- *                sprites, 10 bits and the sprite class above them) | LitBit
+ *                sprites, 9 bits and the sprite class above them) | LitBit
  *              | of a multisampled pixel: MixedBit, and its other surfaces (2 bits at
  *                ExtraRecordsShift)
  *              | the low 4 bits of the three blues at BlueLowShift[0..2]
@@ -68,9 +68,9 @@ constexpr std::uint32_t LitBit = 1u << 13;
 /// VTK lights a point sprite's every pixel at the sprite's centre. In a frame with sprites
 /// (PointSprites) a sprite pixel's row field holds its class at SpriteClassShift, the row + 1
 /// in the bits below: rows then stay below MaximumRowsWithSprites.
-constexpr int SpriteClassShift = 10;
-constexpr std::uint32_t SpriteClassMask = 3u;
-constexpr int SpriteClasses = 4; // class 0: no sprite
+constexpr int SpriteClassShift = 9;
+constexpr std::uint32_t SpriteClassMask = 7u;
+constexpr int SpriteClasses = 8; // class 0: no sprite
 constexpr std::uint32_t SpriteRowFieldMask = (1u << SpriteClassShift) - 1u;
 constexpr int MaximumRowsWithSprites = static_cast<int>(SpriteRowFieldMask) - 1;
 /// In a multisampled frame, a pixel whose samples do not all show its first sample's surface

@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "GBufferShaders.h"
 
+#include "GBufferPacking.h"
+
 #include "vtkShaderProgram.h"
 
 #include <algorithm>
 #include <cstring>
 #include <iterator>
+#include <string>
 
 namespace tableshade::rendering
 {
@@ -81,6 +84,7 @@ const char* const PackLit = R"(
     tableFlags = tableRow | tableCovered() | (tableLit ? 8192u : 0u) | (tableA.y << 16u) |
       (tableD.y << 20u) | (tableS.y << 24u);
     tableDepthWord = floatBitsToUint(//VTK::TableShade::ViewZ);
+    //VTK::TableShade::Sprite
   }
 )";
 
@@ -190,19 +194,30 @@ void DefineDepthBeforeItIsRead(std::string& fragmentShader)
   }
 }
 
+// A point sprite without a class (tableSpriteClass -1: the frame's classes are taken) steps
+// aside: VTK's own color, unlit, as its shader computed it.
+const char* const UnclassedSprite = R"(if (tableSpriteClass < 0)
+    {
+      uvec2 tableOwn = tableTriple(tableVtkColor[0].rgb);
+      tableSurface = uvec4(0u, tableOwn.x, 0u, 0u);
+      tableFlags = tableCovered() | (tableOwn.y << 16u);
+    })";
+
 // VTK's point sprites (points as spheres, gl_PointCoord) are lit at the sprite's centre: their
-// row field carries the sprite's class (GBufferPacking.h), which the stage sets per actor
-// (tableSpriteClass, 0 where the frame cannot hold it).
+// row field carries the sprite's class (GBufferPacking.h), which the stage sets per actor.
 void MarkPointSprites(std::string& fragmentShader)
 {
   if (fragmentShader.find("gl_PointCoord") == std::string::npos)
   {
     return;
   }
+  const std::string classShift = std::to_string(tableshade::packing::SpriteClassShift);
   vtkShaderProgram::Substitute(fragmentShader, SpecularRowField,
     "(uint(gl_FrontFacing ? tableRowFront : tableRowBack) & 4095u) |\n"
-    "      (uint(tableSpriteClass) << 10u);",
+    "      (uint(max(tableSpriteClass, 0)) << " +
+      classShift + "u);",
     false);
+  vtkShaderProgram::Substitute(fragmentShader, "//VTK::TableShade::Sprite", UnclassedSprite, false);
   vtkShaderProgram::Substitute(fragmentShader, "uniform int tableRowBack;",
     "uniform int tableRowBack;\nuniform int tableSpriteClass;", false);
 }

@@ -316,20 +316,17 @@ void GBufferStage::EndDraw(tableshade::FrameBuffer& frame)
 
 int GBufferStage::SpriteClass(float pointSize, const tableshade::SpecularTable& table)
 {
-  if (!this->SpritesFit || !(pointSize > 0.0f))
-  {
-    return 0;
-  }
   // Every prop makes at most two rows, front and back: with room for all of them, every row
   // field of the frame fits below the class bits.
-  if (table.RowCount() + 2 * this->Props.size() >=
-    static_cast<std::size_t>(tableshade::packing::MaximumRowsWithSprites))
-  {
-    this->SpritesFit = false;
-    return 0;
-  }
+  this->SpritesFit = this->SpritesFit &&
+    table.RowCount() + 2 * this->Props.size() <
+      static_cast<std::size_t>(tableshade::packing::MaximumRowsWithSprites);
   const float radius = 0.5f * pointSize;
-  for (int c = 1; c < tableshade::packing::SpriteClasses; ++c)
+  if (!(radius > 0.0f))
+  {
+    return 0; // a sprite of no size is lit where it is
+  }
+  for (int c = 1; c < tableshade::packing::SpriteClasses && this->SpritesFit; ++c)
   {
     if (this->Sprites.radius[c] == radius || this->Sprites.radius[c] == 0.0f)
     {
@@ -337,7 +334,7 @@ int GBufferStage::SpriteClass(float pointSize, const tableshade::SpecularTable& 
       return c;
     }
   }
-  return 0;
+  return -1;
 }
 
 const tableshade::PixelRect& GBufferStage::FindCovered(

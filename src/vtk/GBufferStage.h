@@ -89,7 +89,8 @@ public:
   void SetShaderParameters(vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp* prop,
     tableshade::FrameBuffer& frame);
   /// The class of this frame's point sprites drawn `pointSize` pixels wide, assigned on first
-  /// use: 0 where the frame's row fields cannot hold one (GBufferPacking.h).
+  /// use; -1 where the frame's row fields cannot hold one (GBufferPacking.h): those sprites
+  /// keep VTK's own color.
   int SpriteClass(float pointSize, const tableshade::SpecularTable& table);
   /// Changes when the mappers must rebuild their shaders (the alpha test dropped or kept).
   vtkMTimeType ShaderStageMTime() const { return this->ShaderStage.GetMTime(); }
