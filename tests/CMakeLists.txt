@@ -189,15 +189,17 @@ if(DEFINED TABLESHADE_PYTHONPATH)
   endforeach()
 endif()
 
-# Regression images: tableshade_image_test(NAME ARGS args... [NATIVE] [COVERED_SHARE P])
+# Regression images:
+# tableshade_image_test(NAME ARGS args... [NATIVE] [COVERED_SHARE P] [MULTISAMPLED_LIT_SHARE L])
 # renders data/bunny.ply with the pass at 480x270 and compares with data/baselines/NAME.png,
 # and with NATIVE also with VTK's own rendering of the same scene. The pixels the pass shaded
 # must be those VTK's image covers (with translucent geometry, at least P% of them). Each scene
 # is drawn single-sampled (image_NAME), in VTK's default window, which multisamples
 # (image_NAME_msaa, baseline NAME_msaa.png), and with NATIVE at 4 samples against VTK only
-# (image_NAME_msaa4).
+# (image_NAME_msaa4). All the shaded pixels must be lit; multisampled, at least L% where vertex
+# colors extrapolated past an edge keep VTK's own color.
 function(tableshade_image_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 image "NATIVE" "COVERED_SHARE" "ARGS")
+  cmake_parse_arguments(PARSE_ARGV 1 image "NATIVE" "COVERED_SHARE;MULTISAMPLED_LIT_SHARE" "ARGS")
   set(variants "${name}|--multisamples|0|${name}" "${name}_msaa||${name}_msaa")
   if(image_NATIVE)
     list(APPEND variants "${name}_msaa4|--multisamples|4|")
@@ -213,9 +215,14 @@ function(tableshade_image_test name)
     if(baseline)
       set(baseline "${PROJECT_SOURCE_DIR}/data/baselines/${baseline}.png")
     endif()
+    set(lit_share 100)
+    if(test MATCHES "_msaa" AND image_MULTISAMPLED_LIT_SHARE)
+      set(lit_share ${image_MULTISAMPLED_LIT_SHARE})
+    endif()
     add_test(NAME image_${test}
       COMMAND ${CMAKE_COMMAND} -DTABLESHADE=$<TARGET_FILE:tableshade> -DNAME=${test}
         "-DSCENE_ARGS=${scene}" -DNATIVE=${image_NATIVE} -DCOVERED_SHARE=${image_COVERED_SHARE}
+        -DLIT_SHARE=${lit_share}
         -DBASELINE=${baseline}
         -DBACKGROUND=0.1,0.12,0.18
         -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/images
@@ -239,8 +246,10 @@ if(TARGET tableshade)
     --azimuth 30 --elevation 15)
   tableshade_image_test(eight_lights NATIVE ARGS --lights 8 --model reflection
     --specular-power 80 --specular 0.8)
-  tableshade_image_test(scalars NATIVE ARGS --lights kit --model reflection
-    --elevation-scalars --scalars Elevation --azimuth 40)
+  # Point scalars are vertex colors: multisampled, 0.5% of the pixels step aside (measured 78
+  # of 15669 at 4 samples).
+  tableshade_image_test(scalars NATIVE MULTISAMPLED_LIT_SHARE 99 ARGS --lights kit
+    --model reflection --elevation-scalars --scalars Elevation --azimuth 40)
   tableshade_image_test(positional_spot NATIVE ARGS --lights spot --model reflection
     --extra-sphere)
   # The glass sphere reaches beyond the bunny: the bunny is 87% of the pixels VTK covers.

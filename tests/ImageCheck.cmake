@@ -56,9 +56,16 @@ if(vtk_covered LESS 1000 OR pass_covered LESS least OR pass_covered GREATER vtk_
   message(FATAL_ERROR "the pass shaded ${pass_covered} pixels where VTK covers ${vtk_covered} "
     "(at least ${COVERED_SHARE}% expected)")
 endif()
-# Every surface of these scenes is drawn with lighting.
-if(NOT pass_lit EQUAL pass_covered)
-  message(FATAL_ERROR "the pass lit ${pass_lit} of ${pass_covered} covered pixels")
+# Every surface of these scenes is drawn with lighting; LIT_SHARE (in %) is the share that must
+# be lit where some fragments keep VTK's own color (multisampled vertex colors).
+if(NOT LIT_SHARE)
+  set(LIT_SHARE 100)
+endif()
+math(EXPR least_lit "${pass_covered} * ${LIT_SHARE} / 100")
+if(pass_lit LESS least_lit OR pass_lit GREATER pass_covered OR
+    (LIT_SHARE EQUAL 100 AND NOT pass_lit EQUAL pass_covered))
+  message(FATAL_ERROR "the pass lit ${pass_lit} of ${pass_covered} covered pixels "
+    "(${LIT_SHARE}% expected)")
 endif()
 
 if(BASELINE)

@@ -84,19 +84,37 @@ const char* const PackLit = R"(
     tableFlags = tableRow | tableCovered() | (tableLit ? 8192u : 0u) | (tableA.y << 16u) |
       (tableD.y << 20u) | (tableS.y << 24u);
     tableDepthWord = floatBitsToUint(//VTK::TableShade::ViewZ);
+    bool tableAside = !tableInRange;
     //VTK::TableShade::Sprite
+    if (tableAside)
+    {
+      // VTK's own color, as its shader computed it, unlit.
+      uvec2 tableOwn = tableTriple(tableVtkColor[0].rgb);
+      tableSurface = uvec4(0u, tableOwn.x, 0u, 0u);
+      tableFlags = tableCovered() | (tableOwn.y << 16u);
+    }
   }
 )";
 
 // The row field of a lit fragment: the table row + 1 of its face's specular power.
 const char* const SpecularRowField = "uint(gl_FrontFacing ? tableRowFront : tableRowBack) & 4095u;";
 
-const char* const FragmentMaterial = R"(uvec2 tableA = tableTriple(ambientColor * tableModulation);
-    uvec2 tableD = tableTriple(diffuseColor * tableModulation);
-    uvec2 tableS = tableTriple(specularColor * tableModulation);)";
+// Colors beyond [0, 1] (vertex colors that a multisampled edge pixel extrapolates past its
+// triangle, or float RGB scalars over 1) are lit by VTK before it clamps: such a fragment steps
+// aside (tableInRange false), as the G-buffer's 12-bit colors hold [0, 1] only.
+const char* const FragmentMaterial = R"(vec3 tableAmbient = ambientColor * tableModulation;
+    vec3 tableDiffuse = diffuseColor * tableModulation;
+    vec3 tableSpecular = specularColor * tableModulation;
+    bool tableInRange =
+      all(greaterThanEqual(min(min(tableAmbient, tableDiffuse), tableSpecular), vec3(0.0))) &&
+      all(lessThanEqual(max(max(tableAmbient, tableDiffuse), tableSpecular), vec3(1.0)));
+    uvec2 tableA = tableTriple(tableAmbient);
+    uvec2 tableD = tableTriple(tableDiffuse);
+    uvec2 tableS = tableTriple(tableSpecular);)";
 
 // The same words from the vertex stage, as the uniforms' values are the same for every vertex.
-const char* const VertexMaterial = R"(uvec2 tableA = uvec2(tableMaterial.x, tableMaterial.w & 15u);
+const char* const VertexMaterial = R"(bool tableInRange = true;
+    uvec2 tableA = uvec2(tableMaterial.x, tableMaterial.w & 15u);
     uvec2 tableD = uvec2(tableMaterial.y, (tableMaterial.w >> 4u) & 15u);
     uvec2 tableS = uvec2(tableMaterial.z, tableMaterial.w >> 8u);)";
 
@@ -196,12 +214,7 @@ void DefineDepthBeforeItIsRead(std::string& fragmentShader)
 
 // A point sprite without a class (tableSpriteClass -1: the frame's classes are taken) steps
 // aside: VTK's own color, unlit, as its shader computed it.
-const char* const UnclassedSprite = R"(if (tableSpriteClass < 0)
-    {
-      uvec2 tableOwn = tableTriple(tableVtkColor[0].rgb);
-      tableSurface = uvec4(0u, tableOwn.x, 0u, 0u);
-      tableFlags = tableCovered() | (tableOwn.y << 16u);
-    })";
+const char* const UnclassedSprite = "tableAside = tableAside || tableSpriteClass < 0;";
 
 // VTK's point sprites (points as spheres, gl_PointCoord) are lit at the sprite's centre: their
 // row field carries the sprite's class (GBufferPacking.h), which the stage sets per actor.
