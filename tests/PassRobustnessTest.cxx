@@ -40,6 +40,7 @@
 #include <functional>
 #include <limits>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace
@@ -292,6 +293,31 @@ TEST(PassRobustness, LinesAndVerticesRenderAsVtkRendersThem)
         sphereRig.ExpectLikeNative(expected);
       }
     }
+  }
+}
+
+// vtkProperty does not clamp its colors: VTK lights a color over 1 and clamps afterwards, which
+// the G-buffer's [0, 1] colors cannot hold. Such a surface keeps VTK's own color, none lit, on
+// both of the G-buffer's material paths (per vertex for few vertices, per fragment for many).
+TEST(PassRobustness, ColorsOverOneKeepVtksOwnColor)
+{
+  for (const int resolution : { 8, 400 })
+  {
+    SCOPED_TRACE("resolution " + std::to_string(resolution));
+    vtkNew<vtkSphereSource> source;
+    source->SetThetaResolution(resolution);
+    source->SetPhiResolution(resolution);
+    source->Update();
+    Rig rig(source->GetOutput());
+    rig.pass->SetSpecularModelToAsVTK();
+    rig.actor->GetProperty()->SetColor(1.6, 0.7, 0.2);
+    rig.actor->GetProperty()->SetSpecularColor(1.5, 1.5, 1.0);
+    rig.actor->GetProperty()->SetAmbient(0.3);
+    rig.ExpectLikeNative({ 1.0, 0.0 });
+    // Within [0, 1] again, the same actor is table-shaded.
+    rig.actor->GetProperty()->SetColor(0.9, 0.7, 0.2);
+    rig.actor->GetProperty()->SetSpecularColor(1.0, 1.0, 1.0);
+    rig.ExpectLikeNative();
   }
 }
 

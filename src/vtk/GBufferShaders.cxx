@@ -100,8 +100,9 @@ const char* const PackLit = R"(
 const char* const SpecularRowField = "uint(gl_FrontFacing ? tableRowFront : tableRowBack) & 4095u;";
 
 // Colors beyond [0, 1] (vertex colors that a multisampled edge pixel extrapolates past its
-// triangle, or float RGB scalars over 1) are lit by VTK before it clamps: such a fragment steps
-// aside (tableInRange false), as the G-buffer's 12-bit colors hold [0, 1] only.
+// triangle, or a property's colors over 1, which VTK does not clamp) are lit by VTK before it
+// clamps: such a fragment steps aside (tableInRange false), as the G-buffer's 12-bit colors hold
+// [0, 1] only.
 const char* const FragmentMaterial = R"(vec3 tableAmbient = ambientColor * tableModulation;
     vec3 tableDiffuse = diffuseColor * tableModulation;
     vec3 tableSpecular = specularColor * tableModulation;
@@ -113,10 +114,11 @@ const char* const FragmentMaterial = R"(vec3 tableAmbient = ambientColor * table
     uvec2 tableS = tableTriple(tableSpecular);)";
 
 // The same words from the vertex stage, as the uniforms' values are the same for every vertex.
-const char* const VertexMaterial = R"(bool tableInRange = true;
+// Bit 12 of the last word: a color beyond [0, 1] (the material's colors are not clamped by VTK).
+const char* const VertexMaterial = R"(bool tableInRange = (tableMaterial.w & 4096u) == 0u;
     uvec2 tableA = uvec2(tableMaterial.x, tableMaterial.w & 15u);
     uvec2 tableD = uvec2(tableMaterial.y, (tableMaterial.w >> 4u) & 15u);
-    uvec2 tableS = uvec2(tableMaterial.z, tableMaterial.w >> 8u);)";
+    uvec2 tableS = uvec2(tableMaterial.z, (tableMaterial.w >> 8u) & 15u);)";
 
 const char* const VertexMaterialDeclarations = R"(
 uniform float ambientIntensity;
@@ -130,11 +132,17 @@ flat out uvec4 tableMaterial;
 
 const char* const VertexMaterialImpl = R"(
   {
-    uvec2 tableA = tableTriple(ambientIntensity * ambientColorUniform);
-    uvec2 tableD = tableTriple(diffuseIntensity * diffuseColorUniform);
-    uvec2 tableS = tableTriple(specularIntensity * specularColorUniform);
-    tableMaterial =
-      uvec4(tableA.x, tableD.x, tableS.x, tableA.y | (tableD.y << 4u) | (tableS.y << 8u));
+    vec3 tableAmbient = ambientIntensity * ambientColorUniform;
+    vec3 tableDiffuse = diffuseIntensity * diffuseColorUniform;
+    vec3 tableSpecular = specularIntensity * specularColorUniform;
+    bool tableInRange =
+      all(greaterThanEqual(min(min(tableAmbient, tableDiffuse), tableSpecular), vec3(0.0))) &&
+      all(lessThanEqual(max(max(tableAmbient, tableDiffuse), tableSpecular), vec3(1.0)));
+    uvec2 tableA = tableTriple(tableAmbient);
+    uvec2 tableD = tableTriple(tableDiffuse);
+    uvec2 tableS = tableTriple(tableSpecular);
+    tableMaterial = uvec4(tableA.x, tableD.x, tableS.x,
+      tableA.y | (tableD.y << 4u) | (tableS.y << 8u) | (tableInRange ? 0u : 4096u));
   }
 )";
 
