@@ -42,6 +42,12 @@ uvec2 tableTriple(vec3 c)
   uint b = tableColor12(c.b);
   return uvec2(tableColor12(c.r) | (tableColor12(c.g) << 12u) | ((b >> 4u) << 24u), b & 15u);
 }
+// Whether a material's three colors lie in [0, 1], all that the 12-bit colors hold.
+bool tableInUnitRange(vec3 a, vec3 d, vec3 s)
+{
+  return all(greaterThanEqual(min(min(a, d), s), vec3(0.0))) &&
+    all(lessThanEqual(max(max(a, d), s), vec3(1.0)));
+}
 )";
 
 // Writes the G-buffer in the layout of GBufferPacking.h; the two must agree. VTK's own writes to
@@ -106,9 +112,7 @@ const char* const SpecularRowField = "uint(gl_FrontFacing ? tableRowFront : tabl
 const char* const FragmentMaterial = R"(vec3 tableAmbient = ambientColor * tableModulation;
     vec3 tableDiffuse = diffuseColor * tableModulation;
     vec3 tableSpecular = specularColor * tableModulation;
-    bool tableInRange =
-      all(greaterThanEqual(min(min(tableAmbient, tableDiffuse), tableSpecular), vec3(0.0))) &&
-      all(lessThanEqual(max(max(tableAmbient, tableDiffuse), tableSpecular), vec3(1.0)));
+    bool tableInRange = tableInUnitRange(tableAmbient, tableDiffuse, tableSpecular);
     uvec2 tableA = tableTriple(tableAmbient);
     uvec2 tableD = tableTriple(tableDiffuse);
     uvec2 tableS = tableTriple(tableSpecular);)";
@@ -135,9 +139,7 @@ const char* const VertexMaterialImpl = R"(
     vec3 tableAmbient = ambientIntensity * ambientColorUniform;
     vec3 tableDiffuse = diffuseIntensity * diffuseColorUniform;
     vec3 tableSpecular = specularIntensity * specularColorUniform;
-    bool tableInRange =
-      all(greaterThanEqual(min(min(tableAmbient, tableDiffuse), tableSpecular), vec3(0.0))) &&
-      all(lessThanEqual(max(max(tableAmbient, tableDiffuse), tableSpecular), vec3(1.0)));
+    bool tableInRange = tableInUnitRange(tableAmbient, tableDiffuse, tableSpecular);
     uvec2 tableA = tableTriple(tableAmbient);
     uvec2 tableD = tableTriple(tableDiffuse);
     uvec2 tableS = tableTriple(tableSpecular);
