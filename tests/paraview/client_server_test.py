@@ -9,7 +9,6 @@ with bounded waits; PR_SET_PDEATHSIG kills it should this process die first, and
 --timeout ends it after a few minutes at most. ClientServerCheck.cmake runs this script in a
 private network namespace whose only interface is the loopback one, so nothing but 127.0.0.1
 can reach the server."""
-import argparse
 import ctypes
 import os
 import signal
@@ -21,14 +20,7 @@ from paraview.simple import (Connect, CreateView, Disconnect, GetSettingsProxy, 
 
 import tableshade_paraview as ts
 
-parser = argparse.ArgumentParser()
-parser.add_argument("--plugin", required=True)
-parser.add_argument("--tableshade", required=True)
-parser.add_argument("--bunny", required=True)
-parser.add_argument("--pvserver", required=True)
-parser.add_argument("--out", required=True)
-args = parser.parse_args()
-os.makedirs(args.out, exist_ok=True)
+args = ts.arguments("plugin", "tableshade", "bunny", "pvserver", "out")
 
 
 def out(name):

@@ -7,7 +7,6 @@ grids, polar axes, a low SpecularPower).
 A cell outside SPEC's tolerance fails, unless it is a known gap (KNOWN_GAPS): then it is
 measured and reported; a known gap that comes within the tolerance fails, so that the list
 cannot go stale."""
-import argparse
 import os
 
 from paraview.simple import AddLight, CreateView
@@ -15,13 +14,7 @@ from vtkmodules.vtkRenderingCore import vtkMapper
 
 import tableshade_paraview as ts
 
-parser = argparse.ArgumentParser()
-parser.add_argument("--plugin", required=True)
-parser.add_argument("--tableshade", required=True)
-parser.add_argument("--bunny", required=True)
-parser.add_argument("--out", required=True)
-args = parser.parse_args()
-os.makedirs(args.out, exist_ok=True)
+args = ts.arguments("plugin", "tableshade", "bunny", "out")
 
 # SPEC: FXAA's edge decisions turn a 1/255 difference into up to about 21/255 at a few pixels.
 FXAA_LIMITS = ["--max", "24", "--within1", "99.5"]

@@ -5,7 +5,6 @@ piece and IceT composites the pieces by depth. Writes PREFIX_elevation.png (the 
 view_test.py, reflection model), PREFIX_msaa_elevation.png (the same with 4 samples) and
 PREFIX_processid.png (colored by the rank that owns each
 point); ParallelCheck.cmake compares them between runs."""
-import argparse
 import os
 
 from paraview import servermanager
@@ -13,14 +12,7 @@ from paraview.simple import ColorBy, CreateView, ProcessIdScalars, RedistributeD
 
 import tableshade_paraview as ts
 
-parser = argparse.ArgumentParser()
-parser.add_argument("--plugin", required=True)
-parser.add_argument("--bunny", required=True)
-parser.add_argument("--out", required=True)
-parser.add_argument("--prefix", required=True)
-parser.add_argument("--view", default="RenderViewWithTableShading")
-args = parser.parse_args()
-os.makedirs(args.out, exist_ok=True)
+args = ts.arguments("plugin", "bunny", "out", "prefix", view="RenderViewWithTableShading")
 
 ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
 print("ranks: %d" % ranks, flush=True)

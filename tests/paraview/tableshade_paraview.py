@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """Shared by the ParaView tests of the TableShading plugin: the scene, the view settings, the
 screenshots and the image comparisons (through the project's `tableshade diff`)."""
+import argparse
 import os
 import re
 import subprocess
@@ -16,6 +17,20 @@ BACKGROUND = [0.1, 0.12, 0.18]
 BACKGROUND_ARG = ",".join(str(c) for c in BACKGROUND)
 # SPEC's tolerance: every channel within 2/255, at least 99.5% of covered pixels within 1/255.
 SPEC_LIMITS = ["--max", "2", "--within1", "99.5"]
+
+
+def arguments(*required, **optional):
+    """The script's command line: each name in `required` a required --name, each of `optional`
+    a --name with that default; --out, if named, is made a directory."""
+    parser = argparse.ArgumentParser()
+    for name in required:
+        parser.add_argument("--" + name, required=True)
+    for name, default in optional.items():
+        parser.add_argument("--" + name, default=default)
+    parsed = parser.parse_args()
+    if getattr(parsed, "out", None):
+        os.makedirs(parsed.out, exist_ok=True)
+    return parsed
 
 
 def fail(message):

@@ -7,7 +7,6 @@ baselines; against ParaView's standard RenderView of the same state in the refle
 (ParaView's light kit), also with the headlight and an additional light; that switching the
 specular model, the table resolution and the switch re-renders with the change; and that
 selection picks the same cells as in the standard view."""
-import argparse
 import os
 
 import numpy
@@ -19,14 +18,7 @@ from paraview.simple import (AddLight, ClearSelection, CreateView, ExtractSelect
 
 import tableshade_paraview as ts
 
-parser = argparse.ArgumentParser()
-parser.add_argument("--plugin", required=True)
-parser.add_argument("--tableshade", required=True)
-parser.add_argument("--bunny", required=True)
-parser.add_argument("--baselines", required=True)
-parser.add_argument("--out", required=True)
-args = parser.parse_args()
-os.makedirs(args.out, exist_ok=True)
+args = ts.arguments("plugin", "tableshade", "bunny", "baselines", "out")
 
 
 def out(name):
