@@ -85,13 +85,13 @@ const char* const PackLit = R"(
     float tableL1 = abs(normalVCVSOutput.x) + abs(normalVCVSOutput.y) + abs(normalVCVSOutput.z);
     bool tableLit = tableL1 > 0.0 && !isinf(tableL1) && !isnan(tableL1);
     //VTK::TableShade::Material
-    uint tableRow = //VTK::TableShade::RowField
+    uint tableRow = uint(gl_FrontFacing ? tableRowFront : tableRowBack) & 4095u;
+    bool tableAside = !tableInRange;
+    //VTK::TableShade::Sprite
     tableSurface = uvec4(tableOctahedral(normalVCVSOutput), tableA.x, tableD.x, tableS.x);
     tableFlags = tableRow | tableCovered() | (tableLit ? 8192u : 0u) | (tableA.y << 16u) |
       (tableD.y << 20u) | (tableS.y << 24u);
     tableDepthWord = floatBitsToUint(//VTK::TableShade::ViewZ);
-    bool tableAside = !tableInRange;
-    //VTK::TableShade::Sprite
     if (tableAside)
     {
       // VTK's own color, as its shader computed it, unlit.
@@ -101,9 +101,6 @@ const char* const PackLit = R"(
     }
   }
 )";
-
-// The row field of a lit fragment: the table row + 1 of its face's specular power.
-const char* const SpecularRowField = "uint(gl_FrontFacing ? tableRowFront : tableRowBack) & 4095u;";
 
 // Colors beyond [0, 1] (vertex colors that a multisampled edge pixel extrapolates past its
 // triangle, or a property's colors over 1, which VTK does not clamp) are lit by VTK before it
@@ -222,25 +219,20 @@ void DefineDepthBeforeItIsRead(std::string& fragmentShader)
   }
 }
 
-// A point sprite without a class (tableSpriteClass -1: the frame's classes are taken) steps
-// aside: VTK's own color, unlit, as its shader computed it.
-const char* const UnclassedSprite = "tableAside = tableAside || tableSpriteClass < 0;";
-
 // VTK's point sprites (points as spheres, gl_PointCoord) are lit at the sprite's centre: their
-// row field carries the sprite's class (GBufferPacking.h), which the stage sets per actor.
+// row field carries the sprite's class (GBufferPacking.h), which the stage sets per actor. One
+// without a class (tableSpriteClass -1: the frame's classes are taken) steps aside.
 void MarkPointSprites(std::string& fragmentShader)
 {
   if (fragmentShader.find("gl_PointCoord") == std::string::npos)
   {
     return;
   }
-  const std::string classShift = std::to_string(tableshade::packing::SpriteClassShift);
-  vtkShaderProgram::Substitute(fragmentShader, SpecularRowField,
-    "(uint(gl_FrontFacing ? tableRowFront : tableRowBack) & 4095u) |\n"
-    "      (uint(max(tableSpriteClass, 0)) << " +
-      classShift + "u);",
+  vtkShaderProgram::Substitute(fragmentShader, "//VTK::TableShade::Sprite",
+    "tableRow |= uint(max(tableSpriteClass, 0)) << " +
+      std::to_string(tableshade::packing::SpriteClassShift) +
+      "u;\n    tableAside = tableAside || tableSpriteClass < 0;",
     false);
-  vtkShaderProgram::Substitute(fragmentShader, "//VTK::TableShade::Sprite", UnclassedSprite, false);
   vtkShaderProgram::Substitute(fragmentShader, "uniform int tableRowBack;",
     "uniform int tableRowBack;\nuniform int tableSpriteClass;", false);
 }
@@ -321,8 +313,6 @@ void WriteGBuffer(std::string& vertexShader, const std::string& geometryShader,
   if (lit)
   {
     vtkShaderProgram::Substitute(fragmentShader, "//VTK::TableShade::Impl", PackLit, false);
-    vtkShaderProgram::Substitute(
-      fragmentShader, "//VTK::TableShade::RowField", SpecularRowField, false);
     // A texture that VTK multiplies onto the lit color (vtkOpenGLPolyDataMapper's TCoord::Impl,
     // e.g. vtkImageActor's slice) multiplies every term here, ambient to specular: the same sum.
     const bool modulated = fragmentShader.find("gl_FragData[0] * tcolor") != std::string::npos ||

@@ -88,10 +88,6 @@ public:
     std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop) const;
   void SetShaderParameters(vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp* prop,
     tableshade::FrameBuffer& frame);
-  /// The class of this frame's point sprites drawn `pointSize` pixels wide, assigned on first
-  /// use; -1 where the frame's row fields cannot hold one (GBufferPacking.h): those sprites
-  /// keep VTK's own color.
-  int SpriteClass(float pointSize, const tableshade::SpecularTable& table);
   /// Changes when the mappers must rebuild their shaders (the alpha test dropped or kept).
   vtkMTimeType ShaderStageMTime() const { return this->ShaderStage.GetMTime(); }
   ///@}
@@ -146,6 +142,10 @@ private:
   // it, so that the mappers rebuild their shaders.
   bool DropAlphaTest = false;
   vtkTimeStamp ShaderStage;
+  // The class of this frame's point sprites drawn `pointSize` pixels wide, assigned on first
+  // use; -1 where the frame's row fields cannot hold one (GBufferPacking.h): those sprites
+  // keep VTK's own color.
+  int SpriteClass(float pointSize, const tableshade::SpecularTable& table);
   // This frame's point sprite classes (radius in pixels by class), assigned as sprite actors
   // draw; whether the frame's rows leave room for the classes in the row fields.
   tableshade::PointSprites Sprites;
