@@ -26,10 +26,12 @@
 #include <vtkImageData.h>
 #include <vtkLight.h>
 #include <vtkLightKit.h>
+#include <vtkMath.h>
 #include <vtkMultiBlockDataSet.h>
 #include <vtkNew.h>
 #include <vtkPLYReader.h>
 #include <vtkPNGWriter.h>
+#include <vtkPlaneSource.h>
 #include <vtkPointData.h>
 #include <vtkPolarAxesActor.h>
 #include <vtkPolyData.h>
@@ -50,12 +52,14 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
 #include <optional>
 #include <ostream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace
@@ -108,6 +112,19 @@ vtkSmartPointer<vtkPolyData> Bunny()
     bunny = vtkPolyData::SafeDownCast(elevation->GetOutput());
   }
   return bunny;
+}
+
+// An RGB image of `size`, bottom row first (as GrabRGB reads it), as a PNG.
+void WritePng(const std::vector<unsigned char>& rgb, const int size[2], const std::string& file)
+{
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(size[0], size[1], 1);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  std::copy(rgb.begin(), rgb.end(), static_cast<unsigned char*>(image->GetScalarPointer()));
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputData(image);
+  writer->SetFileName(file.c_str());
+  writer->Write();
 }
 
 // The renderers' background, 0.1, 0.2, 0.3, as VTK writes it.
@@ -230,18 +247,9 @@ struct Scene
     {
       return;
     }
-    int* size = this->window->GetSize();
-    vtkNew<vtkImageData> image;
-    image->SetDimensions(size[0], size[1], 1);
-    image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
-    std::copy(rgb.begin(), rgb.end(), static_cast<unsigned char*>(image->GetScalarPointer()));
-    vtkNew<vtkPNGWriter> writer;
-    writer->SetInputData(image);
     const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    const std::string file =
-      std::string(folder) + "/" + name.substr(name.rfind('/') + 1) + "_" + which + ".png";
-    writer->SetFileName(file.c_str());
-    writer->Write();
+    WritePng(rgb, this->window->GetSize(),
+      std::string(folder) + "/" + name.substr(name.rfind('/') + 1) + "_" + which + ".png");
   }
 
   // The pass's image against VTK's own, with what the pass shaded checked against what VTK
@@ -754,5 +762,113 @@ TEST_P(FidelityMatrix, PassAgainstVtk)
 
 INSTANTIATE_TEST_SUITE_P(Cells, FidelityMatrix, ::testing::ValuesIn(Cells()),
   [](const ::testing::TestParamInfo<Cell>& info) { return info.param.name; });
+
+// A surface that turns slowly through a light's terminator, as terrain does under a low sun:
+// here every normal lies within 2e-4 of the plane the light grazes. VTK gates each light's
+// specular term on the side of the terminator (sign(N.L)); with the light behind, the term
+// there is 0.35 of the light, a step the G-buffer's 16-bit normal must not move to either side.
+// With the rounded normal, the step moved by a few pixels: 65/255, 93.4% within 1/255.
+// Parameters: the samples, and whether the light is positional (4 away, in the plane, whose
+// every point it then grazes too).
+class TerminatorStep : public ::testing::TestWithParam<std::tuple<int, bool>>
+{
+};
+
+TEST_P(TerminatorStep, KeepsVtksSideOfEachLightsTerminator)
+{
+  const double angle = vtkMath::RadiansFromDegrees(37.0);
+  const double toLight[3] = { std::cos(angle), 0.0, -std::sin(angle) };
+  const double normal[3] = { std::sin(angle), 0.0, std::cos(angle) };
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetOrigin(-std::cos(angle), -1.0, std::sin(angle));
+  plane->SetPoint1(std::cos(angle), -1.0, -std::sin(angle));
+  plane->SetPoint2(-std::cos(angle), 1.0, std::sin(angle));
+  plane->SetResolution(32, 32);
+  plane->Update();
+  vtkNew<vtkPolyData> surface;
+  surface->ShallowCopy(plane->GetOutput());
+  vtkNew<vtkFloatArray> normals;
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(surface->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
+  {
+    // N.L runs from -2e-4 to 2e-4 across the plane.
+    const double across = surface->GetPoint(i)[0] / std::cos(angle);
+    double n[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      n[c] = normal[c] + 2e-4 * across * toLight[c];
+    }
+    normals->SetTuple(i, n);
+  }
+  surface->GetPointData()->SetNormals(normals);
+
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  const auto [samples, positional] = GetParam();
+  window->SetMultiSamples(samples);
+  window->SetSize(320, 240);
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(0.1, 0.2, 0.3);
+  window->AddRenderer(renderer);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(surface);
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(0.85, 0.78, 0.62);
+  actor->GetProperty()->SetAmbient(0.1);
+  actor->GetProperty()->SetSpecular(0.5);
+  actor->GetProperty()->SetSpecularPower(1.0);
+  renderer->AddActor(actor);
+  vtkNew<vtkLight> light;
+  light->SetLightTypeToSceneLight();
+  light->SetPosition(toLight);
+  light->SetFocalPoint(0.0, 0.0, 0.0);
+  if (positional)
+  {
+    light->PositionalOn();
+    light->SetConeAngle(180.0);
+    light->SetPosition(4.0 * toLight[0], 4.0 * toLight[1], 4.0 * toLight[2]);
+  }
+  renderer->AddLight(light);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(0.0, 0.0, 4.0);
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  renderer->ResetCameraClippingRange();
+
+  window->Render();
+  const std::vector<unsigned char> native = GrabRGB(window);
+  const long vtkCovered = tableshade::test::CoveredPixels(renderer);
+  vtkNew<vtkTableShadingPass> pass;
+  pass->SetSpecularModelToAsVTK();
+  renderer->SetPass(pass);
+  window->Render();
+  const std::vector<unsigned char> table = GrabRGB(window);
+  const Agreement agreement = CompareImages(table, native, Background);
+  const char* folder = std::getenv("TABLESHADE_FIDELITY_IMAGES");
+  if (folder != nullptr && *folder != '\0')
+  {
+    const std::string name = std::string(folder) + "/TerminatorStep" +
+      (positional ? "Positional" : "Directional") + "Msaa" + std::to_string(samples);
+    WritePng(native, window->GetSize(), name + "_vtk.png");
+    WritePng(table, window->GetSize(), name + "_pass.png");
+  }
+  std::printf(
+    "terminator step, %s light, %d samples: max %d/255, %.3f%% of %ld covered pixels within "
+    "1/255\n",
+    positional ? "positional" : "directional", pass->GetLastMultisamples(), agreement.maxDifference,
+    agreement.shareWithin1, agreement.compared);
+  EXPECT_TRUE(WithinSpec(agreement, 20000));
+  EXPECT_TRUE(tableshade::test::ShadedWhatVtkCovered(pass, vtkCovered));
+}
+
+INSTANTIATE_TEST_SUITE_P(Lights, TerminatorStep,
+  ::testing::Combine(::testing::Values(0, 4), ::testing::Bool()),
+  [](const ::testing::TestParamInfo<std::tuple<int, bool>>& info)
+  {
+    return std::string(std::get<1>(info.param) ? "Positional" : "Directional") + "Msaa" +
+      std::to_string(std::get<0>(info.param));
+  });
 
 } // namespace

@@ -19,9 +19,9 @@ args = ts.arguments("plugin", "tableshade", "bunny", "out")
 # SPEC: FXAA's edge decisions turn a 1/255 difference into up to about 21/255 at a few pixels.
 FXAA_LIMITS = ["--max", "24", "--within1", "99.5"]
 
-KNOWN_GAPS = {
-    "SpecularPowerOne": "13/255 on a pixel of the scanned mesh (ParaView's SpecularPower 1)",
-}
+# None left: the last, SpecularPower 1 (13/255 on one pixel, where a light grazed the bunny),
+# went with the G-buffer's normal kept on VTK's side of each light's terminator.
+KNOWN_GAPS = {}
 
 # ParaView offsets faces from lines and points (its coincident-topology default). VTK 9.2's
 # imposter shaders then take the depth's slope from gl_FragDepth before writing it, which GLSL
