@@ -79,68 +79,6 @@ uint tableOctahedral(vec3 n)
 }
 )";
 
-// VTK gates each light's specular term on the side of the light's terminator the normal lies
-// on (sign(df)), a step of the whole term there. The rounded 16-bit normal can cross it, so where
-// a light grazes the fragment the word becomes the nearest, within two steps of the rounded one,
-// whose normal lies on the fragment's side of every terminator by a margin that the CPU's
-// arithmetic cannot cross (FidelityMatrix's TerminatorStep). tableToLights() comes before this.
-const char* const LightSides = R"(
-vec3 tableDecodedNormal(ivec2 q)
-{
-  vec2 p = vec2(q) * (1.0 / 32767.0);
-  vec3 n = vec3(p, 1.0 - abs(p.x) - abs(p.y));
-  if (n.z < 0.0)
-  {
-    n.xy = (1.0 - abs(p.yx)) * vec2(p.x >= 0.0 ? 1.0 : -1.0, p.y >= 0.0 ? 1.0 : -1.0);
-  }
-  return normalize(n);
-}
-bool tableOnSides(vec3 candidate, vec3 n, vec3 toLight[tableLights])
-{
-  for (int i = 0; i < tableLights; ++i)
-  {
-    float side = dot(candidate, toLight[i]);
-    if (dot(n, toLight[i]) > 0.0 ? side <= 4e-6 : side >= -4e-6)
-    {
-      return false;
-    }
-  }
-  return true;
-}
-uint tableOctahedralOnSides(vec3 n, vec3 vertex)
-{
-  uint word = tableOctahedral(n);
-  vec3 toLight[tableLights];
-  tableToLights(vertex, toLight);
-  float nearest = 1.0;
-  for (int i = 0; i < tableLights; ++i)
-  {
-    nearest = min(nearest, abs(dot(n, toLight[i])));
-  }
-  // Rounding moves the normal by less than 1e-4.
-  if (!(nearest < 1e-3))
-  {
-    return word;
-  }
-  ivec2 rounded = ivec2(int(word << 16u) >> 16, int(word) >> 16);
-  int best = 5;
-  for (int dy = -2; dy <= 2; ++dy)
-  {
-    for (int dx = -2; dx <= 2; ++dx)
-    {
-      ivec2 q = clamp(rounded + ivec2(dx, dy), ivec2(-32767), ivec2(32767));
-      int distance = abs(dx) + abs(dy);
-      if (distance < best && tableOnSides(tableDecodedNormal(q), n, toLight))
-      {
-        word = (uint(q.x) & 0xFFFFu) | (uint(q.y) << 16u);
-        best = distance;
-      }
-    }
-  }
-  return word;
-}
-)";
-
 const char* const PackLit = R"(
   {
     vec3 tableModulation = //VTK::TableShade::Modulation;
@@ -150,7 +88,7 @@ const char* const PackLit = R"(
     uint tableRow = uint(gl_FrontFacing ? tableRowFront : tableRowBack) & 4095u;
     bool tableAside = !tableInRange;
     //VTK::TableShade::Sprite
-    tableSurface = uvec4(//VTK::TableShade::NormalWord, tableA.x, tableD.x, tableS.x);
+    tableSurface = uvec4(tableOctahedral(//VTK::TableShade::Normal), tableA.x, tableD.x, tableS.x);
     tableFlags = tableRow | tableCovered() | (tableLit ? 8192u : 0u) | (tableA.y << 16u) |
       (tableD.y << 20u) | (tableS.y << 24u);
     tableDepthWord = floatBitsToUint(//VTK::TableShade::ViewZ);
@@ -299,34 +237,31 @@ void MarkPointSprites(std::string& fragmentShader)
     "uniform int tableRowBack;\nuniform int tableSpriteClass;", false);
 }
 
-// The lights whose terminators VTK's light code of this shader gates (lighting complexity 2 and
-// 3: a light kit, scene lights), found by their uniforms; none for the headlight alone. Returns
-// the declarations of tableToLights(), which gives the direction to each light as that code
-// takes it, or "" where there is no such light.
-std::string ToLightsDeclarations(const std::string& fragmentShader)
+// VTK gates each light's specular term on the side of its terminator the normal lies on
+// (sign(df)), a step of the whole term. Rounding the normal to 16 bits moves N.L by up to about
+// 5.3e-5, so a normal within 6e-5 of a terminator is first moved along the light to 6e-5 on
+// VTK's side of it (FidelityMatrix's TerminatorStep). The lights are VTK's light code's own
+// uniforms (lighting complexity 2 and 3); the headlight alone has none. Returns the declaration
+// of tableOffTerminators(), or "" without such lights.
+std::string OffTerminatorsDeclaration(const std::string& fragmentShader)
 {
-  int lights = 0;
-  while (fragmentShader.find("uniform vec3 lightDirectionVC" + std::to_string(lights) + ";") !=
-    std::string::npos)
-  {
-    ++lights;
-  }
-  if (lights == 0)
-  {
-    return "";
-  }
   const bool positional = fragmentShader.find("uniform int lightPositional0;") != std::string::npos;
-  std::string code = "const int tableLights = " + std::to_string(lights) +
-    ";\nvoid tableToLights(vec3 vertex, out vec3 toLight[tableLights])\n{\n";
-  for (int i = 0; i < lights; ++i)
+  std::string code = "vec3 tableOffTerminators(vec3 n, vec3 vertex)\n{\n  vec3 toLight;\n"
+                     "  float side;\n";
+  int lights = 0;
+  for (; fragmentShader.find("uniform vec3 lightDirectionVC" + std::to_string(lights) + ";") !=
+       std::string::npos;
+       ++lights)
   {
-    const std::string n = std::to_string(i);
-    code += "  toLight[" + n + "] = " +
-      (positional ? "lightPositional" + n + " == 0 ? -lightDirectionVC" + n +
-            " : normalize(lightPositionVC" + n + " - vertex);\n"
-                  : "-lightDirectionVC" + n + ";\n");
+    const std::string i = std::to_string(lights);
+    code += "  toLight = " +
+      (positional ? "lightPositional" + i + " == 0 ? -lightDirectionVC" + i +
+            " : normalize(lightPositionVC" + i + " - vertex);\n"
+                  : "-lightDirectionVC" + i + ";\n");
+    code += "  side = dot(n, toLight);\n"
+            "  n += (abs(side) < 6e-5 ? (side > 0.0 ? 6e-5 : -6e-5) - side : 0.0) * toLight;\n";
   }
-  return code + "}\n" + LightSides;
+  return lights == 0 ? "" : code + "  return n;\n}\n";
 }
 
 // Packing the three colors of a material is the costliest part of the G-buffer shader's own
@@ -437,14 +372,14 @@ void WriteGBuffer(std::string& vertexShader, const std::string& geometryShader,
   const bool hasVertexVC = fragmentShader.find("vec4 vertexVC") != std::string::npos;
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::TableShade::ViewZ",
     hasVertexVC ? "vertexVC.z" : "-1.0 / gl_FragCoord.w", true);
-  const std::string toLights = lit ? ToLightsDeclarations(fragmentShader) : "";
+  const std::string offTerminators = lit ? OffTerminatorsDeclaration(fragmentShader) : "";
   const std::string vertex = hasVertexVC ? "vertexVC.xyz" : "vec3(0.0)";
-  vtkShaderProgram::Substitute(fragmentShader, "//VTK::TableShade::NormalWord",
-    toLights.empty() ? "tableOctahedral(normalVCVSOutput)"
-                     : "tableOctahedralOnSides(normalVCVSOutput, " + vertex + ")",
+  vtkShaderProgram::Substitute(fragmentShader, "//VTK::TableShade::Normal",
+    offTerminators.empty() ? "normalVCVSOutput"
+                           : "tableOffTerminators(normalVCVSOutput, " + vertex + ")",
     false);
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::TableShade::Dec",
-    std::string(ColorPacking) + PackingDeclarations + toLights, false);
+    std::string(ColorPacking) + PackingDeclarations + offTerminators, false);
   MarkPointSprites(fragmentShader);
   vtkShaderProgram::Substitute(fragmentShader, "gl_FragData[", "tableVtkColor[", true);
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::System::Dec", PackingExtension, false);
