@@ -294,14 +294,18 @@ struct Scene
   }
 };
 
-// VTK 9.1's shaders take pow(max(0.0, s), SpecularPower), which at SpecularPower 0 is pow(0, 0)
-// where s <= 0: undefined in GLSL, so VTK 9.1's own image there is the driver's. VTK 9.2 takes
+// The bunny at SpecularPower 0. VTK 9.1's shaders take pow(max(0.0, s), SpecularPower), which is
+// then pow(0, 0) where s <= 0: undefined in GLSL, so VTK 9.1's own image there is the driver's,
+// and the pass As VTK leaves the bunny's color to VTK (only the sphere is lit). VTK 9.2 takes
 // max(1e-6, s) (headlight) and max(1e-5, s) (other lights), giving 1, as the pass does.
+void BunnyOfSpecularPowerZero(Scene& scene)
+{
+  scene.bunny->GetProperty()->SetSpecularPower(0.0);
+  scene.bunny->GetProperty()->SetSpecular(0.3);
 #if VTK_VERSION_NUMBER < VTK_VERSION_CHECK(9, 2, 0)
-const char* const VtkPowZeroZero = "VTK 9.1 computes pow(0, 0), undefined in GLSL";
-#else
-const char* const VtkPowZeroZero = nullptr;
+  scene.expected.lit = 0.01;
 #endif
+}
 
 // A cell's change to the base scene.
 using Change = std::function<void(Scene&)>;
@@ -658,13 +662,7 @@ std::vector<Cell> Cells()
         s.expected.covered = 0.5; // the translucent sphere is VTK's to draw
       },
       nullptr },
-    { "SpecularPowerZero",
-      [](Scene& s)
-      {
-        s.bunny->GetProperty()->SetSpecularPower(0.0);
-        s.bunny->GetProperty()->SetSpecular(0.3);
-      },
-      VtkPowZeroZero },
+    { "SpecularPowerZero", BunnyOfSpecularPowerZero, nullptr },
     { "SpecularPowerOne", [](Scene& s) { s.bunny->GetProperty()->SetSpecularPower(1.0); },
       nullptr },
     { "FXAA",
@@ -722,13 +720,7 @@ std::vector<Cell> Cells()
   for (int samples : { 0, 4 })
   {
     cells.push_back({ "HeadlightSpecularPowerZeroMsaa" + std::to_string(samples), samples, false,
-      Lights::Headlight,
-      [](Scene& s)
-      {
-        s.bunny->GetProperty()->SetSpecularPower(0.0);
-        s.bunny->GetProperty()->SetSpecular(0.3);
-      },
-      VtkPowZeroZero });
+      Lights::Headlight, BunnyOfSpecularPowerZero, nullptr });
   }
   // Clipping ranges, with a positional light: positions come from the depth.
   const double ranges[][2] = { { 1e-5, 1e3 }, { 1e-6, 1e6 }, { 1e-9, 1e12 } };

@@ -85,8 +85,9 @@ const char* const PackLit = R"(
     float tableL1 = abs(normalVCVSOutput.x) + abs(normalVCVSOutput.y) + abs(normalVCVSOutput.z);
     bool tableLit = tableL1 > 0.0 && !isinf(tableL1) && !isnan(tableL1);
     //VTK::TableShade::Material
-    uint tableRow = uint(gl_FrontFacing ? tableRowFront : tableRowBack) & 4095u;
-    bool tableAside = !tableInRange;
+    int tableRowField = gl_FrontFacing ? tableRowFront : tableRowBack;
+    uint tableRow = uint(max(tableRowField, 0)) & 4095u;
+    bool tableAside = !tableInRange || tableRowField < 0;
     //VTK::TableShade::Sprite
     tableSurface = uvec4(tableOctahedral(//VTK::TableShade::Normal), tableA.x, tableD.x, tableS.x);
     tableFlags = tableRow | tableCovered() | (tableLit ? 8192u : 0u) | (tableA.y << 16u) |

@@ -22,6 +22,7 @@
 #include "vtkShaderProgram.h"
 #include "vtkShaderProperty.h"
 #include "vtkSkybox.h"
+#include "vtkVersionMacros.h"
 #include "vtk_glew.h"
 
 namespace tableshade::rendering
@@ -402,16 +403,10 @@ void GBufferStage::SetShaderParameters(vtkShaderProgram* program, vtkAbstractMap
   {
     // The table row of the material's specular power (and of the back faces' own property).
     tableshade::SpecularTable& table = frame.Table();
-    const auto rowField = [&table](vtkProperty* property)
-    {
-      return property != nullptr
-        ? table.RowFor(static_cast<float>(property->GetSpecularPower())) + 1
-        : 0;
-    };
     vtkActor* actor = vtkActor::SafeDownCast(prop);
-    const int front = actor != nullptr ? rowField(actor->GetProperty()) : 0;
+    const int front = actor != nullptr ? this->RowField(actor->GetProperty(), table) : 0;
     const int back = actor != nullptr && actor->GetBackfaceProperty() != nullptr
-      ? rowField(actor->GetBackfaceProperty())
+      ? this->RowField(actor->GetBackfaceProperty(), table)
       : front;
     program->SetUniformi("tableRowFront", front);
     program->SetUniformi("tableRowBack", back);
@@ -427,6 +422,19 @@ void GBufferStage::SetShaderParameters(vtkShaderProgram* program, vtkAbstractMap
   {
     program->SetUniformi("tableFrameTag", static_cast<int>(frame.FrameTag()));
   }
+}
+
+int GBufferStage::RowField(vtkProperty* property, tableshade::SpecularTable& table) const
+{
+  if (property == nullptr)
+  {
+    return 0;
+  }
+  const double power = property->GetSpecularPower();
+  // VTK 9.1's shaders take pow(max(0.0, s), SpecularPower): at SpecularPower 0 (vtkProperty
+  // clamps lower powers to 0) that is pow(0, 0) where s <= 0, which GLSL leaves undefined.
+  const bool undefinedInVtk = VTK_VERSION_NUMBER < VTK_VERSION_CHECK(9, 2, 0) && !(power > 0.0);
+  return this->MatchesVtk && undefinedInVtk ? -1 : table.RowFor(static_cast<float>(power)) + 1;
 }
 
 vtkOpenGLFramebufferObject* GBufferStage::DrawFramebuffer() const

@@ -24,6 +24,7 @@ class vtkOpenGLFramebufferObject;
 class vtkOpenGLRenderWindow;
 class vtkOpenGLState;
 class vtkProp;
+class vtkProperty;
 class vtkRenderState;
 class vtkRenderWindow;
 class vtkRenderer;
@@ -34,6 +35,7 @@ class vtkWindow;
 namespace tableshade
 {
 class FrameBuffer;
+class SpecularTable;
 }
 
 namespace tableshade::rendering
@@ -62,6 +64,9 @@ public:
     const Viewport& viewport);
   /// Whether the draw writes the depth-word target: whenever the shading reads the depth words.
   void SetDrawsDepthWords(bool draws) { this->DrawsDepthWords_ = draws; }
+  /// Whether this frame matches VTK's own shading (the pass's As VTK): then, where VTK's result
+  /// for a material is undefined (VTK 9.1 at SpecularPower 0), the material keeps VTK's color.
+  void SetMatchesVtk(bool matches) { this->MatchesVtk = matches; }
   ///@}
 
   ///@{
@@ -137,6 +142,10 @@ private:
   // False until the flags target has been cleared since it was (re)allocated.
   bool FlagsCleared = false;
   bool DrawsDepthWords_ = true;
+  bool MatchesVtk = false;
+  // The row field of `property`'s specular power in `table`: the row + 1; -1 where the material
+  // keeps VTK's own color.
+  int RowField(vtkProperty* property, tableshade::SpecularTable& table) const;
   // Whether the shaders built now may drop VTK's alpha test: only for the pass's own opaque
   // step, while no actor (assembly parts included) is forced opaque. ShaderStage changes with
   // it, so that the mappers rebuild their shaders.

@@ -403,6 +403,7 @@ int vtkTableShadingPass::RenderTableShaded(const vtkRenderState* s, vtkRenderPas
   // Decided before the draw, in which a delegate's lights pass may still move the lights (and
   // an observer switch one on).
   gbuffer.SetDrawsDepthWords(ShadingStage::ReadsDepth(renderer, settings, view));
+  gbuffer.SetMatchesVtk(this->SpecularModel == AS_VTK);
   const Clock::time_point start = Clock::now();
 
   bool copy = false;
