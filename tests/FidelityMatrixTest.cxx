@@ -13,6 +13,7 @@
 #include "vtkTableShadingPass.h"
 
 #include <vtkActor.h>
+#include <vtkAnnotatedCubeActor.h>
 #include <vtkAxesActor.h>
 #include <vtkCamera.h>
 #include <vtkCellData.h>
@@ -45,6 +46,7 @@
 #include <vtkTexture.h>
 #include <vtkTextureMapToSphere.h>
 #include <vtkTransform.h>
+#include <vtkTransformPolyDataFilter.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkVersionMacros.h>
 
@@ -101,8 +103,17 @@ vtkSmartPointer<vtkPolyData> Bunny()
   {
     vtkNew<vtkPLYReader> reader;
     reader->SetFileName(TABLESHADE_DATA_DIR "/bunny.ply");
+    // The scene's sphere, lights and axes are placed in the Stanford bunny's own coordinates
+    // (about 0.16 wide, feet at y = 0.033); data/bunny.ply is 10 wide, feet at 0.
+    vtkNew<vtkTransform> stanford;
+    stanford->Translate(-0.017, 0.033, -0.0015);
+    stanford->Scale(0.016, 0.016, 0.016);
+    stanford->Translate(0.0048, 0.0, -0.0404);
+    vtkNew<vtkTransformPolyDataFilter> toStanford;
+    toStanford->SetInputConnection(reader->GetOutputPort());
+    toStanford->SetTransform(stanford);
     vtkNew<vtkPolyDataNormals> normals;
-    normals->SetInputConnection(reader->GetOutputPort());
+    normals->SetInputConnection(toStanford->GetOutputPort());
     normals->SplittingOff();
     vtkNew<vtkElevationFilter> elevation;
     elevation->SetInputConnection(normals->GetOutputPort());
@@ -704,6 +715,19 @@ std::vector<Cell> Cells()
         axes->SetTotalLength(0.05, 0.05, 0.05);
         axes->AxisLabelsOff();
         s.renderer->AddActor(axes);
+        // Its parts do not take the pass's keys: it is VTK's to draw.
+        s.expected.covered = 0.5;
+      },
+      nullptr },
+    { "AnnotatedCubeActor",
+      [](Scene& s)
+      {
+        // A unit cube (its parts take neither the actor's scale nor its position), VTK's to
+        // draw like vtkAxesActor: it hides all but the bunny's ears.
+        vtkNew<vtkAnnotatedCubeActor> cube;
+        cube->SetTextEdgesVisibility(true);
+        s.renderer->AddActor(cube);
+        s.expected.covered = 0.005;
       },
       nullptr },
   };

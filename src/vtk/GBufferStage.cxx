@@ -87,23 +87,31 @@ bool IsDrawFramebuffer(vtkOpenGLState* state, vtkOpenGLFramebufferObject* frameb
   return binding == framebuffer->GetFBOIndex();
 }
 
-// Whether `prop` is one of VTK's annotation props: axes (cube, polar, grid axes, an axis) and 3D
-// text, which draw unlit lines and alpha-blended text, neither of which the G-buffer can hold.
-// A vtkActor without a mapper draws through parts of its own, as these do.
-bool IsAnnotation(vtkProp* prop)
+// Whether the G-buffer can draw `prop`: its mappers must draw with the pass's shader hooks,
+// which reach a mapper through the prop's keys. vtkActor with a mapper, vtkImageSlice and
+// vtkVolume draw with their own; vtkAssembly and vtkPropAssembly hand theirs to their parts.
+// The others are VTK's to draw: props that draw parts of their own without handing them the
+// keys (vtkAxesActor, vtkAnnotatedCubeActor: drawn into the G-buffer, their parts wrote VTK's
+// colors into its integer targets), and VTK's axes (cube, polar, grid axes, an axis) and 3D
+// text, which draw unlit lines and alpha-blended text that the G-buffer cannot hold.
+bool GBufferDraws(vtkProp* prop)
 {
-  static const char* const classes[] = { "vtkCubeAxesActor", "vtkPolarAxesActor",
+  static const char* const drawnByVtk[] = { "vtkCubeAxesActor", "vtkPolarAxesActor",
     "vtkGridAxes3DActor", "vtkGridAxes2DActor", "vtkAxisActor", "vtkAxisFollower",
     "vtkProp3DAxisFollower", "vtkTextActor3D", "vtkBillboardTextActor3D" };
-  for (const char* name : classes)
+  for (const char* name : drawnByVtk)
   {
     if (prop->IsA(name))
     {
-      return true;
+      return false;
     }
   }
-  vtkActor* actor = vtkActor::SafeDownCast(prop);
-  return actor != nullptr && actor->GetMapper() == nullptr;
+  if (vtkActor* actor = vtkActor::SafeDownCast(prop))
+  {
+    return actor->GetMapper() != nullptr;
+  }
+  return prop->IsA("vtkImageSlice") || prop->IsA("vtkVolume") || prop->IsA("vtkAssembly") ||
+    prop->IsA("vtkPropAssembly");
 }
 
 // The shader rewrites read VTK's own generated code; code an application adds through the
@@ -199,7 +207,7 @@ void GBufferStage::SortProps(const vtkRenderState* s)
     {
       this->Skyboxes_.push_back(prop);
     }
-    else if (IsAnnotation(prop))
+    else if (!GBufferDraws(prop))
     {
       this->DrawnByVtk_.push_back(prop);
     }
