@@ -327,13 +327,12 @@ TEST(PassRobustness, SpecularPowerAndCoefficientsAtTheirLimits)
   {
     for (const double specular : { 0.0, 1.0 })
     {
+      tableshade::test::ExpectedShading expected;
 #if VTK_VERSION_NUMBER < VTK_VERSION_CHECK(9, 2, 0)
-      if (power <= 0.0 && specular > 0.0)
-      {
-        // VTK 9.1's headlight takes pow(max(0.0, N.z), 0): pow(0, 0), undefined in GLSL, where
-        // the surface faces away; its image there is the driver's (9.2 takes max(1e-6, N.z)).
-        continue;
-      }
+      // VTK 9.1's headlight takes pow(max(0.0, N.z), 0): pow(0, 0), undefined in GLSL, where
+      // the surface faces away (9.2 takes max(1e-6, N.z)); AsVTK leaves such a material's color
+      // to VTK.
+      expected.lit = power <= 0.0 ? 0.0 : 1.0;
 #endif
       SCOPED_TRACE(
         "specular power " + std::to_string(power) + ", specular " + std::to_string(specular));
@@ -343,7 +342,7 @@ TEST(PassRobustness, SpecularPowerAndCoefficientsAtTheirLimits)
       rig.pass->SetSpecularModelToAsVTK();
       rig.actor->GetProperty()->SetSpecularPower(power); // VTK clamps to [0, 128]
       rig.actor->GetProperty()->SetSpecular(specular);
-      rig.ExpectLikeNative();
+      rig.ExpectLikeNative(expected);
     }
   }
 }
