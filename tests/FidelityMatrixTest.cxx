@@ -359,6 +359,11 @@ void RunCell(const Cell& cell)
   }
   ::testing::AssertionResult shaded = ::testing::AssertionSuccess();
   const Agreement agreement = scene.Compare(shaded);
+  if (scene.pass->GetLastMultisamples() < cell.samples)
+  {
+    GTEST_SKIP() << "the window has " << scene.pass->GetLastMultisamples() << " samples, not the "
+                 << cell.samples << " asked for";
+  }
   const ::testing::AssertionResult spec =
     scene.renderer->GetUseFXAA() ? WithinFxaaTolerance(agreement) : WithinSpec(agreement, 2000);
   std::printf("fidelity %s: %d samples, max %d/255, %.3f%% of %ld covered pixels within 1/255, "
@@ -423,8 +428,9 @@ std::vector<Cell> Cells()
 {
   std::vector<Cell> cells;
   const Lights allLights[] = { Lights::Headlight, Lights::Kit, Lights::SceneLights, Lights::Spot };
-  // Projection x lights x multisamples: the pairs that interact.
-  for (int samples : { 0, 4 })
+  // Projection x lights x multisamples: the pairs that interact. A cell of 8 samples runs where
+  // the GL gives a window 8 (llvmpipe gives 4: skipped there).
+  for (int samples : { 0, 4, 8 })
   {
     for (bool parallel : { false, true })
     {
@@ -477,7 +483,7 @@ std::vector<Cell> Cells()
       },
       nullptr },
   };
-  for (int samples : { 0, 4 })
+  for (int samples : { 0, 4, 8 })
   {
     for (const Representation& r : representations)
     {
