@@ -14,6 +14,7 @@
 
 #include <vtkActor.h>
 #include <vtkAnnotatedCubeActor.h>
+#include <vtkAssembly.h>
 #include <vtkAxesActor.h>
 #include <vtkCamera.h>
 #include <vtkCellData.h>
@@ -722,6 +723,20 @@ std::vector<Cell> Cells()
         axes->AxisLabelsOff();
         s.renderer->AddActor(axes);
         // Its parts do not take the pass's keys: it is VTK's to draw.
+        s.expected.covered = 0.5;
+      },
+      nullptr },
+    { "AxesActorInAnAssembly",
+      [](Scene& s)
+      {
+        // The assembly hands the pass's keys to the axes, which do not hand them on: the whole
+        // assembly is VTK's to draw.
+        vtkNew<vtkAxesActor> axes;
+        axes->SetTotalLength(0.05, 0.05, 0.05);
+        axes->AxisLabelsOff();
+        vtkNew<vtkAssembly> assembly;
+        assembly->AddPart(axes);
+        s.renderer->AddActor(assembly);
         s.expected.covered = 0.5;
       },
       nullptr },

@@ -29,23 +29,25 @@ namespace tableshade::rendering
 {
 namespace
 {
-// Whether `prop` is an actor forced opaque, or holds one among its parts (assemblies nest).
-// Walks the parts' collections as they are: no path objects, nothing allocated.
-bool HoldsForcedOpaqueActor(vtkProp* prop)
+// The parts of an assembly (vtkAssembly, vtkPropAssembly; they nest), or nullptr.
+vtkCollection* AssemblyParts(vtkProp* prop)
 {
-  if (vtkActor* actor = vtkActor::SafeDownCast(prop))
-  {
-    return actor->GetForceOpaque();
-  }
-  vtkCollection* parts = nullptr;
   if (vtkAssembly* assembly = vtkAssembly::SafeDownCast(prop))
   {
-    parts = assembly->GetParts();
+    return assembly->GetParts();
   }
-  else if (vtkPropAssembly* propAssembly = vtkPropAssembly::SafeDownCast(prop))
+  if (vtkPropAssembly* propAssembly = vtkPropAssembly::SafeDownCast(prop))
   {
-    parts = propAssembly->GetParts();
+    return propAssembly->GetParts();
   }
+  return nullptr;
+}
+
+// Whether `test` holds for any part of the assembly `parts` (nullptr: none). Walks the parts'
+// collections as they are: no path objects, nothing allocated.
+template <typename Test>
+bool AnyPart(vtkCollection* parts, const Test& test)
+{
   if (parts == nullptr)
   {
     return false;
@@ -54,12 +56,22 @@ bool HoldsForcedOpaqueActor(vtkProp* prop)
   parts->InitTraversal(it);
   while (vtkObject* part = parts->GetNextItemAsObject(it))
   {
-    if (HoldsForcedOpaqueActor(vtkProp::SafeDownCast(part)))
+    if (test(vtkProp::SafeDownCast(part)))
     {
       return true;
     }
   }
   return false;
+}
+
+// Whether `prop` is an actor forced opaque, or holds one among its parts.
+bool HoldsForcedOpaqueActor(vtkProp* prop)
+{
+  if (vtkActor* actor = vtkActor::SafeDownCast(prop))
+  {
+    return actor->GetForceOpaque();
+  }
+  return AnyPart(AssemblyParts(prop), HoldsForcedOpaqueActor);
 }
 
 // The G-buffer's first `count` targets as the draw buffers, GL_NONE for the others. Draw buffers
@@ -89,11 +101,12 @@ bool IsDrawFramebuffer(vtkOpenGLState* state, vtkOpenGLFramebufferObject* frameb
 
 // Whether the G-buffer can draw `prop`: its mappers must draw with the pass's shader hooks,
 // which reach a mapper through the prop's keys. vtkActor with a mapper, vtkImageSlice and
-// vtkVolume draw with their own; vtkAssembly and vtkPropAssembly hand theirs to their parts.
-// The others are VTK's to draw: props that draw parts of their own without handing them the
-// keys (vtkAxesActor, vtkAnnotatedCubeActor: drawn into the G-buffer, their parts wrote VTK's
-// colors into its integer targets), and VTK's axes (cube, polar, grid axes, an axis) and 3D
-// text, which draw unlit lines and alpha-blended text that the G-buffer cannot hold.
+// vtkVolume draw with their own; vtkAssembly and vtkPropAssembly hand theirs to their parts,
+// and are drawn when all their parts can be. The others are VTK's to draw: props that draw parts of
+// their own without handing them the keys (vtkAxesActor, vtkAnnotatedCubeActor: drawn into the
+// G-buffer, their parts wrote VTK's colors into its integer targets), and VTK's axes (cube, polar,
+// grid axes, an axis) and 3D text, which draw unlit lines and alpha-blended text that the G-buffer
+// cannot hold.
 bool GBufferDraws(vtkProp* prop)
 {
   static const char* const drawnByVtk[] = { "vtkCubeAxesActor", "vtkPolarAxesActor",
@@ -110,8 +123,11 @@ bool GBufferDraws(vtkProp* prop)
   {
     return actor->GetMapper() != nullptr;
   }
-  return prop->IsA("vtkImageSlice") || prop->IsA("vtkVolume") || prop->IsA("vtkAssembly") ||
-    prop->IsA("vtkPropAssembly");
+  if (vtkCollection* parts = AssemblyParts(prop))
+  {
+    return !AnyPart(parts, [](vtkProp* part) { return part != nullptr && !GBufferDraws(part); });
+  }
+  return prop->IsA("vtkImageSlice") || prop->IsA("vtkVolume");
 }
 
 // The shader rewrites read VTK's own generated code; code an application adds through the
