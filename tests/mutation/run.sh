@@ -25,6 +25,8 @@ defects=(
   "specular color: the specular color dropped|src/core/ShadeSpan-inl.h|s/hn::MulAdd(specular.\\([xyz]\\), specularSum.[xyz], /(/"
   "samples alike: the multisampled composite writes each pixel's first surface into all its samples|src/vtk/MultisampledShaders.cxx|s/int mask = map == 0u ? -1 : samplesShowing(map, 0u);/int mask = -1;/"
   "no edge surfaces: the edge pixels' other surfaces are not drawn|src/vtk/MultisampledComposite.cxx|s/glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(this->Slots_.Count()));//"
+  "terminators: the normal is rounded without being moved off the lights' terminators|src/vtk/GBufferShaders.cxx|s/offTerminators.empty() ? \"normalVCVSOutput\"/true ? \"normalVCVSOutput\"/"
+  "every prop: the G-buffer draws every prop, those whose parts miss its keys too|src/vtk/GBufferStage.cxx|s/    else if (!GBufferDraws(prop))/    else if (false)/"
 )
 
 if [ ! -d "$work/src" ]; then
