@@ -122,6 +122,13 @@ public:
 private:
   void PrepareSamples(vtkOpenGLRenderWindow* window, const WindowTarget& target, int width,
     int height, std::string& problem);
+  // The row field of `property`'s specular power in `table`: the row + 1; -1 where the material
+  // keeps VTK's own color.
+  int RowField(vtkProperty* property, tableshade::SpecularTable& table) const;
+  // The class of this frame's point sprites drawn `pointSize` pixels wide, assigned on first
+  // use; -1 where the frame's row fields cannot hold one (GBufferPacking.h): those sprites
+  // keep VTK's own color.
+  int SpriteClass(float pointSize, const tableshade::SpecularTable& table);
 
   GBufferTargets Targets_;
   // The G-buffer of a multisampled target, drawn in this frame when Samples_ > 0.
@@ -142,19 +149,13 @@ private:
   // False until the flags target has been cleared since it was (re)allocated.
   bool FlagsCleared = false;
   bool DrawsDepthWords_ = true;
+  // This frame's: whether it matches VTK's own shading (SetMatchesVtk).
   bool MatchesVtk = false;
-  // The row field of `property`'s specular power in `table`: the row + 1; -1 where the material
-  // keeps VTK's own color.
-  int RowField(vtkProperty* property, tableshade::SpecularTable& table) const;
   // Whether the shaders built now may drop VTK's alpha test: only for the pass's own opaque
   // step, while no actor (assembly parts included) is forced opaque. ShaderStage changes with
   // it, so that the mappers rebuild their shaders.
   bool DropAlphaTest = false;
   vtkTimeStamp ShaderStage;
-  // The class of this frame's point sprites drawn `pointSize` pixels wide, assigned on first
-  // use; -1 where the frame's row fields cannot hold one (GBufferPacking.h): those sprites
-  // keep VTK's own color.
-  int SpriteClass(float pointSize, const tableshade::SpecularTable& table);
   // This frame's point sprite classes (radius in pixels by class), assigned as sprite actors
   // draw; whether the frame's rows leave room for the classes in the row fields.
   tableshade::PointSprites Sprites;
